@@ -1,0 +1,23 @@
+# The desired state of the follower from the breadcrumb path planner (thesis Ch. 4),
+# published by convoy_planner at the planner rate.
+#
+# header.stamp:    the time this desired state holds for
+# header.frame_id: the follower's odometry frame (inertial frame N, REP-105 odom)
+
+std_msgs/Header header
+
+uint8 STATUS_IDLE=0          # no breadcrumb yet: hold still (speed 0)
+uint8 STATUS_INITIALIZING=1  # only the first crumb and the artificial fill: speed 0 (Sec 4.1.5)
+uint8 STATUS_TRACKING=2      # fitted on real crumbs
+uint8 STATUS_STALE=3         # no crumb for longer than the timeout: speed decaying to 0
+uint8 status
+
+float64 x                    # desired position, m, in header.frame_id
+float64 y                    # m
+float64 path_angle           # theta_p = atan2(dy/dtau, dx/dtau) (Eq 4.15, REP-103), rad, from odom x, CCW, in (-pi, pi]
+float64 speed                # low-pass filtered desired speed v_f (Eq 4.7), m/s, >= 0
+float64 path_angle_rate      # d(theta_p)/dt, rad/s (0 when the planner leaves it to the controller)
+float64 tau                  # normalised time of the desired point on the cubic (0 oldest crumb, 1 newest)
+
+uint32 crumbs_in_buffer      # breadcrumbs the cubic is fitted to (artificial included)
+uint32 crumbs_accepted       # real breadcrumbs accepted since start (unique, finite, transformed)

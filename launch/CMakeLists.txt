@@ -1,0 +1,14 @@
+cmake_minimum_required(VERSION 3.0.2)
+# The package that holds the stack's shared launch files (see docs/architecture.md for why the
+# top-level launch/ directory is a package: `roslaunch convoy <file>` then works from any shell).
+project(convoy)
+find_package(catkin REQUIRED COMPONENTS roslaunch)
+catkin_package()
+file(GLOB _launch_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.launch)
+install(FILES ${_launch_files} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  foreach(_f ${_launch_files})
+    roslaunch_add_file_check(${_f} USE_TEST_DEPENDENCIES)
+  endforeach()
+endif()
