@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(convoy_sim)
+# The package is split into parts kept in cmake/*.cmake so each part's targets live beside each other:
+#   cmake/scenario.cmake  scenario parser, metrics, recorder, scenario_check
+#   cmake/base.cmake      differential-drive base (kinematics core, nodelet, node), world (clock, leader)
+#   cmake/camera.cmake    camera renderer core, camera nodelet / node, render_frame tool
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs
+  visualization_msgs tf2 tf2_ros tf2_geometry_msgs convoy_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES convoy_sim_scenario convoy_sim_metrics convoy_sim_kinematics convoy_sim_render
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros convoy_msgs
+  DEPENDS EIGEN3 OpenCV)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+
+foreach(_part scenario base camera)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_part}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_part}.cmake)
+  endif()
+endforeach()
+
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins_base.xml nodelet_plugins_camera.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)

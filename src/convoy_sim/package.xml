@@ -1,0 +1,35 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>convoy_sim</name>
+  <version>0.1.0</version>
+  <description>Stage-style simulated world for convoy: Pioneer 3-DX class differential-drive bases
+    (stage_ros and p2os topic contracts), a leader driven along scenario path primitives carrying the
+    coloured target plate, a rendered pinhole camera per follower, /clock at a rate factor, scenario files,
+    and the metrics recorder.</description>
+  <maintainer email="convoy@example.com">convoy developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>convoy_msgs</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>libopencv-dev</depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins_base.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins_camera.xml"/>
+  </export>
+</package>
