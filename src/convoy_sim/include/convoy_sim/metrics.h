@@ -1,0 +1,174 @@
+// Run metrics of a simulated convoy (DESIGN.md "Metrics"; docs/metrics.md documents them).
+// ROS-free: Eigen + std only. The recorder feeds one FollowerSample per trace row; a value that
+// cannot be computed (nothing published it yet) is std::nullopt, never made up.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "convoy_sim/scenario.h"
+
+namespace convoy_sim
+{
+/// Tuning of the metrics; defaults in one place.
+struct MetricsParams
+{
+  double footprint_radius_m = 0.25;     ///< follower footprint circle (Pioneer 3-DX body radius), m
+  double settle_threshold_m = 0.05;     ///< desired error / path deviation count from the first desired error below this, m
+  double backward_extension_m = 100.0;  ///< leader polyline extended backwards from its start along its start heading, m
+  double min_point_spacing_m = 0.01;    ///< leader truth points closer than this to the previous are not added, m
+  double gap_search_window_m = 1.0;     ///< the follower's arc-length projection is searched within +-this of the previous one, m
+
+  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
+  void validate() const;
+};
+
+/// SnakeState status values (mirrors convoy_msgs/SnakeState; the recorder static_asserts they match).
+enum SnakeStatus : int
+{
+  SNAKE_IDLE = 0,
+  SNAKE_TRACKING = 1,
+  SNAKE_LOST = 2
+};
+
+/// Signed distance from point p (world) to the footprint of box b: > 0 outside, < 0 inside (minus the
+/// distance to the nearest side), m.
+double boxDistance(const Obstacle& b, const Eigen::Vector2d& p);
+
+/// Clearance of a footprint circle of radius r centred on p to box b: boxDistance - r, m (<= 0: collision).
+double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double radius_m);
+
+/// The leader's ground-truth path as a polyline growing with each sample, extended backwards from
+/// its first point along its first heading. Arc length s is 0 at the start, negative on the extension.
+class LeaderPath
+{
+public:
+  explicit LeaderPath(const MetricsParams& params = MetricsParams());
+
+  /// Adds the leader's truth position (world, m) and heading (rad); the first call fixes the start.
+  void add(const Eigen::Vector2d& p, double yaw_rad);
+  bool empty() const
+  {
+    return points_.empty();
+  }
+  /// Arc length from the start to the leader's newest position, m.
+  double length() const;
+
+  struct Projection
+  {
+    double distance = 0.0;      ///< m
+    double s = 0.0;             ///< arc length of the closest point, m (negative on the extension)
+    Eigen::Vector2d point{ 0.0, 0.0 };
+  };
+  /// Closest point of the whole polyline (extension included) to q. Requires !empty().
+  Projection project(const Eigen::Vector2d& q) const;
+  /// Closest point among the parts of the polyline whose arc length lies in [s_min, s_max].
+  Projection project(const Eigen::Vector2d& q, double s_min, double s_max) const;
+
+private:
+  std::size_t vertexCount() const;
+  Eigen::Vector2d vertex(std::size_t i) const;  // 0: far end of the extension, then points_, then tip_
+  double vertexS(std::size_t i) const;
+
+  MetricsParams params_;
+  std::vector<Eigen::Vector2d> points_;  // committed truth points, >= min spacing apart
+  std::vector<double> s_;                // arc length of each committed point
+  Eigen::Vector2d start_dir_{ 1.0, 0.0 };
+  Eigen::Vector2d tip_{ 0.0, 0.0 };      // the newest position (may be closer than the spacing)
+  bool has_tip_ = false;
+};
+
+/// What the recorder knows about one follower at one trace row. Positions: m.
+struct FollowerSample
+{
+  double t_s = 0.0;                         ///< sim time of the row
+  std::optional<Eigen::Vector2d> truth;     ///< ground truth, world
+  std::optional<Eigen::Vector2d> odom;      ///< odometry position, odom
+  std::optional<Eigen::Vector2d> desired;   ///< planner desired point, odom
+  std::optional<int> snake_status;          ///< latest SnakeState status
+  std::optional<unsigned> crumbs_accepted;  ///< latest DesiredState crumbs_accepted
+};
+
+/// The per-row metrics (trace.csv columns desired_error, path_deviation, gap_error, clearance).
+struct FollowerRowMetrics
+{
+  std::optional<double> desired_error;   ///< |odom - desired|, m
+  std::optional<double> path_deviation;  ///< distance of truth to the leader polyline, m
+  std::optional<double> gap_error;       ///< arc length leader - follower - follow distance, m
+  std::optional<double> clearance;       ///< least footprint clearance to any obstacle, m
+};
+
+/// One follower's entry of metrics.json.
+struct FollowerSummary
+{
+  std::string name;
+  std::optional<double> rms_desired_error_m;
+  std::optional<double> max_desired_error_m;
+  std::optional<double> rms_path_deviation_m;
+  std::optional<double> max_path_deviation_m;
+  std::optional<double> rms_gap_error_m;
+  std::optional<double> min_clearance_m;
+  int collisions = 0;                          ///< number of contacts (clearance going <= 0)
+  std::optional<double> target_lost_s;
+  std::optional<unsigned> breadcrumbs_accepted;
+  std::optional<double> settle_time_s;         ///< sim time the desired error first fell below the threshold (extension)
+  std::optional<double> final_gap_error_m;     ///< gap error at the last row (extension)
+};
+
+/// Accumulates one follower's metrics over the rows of a run.
+class FollowerMetrics
+{
+public:
+  FollowerMetrics(std::string name, double follow_distance_m, std::vector<Obstacle> obstacles,
+                  const MetricsParams& params = MetricsParams());
+
+  /// Rows must come in increasing time; a row not later than the previous one is ignored (returns nullopt values).
+  FollowerRowMetrics update(const FollowerSample& sample, const LeaderPath& leader);
+  FollowerSummary summary() const;
+
+private:
+  struct Stat
+  {
+    double sum_sq = 0.0;
+    double max = 0.0;
+    std::size_t n = 0;
+    void add(double v);
+    std::optional<double> rms() const;
+    std::optional<double> maximum() const;
+  };
+
+  std::string name_;
+  double follow_distance_m_;
+  std::vector<Obstacle> obstacles_;
+  MetricsParams params_;
+
+  std::optional<double> last_t_;
+  std::optional<double> settle_t_;
+  std::optional<double> follower_s_;  // arc-length coordinate tracked along the leader path
+  Stat desired_, deviation_, gap_;
+  std::optional<double> min_clearance_;
+  int collisions_ = 0;
+  bool in_contact_ = false;
+  std::optional<int> last_snake_status_;
+  std::optional<double> lost_s_;
+  std::optional<unsigned> crumbs_accepted_;
+  std::optional<double> last_gap_;
+};
+
+/// metrics.json content.
+struct RunSummary
+{
+  std::string scenario;
+  double sim_duration_s = 0.0;
+  std::optional<double> wall_duration_s;
+  std::optional<double> real_time_factor;
+  std::vector<FollowerSummary> followers;
+};
+
+/// RunSummary as JSON (keys of the issue; null for nullopt), pretty-printed, ends with a newline.
+std::string toJson(const RunSummary& run);
+
+}  // namespace convoy_sim

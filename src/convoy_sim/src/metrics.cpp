@@ -1,0 +1,384 @@
+// Run metrics (DESIGN.md "Metrics", docs/metrics.md).
+#include "convoy_sim/metrics.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace convoy_sim
+{
+namespace
+{
+void require(bool ok, const char* name, double value, const char* range)
+{
+  if (!ok)
+  {
+    std::ostringstream os;
+    os << "metrics parameter " << name << " = " << value << " out of range: must be " << range;
+    throw std::invalid_argument(os.str());
+  }
+}
+}  // namespace
+
+void MetricsParams::validate() const
+{
+  require(std::isfinite(footprint_radius_m) && footprint_radius_m >= 0.0, "footprint_radius_m", footprint_radius_m,
+          ">= 0 m");
+  require(std::isfinite(settle_threshold_m) && settle_threshold_m > 0.0, "settle_threshold_m", settle_threshold_m,
+          "> 0 m");
+  require(std::isfinite(backward_extension_m) && backward_extension_m >= 0.0, "backward_extension_m",
+          backward_extension_m, ">= 0 m");
+  require(std::isfinite(min_point_spacing_m) && min_point_spacing_m > 0.0 && min_point_spacing_m <= 1.0,
+          "min_point_spacing_m", min_point_spacing_m, "in (0, 1] m");
+  require(std::isfinite(gap_search_window_m) && gap_search_window_m > 0.0, "gap_search_window_m",
+          gap_search_window_m, "> 0 m");
+}
+
+// ------------------------------------------------------------------------------------------------
+double boxDistance(const Obstacle& b, const Eigen::Vector2d& p)
+{
+  const Eigen::Rotation2Dd to_box(-b.yaw);
+  const Eigen::Vector2d d = to_box * (p - Eigen::Vector2d(b.x, b.y));
+  const Eigen::Vector2d q = d.cwiseAbs() - Eigen::Vector2d(0.5 * b.size_x, 0.5 * b.size_y);
+  const double outside = q.cwiseMax(0.0).norm();
+  const double inside = std::min(std::max(q.x(), q.y()), 0.0);
+  return outside + inside;
+}
+
+double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double radius_m)
+{
+  return boxDistance(b, p) - radius_m;
+}
+
+// ------------------------------------------------------------------------------------------------
+LeaderPath::LeaderPath(const MetricsParams& params) : params_(params)
+{
+  params_.validate();
+}
+
+void LeaderPath::add(const Eigen::Vector2d& p, double yaw_rad)
+{
+  if (!p.allFinite())
+    return;
+  if (points_.empty())
+  {
+    points_.push_back(p);
+    s_.push_back(0.0);
+    if (std::isfinite(yaw_rad))
+      start_dir_ = Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad));
+    has_tip_ = false;
+    return;
+  }
+  const double d = (p - points_.back()).norm();
+  if (d >= params_.min_point_spacing_m)
+  {
+    points_.push_back(p);
+    s_.push_back(s_.back() + d);
+    has_tip_ = false;
+  }
+  else
+  {
+    tip_ = p;
+    has_tip_ = d > 0.0;
+  }
+}
+
+double LeaderPath::length() const
+{
+  if (points_.empty())
+    return 0.0;
+  return has_tip_ ? s_.back() + (tip_ - points_.back()).norm() : s_.back();
+}
+
+std::size_t LeaderPath::vertexCount() const
+{
+  return points_.empty() ? 0 : 1 + points_.size() + (has_tip_ ? 1 : 0);
+}
+
+Eigen::Vector2d LeaderPath::vertex(std::size_t i) const
+{
+  if (i == 0)
+    return points_.front() - params_.backward_extension_m * start_dir_;
+  if (i <= points_.size())
+    return points_[i - 1];
+  return tip_;
+}
+
+double LeaderPath::vertexS(std::size_t i) const
+{
+  if (i == 0)
+    return -params_.backward_extension_m;
+  if (i <= points_.size())
+    return s_[i - 1];
+  return length();
+}
+
+LeaderPath::Projection LeaderPath::project(const Eigen::Vector2d& q) const
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  return project(q, -inf, inf);
+}
+
+LeaderPath::Projection LeaderPath::project(const Eigen::Vector2d& q, double s_min, double s_max) const
+{
+  Projection best;
+  best.distance = std::numeric_limits<double>::infinity();
+  const std::size_t n = vertexCount();
+  if (n == 0)
+    return best;
+  bool any = false;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+  {
+    const double sa = vertexS(i), sb = vertexS(i + 1);
+    if (sb < s_min || sa > s_max)
+      continue;
+    const Eigen::Vector2d a = vertex(i), b = vertex(i + 1);
+    const double len = sb - sa;
+    double u_lo = 0.0, u_hi = 1.0;
+    if (len > 0.0)
+    {
+      u_lo = std::max(0.0, (s_min - sa) / len);
+      u_hi = std::min(1.0, (s_max - sa) / len);
+    }
+    const Eigen::Vector2d ab = b - a;
+    const double ab2 = ab.squaredNorm();
+    double u = ab2 > 0.0 ? (q - a).dot(ab) / ab2 : 0.0;
+    u = std::clamp(u, u_lo, std::max(u_lo, u_hi));
+    const Eigen::Vector2d c = a + u * ab;
+    const double d = (q - c).norm();
+    if (!any || d < best.distance)
+    {
+      best.distance = d;
+      best.s = sa + u * len;
+      best.point = c;
+      any = true;
+    }
+  }
+  if (!any)  // a single point (or a window beyond both ends): the nearest vertex in the window
+  {
+    std::size_t k = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double s = vertexS(i);
+      const double gap = std::max({ 0.0, s_min - s, s - s_max });
+      if (gap < bd)
+      {
+        bd = gap;
+        k = i;
+      }
+    }
+    best.point = vertex(k);
+    best.s = vertexS(k);
+    best.distance = (q - best.point).norm();
+  }
+  return best;
+}
+
+// ------------------------------------------------------------------------------------------------
+void FollowerMetrics::Stat::add(double v)
+{
+  sum_sq += v * v;
+  max = n == 0 ? std::abs(v) : std::max(max, std::abs(v));
+  ++n;
+}
+
+std::optional<double> FollowerMetrics::Stat::rms() const
+{
+  if (n == 0)
+    return std::nullopt;
+  return std::sqrt(sum_sq / static_cast<double>(n));
+}
+
+std::optional<double> FollowerMetrics::Stat::maximum() const
+{
+  if (n == 0)
+    return std::nullopt;
+  return max;
+}
+
+FollowerMetrics::FollowerMetrics(std::string name, double follow_distance_m, std::vector<Obstacle> obstacles,
+                                 const MetricsParams& params)
+  : name_(std::move(name)), follow_distance_m_(follow_distance_m), obstacles_(std::move(obstacles)), params_(params)
+{
+  params_.validate();
+  if (!std::isfinite(follow_distance_m_) || follow_distance_m_ <= 0.0)
+    throw std::invalid_argument("follow_distance_m must be > 0");
+}
+
+FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const LeaderPath& leader)
+{
+  FollowerRowMetrics row;
+  if (!std::isfinite(sample.t_s) || (last_t_ && sample.t_s <= *last_t_))
+    return row;
+  const double dt = last_t_ ? sample.t_s - *last_t_ : 0.0;
+  last_t_ = sample.t_s;
+
+  // target lost time: the interval since the previous row counts when the status held over it was LOST
+  if (last_snake_status_ && *last_snake_status_ == SNAKE_LOST)
+    *lost_s_ += dt;
+  if (sample.snake_status)
+  {
+    last_snake_status_ = sample.snake_status;
+    if (!lost_s_)
+      lost_s_ = 0.0;
+  }
+  if (sample.crumbs_accepted)
+    crumbs_accepted_ = sample.crumbs_accepted;
+
+  if (sample.odom && sample.desired && sample.odom->allFinite() && sample.desired->allFinite())
+  {
+    const double e = (*sample.odom - *sample.desired).norm();
+    row.desired_error = e;
+    if (!settle_t_ && e < params_.settle_threshold_m)
+      settle_t_ = sample.t_s;
+    if (settle_t_)
+      desired_.add(e);
+  }
+
+  if (sample.truth && sample.truth->allFinite())
+  {
+    const Eigen::Vector2d& p = *sample.truth;
+    if (!leader.empty())
+    {
+      const LeaderPath::Projection nearest = leader.project(p);
+      row.path_deviation = nearest.distance;
+      if (settle_t_)
+        deviation_.add(nearest.distance);
+      // the follower's place along the leader's path, followed from row to row so that a path
+      // crossing itself (a full circle) does not make it jump to an earlier lap
+      const LeaderPath::Projection along =
+          follower_s_ ? leader.project(p, *follower_s_ - params_.gap_search_window_m,
+                                       *follower_s_ + params_.gap_search_window_m) :
+                        nearest;
+      follower_s_ = along.s;
+      const double gap = leader.length() - along.s - follow_distance_m_;
+      row.gap_error = gap;
+      gap_.add(gap);
+      last_gap_ = gap;
+    }
+    if (!obstacles_.empty())
+    {
+      double c = std::numeric_limits<double>::infinity();
+      for (const Obstacle& b : obstacles_)
+        c = std::min(c, footprintClearance(b, p, params_.footprint_radius_m));
+      row.clearance = c;
+      min_clearance_ = min_clearance_ ? std::min(*min_clearance_, c) : c;
+      const bool contact = c <= 0.0;
+      if (contact && !in_contact_)
+        ++collisions_;
+      in_contact_ = contact;
+    }
+  }
+  return row;
+}
+
+FollowerSummary FollowerMetrics::summary() const
+{
+  FollowerSummary s;
+  s.name = name_;
+  s.rms_desired_error_m = desired_.rms();
+  s.max_desired_error_m = desired_.maximum();
+  s.rms_path_deviation_m = deviation_.rms();
+  s.max_path_deviation_m = deviation_.maximum();
+  s.rms_gap_error_m = gap_.rms();
+  s.min_clearance_m = min_clearance_;
+  s.collisions = collisions_;
+  s.target_lost_s = lost_s_;
+  s.breadcrumbs_accepted = crumbs_accepted_;
+  s.settle_time_s = settle_t_;
+  s.final_gap_error_m = last_gap_;
+  return s;
+}
+
+// ------------------------------------------------------------------------------------------------
+namespace
+{
+std::string jsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (char c : s)
+  {
+    switch (c)
+    {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20)
+        {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        }
+        else
+          out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string jsonNumber(double v)
+{
+  if (!std::isfinite(v))
+    return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string jsonNumber(const std::optional<double>& v)
+{
+  return v ? jsonNumber(*v) : "null";
+}
+
+std::string jsonNumber(const std::optional<unsigned>& v)
+{
+  return v ? std::to_string(*v) : "null";
+}
+}  // namespace
+
+std::string toJson(const RunSummary& run)
+{
+  std::ostringstream os;
+  os << "{\n";
+  os << "  \"scenario\": " << jsonString(run.scenario) << ",\n";
+  os << "  \"sim_duration_s\": " << jsonNumber(run.sim_duration_s) << ",\n";
+  os << "  \"wall_duration_s\": " << jsonNumber(run.wall_duration_s) << ",\n";
+  os << "  \"real_time_factor\": " << jsonNumber(run.real_time_factor) << ",\n";
+  os << "  \"followers\": [";
+  for (std::size_t i = 0; i < run.followers.size(); ++i)
+  {
+    const FollowerSummary& f = run.followers[i];
+    os << (i ? ",\n" : "\n") << "    {\n";
+    os << "      \"name\": " << jsonString(f.name) << ",\n";
+    os << "      \"rms_desired_error_m\": " << jsonNumber(f.rms_desired_error_m) << ",\n";
+    os << "      \"max_desired_error_m\": " << jsonNumber(f.max_desired_error_m) << ",\n";
+    os << "      \"rms_path_deviation_m\": " << jsonNumber(f.rms_path_deviation_m) << ",\n";
+    os << "      \"max_path_deviation_m\": " << jsonNumber(f.max_path_deviation_m) << ",\n";
+    os << "      \"rms_gap_error_m\": " << jsonNumber(f.rms_gap_error_m) << ",\n";
+    os << "      \"min_clearance_m\": " << jsonNumber(f.min_clearance_m) << ",\n";
+    os << "      \"collisions\": " << f.collisions << ",\n";
+    os << "      \"target_lost_s\": " << jsonNumber(f.target_lost_s) << ",\n";
+    os << "      \"breadcrumbs_accepted\": " << jsonNumber(f.breadcrumbs_accepted) << ",\n";
+    os << "      \"settle_time_s\": " << jsonNumber(f.settle_time_s) << ",\n";
+    os << "      \"final_gap_error_m\": " << jsonNumber(f.final_gap_error_m) << "\n";
+    os << "    }";
+  }
+  os << (run.followers.empty() ? "]\n" : "\n  ]\n");
+  os << "}\n";
+  return os.str();
+}
+
+}  // namespace convoy_sim

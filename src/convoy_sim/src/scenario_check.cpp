@@ -1,0 +1,74 @@
+// scenario_check FILE [--json]: validates a scenario file (docs/scenarios.md).
+// Exit 0 when it is valid (prints a one-line summary, or with --json the values tools need);
+// exit 2 with one line "scenario_check: FILE: key.path: problem" when it is not.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "convoy_sim/scenario.h"
+
+namespace
+{
+std::string quoted(const std::string& s)
+{
+  std::string out = "\"";
+  for (char c : s)
+  {
+    if (c == '"' || c == '\\')
+      out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string file;
+  bool json = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "--json") == 0)
+      json = true;
+    else if (file.empty() && argv[i][0] != '-')
+      file = argv[i];
+    else
+    {
+      std::cerr << "usage: scenario_check FILE.yaml [--json]" << std::endl;
+      return 2;
+    }
+  }
+  if (file.empty())
+  {
+    std::cerr << "usage: scenario_check FILE.yaml [--json]" << std::endl;
+    return 2;
+  }
+  try
+  {
+    const convoy_sim::Scenario s = convoy_sim::loadScenario(file);
+    if (!json)
+    {
+      std::cout << "ok: " << s.name << ": " << s.followers.size() << " follower(s), " << s.duration_s
+                << " s of sim time at rate factor " << s.rate_factor << std::endl;
+      return 0;
+    }
+    std::cout << "{\"name\": " << quoted(s.name) << ", \"duration_s\": " << s.duration_s
+              << ", \"rate_factor\": " << s.rate_factor << ", \"seed\": " << s.seed << ", \"leader_mode\": "
+              << quoted(s.leader.mode) << ", \"obstacles\": " << s.obstacles.size() << ", \"followers\": [";
+    for (std::size_t i = 0; i < s.followers.size(); ++i)
+    {
+      const auto& f = s.followers[i];
+      std::cout << (i ? ", " : "") << "{\"name\": " << quoted(f.name) << ", \"follow_distance\": "
+                << f.follow_distance_m << ", \"forget_distance\": " << f.forget_distance_m
+                << ", \"controller\": " << quoted(f.controller) << "}";
+    }
+    std::cout << "]}" << std::endl;
+    return 0;
+  }
+  catch (const convoy_sim::ScenarioError& e)
+  {
+    std::cerr << "scenario_check: " << file << ": " << e.what() << std::endl;
+    return 2;
+  }
+}

@@ -1,0 +1,301 @@
+// gtests of the metrics core with analytic answers (DESIGN.md "Metrics").
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "convoy_sim/metrics.h"
+
+using convoy_sim::FollowerMetrics;
+using convoy_sim::FollowerSample;
+using convoy_sim::LeaderPath;
+using convoy_sim::MetricsParams;
+using convoy_sim::Obstacle;
+using Eigen::Vector2d;
+
+namespace
+{
+constexpr double kTol = 1e-9;
+constexpr double kChordTol = 1e-4;  // polyline vs true circle with 1 cm spacing on r = 2.75 m
+
+/// Leader on a CCW circle of radius r centred on (0, r), starting at the origin heading +x.
+LeaderPath circleLeader(double r, double angle, double step = 0.005)
+{
+  LeaderPath path;
+  for (double a = 0.0; a <= angle + 1e-12; a += step / r)
+    path.add(Vector2d(r * std::sin(a), r - r * std::cos(a)), a);
+  return path;
+}
+
+FollowerSample at(double t, const Vector2d& truth)
+{
+  FollowerSample s;
+  s.t_s = t;
+  s.truth = truth;
+  return s;
+}
+}  // namespace
+
+TEST(MetricsParams, ValidateNamesTheParameter)
+{
+  MetricsParams p;
+  EXPECT_NO_THROW(p.validate());
+  p.footprint_radius_m = -1.0;
+  try
+  {
+    p.validate();
+    FAIL() << "negative footprint accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("footprint_radius_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BoxClearance, OutsideInsideAndCorner)
+{
+  Obstacle b;
+  b.x = 2.0;
+  b.y = 0.0;
+  b.size_x = 1.0;
+  b.size_y = 2.0;
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(0.0, 0.0)), 1.5, kTol);            // in front of the -x face
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(2.0, 3.0)), 2.0, kTol);            // beside the +y face
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(3.5, 4.0)), std::hypot(1.0, 3.0), kTol);  // past a corner
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(2.0, 0.0)), -0.5, kTol);           // centre: 0.5 to the x faces
+  EXPECT_NEAR(convoy_sim::footprintClearance(b, Vector2d(0.0, 0.0), 0.25), 1.25, kTol);
+}
+
+TEST(BoxClearance, RotatedBox)
+{
+  Obstacle b;
+  b.x = 0.0;
+  b.y = 0.0;
+  b.yaw = M_PI / 4;
+  b.size_x = 2.0;
+  b.size_y = 2.0;
+  // the box's corner points along +x at distance sqrt(2)
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(3.0, 0.0)), 3.0 - std::sqrt(2.0), kTol);
+}
+
+TEST(LeaderPathTest, StraightLineDistanceAndArcLength)
+{
+  LeaderPath path;
+  for (int i = 0; i <= 100; ++i)
+    path.add(Vector2d(0.02 * i, 0.0), 0.0);
+  EXPECT_NEAR(path.length(), 2.0, kTol);
+  const auto p = path.project(Vector2d(1.3, 0.1));
+  EXPECT_NEAR(p.distance, 0.1, kTol);
+  EXPECT_NEAR(p.s, 1.3, kTol);
+  // behind the start: on the backwards extension, negative arc length, zero deviation
+  const auto q = path.project(Vector2d(-0.7, -0.2));
+  EXPECT_NEAR(q.distance, 0.2, kTol);
+  EXPECT_NEAR(q.s, -0.7, kTol);
+}
+
+TEST(LeaderPathTest, SmallMovesAreKeptAsTheTip)
+{
+  LeaderPath path;
+  path.add(Vector2d(0.0, 0.0), 0.0);
+  path.add(Vector2d(0.004, 0.0), 0.0);  // under the spacing
+  EXPECT_NEAR(path.length(), 0.004, kTol);
+}
+
+TEST(FollowerMetricsTest, FollowerOnTheCircleHasZeroDeviationAndOffsetGivesOffset)
+{
+  const double r = 2.75;
+  const LeaderPath leader = circleLeader(r, M_PI);
+  FollowerMetrics on("on", 1.0, {});
+  FollowerMetrics off("off", 1.0, {});
+  const Vector2d centre(0.0, r);
+  for (int k = 0; k <= 50; ++k)
+  {
+    const double a = 0.05 + 0.05 * k;  // along the circle, inside the leader's arc
+    const Vector2d radial(std::sin(a), -std::cos(a));
+    FollowerSample s = at(0.1 * k, centre + r * radial);
+    s.odom = Vector2d(0.0, 0.0);
+    s.desired = Vector2d(0.0, 0.0);  // desired error 0: counting starts at once
+    const auto row = on.update(s, leader);
+    ASSERT_TRUE(row.path_deviation);
+    EXPECT_NEAR(*row.path_deviation, 0.0, kChordTol);
+    s.truth = centre + (r + 0.1) * radial;  // 0.1 m outside the circle
+    const auto row2 = off.update(s, leader);
+    EXPECT_NEAR(*row2.path_deviation, 0.1, kChordTol);
+  }
+  EXPECT_NEAR(*on.summary().rms_path_deviation_m, 0.0, kChordTol);
+  EXPECT_NEAR(*off.summary().rms_path_deviation_m, 0.1, kChordTol);
+  EXPECT_NEAR(*off.summary().max_path_deviation_m, 0.1, kChordTol);
+}
+
+TEST(FollowerMetricsTest, GapOnAStraightLine)
+{
+  LeaderPath leader;
+  FollowerMetrics m("f", 1.0, {});
+  // leader from x = 1.5 at 0.1 m/s, follower from 0 at 0.1 m/s: gap 1.5, error 0.5 throughout
+  for (int k = 0; k <= 100; ++k)
+  {
+    const double t = 0.1 * k;
+    leader.add(Vector2d(1.5 + 0.1 * t, 0.0), 0.0);
+    const auto row = m.update(at(t, Vector2d(0.1 * t, 0.05)), leader);
+    ASSERT_TRUE(row.gap_error);
+    EXPECT_NEAR(*row.gap_error, 0.5, 1e-9) << "t = " << t;
+  }
+  EXPECT_NEAR(*m.summary().rms_gap_error_m, 0.5, 1e-9);
+  EXPECT_NEAR(*m.summary().final_gap_error_m, 0.5, 1e-9);
+}
+
+TEST(FollowerMetricsTest, GapAlongAFullCircleDoesNotJumpToTheFirstLap)
+{
+  const double r = 1.0;
+  const LeaderPath leader = circleLeader(r, 2.0 * M_PI + 2.0, 0.002);  // more than one lap
+  const double total = leader.length();
+  FollowerMetrics m("f", 1.0, {});
+  // follower walks the circle 1.0 m of arc behind the leader's final position, arriving from the start
+  std::optional<double> last;
+  for (double s = -0.5; s <= total - 1.0; s += 0.01)
+  {
+    const double a = s / r;
+    const Vector2d p = s < 0.0 ? Vector2d(s, 0.0) : Vector2d(r * std::sin(a), r - r * std::cos(a));
+    last = m.update(at(s + 1.0, p), leader).gap_error;
+  }
+  ASSERT_TRUE(last);
+  EXPECT_NEAR(*last, 0.0, 0.02) << "follower 1 m of arc behind the leader on its second lap";
+}
+
+TEST(FollowerMetricsTest, DesiredErrorCountsFromTheFirstInstantBelow5cm)
+{
+  LeaderPath leader;
+  leader.add(Vector2d(1.5, 0.0), 0.0);
+  FollowerMetrics m("f", 1.0, {});
+  const double errors[] = { 0.5, 0.3, 0.1, 0.04, 0.06, 0.02 };
+  double t = 0.0;
+  for (double e : errors)
+  {
+    FollowerSample s = at(t, Vector2d(0.0, 0.0));
+    s.odom = Vector2d(0.0, 0.0);
+    s.desired = Vector2d(0.0, e);
+    m.update(s, leader);
+    t += 0.05;
+  }
+  const auto sum = m.summary();
+  ASSERT_TRUE(sum.rms_desired_error_m);
+  EXPECT_NEAR(*sum.max_desired_error_m, 0.06, kTol) << "the catch-up (0.5, 0.3, 0.1) is excluded";
+  EXPECT_NEAR(*sum.rms_desired_error_m, std::sqrt((0.04 * 0.04 + 0.06 * 0.06 + 0.02 * 0.02) / 3.0), kTol);
+  ASSERT_TRUE(sum.settle_time_s);
+  EXPECT_NEAR(*sum.settle_time_s, 0.15, kTol);
+  // path deviation counts from the same instant: 3 rows, all 1.5 m... the follower is on the extension (0 m)
+  EXPECT_NEAR(*sum.max_path_deviation_m, 0.0, kTol);
+}
+
+TEST(FollowerMetricsTest, NothingPublishedGivesNulls)
+{
+  LeaderPath leader;  // the leader never published either
+  FollowerMetrics m("f", 1.0, {});
+  FollowerSample s;
+  s.t_s = 1.0;
+  const auto row = m.update(s, leader);
+  EXPECT_FALSE(row.desired_error);
+  EXPECT_FALSE(row.path_deviation);
+  EXPECT_FALSE(row.gap_error);
+  EXPECT_FALSE(row.clearance);
+  const auto sum = m.summary();
+  EXPECT_FALSE(sum.rms_desired_error_m);
+  EXPECT_FALSE(sum.max_desired_error_m);
+  EXPECT_FALSE(sum.rms_path_deviation_m);
+  EXPECT_FALSE(sum.rms_gap_error_m);
+  EXPECT_FALSE(sum.min_clearance_m);
+  EXPECT_FALSE(sum.target_lost_s);
+  EXPECT_FALSE(sum.breadcrumbs_accepted);
+  EXPECT_FALSE(sum.settle_time_s);
+  EXPECT_EQ(sum.collisions, 0);
+}
+
+TEST(FollowerMetricsTest, NoSettleMeansNoDesiredErrorAndNoDeviation)
+{
+  LeaderPath leader;
+  leader.add(Vector2d(1.5, 0.0), 0.0);
+  FollowerMetrics m("f", 1.0, {});
+  FollowerSample s = at(0.0, Vector2d(0.0, 0.0));
+  s.odom = Vector2d(0.0, 0.0);
+  s.desired = Vector2d(0.0, 0.2);
+  const auto row = m.update(s, leader);
+  ASSERT_TRUE(row.desired_error);  // the row has it ...
+  EXPECT_NEAR(*row.desired_error, 0.2, kTol);
+  EXPECT_FALSE(m.summary().rms_desired_error_m);  // ... the summary does not count it
+  EXPECT_FALSE(m.summary().rms_path_deviation_m);
+  EXPECT_TRUE(m.summary().rms_gap_error_m);  // the gap error needs no planner
+}
+
+TEST(FollowerMetricsTest, ClearanceAndCollisionsCountContacts)
+{
+  Obstacle b;
+  b.x = 2.0;
+  b.y = 0.0;
+  b.size_x = 1.0;
+  b.size_y = 1.0;
+  LeaderPath leader;
+  leader.add(Vector2d(5.0, 0.0), 0.0);
+  FollowerMetrics m("f", 1.0, { b });
+  const double xs[] = { 0.0, 1.0, 1.3, 1.0, 1.4, 0.0 };  // 1.3 and 1.4: footprint touches the box face at 1.5
+  double t = 0.0;
+  for (double x : xs)
+  {
+    const auto row = m.update(at(t, Vector2d(x, 0.0)), leader);
+    ASSERT_TRUE(row.clearance);
+    EXPECT_NEAR(*row.clearance, 1.5 - x - 0.25, kTol);
+    t += 0.1;
+  }
+  EXPECT_NEAR(*m.summary().min_clearance_m, 1.5 - 1.4 - 0.25, kTol);
+  EXPECT_EQ(m.summary().collisions, 2);
+}
+
+TEST(FollowerMetricsTest, TargetLostTimeAndCrumbs)
+{
+  LeaderPath leader;
+  FollowerMetrics m("f", 1.0, {});
+  const int status[] = { 1, 1, 2, 2, 2, 1, 1 };  // lost from t = 0.2 to t = 0.5
+  for (int k = 0; k < 7; ++k)
+  {
+    FollowerSample s;
+    s.t_s = 0.1 * k;
+    s.snake_status = status[k];
+    s.crumbs_accepted = static_cast<unsigned>(k);
+    m.update(s, leader);
+  }
+  EXPECT_NEAR(*m.summary().target_lost_s, 0.3, kTol);
+  EXPECT_EQ(*m.summary().breadcrumbs_accepted, 6u);
+}
+
+TEST(FollowerMetricsTest, TimeGoingBackwardsIsIgnored)
+{
+  LeaderPath leader;
+  leader.add(Vector2d(1.0, 0.0), 0.0);
+  FollowerMetrics m("f", 1.0, {});
+  EXPECT_TRUE(m.update(at(1.0, Vector2d(0.0, 0.0)), leader).gap_error);
+  EXPECT_FALSE(m.update(at(0.5, Vector2d(0.0, 0.0)), leader).gap_error);
+  EXPECT_FALSE(m.update(at(1.0, Vector2d(0.0, 0.0)), leader).gap_error);
+  EXPECT_TRUE(m.update(at(1.5, Vector2d(0.0, 0.0)), leader).gap_error);
+}
+
+TEST(MetricsJson, NullsAndKeys)
+{
+  convoy_sim::RunSummary run;
+  run.scenario = "x\"y";
+  run.sim_duration_s = 10.0;
+  convoy_sim::FollowerSummary f;
+  f.name = "follower0";
+  f.rms_gap_error_m = 0.25;
+  run.followers.push_back(f);
+  const std::string j = convoy_sim::toJson(run);
+  EXPECT_NE(j.find("\"scenario\": \"x\\\"y\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"wall_duration_s\": null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"rms_desired_error_m\": null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"rms_gap_error_m\": 0.25"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"collisions\": 0"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"breadcrumbs_accepted\": null"), std::string::npos) << j;
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
