@@ -1,0 +1,60 @@
+// Decides, once per control cycle, whether the controller may command motion (the watchdog).
+// ROS-free: the wrapper hands it ages and statuses, it returns the ControllerState status.
+//
+// Policy (docs/control.md):
+//   non-finite latest desired state or odometry     -> STOPPED_INVALID
+//   no desired state / odometry yet, or older than timeout_s -> STOPPED_STALE
+//   tracker's latest SnakeState is LOST (however old: a tracker that went silent after a loss
+//     has not found the target again)               -> STOPPED_LOST
+//   planner IDLE (no breadcrumb yet)                -> STOPPED_IDLE
+//   planner INITIALIZING / TRACKING / STALE         -> RUNNING. During INITIALIZING the planner
+//     holds speed 0 but the desired point is meaningful (1 m behind the first crumb on the
+//     artificial line): the thesis drives onto it (Fig 6.1/6.3, the initial burst of speed), so
+//     position is still corrected. STALE (no crumb for a while) has its speed decaying to 0 and
+//     the controller holds the last desired point.
+#ifndef CONVOY_CONTROL_CONTROL_SUPERVISOR_H
+#define CONVOY_CONTROL_CONTROL_SUPERVISOR_H
+
+#include <cstdint>
+
+namespace convoy_control
+{
+/// Values equal to convoy_msgs/ControllerState's STATUS_* constants.
+enum class ControlStatus : uint8_t
+{
+  RUNNING = 0,
+  STOPPED_STALE = 1,
+  STOPPED_LOST = 2,
+  STOPPED_IDLE = 3,
+  STOPPED_INVALID = 4,
+};
+
+/// Values equal to convoy_msgs/DesiredState's STATUS_* constants.
+enum class PlannerStatus : uint8_t
+{
+  IDLE = 0,
+  INITIALIZING = 1,
+  TRACKING = 2,
+  STALE = 3,
+};
+
+struct SupervisorInput
+{
+  bool have_desired = false;
+  bool have_odom = false;
+  double desired_age_s = 0.0;  ///< now - arrival of the latest desired state, s
+  double odom_age_s = 0.0;     ///< now - arrival of the latest odometry, s
+  bool desired_invalid = false;  ///< the latest desired state was rejected (non-finite)
+  bool odom_invalid = false;     ///< the latest odometry was rejected (non-finite)
+  PlannerStatus planner_status = PlannerStatus::IDLE;
+  bool have_snake = false;
+  bool snake_lost = false;     ///< latest SnakeState.status == STATUS_LOST
+};
+
+/// @param timeout_s watchdog timeout (> 0), s.
+ControlStatus supervise(const SupervisorInput& in, double timeout_s);
+
+const char* statusName(ControlStatus status);
+
+}  // namespace convoy_control
+#endif

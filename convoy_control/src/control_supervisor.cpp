@@ -1,0 +1,47 @@
+#include "convoy_control/control_supervisor.h"
+
+#include <cmath>
+
+namespace convoy_control
+{
+namespace
+{
+bool fresh(double age, double timeout)
+{
+  // an age below zero means the clock went backwards: not trustworthy either
+  return std::isfinite(age) && age >= 0.0 && age <= timeout;
+}
+}  // namespace
+
+ControlStatus supervise(const SupervisorInput& in, double timeout_s)
+{
+  if (in.desired_invalid || in.odom_invalid)
+    return ControlStatus::STOPPED_INVALID;
+  if (!in.have_desired || !in.have_odom || !fresh(in.desired_age_s, timeout_s) || !fresh(in.odom_age_s, timeout_s))
+    return ControlStatus::STOPPED_STALE;
+  if (in.have_snake && in.snake_lost)
+    return ControlStatus::STOPPED_LOST;
+  if (in.planner_status == PlannerStatus::IDLE)
+    return ControlStatus::STOPPED_IDLE;
+  return ControlStatus::RUNNING;
+}
+
+const char* statusName(ControlStatus s)
+{
+  switch (s)
+  {
+    case ControlStatus::RUNNING:
+      return "running";
+    case ControlStatus::STOPPED_STALE:
+      return "stopped: desired state or odometry stale";
+    case ControlStatus::STOPPED_LOST:
+      return "stopped: target lost";
+    case ControlStatus::STOPPED_IDLE:
+      return "stopped: planner idle";
+    case ControlStatus::STOPPED_INVALID:
+      return "stopped: non-finite input";
+  }
+  return "unknown";
+}
+
+}  // namespace convoy_control

@@ -1,0 +1,112 @@
+#include "convoy_control/controller_params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace convoy_control
+{
+bool parseLaw(const std::string& name, ControlLaw* law)
+{
+  if (name == "sliding_mode")
+    *law = ControlLaw::SLIDING_MODE;
+  else if (name == "path_frame_smc")
+    *law = ControlLaw::PATH_FRAME_SMC;
+  else
+    return false;
+  return true;
+}
+
+std::string lawName(ControlLaw law)
+{
+  return law == ControlLaw::SLIDING_MODE ? "sliding_mode" : "path_frame_smc";
+}
+
+bool parseHeadingRateSource(const std::string& name, HeadingRateSource* source)
+{
+  if (name == "finite_difference")
+    *source = HeadingRateSource::FINITE_DIFFERENCE;
+  else if (name == "planner")
+    *source = HeadingRateSource::PLANNER;
+  else
+    return false;
+  return true;
+}
+
+std::string headingRateSourceName(HeadingRateSource source)
+{
+  return source == HeadingRateSource::FINITE_DIFFERENCE ? "finite_difference" : "planner";
+}
+
+namespace
+{
+class Checker
+{
+public:
+  void range(const std::string& name, double v, double lo, double hi, bool lo_open, const std::string& unit)
+  {
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+    if (ok)
+      return;
+    if (!out_.str().empty())
+      out_ << "; ";
+    out_ << name << " = " << v << ": allowed " << (lo_open ? "(" : "[") << lo << ", " << hi << "] " << unit;
+  }
+  void vec(const std::string& name, const Eigen::Vector3d& v, double lo, double hi, bool lo_open, const std::string& unit)
+  {
+    for (int i = 0; i < 3; ++i)
+      range(name + "[" + std::to_string(i) + "]", v(i), lo, hi, lo_open, unit);
+  }
+  std::string str() const { return out_.str(); }
+
+private:
+  std::ostringstream out_;
+};
+}  // namespace
+
+std::string ControllerParams::validate() const
+{
+  Checker c;
+  c.vec("lambda", lambda, 0.0, 100.0, true, "1/s");
+  c.vec("k", k, 0.0, 100.0, false, "(m/s, m/s, rad/s)");
+  c.range("epsilon", epsilon, 0.0, 100.0, true, "(units of s)");
+  c.range("cutoff_hz", cutoff_hz, 0.0, 100.0, true, "Hz");
+  c.vec("max_integral_term", max_integral_term, 0.0, 100.0, false, "(m, m, rad)");
+  c.range("cross_track_gain", cross_track_gain, 0.0, 100.0, false, "rad/m");
+  c.range("max_heading_offset_rad", max_heading_offset_rad, 0.0, 1.4, false, "rad");
+  c.range("offset_speed_scale_mps", offset_speed_scale_mps, 0.0, 10.0, true, "m/s");
+  c.range("max_extrapolation_s", max_extrapolation_s, 0.0, 10.0, false, "s");
+  c.range("wheel_radius_m", wheel_radius_m, 0.0, 10.0, true, "m");
+  c.range("axle_track_m", axle_track_m, 0.0, 10.0, true, "m");
+  c.range("max_speed_mps", max_speed_mps, 0.0, 10.0, true, "m/s");
+  c.range("max_reverse_speed_mps", max_reverse_speed_mps, 0.0, 10.0, false, "m/s");
+  c.range("max_turn_rate_radps", max_turn_rate_radps, 0.0, 20.0, true, "rad/s");
+  c.range("max_accel_mps2", max_accel_mps2, 0.0, 100.0, true, "m/s^2");
+  c.range("max_angular_accel_radps2", max_angular_accel_radps2, 0.0, 100.0, true, "rad/s^2");
+  return c.str();
+}
+
+std::string ControllerParams::describe() const
+{
+  std::ostringstream o;
+  const Eigen::IOFormat f(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+  o << "law: " << lawName(law) << "\n"
+    << "lambda: " << lambda.transpose().format(f) << " 1/s\n"
+    << "k: " << k.transpose().format(f) << " (m/s, m/s, rad/s)\n"
+    << "epsilon: " << epsilon << "\n"
+    << "cutoff_hz: " << cutoff_hz << " Hz\n"
+    << "heading_rate_source: " << headingRateSourceName(heading_rate_source) << "\n"
+    << "anti_windup: " << (anti_windup ? "true" : "false") << ", max_integral_term: "
+    << max_integral_term.transpose().format(f) << " (m, m, rad)\n"
+    << "cross_track_gain: " << cross_track_gain << " rad/m, max_heading_offset_rad: " << max_heading_offset_rad
+    << " rad, offset_speed_scale_mps: " << offset_speed_scale_mps << " m/s\n"
+    << "extrapolate_desired: " << (extrapolate_desired ? "true" : "false") << " (max " << max_extrapolation_s
+    << " s)\n"
+    << "wheel_radius_m: " << wheel_radius_m << " m, axle_track_m: " << axle_track_m << " m\n"
+    << "max_speed_mps: " << max_speed_mps << " m/s, max_reverse_speed_mps: " << max_reverse_speed_mps
+    << " m/s, max_turn_rate_radps: " << max_turn_rate_radps << " rad/s\n"
+    << "max_accel_mps2: " << max_accel_mps2 << " m/s^2, max_angular_accel_radps2: " << max_angular_accel_radps2
+    << " rad/s^2, preserve_curvature: " << (preserve_curvature ? "true" : "false");
+  return o.str();
+}
+
+}  // namespace convoy_control
