@@ -1,0 +1,238 @@
+// Image-level behaviour of the renderer: occlusion, lighting gain, noise statistics, determinism,
+// the static-layer cache, the textured background and its distractors, and bad input.
+#include <convoy_sim/renderer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+using namespace convoy_sim;
+
+namespace
+{
+bool isTarget(const std::uint8_t* p) { return p[0] == 230 && p[1] == 40 && p[2] == 140; }
+
+int countTarget(const RgbaImage& img)
+{
+  int n = 0;
+  for (int v = 0; v < img.height; ++v)
+    for (int u = 0; u < img.width; ++u)
+      n += isTarget(img.pixel(u, v));
+  return n;
+}
+}  // namespace
+
+TEST(RenderImage, BoxInFrontHidesThePlate)
+{
+  PlateShot shot;
+  shot.T_camera_plate = plateFacingCamera(1.5);
+  const int visible = countTarget(renderPlateShot(shot));
+  ASSERT_GT(visible, 1000);
+
+  // a box at 0.8 m ahead whose right face (world y = 0) runs along the optical axis: hides the image's left half
+  BoxObstacle box;
+  box.x = 0.8; box.y = 0.5; box.size_x = 0.4; box.size_y = 1.0; box.height = 1.0;
+  shot.obstacles = { box };
+  PlateGroundTruth gt;
+  const RgbaImage img = renderPlateShot(shot, &gt);
+  int left = 0, right = 0;
+  for (int v = 0; v < img.height; ++v)
+    for (int u = 0; u < img.width; ++u)
+      if (isTarget(img.pixel(u, v)))
+        (u < 320 ? left : right)++;
+  EXPECT_EQ(left, 0) << "target pixels left of the box edge must be hidden";
+  EXPECT_NEAR(right, visible / 2, visible * 0.05);
+  // the box itself shows there (brownish, not background grey)
+  const std::uint8_t* p = img.pixel(300, 240);
+  EXPECT_FALSE(p[0] == 128 && p[1] == 128 && p[2] == 128);
+  EXPECT_GT(p[0], p[2]);
+
+  // the same box behind the plate hides nothing
+  shot.obstacles[0].x = 3.0;
+  EXPECT_EQ(countTarget(renderPlateShot(shot)), visible);
+}
+
+TEST(RenderImage, LightingGainMultipliesTheImage)
+{
+  PlateShot shot;
+  const RgbaImage full = renderPlateShot(shot);
+  shot.gain = 0.4;
+  const RgbaImage dim = renderPlateShot(shot);
+  // background 128 -> 51.2, target (230, 40, 140) -> (92, 16, 56)
+  EXPECT_EQ(dim.pixel(10, 10)[0], 51);
+  const std::uint8_t* t = dim.pixel(320, 240);
+  EXPECT_EQ(t[0], 92);
+  EXPECT_EQ(t[1], 16);
+  EXPECT_EQ(t[2], 56);
+  EXPECT_EQ(t[3], 255);
+  for (int k = 0; k < 2000; ++k)
+  {
+    const int u = (k * 37) % 640, v = (k * 101) % 480;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(dim.pixel(u, v)[c], 0.4 * full.pixel(u, v)[c], 0.51 + 0.4 * 0.5);
+  }
+  shot.gain = 3.0;  // saturates, never wraps
+  EXPECT_EQ(renderPlateShot(shot).pixel(320, 240)[0], 255);
+}
+
+TEST(RenderImage, NoiseHasTheRequestedStatistics)
+{
+  for (double sigma : { 2.0, 8.0 })
+  {
+    PlateShot shot;
+    shot.plate.width_m = 1e-4;  // keep the plate out of the statistics
+    shot.plate.height_m = 1e-4;
+    shot.plate.border_m = 0.0;
+    shot.noise_std = sigma;
+    shot.seed = 7;
+    const RgbaImage img = renderPlateShot(shot);
+    double s = 0, s2 = 0, within = 0;
+    long n = 0;
+    for (int v = 0; v < img.height; ++v)
+      for (int u = 0; u < img.width; ++u)
+        for (int c = 0; c < 3; ++c)
+        {
+          const double e = img.pixel(u, v)[c] - 128.0;
+          s += e;
+          s2 += e * e;
+          within += (std::fabs(e) < sigma) + 0.5 * (std::fabs(e) == sigma);  // half the boundary bin
+          ++n;
+        }
+    const double mean = s / n, sd = std::sqrt(s2 / n - mean * mean);
+    const double expected_sd = std::sqrt(sigma * sigma + 1.0 / 12.0);  // plus rounding to grey levels
+    EXPECT_NEAR(mean, 0.0, 0.02) << "sigma " << sigma;
+    EXPECT_NEAR(sd, expected_sd, 0.01 * expected_sd) << "sigma " << sigma;
+    if (sigma > 4)
+    {
+      EXPECT_NEAR(within / n, 0.6827, 0.02) << "Gaussian: 68 % within one sigma";
+    }
+    EXPECT_EQ(img.pixel(5, 5)[3], 255);
+  }
+}
+
+TEST(RenderImage, SameSeedAndFrameGiveTheSameImage)
+{
+  PlateShot shot;
+  shot.background = PlateShot::Background::Distractors;
+  shot.noise_std = 2.0;
+  shot.seed = 3;
+  shot.frame_index = 10;
+  const RgbaImage a = renderPlateShot(shot), b = renderPlateShot(shot);
+  EXPECT_EQ(a.data, b.data);
+  shot.frame_index = 11;
+  EXPECT_NE(renderPlateShot(shot).data, a.data) << "the noise must change from frame to frame";
+  shot.frame_index = 10;
+  shot.seed = 4;
+  EXPECT_NE(renderPlateShot(shot).data, a.data) << "the noise must depend on the seed";
+}
+
+TEST(RenderImage, StaticLayerIsCachedAndStillCorrect)
+{
+  PlateShot shot;
+  shot.background = PlateShot::Background::Distractors;
+  Scene scene;
+  FrameInput f;
+  plateShotScene(shot, &scene, &f);
+  Renderer r(shot.camera, scene);
+  std::vector<std::uint8_t> a(640 * 480 * 4), b(a.size()), c(a.size());
+  r.render(f, a.data(), 640, 480, 2560);
+  EXPECT_FALSE(r.lastStats().static_cached);
+  // the plate moves, the camera does not: cached background, image equals a fresh render
+  f.T_world_plate.translation().y() += 0.1;
+  r.render(f, b.data(), 640, 480, 2560);
+  EXPECT_TRUE(r.lastStats().static_cached);
+  Renderer fresh(shot.camera, scene);
+  fresh.render(f, c.data(), 640, 480, 2560);
+  EXPECT_EQ(b, c);
+  EXPECT_NE(a, b);
+}
+
+TEST(RenderImage, TexturedBackgroundHasTextureAndDistractorHues)
+{
+  PlateShot shot;
+  shot.background = PlateShot::Background::Textured;
+  const RgbaImage img = renderPlateShot(shot);
+  // the floor (lower rows) is not flat: tiles, grout, speckle
+  double s = 0, s2 = 0;
+  int n = 0;
+  for (int v = 400; v < 480; ++v)
+    for (int u = 0; u < 640; ++u)
+    {
+      const double g = img.pixel(u, v)[1];
+      s += g; s2 += g * g; ++n;
+    }
+  EXPECT_GT(std::sqrt(s2 / n - (s / n) * (s / n)), 3.0);
+
+  Backdrop room;
+  const Rgb target{ 230.f, 40.f, 140.f };
+  const double th = hueDeg(target);
+  const auto patches = makeDistractors(room, target, 12, 1);
+  ASSERT_EQ(patches.size(), 12u);
+  int family = 0;
+  for (const auto& p : patches)
+  {
+    double dh = std::fabs(hueDeg(p.colour) - th);
+    dh = std::min(dh, 360.0 - dh);
+    EXPECT_GT(dh, 20.0) << "no distractor may have the target's hue";
+    family += dh < 45.0;
+    EXPECT_GT(p.z1, p.z0);
+    EXPECT_GT(p.s1, p.s0);
+  }
+  EXPECT_GE(family, 4) << "some distractors must be in the target's hue family";
+  // distractors show up in the image
+  shot.background = PlateShot::Background::Distractors;
+  EXPECT_NE(renderPlateShot(shot).data, img.data);
+}
+
+TEST(RenderImage, BadInputIsAClearError)
+{
+  PlateShot shot;
+  Scene scene;
+  FrameInput f;
+  plateShotScene(shot, &scene, &f);
+  Renderer r(shot.camera, scene);
+  std::vector<std::uint8_t> buf(640 * 480 * 4, 7);
+  auto expectError = [&](auto&& call, const std::string& needle) {
+    try
+    {
+      call();
+      ADD_FAILURE() << "expected std::invalid_argument mentioning '" << needle << "'";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError([&] { r.render(f, nullptr, 640, 480, 2560); }, "null");
+  expectError([&] { r.render(f, buf.data(), 640, 480, 2559); }, "step");
+  expectError([&] { r.render(f, buf.data(), 320, 240, 1280); }, "320x240");
+  FrameInput bad = f;
+  bad.T_world_plate.translation().x() = std::nan("");
+  expectError([&] { r.render(bad, buf.data(), 640, 480, 2560); }, "T_world_plate");
+  bad = f;
+  bad.gain = -1.0;
+  expectError([&] { r.render(bad, buf.data(), 640, 480, 2560); }, "gain");
+  bad = f;
+  bad.noise_std = std::nan("");
+  expectError([&] { r.render(bad, buf.data(), 640, 480, 2560); }, "noise_std");
+  for (auto b : buf)
+    ASSERT_EQ(b, 7) << "nothing is written on error";
+
+  PinholeCamera cam;
+  cam.fx = 0.0;
+  expectError([&] { Renderer x(cam, scene); }, "camera.fx");
+  Scene s2 = scene;
+  s2.plate.width_m = std::nan("");
+  expectError([&] { Renderer x(shot.camera, s2); }, "target.width");
+  s2 = scene;
+  s2.obstacles.push_back(BoxObstacle());
+  s2.obstacles.back().size_y = -1;
+  expectError([&] { Renderer x(shot.camera, s2); }, "obstacle.size_y");
+  // a larger step (padded rows) is fine and leaves the padding alone
+  std::vector<std::uint8_t> padded(480 * 2600, 9);
+  EXPECT_NO_THROW(r.render(f, padded.data(), 640, 480, 2600));
+  EXPECT_EQ(padded[2600 - 1], 9);
+  EXPECT_EQ(padded[2560 - 1], 255);
+}
