@@ -1,0 +1,56 @@
+# Camera part of convoy_sim (owner: sim_camera), included by the package CMakeLists.txt.
+#   convoy_sim_render         ROS-free renderer core (Eigen): pinhole camera, scene, renderer, camera geometry
+#   convoy_sim_camera         camera_sim wrapper (scenario -> scene, params, ROS wrapper)
+#   convoy_sim_camera_nodelet nodelet convoy_sim/CameraSimNodelet;  camera_sim node (loads the nodelet)
+#   render_frame              CLI: one frame of a scenario to PNG, and the render benchmark (--bench N)
+
+add_library(convoy_sim_render
+  src/render_camera.cpp
+  src/render_scene.cpp
+  src/renderer.cpp
+  src/camera_model.cpp)
+target_compile_options(convoy_sim_render PRIVATE -O3)
+
+if(TARGET convoy_sim_scenario AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/camera_sim_ros.cpp)  # TMPGUARD until the wrapper lands
+  add_library(convoy_sim_camera
+    src/camera_scenario.cpp
+    src/camera_sim_params.cpp
+    src/camera_sim_ros.cpp)
+  target_link_libraries(convoy_sim_camera convoy_sim_render convoy_sim_scenario ${catkin_LIBRARIES})
+  add_dependencies(convoy_sim_camera ${catkin_EXPORTED_TARGETS})
+
+  add_library(convoy_sim_camera_nodelet src/camera_sim_nodelet.cpp)
+  target_link_libraries(convoy_sim_camera_nodelet convoy_sim_camera ${catkin_LIBRARIES})
+
+  add_executable(camera_sim src/camera_sim_node.cpp)
+  target_link_libraries(camera_sim ${catkin_LIBRARIES})
+
+  add_executable(render_frame src/render_frame.cpp)
+  target_link_libraries(render_frame convoy_sim_camera convoy_sim_render convoy_sim_scenario ${OpenCV_LIBRARIES})
+
+  install(TARGETS convoy_sim_camera convoy_sim_camera_nodelet camera_sim render_frame
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(WARNING "convoy_sim: convoy_sim_scenario missing, camera_sim nodelet and render_frame not built")
+endif()
+
+install(TARGETS convoy_sim_render
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_render_projection test/test_render_projection.cpp)
+  target_link_libraries(test_render_projection convoy_sim_render)
+  catkin_add_gtest(test_render_image test/test_render_image.cpp)
+  target_link_libraries(test_render_image convoy_sim_render)
+  catkin_add_gtest(test_camera_model test/test_camera_model.cpp)
+  target_link_libraries(test_camera_model convoy_sim_render)
+  if(TARGET convoy_sim_camera)
+    find_package(rostest REQUIRED)
+    add_rostest_gtest(test_camera_sim_rostest test/test_camera_sim.test test/test_camera_sim_rostest.cpp)
+    target_link_libraries(test_camera_sim_rostest ${catkin_LIBRARIES})
+    add_rostest(test/test_camera_sim_node.test DEPENDENCIES test_camera_sim_rostest)
+  endif()
+endif()
