@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(convoy_tracking)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry
+  dynamic_reconfigure diagnostic_updater)
+find_package(Eigen3 REQUIRED)
+find_package(VISP REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+generate_dynamic_reconfigure_options(cfg/SnakeTracker.cfg cfg/Interface.cfg)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES convoy_tracking_core
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs convoy_msgs
+  DEPENDS EIGEN3 VISP)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
+# --- ROS-free core: snake, colour model, moments, image view, interface maths ---
+add_library(convoy_tracking_core
+  src/colour_model.cpp src/moments.cpp src/image_view.cpp src/snake_params.cpp src/snake.cpp
+  src/relative_position.cpp)
+target_link_libraries(convoy_tracking_core ${VISP_LIBRARIES})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_moments test/test_moments.cpp)
+  target_link_libraries(test_moments convoy_tracking_core ${VISP_LIBRARIES})
+  catkin_add_gtest(test_snake test/test_snake.cpp test/synthetic.cpp)
+  target_link_libraries(test_snake convoy_tracking_core)
+  catkin_add_gtest(test_colour_image test/test_colour_image.cpp test/synthetic.cpp)
+  target_link_libraries(test_colour_image convoy_tracking_core)
+  catkin_add_gtest(test_relative_position test/test_relative_position.cpp)
+  target_link_libraries(test_relative_position convoy_tracking_core)
+endif()

@@ -1,0 +1,122 @@
+// Statistical pressure snake (thesis Sec 3.1): a closed contour of control points pushed along its
+// normal by the statistical pressure rho (1 - eps) of Eq 3.3-3.4 and held smooth by an internal term
+// that keeps a constant third derivative (Perrin & Smith, thesis Ref 15). ROS-free.
+//
+// Only the pixels the contour needs are read (bilinear local averages at the control points,
+// converted to HSV one sample at a time): the frame is never converted as a whole.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpRGBa.h>
+
+#include "convoy_tracking/colour_model.h"
+#include "convoy_tracking/moments.h"
+#include "convoy_tracking/snake_params.h"
+
+namespace convoy_tracking
+{
+/// Same values as convoy_msgs/SnakeState's constants.
+enum class SnakeStatus : std::uint8_t
+{
+  Idle = 0,
+  Tracking = 1,
+  Lost = 2
+};
+enum class LostReason : std::uint8_t
+{
+  None = 0,
+  AreaCollapse = 1,
+  ColourMismatch = 2,
+  LeftImage = 3,
+  SelfIntersection = 4,
+  BadImage = 5,
+  NoModel = 6
+};
+enum SnakeFlags : std::uint8_t
+{
+  kFlagNone = 0,
+  kFlagTouchesBorder = 1,
+  kFlagPartial = 2,
+  kFlagReacquired = 4
+};
+
+const char* statusName(SnakeStatus s);
+const char* reasonName(LostReason r);
+
+struct SnakeResult
+{
+  SnakeStatus status = SnakeStatus::Idle;
+  LostReason reason = LostReason::NoModel;
+  std::uint8_t flags = kFlagNone;
+  /// Control points, px, counter-clockwise as seen in the image (negative shoelace area in x right / y down).
+  std::vector<Eigen::Vector2d> contour;
+  ContourMoments moments;     ///< while lost: the last good moments
+  double colour_match = 0.0;  ///< mean eps of the interior samples
+  int iterations = 0;
+  double time_ms = 0.0;       ///< wall time of track(), ms
+};
+
+class Snake
+{
+public:
+  explicit Snake(const SnakeParams& params = SnakeParams());
+
+  /// Replaces the parameters (call between frames). Keeps the contour and the colour model
+  /// except that the model's gains / mode / floors follow the new parameters.
+  void setParams(const SnakeParams& params);
+  const SnakeParams& params() const { return params_; }
+
+  /// Learns the colour model from `roi` of `image` and starts the contour on the ROI's border
+  /// (shrunk by 2 px). Returns false with *error on an empty / out-of-image / zero-area ROI.
+  bool initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::string* error);
+  /// Uses a given colour model; the target is found by the coarse colour search on the next frame.
+  void setColourModel(const ColourModel& model);
+  const ColourModel& colourModel() const { return model_; }
+  bool hasModel() const { return model_.valid; }
+
+  /// One frame: iterate the contour (bounded), decide the status, re-acquire when lost.
+  SnakeResult track(const vpImage<vpRGBa>& image);
+
+  /// Coarse colour search on a grid of search_step_px over the whole image (or `area` if non-empty):
+  /// the bounding box of the largest 4-connected blob of matching grid cells. False if none.
+  bool coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* found) const;
+
+  /// Reports the image as unusable (e.g. a bad encoding) and returns the Lost / BadImage result.
+  SnakeResult reportBadImage();
+
+  const std::vector<Eigen::Vector2d>& contour() const { return contour_; }
+  bool tracking() const { return tracking_; }
+
+private:
+  void startContour(const Roi& box);
+  int iterate(const vpImage<vpRGBa>& image, int max_iterations);
+  void respace();
+  double sampleEps(const vpImage<vpRGBa>& image, double x, double y) const;
+  /// Fraction of interior samples that match the colour; *mean_eps gets their mean eps.
+  double interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps) const;
+  bool selfIntersects() const;
+  /// The contour moved, along each control point's normal, onto the 50 % transition between the
+  /// colour inside and outside (sub-pixel; the snake's own state is left as it is).
+  std::vector<Eigen::Vector2d> refinedContour(const vpImage<vpRGBa>& image) const;
+  SnakeResult lostResult(LostReason reason) const;
+  bool reacquire(const vpImage<vpRGBa>& image);
+
+  SnakeParams params_;
+  ColourModel model_;
+  std::vector<Eigen::Vector2d> contour_;
+  std::vector<Eigen::Vector2d> scratch_;
+  std::vector<double> steps_;   // per-point pressure step, px (halved when the pressure reverses)
+  std::vector<int> last_sign_;  // per-point sign of the last pressure
+  bool tracking_ = false;
+  bool have_good_ = false;
+  ContourMoments last_good_;
+  Roi last_good_box_;
+  double mean_area_ = 0.0;
+};
+
+}  // namespace convoy_tracking

@@ -1,0 +1,39 @@
+// Parameters of the statistical pressure snake (thesis Sec 3.1). Plain struct, defaults here.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "convoy_tracking/colour_model.h"
+
+namespace convoy_tracking
+{
+struct SnakeParams
+{
+  ColourMode mode = ColourMode::Hsv;           ///< colour channels used in eps (hsv | hue | value)
+  std::array<double, 3> gains{ { 3.0, 3.0, 3.0 } };  ///< k_H, k_S, k_V of Eq 3.4, unitless, (0, 1000]
+  SigmaFloor sigma_floor;                       ///< deg, unitless, unitless
+  double min_saturation = 0.12;                 ///< below it a pixel's hue is undefined, [0, 1)
+
+  double spacing_px = 4.0;          ///< target distance between control points, px, [1, 50]
+  int min_points = 12;              ///< control points kept at least, [6, 1000]
+  int max_points = 400;             ///< control points at most, [min_points, 5000]
+  double pressure_step_px = 0.6;    ///< rho: largest move along the normal per iteration, px, (0, 5]
+  double internal_weight = 0.12;    ///< pull towards the constant-third-derivative position, per iteration, [0, 0.5]
+  int max_iterations = 40;          ///< iterations per frame while tracking, [1, 10000]
+  int reacquire_iterations = 200;   ///< iterations on the frame that (re-)acquires the target, [1, 10000]
+  double converge_px = 0.05;        ///< converged when the RMS move of the control points in an iteration is below this, px, (0, 10]
+  double refine_range_px = 3.0;     ///< sub-pixel refinement of the reported contour searches +- this along the normal, px (0: off), [0, 10]
+
+  double min_area_px2 = 30.0;       ///< smaller: lost (area collapse), px^2, [1, 1e7]
+  double max_colour_mismatch = 0.5; ///< lost when fewer than (1 - this) of the interior samples match, (0, 1)
+  double partial_area_drop = 0.15;  ///< flag partial when the area drops this fraction below its recent mean, (0, 1)
+  double partial_rectangularity = 0.88;  ///< flag partial when A / (4 l h) is below this (1 for a rectangle), (0, 1]
+  int search_step_px = 6;           ///< grid step of the coarse colour search, px, [1, 64]
+  int min_search_cells = 4;         ///< a colour blob of fewer grid cells is ignored, [1, 100000]
+
+  /// Empty when valid; otherwise names the first invalid parameter, its value and the allowed range.
+  std::string validate() const;
+};
+
+}  // namespace convoy_tracking

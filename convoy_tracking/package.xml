@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>convoy_tracking</name>
+  <version>0.1.0</version>
+  <description>Statistical pressure snake tracker, contour moments and the relative-position interface
+    (thesis Ch. 3) as a ROS-free core plus nodelets.</description>
+  <maintainer email="convoy@example.com">convoy</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>convoy_msgs</depend>
+  <depend>image_geometry</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>tf2_ros</depend>
+  <depend>visp</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>convoy_sim</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,165 @@
+#include "convoy_tracking/relative_position.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace convoy_tracking
+{
+namespace
+{
+bool bad(double v, double lo, double hi)
+{
+  return !std::isfinite(v) || v <= lo || v > hi;
+}
+}  // namespace
+
+std::string Intrinsics::validate() const
+{
+  std::ostringstream o;
+  if (bad(fx, 0.0, 1e6))
+    o << "focal length fx = " << fx << " must be finite and in (0, 1e6]";
+  else if (bad(fy, 0.0, 1e6))
+    o << "focal length fy = " << fy << " must be finite and in (0, 1e6]";
+  else if (!std::isfinite(cx) || !std::isfinite(cy))
+    o << "principal point (" << cx << ", " << cy << ") must be finite";
+  return o.str();
+}
+
+std::string InterfaceParams::validate() const
+{
+  std::ostringstream o;
+  if (bad(depth_gain, 0.0, 1e6))
+    o << "parameter 'depth_gain' = " << depth_gain << " is outside (0, 1e6] m px";
+  else if (bad(focal_length_px, 0.0, 1e6))
+    o << "parameter 'focal_length_px' = " << focal_length_px << " is outside (0, 1e6] px";
+  else if (bad(switch_angle_rad, 0.0, M_PI / 2 - 1e-9))
+    o << "parameter 'switch_angle_rad' = " << switch_angle_rad << " is outside (0, pi/2)";
+  else if (depth_axis != "switch" && depth_axis != "minor" && depth_axis != "major")
+    o << "parameter 'depth_axis' = '" << depth_axis << "' is not one of switch, minor, major";
+  else if (!camera_in_body.allFinite())
+    o << "parameter 'camera_in_body' has a non-finite element";
+  else if (bad(breadcrumb_rate_hz, 0.0, 1000.0))
+    o << "parameter 'breadcrumb_rate_hz' = " << breadcrumb_rate_hz << " is outside (0, 1000] Hz";
+  return o.str();
+}
+
+DepthAxis chooseDepthAxis(double phi, double switch_angle, const std::string& mode)
+{
+  if (mode == "minor")
+    return DepthAxis::Minor;
+  if (mode == "major")
+    return DepthAxis::Major;
+  return std::fabs(phi) < switch_angle ? DepthAxis::Minor : DepthAxis::Major;
+}
+
+RelativePosition computeRelativePosition(const SnakeMeasurement& s, const Intrinsics& k, const InterfaceParams& p)
+{
+  RelativePosition r;
+  const std::string ke = k.validate();
+  if (!ke.empty())
+  {
+    r.error = "intrinsics: " + ke;
+    return r;
+  }
+  if (!std::isfinite(s.xc) || !std::isfinite(s.yc) || !std::isfinite(s.l) || !std::isfinite(s.h) ||
+      !std::isfinite(s.phi))
+  {
+    r.error = "snake measurement has a non-finite value";
+    return r;
+  }
+  r.axis = chooseDepthAxis(s.phi, p.switch_angle_rad, p.depth_axis);
+  r.b_px = 2.0 * (r.axis == DepthAxis::Minor ? s.h : s.l);
+  if (!(r.b_px > 1e-6))
+  {
+    r.error = "target side b is zero";
+    return r;
+  }
+  r.depth_m = p.depth_gain / r.b_px;                // Eq 3.16
+  const double u = (s.xc - k.cx) / k.fx;            // tan(theta), theta to the right (Eq 3.10)
+  const double v = (s.yc - k.cy) / k.fy;
+  r.bearing_rad = -std::atan(u);                    // REP-103: positive to the left
+  r.camera = Eigen::Vector3d(r.depth_m * u, r.depth_m * v, r.depth_m);
+  // optical (x right, y down, z forward) -> body (x forward, y left, z up)
+  r.body = p.camera_in_body + Eigen::Vector3d(r.camera.z(), -r.camera.x(), -r.camera.y());
+  r.valid = true;
+  return r;
+}
+
+Calibrator::Calibrator(double depth_m, double lateral_m, const Intrinsics& k, const InterfaceParams& p)
+  : depth_(depth_m), lateral_(lateral_m), k_(k), p_(p)
+{
+}
+
+void Calibrator::add(const SnakeMeasurement& s)
+{
+  if (!std::isfinite(s.xc) || !std::isfinite(s.l) || !std::isfinite(s.h) || !std::isfinite(s.phi))
+    return;
+  const DepthAxis a = chooseDepthAxis(s.phi, p_.switch_angle_rad, p_.depth_axis);
+  sum_b_ += 2.0 * (a == DepthAxis::Minor ? s.h : s.l);
+  sum_xc_ += s.xc - k_.cx;
+  ++n_;
+}
+
+Calibrator::Result Calibrator::result(double min_lateral_m) const
+{
+  Result r;
+  r.frames_used = n_;
+  std::ostringstream o;
+  if (!(std::isfinite(depth_) && depth_ > 0))
+    o << "depth_m = " << depth_ << " must be > 0";
+  else if (!std::isfinite(lateral_))
+    o << "lateral_m must be finite";
+  else if (n_ == 0)
+    o << "no tracked frames to average";
+  if (!o.str().empty())
+  {
+    r.message = o.str();
+    return r;
+  }
+  const double xc = sum_xc_ / n_, b = sum_b_ / n_;
+  r.depth_gain = depth_ * b;  // Eq 3.15
+  if (std::fabs(lateral_) >= min_lateral_m)
+  {
+    r.focal_length_px = xc / (lateral_ / depth_);  // Eq 3.10: f = x_c / tan(theta)
+    if (!(r.focal_length_px > 0))
+    {
+      r.message = "the target's image offset has the wrong sign for lateral_m (x_c = " + std::to_string(xc) + " px)";
+      return r;
+    }
+  }
+  else
+    r.focal_length_px = k_.fx;
+  r.success = true;
+  std::ostringstream m;
+  m << "f = " << r.focal_length_px << " px, gamma = " << r.depth_gain << " m px from " << n_ << " frames";
+  r.message = m.str();
+  return r;
+}
+
+bool writeCalibrationYaml(const std::string& path, double f, double gamma, std::string* error)
+{
+  std::ofstream out(path);
+  if (!out)
+  {
+    if (error)
+      *error = "cannot write " + path;
+    return false;
+  }
+  out << std::setprecision(9);
+  out << "# convoy_tracking calibration (thesis Sec 3.2.1), written by the interface's calibrate service.\n"
+      << "# focal length f = x_c / tan(theta) (Eq 3.10), px\n"
+      << "focal_length_px: " << f << "\n"
+      << "# depth gain gamma = D b (Eq 3.15), m px (b: the target's vertical side in the image, px)\n"
+      << "depth_gain: " << gamma << "\n";
+  if (!out)
+  {
+    if (error)
+      *error = "error writing " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace convoy_tracking

@@ -1,0 +1,582 @@
+#include "convoy_tracking/snake.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+namespace convoy_tracking
+{
+const char* statusName(SnakeStatus s)
+{
+  switch (s)
+  {
+    case SnakeStatus::Idle:
+      return "idle";
+    case SnakeStatus::Tracking:
+      return "tracking";
+    case SnakeStatus::Lost:
+      return "lost";
+  }
+  return "?";
+}
+
+const char* reasonName(LostReason r)
+{
+  switch (r)
+  {
+    case LostReason::None:
+      return "none";
+    case LostReason::AreaCollapse:
+      return "area collapse";
+    case LostReason::ColourMismatch:
+      return "colour mismatch";
+    case LostReason::LeftImage:
+      return "left image";
+    case LostReason::SelfIntersection:
+      return "self-intersection";
+    case LostReason::BadImage:
+      return "bad image";
+    case LostReason::NoModel:
+      return "no colour model";
+  }
+  return "?";
+}
+
+namespace
+{
+/// Bilinear RGB sample at (x, y) (pixel centres at integers), clamped to the image.
+inline void sampleRgb(const vpImage<vpRGBa>& img, double x, double y, double* rgb)
+{
+  const int w = static_cast<int>(img.getWidth()), h = static_cast<int>(img.getHeight());
+  x = std::min(std::max(x, 0.0), w - 1.0);
+  y = std::min(std::max(y, 0.0), h - 1.0);
+  const int x0 = std::min(static_cast<int>(x), w - 2 < 0 ? 0 : w - 2);
+  const int y0 = std::min(static_cast<int>(y), h - 2 < 0 ? 0 : h - 2);
+  const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
+  const double fx = x - x0, fy = y - y0;
+  const vpRGBa& a = img[y0][x0];
+  const vpRGBa& b = img[y0][x1];
+  const vpRGBa& c = img[y1][x0];
+  const vpRGBa& d = img[y1][x1];
+  const double wa = (1 - fx) * (1 - fy), wb = fx * (1 - fy), wc = (1 - fx) * fy, wd = fx * fy;
+  rgb[0] = wa * a.R + wb * b.R + wc * c.R + wd * d.R;
+  rgb[1] = wa * a.G + wb * b.G + wc * c.G + wd * d.G;
+  rgb[2] = wa * a.B + wb * b.B + wc * c.B + wd * d.B;
+}
+
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d)
+{
+  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return ((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0;
+}
+}  // namespace
+
+Snake::Snake(const SnakeParams& params)
+{
+  setParams(params);
+}
+
+void Snake::setParams(const SnakeParams& params)
+{
+  params_ = params;
+  if (model_.valid)
+  {
+    model_.mode = params.mode;
+    model_.gains = params.gains;
+    model_.min_saturation = params.min_saturation;
+  }
+}
+
+void Snake::setColourModel(const ColourModel& model)
+{
+  model_ = model;
+  tracking_ = false;
+  have_good_ = false;
+  contour_.clear();
+}
+
+bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::string* error)
+{
+  ColourModel m;
+  m.min_saturation = params_.min_saturation;
+  // learn from the ROI shrunk a little, so a hand-drawn box that grazes the background still works
+  Roi inner = roi;
+  const int sx = roi.w >= 10 ? roi.w / 10 : 0, sy = roi.h >= 10 ? roi.h / 10 : 0;
+  inner.x += sx;
+  inner.y += sy;
+  inner.w -= 2 * sx;
+  inner.h -= 2 * sy;
+  if (!learnColourModel(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
+    return false;
+  learnColourModel(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
+  model_ = m;
+  Roi start = roi;
+  const int shrink = std::min(2, std::min(roi.w, roi.h) / 4);
+  start.x += shrink;
+  start.y += shrink;
+  start.w -= 2 * shrink;
+  start.h -= 2 * shrink;
+  startContour(start);
+  tracking_ = true;
+  have_good_ = false;
+  mean_area_ = 0.0;
+  return true;
+}
+
+void Snake::startContour(const Roi& box)
+{
+  contour_.clear();
+  const double x0 = box.x, y0 = box.y, x1 = box.x + std::max(1, box.w) - 1.0, y1 = box.y + std::max(1, box.h) - 1.0;
+  // screen counter-clockwise: down the left side, along the bottom, up the right, along the top
+  const Eigen::Vector2d corners[4] = { { x0, y0 }, { x0, y1 }, { x1, y1 }, { x1, y0 } };
+  const double perimeter = 2.0 * ((x1 - x0) + (y1 - y0));
+  const double spacing =
+      std::max(0.5, std::min(params_.spacing_px, perimeter / std::max(4, params_.min_points)));
+  for (int k = 0; k < 4; ++k)
+  {
+    const Eigen::Vector2d& a = corners[k];
+    const Eigen::Vector2d& b = corners[(k + 1) % 4];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int i = 0; i < n; ++i)
+      contour_.push_back(a + (b - a) * (static_cast<double>(i) / n));
+  }
+  steps_.assign(contour_.size(), params_.pressure_step_px);
+  last_sign_.assign(contour_.size(), 0);
+}
+
+double Snake::sampleEps(const vpImage<vpRGBa>& image, double x, double y) const
+{
+  double rgb[3];
+  sampleRgb(image, x, y, rgb);
+  return model_.eps(rgb[0], rgb[1], rgb[2]);
+}
+
+void Snake::respace()
+{
+  const size_t n = contour_.size();
+  if (n < 3)
+    return;
+  double perimeter = 0.0;
+  for (size_t i = 0; i < n; ++i)
+    perimeter += (contour_[(i + 1) % n] - contour_[i]).norm();
+  double spacing = std::max(params_.spacing_px, perimeter / params_.max_points);
+  spacing = std::min(spacing, perimeter / params_.min_points);
+  spacing = std::max(spacing, 0.25);
+  scratch_.clear();
+  std::vector<double> steps;
+  std::vector<int> signs;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector2d& p = contour_[i];
+    if (!scratch_.empty())
+    {
+      const double d = (p - scratch_.back()).norm();
+      // delete: too close to the previous kept point (never drop below min_points)
+      if (d < 0.5 * spacing && n - (i - scratch_.size()) > static_cast<size_t>(params_.min_points))
+        continue;
+    }
+    scratch_.push_back(p);
+    steps.push_back(steps_[i]);
+    signs.push_back(last_sign_[i]);
+    const Eigen::Vector2d& q = contour_[(i + 1) % n];
+    const double d = (q - p).norm();
+    if (d > 1.6 * spacing && scratch_.size() + (n - i) < static_cast<size_t>(params_.max_points))
+    {
+      const int extra = static_cast<int>(std::floor(d / spacing)) - 1;
+      for (int k = 1; k <= std::max(1, extra); ++k)
+      {
+        scratch_.push_back(p + (q - p) * (static_cast<double>(k) / (std::max(1, extra) + 1)));
+        steps.push_back(params_.pressure_step_px);
+        signs.push_back(0);
+      }
+    }
+  }
+  // the closing segment: last kept point too close to the first
+  while (scratch_.size() > static_cast<size_t>(params_.min_points) &&
+         (scratch_.back() - scratch_.front()).norm() < 0.5 * spacing)
+  {
+    scratch_.pop_back();
+    steps.pop_back();
+    signs.pop_back();
+  }
+  contour_.swap(scratch_);
+  steps_.swap(steps);
+  last_sign_.swap(signs);
+}
+
+int Snake::iterate(const vpImage<vpRGBa>& image, int max_iterations)
+{
+  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  int it = 0;
+  for (; it < max_iterations; ++it)
+  {
+    const size_t n = contour_.size();
+    if (n < 5)
+      break;
+    const double orient = signedArea(contour_) < 0 ? 1.0 : -1.0;  // maps tangent to outward normal
+    scratch_.resize(n);
+    double sum_move2 = 0.0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      const Eigen::Vector2d& pm2 = contour_[(i + n - 2) % n];
+      const Eigen::Vector2d& pm1 = contour_[(i + n - 1) % n];
+      const Eigen::Vector2d& p = contour_[i];
+      const Eigen::Vector2d& pp1 = contour_[(i + 1) % n];
+      const Eigen::Vector2d& pp2 = contour_[(i + 2) % n];
+      Eigen::Vector2d t = pp1 - pm1;
+      const double tn = t.norm();
+      if (tn < 1e-9)
+      {
+        scratch_[i] = p;
+        continue;
+      }
+      t /= tn;
+      const Eigen::Vector2d nrm(-orient * t.y(), orient * t.x());  // outward
+      // statistical pressure (Eq 3.3): inflate where the local colour matches (eps < 1), deflate elsewhere
+      const double e = sampleEps(image, p.x(), p.y());
+      const double drive = std::max(-1.0, std::min(1.0, 1.0 - e));
+      const int sign = drive > 0 ? 1 : -1;
+      // per-point step, halved whenever the pressure reverses (the point straddles the edge)
+      if (last_sign_[i] != 0 && sign != last_sign_[i])
+        steps_[i] *= 0.5;
+      else
+        steps_[i] = std::min(params_.pressure_step_px, steps_[i] * 1.3);
+      last_sign_[i] = sign;
+      const double press = steps_[i] * (std::fabs(drive) > 0.2 ? sign : drive / 0.2);
+      // internal term (Perrin & Smith): pull towards the position where the fourth difference of
+      // the contour vanishes, i.e. the third derivative is constant along it; normal part only
+      // (the tangential part is what the insert/delete re-spacing handles).
+      const Eigen::Vector2d pred = (4.0 * (pm1 + pp1) - (pm2 + pp2)) / 6.0;
+      const double inner = params_.internal_weight * (pred - p).dot(nrm);
+      Eigen::Vector2d q = p + (press + inner) * nrm;
+      q.x() = std::min(std::max(q.x(), 0.0), w);
+      q.y() = std::min(std::max(q.y(), 0.0), h);
+      sum_move2 += (q - p).squaredNorm();
+      scratch_[i] = q;
+    }
+    contour_.swap(scratch_);
+    respace();
+    if (std::sqrt(sum_move2 / n) < params_.converge_px)
+    {
+      ++it;
+      break;
+    }
+  }
+  return it;
+}
+
+double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps) const
+{
+  const size_t n = contour_.size();
+  if (n < 3)
+  {
+    *mean_eps = 1e9;
+    return 0.0;
+  }
+  const ContourMoments m = computeMoments(contour_);
+  const double depth = std::max(1.0, std::min(6.0, 0.35 * m.h));
+  const double orient = signedArea(contour_) < 0 ? 1.0 : -1.0;
+  const size_t stride = std::max<size_t>(1, n / 48);
+  int matched = 0, total = 0;
+  double sum = 0.0;
+  for (size_t i = 0; i < n; i += stride)
+  {
+    Eigen::Vector2d t = contour_[(i + 1) % n] - contour_[(i + n - 1) % n];
+    if (t.norm() < 1e-9)
+      continue;
+    t.normalize();
+    const Eigen::Vector2d nrm(-orient * t.y(), orient * t.x());
+    const Eigen::Vector2d s = contour_[i] - depth * nrm;
+    const double e = sampleEps(image, s.x(), s.y());
+    sum += std::min(e, 10.0);
+    matched += e < 1.0 ? 1 : 0;
+    ++total;
+  }
+  // and the centroid
+  const double e = sampleEps(image, m.xc, m.yc);
+  sum += std::min(e, 10.0);
+  matched += e < 1.0 ? 1 : 0;
+  ++total;
+  *mean_eps = sum / total;
+  return static_cast<double>(matched) / total;
+}
+
+std::vector<Eigen::Vector2d> Snake::refinedContour(const vpImage<vpRGBa>& image) const
+{
+  const size_t n = contour_.size();
+  std::vector<Eigen::Vector2d> out(contour_);
+  if (n < 5 || params_.refine_range_px <= 0)
+    return out;
+  const double orient = signedArea(contour_) < 0 ? 1.0 : -1.0;
+  const double range = params_.refine_range_px, dt = 0.5;
+  const int steps = static_cast<int>(std::round(2 * range / dt));
+  double prof[64];
+  for (size_t i = 0; i < n; ++i)
+  {
+    Eigen::Vector2d t = contour_[(i + 1) % n] - contour_[(i + n - 1) % n];
+    if (t.norm() < 1e-9)
+      continue;
+    t.normalize();
+    const Eigen::Vector2d nrm(-orient * t.y(), orient * t.x());
+    const Eigen::Vector2d& p = contour_[i];
+    double cin[3], cout[3];
+    const Eigen::Vector2d a = p - range * nrm, b = p + range * nrm;
+    sampleRgb(image, a.x(), a.y(), cin);
+    sampleRgb(image, b.x(), b.y(), cout);
+    const double d[3] = { cin[0] - cout[0], cin[1] - cout[1], cin[2] - cout[2] };
+    const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (dd < 400.0 || model_.eps(cin[0], cin[1], cin[2]) >= 1.0)
+      continue;  // no clear target-to-background step along this normal
+    for (int k = 0; k <= steps && k < 64; ++k)
+    {
+      const Eigen::Vector2d q = p + (-range + k * dt) * nrm;
+      double c[3];
+      sampleRgb(image, q.x(), q.y(), c);
+      prof[k] = ((c[0] - cout[0]) * d[0] + (c[1] - cout[1]) * d[1] + (c[2] - cout[2]) * d[2]) / dd;
+    }
+    // the 50 % transition nearest the snake's own position
+    double best = 1e9;
+    for (int k = 0; k < steps && k < 63; ++k)
+      if (prof[k] >= 0.5 && prof[k + 1] < 0.5)
+      {
+        const double tk = -range + (k + (prof[k] - 0.5) / (prof[k] - prof[k + 1])) * dt;
+        if (std::fabs(tk) < std::fabs(best))
+          best = tk;
+      }
+    if (std::fabs(best) <= range)
+      out[i] = p + best * nrm;
+  }
+  return out;
+}
+
+bool Snake::selfIntersects() const
+{
+  const size_t n = contour_.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j)
+    {
+      if (i == 0 && j == n - 1)
+        continue;
+      if (segmentsCross(contour_[i], contour_[(i + 1) % n], contour_[j], contour_[(j + 1) % n]))
+        return true;
+    }
+  return false;
+}
+
+bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* found) const
+{
+  if (!model_.valid || image.getWidth() == 0 || image.getHeight() == 0)
+    return false;
+  Roi a = area;
+  if (a.w <= 0 || a.h <= 0)
+    a = Roi{ 0, 0, static_cast<int>(image.getWidth()), static_cast<int>(image.getHeight()) };
+  a.x = std::max(0, a.x);
+  a.y = std::max(0, a.y);
+  a.w = std::min(a.w, static_cast<int>(image.getWidth()) - a.x);
+  a.h = std::min(a.h, static_cast<int>(image.getHeight()) - a.y);
+  if (a.w <= 0 || a.h <= 0)
+    return false;
+  const int step = params_.search_step_px;
+  const int gw = (a.w + step - 1) / step, gh = (a.h + step - 1) / step;
+  const int off = step / 2;
+  std::vector<std::uint8_t> match(static_cast<size_t>(gw) * gh, 0);
+  for (int gy = 0; gy < gh; ++gy)
+    for (int gx = 0; gx < gw; ++gx)
+    {
+      const int x = std::min(a.x + gx * step + off, a.x + a.w - 1), y = std::min(a.y + gy * step + off, a.y + a.h - 1);
+      const vpRGBa& c = image[y][x];
+      match[gy * gw + gx] = model_.eps(c.R, c.G, c.B) < 1.0 ? 1 : 0;
+    }
+  // largest 4-connected blob
+  std::vector<int> label(match.size(), 0);
+  int best_count = 0;
+  Roi best;
+  std::deque<int> queue;
+  int next = 0;
+  for (size_t s = 0; s < match.size(); ++s)
+  {
+    if (!match[s] || label[s])
+      continue;
+    ++next;
+    label[s] = next;
+    queue.push_back(static_cast<int>(s));
+    int count = 0, minx = gw, maxx = -1, miny = gh, maxy = -1;
+    while (!queue.empty())
+    {
+      const int c = queue.front();
+      queue.pop_front();
+      ++count;
+      const int cx = c % gw, cy = c / gw;
+      minx = std::min(minx, cx);
+      maxx = std::max(maxx, cx);
+      miny = std::min(miny, cy);
+      maxy = std::max(maxy, cy);
+      const int nb[4][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 } };
+      for (const auto& d : nb)
+      {
+        const int nx = cx + d[0], ny = cy + d[1];
+        if (nx < 0 || ny < 0 || nx >= gw || ny >= gh)
+          continue;
+        const int k = ny * gw + nx;
+        if (match[k] && !label[k])
+        {
+          label[k] = next;
+          queue.push_back(k);
+        }
+      }
+    }
+    if (count > best_count)
+    {
+      best_count = count;
+      best.x = a.x + minx * step + off;
+      best.y = a.y + miny * step + off;
+      best.w = (maxx - minx) * step + 1;
+      best.h = (maxy - miny) * step + 1;
+    }
+  }
+  if (best_count < params_.min_search_cells)
+    return false;
+  *found = best;
+  return true;
+}
+
+bool Snake::reacquire(const vpImage<vpRGBa>& image)
+{
+  Roi box;
+  bool ok = false;
+  if (have_good_)
+  {
+    Roi near = last_good_box_;
+    near.x -= near.w / 2;
+    near.y -= near.h / 2;
+    near.w *= 2;
+    near.h *= 2;
+    ok = coarseSearch(image, near, &box);
+  }
+  if (!ok)
+    ok = coarseSearch(image, Roi(), &box);
+  if (!ok)
+    return false;
+  startContour(box);
+  return true;
+}
+
+SnakeResult Snake::lostResult(LostReason reason) const
+{
+  SnakeResult r;
+  r.status = SnakeStatus::Lost;
+  r.reason = reason;
+  r.contour = contour_;
+  r.moments = last_good_;
+  return r;
+}
+
+SnakeResult Snake::reportBadImage()
+{
+  tracking_ = false;
+  return lostResult(LostReason::BadImage);
+}
+
+SnakeResult Snake::track(const vpImage<vpRGBa>& image)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  auto finish = [&](SnakeResult r) {
+    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+  if (!model_.valid)
+  {
+    SnakeResult r;
+    r.status = SnakeStatus::Idle;
+    r.reason = LostReason::NoModel;
+    return finish(r);
+  }
+  if (image.getWidth() < 2 || image.getHeight() < 2)
+    return finish(reportBadImage());
+
+  const double match_needed = 1.0 - params_.max_colour_mismatch;
+  bool reacquired = false;
+  double mean_eps = 0.0;
+  if (tracking_ && interiorMatch(image, &mean_eps) < match_needed)
+    tracking_ = false;  // the target is no longer under the contour: look for it again right away
+  int iterations = 0;
+  if (!tracking_)
+  {
+    if (!reacquire(image))
+    {
+      const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
+                                                last_good_box_.x + last_good_box_.w >= static_cast<int>(image.getWidth()) - 2 ||
+                                                last_good_box_.y + last_good_box_.h >= static_cast<int>(image.getHeight()) - 2);
+      return finish(lostResult(was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch));
+    }
+    reacquired = true;
+    iterations = iterate(image, params_.reacquire_iterations);
+  }
+  else
+    iterations = iterate(image, params_.max_iterations);
+
+  SnakeResult r;
+  r.iterations = iterations;
+  std::vector<Eigen::Vector2d> refined = refinedContour(image);
+  ContourMoments m = computeMoments(refined);
+  if (!m.valid)
+    m = computeMoments(contour_);
+  LostReason reason = LostReason::None;
+  if (!m.valid || m.m00 < params_.min_area_px2)
+    reason = LostReason::AreaCollapse;
+  else if (selfIntersects())
+    reason = LostReason::SelfIntersection;
+  else if (interiorMatch(image, &mean_eps) < match_needed)
+    reason = LostReason::ColourMismatch;
+  // on the border
+  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  size_t on_border = 0;
+  for (const auto& p : contour_)
+    if (p.x() <= 0.5 || p.y() <= 0.5 || p.x() >= w - 0.5 || p.y() >= h - 0.5)
+      ++on_border;
+  if (reason == LostReason::None && on_border > contour_.size() / 2)
+    reason = LostReason::LeftImage;
+  if (reason != LostReason::None)
+  {
+    tracking_ = false;
+    SnakeResult lost = lostResult(reason);
+    lost.iterations = iterations;
+    lost.colour_match = mean_eps;
+    return finish(lost);
+  }
+  tracking_ = true;
+  r.status = SnakeStatus::Tracking;
+  r.reason = LostReason::None;
+  r.contour.swap(refined);
+  r.moments = m;
+  r.colour_match = mean_eps;
+  if (on_border > 0)
+    r.flags |= kFlagTouchesBorder | kFlagPartial;
+  const double rect = m.m00 / std::max(1e-9, 4.0 * m.l * m.h);
+  if (rect < params_.partial_rectangularity ||
+      (mean_area_ > 0 && !reacquired && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
+    r.flags |= kFlagPartial;
+  if (reacquired && have_good_)
+    r.flags |= kFlagReacquired;
+  if (!(r.flags & kFlagPartial))
+    mean_area_ = mean_area_ > 0 && !reacquired ? 0.8 * mean_area_ + 0.2 * m.m00 : m.m00;
+  last_good_ = m;
+  have_good_ = true;
+  double minx = 1e9, miny = 1e9, maxx = -1e9, maxy = -1e9;
+  for (const auto& p : contour_)
+  {
+    minx = std::min(minx, p.x());
+    maxx = std::max(maxx, p.x());
+    miny = std::min(miny, p.y());
+    maxy = std::max(maxy, p.y());
+  }
+  last_good_box_ = Roi{ static_cast<int>(minx), static_cast<int>(miny), static_cast<int>(maxx - minx) + 1,
+                        static_cast<int>(maxy - miny) + 1 };
+  return finish(r);
+}
+
+}  // namespace convoy_tracking
