@@ -8,6 +8,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib geometry_msgs nav_msgs convoy_msgs dynamic_reconfigure diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 
+generate_dynamic_reconfigure_options(cfg/Controller.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -32,14 +33,31 @@ add_library(convoy_control_core
 add_executable(convoy_control_bench src/bench_control.cpp)
 target_link_libraries(convoy_control_bench convoy_control_core)
 
-install(TARGETS convoy_control_core
+# ROS wrapper, nodelet, node
+add_library(convoy_control_nodelet src/controller_ros.cpp src/controller_nodelet.cpp)
+add_dependencies(convoy_control_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
+target_link_libraries(convoy_control_nodelet convoy_control_core ${catkin_LIBRARIES})
+
+add_executable(controller_node src/controller_node.cpp)
+target_link_libraries(controller_node ${catkin_LIBRARIES})
+
+install(TARGETS convoy_control_core convoy_control_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS convoy_control_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS controller_node convoy_control_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
   catkin_add_gtest(sliding_mode_controller_test test/sliding_mode_controller_test.cpp)
   target_link_libraries(sliding_mode_controller_test convoy_control_core)
+  roslaunch_add_file_check(launch/control.launch USE_TEST_DEPENDENCIES)
+  add_rostest_gtest(controller_ros_test test/controller_ros.test test/controller_ros_test.cpp)
+  target_link_libraries(controller_ros_test ${catkin_LIBRARIES})
+  add_dependencies(controller_ros_test convoy_control_nodelet controller_node)
+  add_rostest(test/controller_ros_node.test DEPENDENCIES controller_ros_test)
 endif()

@@ -1,0 +1,51 @@
+# convoy_control: the follower's controller (thesis Ch. 5). Private parameters of the nodelet / node.
+# Defaults: thesis Table 6.1 for the law; Pioneer 3-DX for the base. Loaded once at start;
+# law, lambda_*, k_*, epsilon, cutoff_hz, cross_track_gain and max_heading_offset_rad also live
+# through dynamic_reconfigure.
+
+# control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md)
+law: sliding_mode
+
+# --- integral sliding mode (Eq 5.3, 5.9), Table 6.1 ---
+lambda_x: 1.0        # Lambda, 1/s
+lambda_y: 1.0        # 1/s
+lambda_theta: 3.0    # 1/s
+k_x: 0.1             # K, m/s
+k_y: 0.1             # m/s
+k_theta: 3.0         # rad/s
+epsilon: 0.2         # boundary layer of sat(s/eps), units of s (m, m, rad)
+
+# --- desired heading rate (Eq 5.14-5.15) ---
+heading_rate_source: finite_difference   # finite_difference (thesis) | planner (DesiredState.path_angle_rate)
+cutoff_hz: 0.2       # Tustin low-pass cutoff, Hz (omega_c = 2 pi cutoff_hz)
+
+# --- integral anti-windup ---
+anti_windup: true            # clamp |Lambda_i * integral_i| and integrate only while no limit clips
+max_integral_term_x: 0.2     # bound of Lambda_x * integral_x, m
+max_integral_term_y: 0.2     # m
+max_integral_term_theta: 0.2 # rad
+
+# --- path_frame_smc only ---
+cross_track_gain: 3.0          # heading offset per cross-track error (small errors), rad/m
+max_heading_offset_rad: 0.2    # bound of that offset, rad (keeps the target in the camera's ~21 deg half field of view)
+offset_speed_scale_mps: 0.02   # the offset fades in with |v| up to this speed, m/s (no turning on the spot)
+
+# --- desired state ---
+extrapolate_desired: true   # advance the desired point by v_d * (now - stamp) along the path angle
+max_extrapolation_s: 0.5    # at most this far, s
+
+# --- base (Pioneer 3-DX) ---
+wheel_radius_m: 0.0975   # R, m (wheel diameter 0.195 m)
+axle_track_m: 0.33       # L, distance between the wheels, m
+
+# --- limits (one place: CommandLimiter) ---
+max_speed_mps: 0.75              # forward, m/s
+max_reverse_speed_mps: 0.2       # backwards, m/s
+max_turn_rate_radps: 1.0         # |omega|, rad/s (p2os default 100 deg/s = 1.75)
+max_accel_mps2: 0.5              # |dv/dt|, m/s^2
+max_angular_accel_radps2: 2.0    # |domega/dt|, rad/s^2
+preserve_curvature: true         # a clipped speed or turn rate scales both (same path curvature)
+
+# --- loop and watchdog ---
+rate_hz: 30.0      # cmd_vel and controller_state rate on ROS (sim) time, Hz, >= 10
+timeout_s: 0.5     # zero command when desired_state or odom is older than this, s

@@ -1,0 +1,88 @@
+// ROS wrapper of the follower's controller: owns the subscriptions, publications, parameters,
+// dynamic_reconfigure and diagnostics, and runs SlidingModeController at ~rate_hz on ROS time
+// (sim time when /use_sim_time is set). Used by the nodelet and, through it, the node.
+//
+// Topics (relative to the vehicle namespace):
+//   sub desired_state (convoy_msgs/DesiredState), odom (nav_msgs/Odometry),
+//       snake_state (convoy_msgs/SnakeState: STATUS_LOST -> zero command)
+//   pub cmd_vel (geometry_msgs/Twist, at rate_hz), controller_state (convoy_msgs/ControllerState)
+// Threads: every callback (subscriptions, timer, dynamic_reconfigure) may run on the nodelet
+// manager's threads; state_mutex_ guards everything they share.
+#ifndef CONVOY_CONTROL_CONTROLLER_ROS_H
+#define CONVOY_CONTROL_CONTROLLER_ROS_H
+
+#include <convoy_msgs/DesiredState.h>
+#include <convoy_msgs/SnakeState.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/publisher.h>
+#include <dynamic_reconfigure/server.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <boost/thread/recursive_mutex.hpp>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "convoy_control/ControllerConfig.h"
+#include "convoy_control/control_supervisor.h"
+#include "convoy_control/sliding_mode_controller.h"
+
+namespace convoy_control
+{
+struct RosParams
+{
+  double rate_hz = 30.0;    ///< control (cmd_vel) rate, Hz, >= 10
+  double timeout_s = 0.5;   ///< watchdog: zero command when desired state or odometry is older, s
+};
+
+class ControllerRos
+{
+public:
+  /// Reads the parameters from pnh; throws std::invalid_argument when one is out of range.
+  ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+  /// Publishes a zero command (braking on shutdown).
+  ~ControllerRos();
+
+private:
+  void desiredCallback(const convoy_msgs::DesiredState::ConstPtr& msg);
+  void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  void snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg);
+  void timerCallback(const ros::TimerEvent& event);
+  void reconfigureCallback(ControllerConfig& config, uint32_t level);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void publishZero();
+  void resetInputs();
+
+  ros::NodeHandle nh_, pnh_;
+  std::string name_;
+  RosParams ros_params_;
+
+  std::mutex state_mutex_;  // guards everything below (callbacks run on manager threads)
+  std::unique_ptr<SlidingModeController> controller_;
+  ControllerParams params_;
+  bool have_desired_ = false, have_odom_ = false, have_snake_ = false;
+  bool desired_invalid_ = false, odom_invalid_ = false, snake_lost_ = false;
+  ros::Time desired_arrival_, odom_arrival_, last_cycle_;
+  PlannerStatus planner_status_ = PlannerStatus::IDLE;
+  std::string desired_frame_, odom_frame_;
+  Pose2D pose_;
+  ControlStatus status_ = ControlStatus::STOPPED_STALE;
+  ControlOutput last_output_;
+  bool was_running_ = false;
+
+  ros::Subscriber desired_sub_, odom_sub_, snake_sub_;
+  ros::Publisher cmd_pub_, state_pub_;
+  ros::Timer timer_;
+
+  boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server mutex
+  std::unique_ptr<dynamic_reconfigure::Server<ControllerConfig>> reconfigure_;
+
+  diagnostic_updater::Updater diagnostics_;
+  double min_freq_ = 0.0, max_freq_ = 0.0;
+  std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> cmd_freq_;
+};
+
+}  // namespace convoy_control
+#endif

@@ -1,0 +1,20 @@
+<!-- convoy_control: load the follower's controller nodelet into an existing manager.
+     roslaunch convoy_control control.launch manager:=follower0_manager name:=follower0
+     Topics, relative to the namespace 'name': desired_state, odom, snake_state in; cmd_vel, controller_state out. -->
+<launch>
+  <arg name="manager" default="manager" doc="name of a running nodelet manager (resolved in the namespace 'name')"/>
+  <arg name="name" default="follower0" doc="vehicle namespace"/>
+  <arg name="cmd_vel_topic" default="cmd_vel" doc="where the base takes commands (p2os: cmd_vel, RosAria: RosAria/cmd_vel)"/>
+  <arg name="odom_topic" default="odom" doc="the base's odometry (p2os: pose, RosAria: RosAria/pose)"/>
+  <arg name="law" default="sliding_mode" doc="sliding_mode | path_frame_smc"/>
+  <arg name="config" default="$(find convoy_control)/config/default.yaml"/>
+  <group ns="$(arg name)">
+    <node pkg="nodelet" type="nodelet" name="controller" args="load convoy_control/ControllerNodelet $(arg manager)"
+          output="screen">
+      <rosparam command="load" file="$(arg config)"/>
+      <param name="law" value="$(arg law)"/>
+      <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
+      <remap from="odom" to="$(arg odom_topic)"/>
+    </node>
+  </group>
+</launch>

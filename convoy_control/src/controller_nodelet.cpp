@@ -1,0 +1,19 @@
+// convoy_control/ControllerNodelet: builds the ControllerRos wrapper (all the code is there).
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "convoy_control/controller_ros.h"
+
+namespace convoy_control
+{
+class ControllerNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    controller_ = std::make_unique<ControllerRos>(getMTNodeHandle(), getMTPrivateNodeHandle(), getName());
+  }
+  std::unique_ptr<ControllerRos> controller_;
+};
+}  // namespace convoy_control
+
+PLUGINLIB_EXPORT_CLASS(convoy_control::ControllerNodelet, nodelet::Nodelet)

@@ -1,0 +1,339 @@
+#include "convoy_control/controller_ros.h"
+
+#include <convoy_msgs/ControllerState.h>
+#include <geometry_msgs/Twist.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace convoy_control
+{
+namespace
+{
+constexpr double kWarnPeriodS = 2.0;  // throttle of warnings in rate callbacks
+
+template <typename T>
+void readParam(ros::NodeHandle& pnh, const std::string& name, T& field)
+{
+  pnh.param(name, field, field);
+}
+
+void readVector(ros::NodeHandle& pnh, const std::string& prefix, Eigen::Vector3d& v)
+{
+  readParam(pnh, prefix + "_x", v.x());
+  readParam(pnh, prefix + "_y", v.y());
+  readParam(pnh, prefix + "_theta", v.z());
+}
+
+double yawOf(const geometry_msgs::Quaternion& q)
+{
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+}  // namespace
+
+ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+  : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name)
+{
+  // --- parameters (config/default.yaml) ---
+  std::string law = lawName(params_.law), rate_source = headingRateSourceName(params_.heading_rate_source);
+  readParam(pnh_, "law", law);
+  if (!parseLaw(law, &params_.law))
+    throw std::invalid_argument("~law = '" + law + "': allowed sliding_mode, path_frame_smc");
+  readParam(pnh_, "heading_rate_source", rate_source);
+  if (!parseHeadingRateSource(rate_source, &params_.heading_rate_source))
+    throw std::invalid_argument("~heading_rate_source = '" + rate_source + "': allowed finite_difference, planner");
+  readVector(pnh_, "lambda", params_.lambda);
+  readVector(pnh_, "k", params_.k);
+  readParam(pnh_, "epsilon", params_.epsilon);
+  readParam(pnh_, "cutoff_hz", params_.cutoff_hz);
+  readParam(pnh_, "anti_windup", params_.anti_windup);
+  readVector(pnh_, "max_integral_term", params_.max_integral_term);
+  readParam(pnh_, "cross_track_gain", params_.cross_track_gain);
+  readParam(pnh_, "max_heading_offset_rad", params_.max_heading_offset_rad);
+  readParam(pnh_, "offset_speed_scale_mps", params_.offset_speed_scale_mps);
+  readParam(pnh_, "extrapolate_desired", params_.extrapolate_desired);
+  readParam(pnh_, "max_extrapolation_s", params_.max_extrapolation_s);
+  readParam(pnh_, "wheel_radius_m", params_.wheel_radius_m);
+  readParam(pnh_, "axle_track_m", params_.axle_track_m);
+  readParam(pnh_, "max_speed_mps", params_.max_speed_mps);
+  readParam(pnh_, "max_reverse_speed_mps", params_.max_reverse_speed_mps);
+  readParam(pnh_, "max_turn_rate_radps", params_.max_turn_rate_radps);
+  readParam(pnh_, "max_accel_mps2", params_.max_accel_mps2);
+  readParam(pnh_, "max_angular_accel_radps2", params_.max_angular_accel_radps2);
+  readParam(pnh_, "preserve_curvature", params_.preserve_curvature);
+  readParam(pnh_, "rate_hz", ros_params_.rate_hz);
+  readParam(pnh_, "timeout_s", ros_params_.timeout_s);
+
+  std::string problems = params_.validate();
+  if (!(ros_params_.rate_hz >= 10.0 && ros_params_.rate_hz <= 1000.0))
+    problems += (problems.empty() ? "" : "; ") + std::string("rate_hz = ") + std::to_string(ros_params_.rate_hz) +
+                ": allowed [10, 1000] Hz";
+  if (!(ros_params_.timeout_s > 0.0 && ros_params_.timeout_s <= 10.0))
+    problems += (problems.empty() ? "" : "; ") + std::string("timeout_s = ") + std::to_string(ros_params_.timeout_s) +
+                ": allowed (0, 10] s";
+  if (!problems.empty())
+    throw std::invalid_argument(name_ + ": invalid parameters: " + problems);
+  controller_ = std::make_unique<SlidingModeController>(params_);
+  ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\nrate_hz: " << ros_params_.rate_hz
+                        << " Hz, timeout_s: " << ros_params_.timeout_s << " s");
+
+  // --- outputs first, and brake on start ---
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  state_pub_ = nh_.advertise<convoy_msgs::ControllerState>("controller_state", 10);
+  publishZero();
+
+  // --- diagnostics ---
+  diagnostics_.setHardwareID(name_);
+  min_freq_ = 0.9 * ros_params_.rate_hz;
+  max_freq_ = 1.1 * ros_params_.rate_hz;
+  cmd_freq_ = std::make_unique<diagnostic_updater::HeaderlessTopicDiagnostic>(
+      "cmd_vel", diagnostics_, diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.1, 10));
+  diagnostics_.add("controller", this, &ControllerRos::diagnose);
+
+  // --- dynamic_reconfigure: start from the loaded parameters ---
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ControllerConfig>>(reconfigure_mutex_, pnh_);
+  ControllerConfig config;
+  config.law = lawName(params_.law);
+  config.lambda_x = params_.lambda.x();
+  config.lambda_y = params_.lambda.y();
+  config.lambda_theta = params_.lambda.z();
+  config.k_x = params_.k.x();
+  config.k_y = params_.k.y();
+  config.k_theta = params_.k.z();
+  config.epsilon = params_.epsilon;
+  config.cutoff_hz = params_.cutoff_hz;
+  config.cross_track_gain = params_.cross_track_gain;
+  config.max_heading_offset_rad = params_.max_heading_offset_rad;
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback(
+      [this](ControllerConfig& c, uint32_t level) { reconfigureCallback(c, level); });
+
+  // --- inputs: the control chain is never lazy ---
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  desired_sub_ = nh_.subscribe("desired_state", 5, &ControllerRos::desiredCallback, this, hints);
+  odom_sub_ = nh_.subscribe("odom", 5, &ControllerRos::odomCallback, this, hints);
+  snake_sub_ = nh_.subscribe("snake_state", 5, &ControllerRos::snakeCallback, this, hints);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &ControllerRos::timerCallback, this);
+}
+
+ControllerRos::~ControllerRos()
+{
+  timer_.stop();
+  publishZero();  // braking on shutdown
+}
+
+void ControllerRos::publishZero()
+{
+  if (cmd_pub_)
+    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
+}
+
+void ControllerRos::resetInputs()
+{
+  have_desired_ = have_odom_ = have_snake_ = false;
+  desired_invalid_ = odom_invalid_ = snake_lost_ = false;
+  controller_->reset();
+}
+
+// runs on a manager thread
+void ControllerRos::desiredCallback(const convoy_msgs::DesiredState::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  const char* bad = nullptr;
+  if (!std::isfinite(msg->x))
+    bad = "x";
+  else if (!std::isfinite(msg->y))
+    bad = "y";
+  else if (!std::isfinite(msg->path_angle))
+    bad = "path_angle";
+  else if (!std::isfinite(msg->speed))
+    bad = "speed";
+  else if (!std::isfinite(msg->path_angle_rate))
+    bad = "path_angle_rate";
+  if (bad)
+  {
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state." << bad
+                                                 << " is not finite: rejected, commanding zero until a finite one");
+    desired_invalid_ = true;
+    return;
+  }
+  const ros::Time now = ros::Time::now();
+  DesiredPoint d;
+  d.stamp_s = msg->header.stamp.isZero() ? now.toSec() : msg->header.stamp.toSec();
+  d.x = msg->x;
+  d.y = msg->y;
+  d.path_angle = msg->path_angle;
+  d.speed = msg->speed;
+  d.path_angle_rate = msg->path_angle_rate;
+  if (!controller_->setDesired(d))
+  {
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards ("
+                                                 << msg->header.stamp << "): controller reset");
+    controller_->reset();
+    controller_->setDesired(d);
+  }
+  desired_invalid_ = false;
+  have_desired_ = true;
+  desired_arrival_ = now;
+  planner_status_ = msg->status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg->status)
+                                                                           : PlannerStatus::IDLE;
+  desired_frame_ = msg->header.frame_id;
+}
+
+// runs on a manager thread
+void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  const auto& p = msg->pose.pose;
+  const double qn = std::sqrt(p.orientation.x * p.orientation.x + p.orientation.y * p.orientation.y +
+                              p.orientation.z * p.orientation.z + p.orientation.w * p.orientation.w);
+  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(qn) || qn < 1e-6)
+  {
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": odom.pose.pose has a non-finite position or an invalid "
+                                                    "orientation quaternion: rejected, commanding zero");
+    odom_invalid_ = true;
+    return;
+  }
+  pose_ = Pose2D{p.position.x, p.position.y, yawOf(p.orientation)};
+  odom_invalid_ = false;
+  have_odom_ = true;
+  odom_arrival_ = ros::Time::now();
+  odom_frame_ = msg->header.frame_id;
+}
+
+// runs on a manager thread
+void ControllerRos::snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  have_snake_ = true;
+  snake_lost_ = msg->status == convoy_msgs::SnakeState::STATUS_LOST;
+}
+
+// runs on a manager thread
+void ControllerRos::reconfigureCallback(ControllerConfig& config, uint32_t /*level*/)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  ControllerParams p = params_;
+  if (!parseLaw(config.law, &p.law))
+  {
+    ROS_WARN_STREAM(name_ << ": reconfigure law = '" << config.law << "' unknown; keeping " << lawName(params_.law));
+    config.law = lawName(params_.law);
+  }
+  p.lambda = Eigen::Vector3d(config.lambda_x, config.lambda_y, config.lambda_theta);
+  p.k = Eigen::Vector3d(config.k_x, config.k_y, config.k_theta);
+  p.epsilon = config.epsilon;
+  p.cutoff_hz = config.cutoff_hz;
+  p.cross_track_gain = config.cross_track_gain;
+  p.max_heading_offset_rad = config.max_heading_offset_rad;
+  const std::string problems = p.validate();
+  if (!problems.empty())
+  {
+    ROS_WARN_STREAM(name_ << ": reconfigure rejected: " << problems);
+    return;
+  }
+  params_ = p;
+  controller_->setParams(params_);
+  ROS_INFO_STREAM(name_ << ": reconfigured: law " << lawName(p.law) << ", lambda " << p.lambda.transpose() << ", k "
+                        << p.k.transpose() << ", epsilon " << p.epsilon << ", cutoff " << p.cutoff_hz << " Hz");
+}
+
+// runs on a manager thread, at rate_hz of ROS time
+void ControllerRos::timerCallback(const ros::TimerEvent&)
+{
+  auto cmd = boost::make_shared<geometry_msgs::Twist>();
+  auto state = boost::make_shared<convoy_msgs::ControllerState>();
+  {
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    const ros::Time now = ros::Time::now();
+    if (!last_cycle_.isZero() && now < last_cycle_)
+    {
+      ROS_WARN_STREAM(name_ << ": time went backwards (" << last_cycle_ << " -> " << now
+                            << "): controller and inputs reset");
+      resetInputs();
+    }
+    last_cycle_ = now;
+
+    SupervisorInput in;
+    in.have_desired = have_desired_;
+    in.have_odom = have_odom_;
+    in.desired_age_s = have_desired_ ? (now - desired_arrival_).toSec() : 0.0;
+    in.odom_age_s = have_odom_ ? (now - odom_arrival_).toSec() : 0.0;
+    in.desired_invalid = desired_invalid_;
+    in.odom_invalid = odom_invalid_;
+    in.planner_status = planner_status_;
+    in.have_snake = have_snake_;
+    in.snake_lost = snake_lost_;
+    ControlStatus status = supervise(in, ros_params_.timeout_s);
+
+    if (!desired_frame_.empty() && !odom_frame_.empty() && desired_frame_ != odom_frame_)
+      ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state is in '" << desired_frame_
+                                                   << "' but odom in '" << odom_frame_
+                                                   << "': both must be the odometry frame");
+    ControlOutput out;
+    if (status == ControlStatus::RUNNING)
+    {
+      out = controller_->update(now.toSec(), pose_);
+      if (!out.valid)
+      {
+        status = ControlStatus::STOPPED_INVALID;
+        out = controller_->stop();
+      }
+    }
+    else
+      out = controller_->stop();
+    if (status != status_)
+    {
+      if (status == ControlStatus::RUNNING)
+        ROS_INFO_STREAM(name_ << ": " << statusName(status));
+      else
+        ROS_WARN_STREAM(name_ << ": " << statusName(status) << ": zero command");
+    }
+    status_ = status;
+    last_output_ = out;
+
+    cmd->linear.x = out.v;
+    cmd->angular.z = out.omega;
+    state->header.stamp = now;
+    state->header.frame_id = !desired_frame_.empty() ? desired_frame_ : odom_frame_;
+    state->law = lawName(params_.law);
+    state->status = static_cast<uint8_t>(status);
+    for (int i = 0; i < 3; ++i)
+    {
+      state->error[i] = out.error(i);
+      state->error_integral[i] = out.error_integral(i);
+      state->sliding_surface[i] = out.sliding_surface(i);
+      state->desired_rate[i] = out.desired_rate(i);
+    }
+    for (int i = 0; i < 2; ++i)
+    {
+      state->u_eq[i] = out.u_eq(i);
+      state->wheel_rates[i] = out.wheel_rates(i);
+    }
+    state->v = out.v;
+    state->omega = out.omega;
+    state->saturated = out.saturated;
+  }
+  cmd_pub_.publish(cmd);
+  state_pub_.publish(state);
+  cmd_freq_->tick();
+  diagnostics_.update();
+}
+
+void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  using diagnostic_msgs::DiagnosticStatus;
+  const unsigned char level = status_ == ControlStatus::RUNNING         ? DiagnosticStatus::OK
+                              : status_ == ControlStatus::STOPPED_IDLE ? DiagnosticStatus::OK
+                                                                        : DiagnosticStatus::WARN;
+  stat.summary(level, statusName(status_));
+  stat.add("law", lawName(params_.law));
+  stat.add("error x (m)", last_output_.error.x());
+  stat.add("error y (m)", last_output_.error.y());
+  stat.add("error theta (rad)", last_output_.error.z());
+  stat.add("v (m/s)", last_output_.v);
+  stat.add("omega (rad/s)", last_output_.omega);
+  stat.add("saturated", last_output_.saturated);
+}
+
+}  // namespace convoy_control

@@ -1,0 +1,288 @@
+// rostest of convoy_control's topic contract (run against the nodelet and the node):
+// DesiredState + Odometry in -> cmd_vel and ControllerState at rate; stale desired state, lost
+// target, non-finite input and an idle planner -> zero cmd_vel within the timeout.
+#include <convoy_msgs/ControllerState.h>
+#include <convoy_msgs/DesiredState.h>
+#include <convoy_msgs/SnakeState.h>
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+namespace
+{
+constexpr double kRateHz = 30.0;       // the controller's ~rate_hz in the .test files
+constexpr double kTimeoutS = 0.5;      // its ~timeout_s
+constexpr double kRateTolerance = 0.25;  // measured cmd_vel rate within 25 % of rate_hz
+constexpr double kStopMarginS = 0.25;  // zero command no later than timeout + this
+
+class Harness
+{
+public:
+  Harness()
+  {
+    desired_pub_ = nh_.advertise<convoy_msgs::DesiredState>("desired_state", 5);
+    odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 5);
+    snake_pub_ = nh_.advertise<convoy_msgs::SnakeState>("snake_state", 5, true);
+    cmd_sub_ = nh_.subscribe("cmd_vel", 100, &Harness::cmdCallback, this);
+    state_sub_ = nh_.subscribe("controller_state", 100, &Harness::stateCallback, this);
+    feeder_ = std::thread([this] { feed(); });
+  }
+  ~Harness()
+  {
+    stop_ = true;
+    feeder_.join();
+  }
+
+  /// Waits (wall clock) until pred holds, at most timeout_s. Returns whether it held.
+  bool waitFor(const std::function<bool()>& pred, double timeout_s)
+  {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::WallTime::now() < deadline && ros::ok())
+    {
+      if (pred())
+        return true;
+      ros::WallDuration(0.005).sleep();
+    }
+    return pred();
+  }
+
+  void connect()
+  {
+    ASSERT_TRUE(waitFor([this] { return desired_pub_.getNumSubscribers() > 0 && odom_pub_.getNumSubscribers() > 0 &&
+                                        cmd_sub_.getNumPublishers() > 0 && state_sub_.getNumPublishers() > 0; },
+                        20.0))
+        << "controller did not connect to desired_state / odom / cmd_vel / controller_state";
+  }
+
+  // what the feeder publishes at 30 Hz
+  std::atomic<bool> send_desired{ false }, send_odom{ false }, desired_nan{ false };
+  std::atomic<uint8_t> planner_status{ convoy_msgs::DesiredState::STATUS_TRACKING };
+  std::atomic<double> last_desired_wall{ 0.0 };
+
+  void sendSnake(uint8_t status)
+  {
+    convoy_msgs::SnakeState s;
+    s.header.stamp = ros::Time::now();
+    s.status = status;
+    snake_pub_.publish(s);
+  }
+
+  geometry_msgs::Twist lastCmd()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return last_cmd_;
+  }
+  convoy_msgs::ControllerState lastState()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return last_state_;
+  }
+  int cmdCount()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return cmd_count_;
+  }
+  int stateCount()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return state_count_;
+  }
+  /// wall time of the first zero command after 'after', or 0
+  double firstZeroAfter(double after)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return first_zero_after_ > after ? first_zero_after_ : 0.0;
+  }
+  void armZeroWatch()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    first_zero_after_ = 0.0;
+  }
+
+private:
+  void feed()
+  {
+    ros::WallRate rate(kRateHz);
+    while (!stop_ && ros::ok())
+    {
+      const ros::Time now = ros::Time::now();
+      if (send_odom)
+      {
+        nav_msgs::Odometry o;
+        o.header.stamp = now;
+        o.header.frame_id = "follower0/odom";
+        o.child_frame_id = "follower0/base_link";
+        o.pose.pose.orientation.w = 1.0;
+        odom_pub_.publish(o);
+      }
+      if (send_desired)
+      {
+        convoy_msgs::DesiredState d;
+        d.header.stamp = now;
+        d.header.frame_id = "follower0/odom";
+        d.status = planner_status;
+        d.x = desired_nan ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+        d.y = 0.0;
+        d.path_angle = 0.0;
+        d.speed = 0.1;
+        desired_pub_.publish(d);
+        last_desired_wall = ros::WallTime::now().toSec();
+      }
+      rate.sleep();
+    }
+  }
+  void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    last_cmd_ = *msg;
+    ++cmd_count_;
+    if (msg->linear.x == 0.0 && msg->angular.z == 0.0 && first_zero_after_ == 0.0)
+      first_zero_after_ = ros::WallTime::now().toSec();
+  }
+  void stateCallback(const convoy_msgs::ControllerState::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    last_state_ = *msg;
+    ++state_count_;
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher desired_pub_, odom_pub_, snake_pub_;
+  ros::Subscriber cmd_sub_, state_sub_;
+  std::mutex mutex_;
+  geometry_msgs::Twist last_cmd_;
+  convoy_msgs::ControllerState last_state_;
+  int cmd_count_ = 0, state_count_ = 0;
+  double first_zero_after_ = 0.0;
+  std::atomic<bool> stop_{ false };
+  std::thread feeder_;
+};
+
+Harness* h = nullptr;
+
+bool moving()
+{
+  return h->lastCmd().linear.x > 0.01 && h->lastState().status == convoy_msgs::ControllerState::STATUS_RUNNING;
+}
+}  // namespace
+
+TEST(ControllerRos, BrakesBeforeAnyInput)
+{
+  h->connect();
+  ASSERT_TRUE(h->waitFor([] { return h->stateCount() > 3; }, 5.0)) << "no controller_state without inputs";
+  EXPECT_EQ(h->lastCmd().linear.x, 0.0);
+  EXPECT_EQ(h->lastState().status, convoy_msgs::ControllerState::STATUS_STOPPED_STALE);
+}
+
+TEST(ControllerRos, DesiredStateAndOdomGiveCmdVelAndStateAtRate)
+{
+  h->send_odom = true;
+  h->send_desired = true;
+  ASSERT_TRUE(h->waitFor(moving, 5.0)) << "desired point 1 m ahead: expected forward motion";
+  const int c0 = h->cmdCount(), s0 = h->stateCount();
+  const double window = 2.0;
+  ros::WallDuration(window).sleep();
+  const double cmd_rate = (h->cmdCount() - c0) / window, state_rate = (h->stateCount() - s0) / window;
+  EXPECT_NEAR(cmd_rate, kRateHz, kRateTolerance * kRateHz) << "cmd_vel rate";
+  EXPECT_NEAR(state_rate, kRateHz, kRateTolerance * kRateHz) << "controller_state rate";
+  const convoy_msgs::ControllerState s = h->lastState();
+  EXPECT_EQ(s.law, "sliding_mode");
+  EXPECT_EQ(s.header.frame_id, "follower0/odom");
+  EXPECT_EQ(s.status, convoy_msgs::ControllerState::STATUS_RUNNING);
+  EXPECT_NEAR(s.error[0], -1.0, 0.1) << "x~ = x - x_d with the follower at the origin, desired at x = 1";
+  EXPECT_NEAR(s.error[1], 0.0, 1e-6);
+  EXPECT_NEAR(s.desired_rate[0], 0.1, 1e-6) << "Eq 5.13: v_d cos(theta_p)";
+  EXPECT_GT(s.v, 0.0);
+  EXPECT_EQ(s.v, h->lastCmd().linear.x);
+  EXPECT_GT(s.wheel_rates[0], 0.0);
+  EXPECT_GT(s.u_eq[0], 0.0);
+  EXPECT_NE(s.sliding_surface[0], 0.0);
+}
+
+TEST(ControllerRos, StaleDesiredStateGivesZeroWithinTimeout)
+{
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  h->armZeroWatch();
+  h->send_desired = false;
+  ros::WallDuration(0.05).sleep();
+  const double last = h->last_desired_wall;
+  ASSERT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_STALE; },
+                         kTimeoutS + 1.0));
+  const double zero_at = h->firstZeroAfter(last);
+  ASSERT_GT(zero_at, 0.0) << "no zero cmd_vel after the desired state stopped";
+  EXPECT_LT(zero_at - last, kTimeoutS + kStopMarginS) << "zero command later than the timeout";
+  EXPECT_GT(zero_at - last, 0.5 * kTimeoutS) << "stopped long before the timeout";
+  EXPECT_EQ(h->lastCmd().linear.x, 0.0);
+  EXPECT_EQ(h->lastCmd().angular.z, 0.0);
+  h->send_desired = true;
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes with fresh desired states";
+}
+
+TEST(ControllerRos, LostTargetGivesZero)
+{
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  const double t0 = ros::WallTime::now().toSec();
+  h->armZeroWatch();
+  h->sendSnake(convoy_msgs::SnakeState::STATUS_LOST);
+  ASSERT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_LOST; },
+                         kTimeoutS + kStopMarginS));
+  const double zero_at = h->firstZeroAfter(t0);
+  ASSERT_GT(zero_at, 0.0);
+  EXPECT_LT(zero_at - t0, kTimeoutS + kStopMarginS);
+  EXPECT_EQ(h->lastCmd().linear.x, 0.0);
+  h->sendSnake(convoy_msgs::SnakeState::STATUS_TRACKING);
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes when the tracker has the target again";
+}
+
+TEST(ControllerRos, NonFiniteDesiredStateGivesZero)
+{
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  h->desired_nan = true;
+  EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_INVALID &&
+                                     h->lastCmd().linear.x == 0.0; },
+                         kTimeoutS + kStopMarginS));
+  h->desired_nan = false;
+  EXPECT_TRUE(h->waitFor(moving, 5.0));
+}
+
+TEST(ControllerRos, IdlePlannerGivesZero)
+{
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  h->planner_status = convoy_msgs::DesiredState::STATUS_IDLE;
+  EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_IDLE &&
+                                     h->lastCmd().linear.x == 0.0; },
+                         kTimeoutS + kStopMarginS));
+  h->planner_status = convoy_msgs::DesiredState::STATUS_INITIALIZING;
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "INITIALIZING still drives onto the desired point";
+}
+
+TEST(ControllerRos, StaleOdometryGivesZero)
+{
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  h->send_odom = false;
+  EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_STALE &&
+                                     h->lastCmd().linear.x == 0.0; },
+                         kTimeoutS + kStopMarginS + 0.1));
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "controller_ros_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  Harness harness;
+  h = &harness;
+  const int rc = RUN_ALL_TESTS();
+  h = nullptr;
+  spinner.stop();
+  return rc;
+}
