@@ -12,7 +12,6 @@ add_executable(scenario_check src/scenario_check.cpp)
 target_link_libraries(scenario_check convoy_sim_scenario)
 
 # --- recorder (roscpp wrapper around the metrics core) ----------------------------------------
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/recorder.cpp) #TMPGUARD
 add_library(convoy_sim_recorder src/recorder.cpp)
 target_link_libraries(convoy_sim_recorder convoy_sim_metrics convoy_sim_scenario ${catkin_LIBRARIES})
 add_dependencies(convoy_sim_recorder ${catkin_EXPORTED_TARGETS})
@@ -20,11 +19,10 @@ add_dependencies(convoy_sim_recorder ${catkin_EXPORTED_TARGETS})
 add_executable(recorder src/recorder_node.cpp)
 target_link_libraries(recorder convoy_sim_recorder ${catkin_LIBRARIES})
 
-endif() #TMPGUARD
-install(TARGETS convoy_sim_scenario convoy_sim_metrics
+install(TARGETS convoy_sim_scenario convoy_sim_metrics convoy_sim_recorder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS scenario_check RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS scenario_check recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests ------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -48,7 +46,5 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_scenario_check scenario_check)
 
   # the recorder against fake publishers (its own master)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/recorder.cpp) #TMPGUARD
   add_rostest(test/test_scenario_recorder.test DEPENDENCIES recorder)
-  endif() #TMPGUARD
 endif()

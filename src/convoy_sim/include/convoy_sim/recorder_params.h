@@ -1,0 +1,22 @@
+// Parameters of the run recorder (docs/metrics.md). Read once at start-up from the private namespace.
+#pragma once
+
+#include <string>
+
+namespace convoy_sim
+{
+struct RecorderParams
+{
+  std::string scenario_file;          ///< ~scenario_file: the scenario being run (follower names, duration, obstacles)
+  std::string out_dir;                ///< ~out_dir: trace.csv, metrics.json and progress are written here
+  double rate_hz = 20.0;              ///< ~rate_hz: trace rows per second of sim time, Hz
+  std::string leader_ns = "leader";   ///< ~leader_ns: the leader's namespace
+  std::string odom_topic = "odom";    ///< ~odom_topic: the followers' odometry topic ("pose" for the p2os contract)
+  double footprint_radius_m = 0.25;   ///< ~footprint_radius_m: follower footprint circle for clearance, m
+  double settle_threshold_m = 0.05;   ///< ~settle_threshold_m: desired error / path deviation count once below this, m
+  double odom_history_s = 10.0;       ///< ~odom_history_s: odometry kept to put breadcrumbs into odom at their stamp, s
+
+  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
+  void validate() const;
+};
+}  // namespace convoy_sim
