@@ -23,10 +23,13 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("Kinematic closed loop (unicycle, 30 Hz, Table 6.1 gains, default limits). Desired error counts from\n"
-              "the first instant below 5 cm; 'never' = it never got there (max/RMS then show the final error).\n\n");
-  std::printf("| scenario | law | settle (s) | max err (cm) | RMS err (cm) | final err (cm) | max cross-track (cm) | max |th-th_p| (deg) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("Kinematic closed loop (unicycle, 30 Hz, Table 6.1 gains, default limits; the desired point holds 10 s,\n"
+              "then moves with the planner's 0.2 Hz speed filter; the follower starts 0.5 m behind it).\n"
+              "'from settling': from the first instant the desired error is below 5 cm (DESIGN.md metric; 'never' =\n"
+              "it never got there, max/RMS then show the final error); 'steady': the second half of the motion.\n\n");
+  std::printf("| scenario | law | settle (s) | max from settling (cm) | RMS from settling (cm) | steady max (cm) | "
+              "steady RMS (cm) | final (cm) | max cross-track (cm) | max abs(th - th_p) (deg) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::string json = "[\n";
   bool first = true;
   for (const auto& sc : convoy_control::benchmarkScenarios())
@@ -43,16 +46,19 @@ int main(int argc, char** argv)
         std::snprintf(settle, sizeof settle, "%.1f", r.settle_time_s);
       else
         std::snprintf(settle, sizeof settle, "never");
-      std::printf("| %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.1f |\n", sc.name.c_str(),
-                  convoy_control::lawName(law).c_str(), settle, 100 * max_e, 100 * rms_e, 100 * r.final_error_m,
-                  100 * r.max_cross_track_m, r.max_heading_dev_rad * 180.0 / M_PI);
-      char buf[512];
+      std::printf("| %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f |\n", sc.name.c_str(),
+                  convoy_control::lawName(law).c_str(), settle, 100 * max_e, 100 * rms_e, 100 * r.steady_max_error_m,
+                  100 * r.steady_rms_error_m, 100 * r.final_error_m, 100 * r.max_cross_track_m,
+                  r.max_heading_dev_rad * 180.0 / M_PI);
+      char buf[768];
       std::snprintf(buf, sizeof buf,
                     "%s  {\"scenario\": \"%s\", \"law\": \"%s\", \"settled\": %s, \"settle_time_s\": %.3f, "
-                    "\"max_error_m\": %.5f, \"rms_error_m\": %.5f, \"final_error_m\": %.5f, \"max_cross_track_m\": %.5f, "
+                    "\"max_error_m\": %.5f, \"rms_error_m\": %.5f, \"steady_max_error_m\": %.5f, "
+                    "\"steady_rms_error_m\": %.5f, \"final_error_m\": %.5f, \"max_cross_track_m\": %.5f, "
                     "\"max_heading_dev_rad\": %.5f}",
                     first ? "" : ",\n", sc.name.c_str(), convoy_control::lawName(law).c_str(),
-                    r.settled ? "true" : "false", r.settle_time_s, max_e, rms_e, r.final_error_m, r.max_cross_track_m,
+                    r.settled ? "true" : "false", r.settle_time_s, max_e, rms_e, r.steady_max_error_m,
+                    r.steady_rms_error_m, r.final_error_m, r.max_cross_track_m,
                     r.max_heading_dev_rad);
       json += buf;
       first = false;

@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""bench.py [NAME] [ARGS...]: the stack's rerunnable benchmarks / evaluations (`./convoy bench NAME`).
+
+A table of name -> command; each command is a built executable of the devel space
+($CONVOY_BUILD_DIR, default .build) or a script in tools/. Without NAME: list them.
+Add yours as one line in BENCHES.
+"""
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
+
+# name: (description, command: ["devel:PKG/EXE" | "tool:SCRIPT.py", args...])
+BENCHES = {
+    "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
+                ["devel:convoy_control/convoy_control_bench"]),
+}
+
+
+def resolve(cmd):
+    head, rest = cmd[0], cmd[1:]
+    if head.startswith("devel:"):
+        path = os.path.join(BUILD, "devel", "lib", head[len("devel:"):])
+        if not os.access(path, os.X_OK):
+            sys.exit("bench: %s was not built (run ./convoy setup)" % path)
+        return [path] + rest
+    if head.startswith("tool:"):
+        return ["/usr/bin/python3", os.path.join(ROOT, "tools", head[len("tool:"):])] + rest
+    return cmd
+
+
+def main(argv):
+    if not argv or argv[0] in ("-h", "--help", "list"):
+        print("benchmarks (./convoy bench NAME [ARGS]):")
+        for name, (desc, _) in sorted(BENCHES.items()):
+            print("  %-12s %s" % (name, desc))
+        return 0
+    name = argv[0]
+    if name not in BENCHES:
+        print("bench: unknown benchmark '%s' (known: %s)" % (name, ", ".join(sorted(BENCHES))), file=sys.stderr)
+        return 2
+    return subprocess.call(resolve(BENCHES[name][1]) + argv[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
