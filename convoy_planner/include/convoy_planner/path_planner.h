@@ -1,0 +1,141 @@
+// The breadcrumb path planner of thesis Ch. 4, ROS-free: crumbs in the odometry frame in, a desired
+// point one follow distance behind the leader on a least-squares cubic, a path angle and a
+// low-pass filtered desired speed out.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "convoy_planner/breadcrumb_buffer.h"
+#include "convoy_planner/cubic_path.h"
+#include "convoy_planner/planner_params.h"
+
+namespace convoy_planner
+{
+class PathPlanner
+{
+public:
+  /// Same values as convoy_msgs/DesiredState's STATUS_* constants.
+  enum class Status : std::uint8_t
+  {
+    Idle = 0,          ///< no crumb yet
+    Initializing = 1,  ///< first crumb + artificial fill only: speed 0 (Sec 4.1.5)
+    Tracking = 2,      ///< fitted on real crumbs
+    Stale = 3          ///< no crumb for longer than stale_timeout_s: speed decaying to 0
+  };
+
+  enum class CrumbResult
+  {
+    Initialized,  ///< first crumb: artificial fill laid, cubic fitted
+    Accepted,     ///< unique crumb: added, old ones forgotten, refitted, speed updated
+    NotUnique,    ///< within uniqueness_radius_m of the last accepted crumb: dropped, speed input 0 (Eq 4.8)
+    NonFinite,    ///< NaN / inf in time or position: rejected, state untouched
+    OutOfOrder    ///< not newer than the last crumb: rejected, state untouched
+  };
+
+  struct CrumbReport
+  {
+    CrumbResult result = CrumbResult::NonFinite;
+    bool overflow = false;       ///< the buffer was full: the oldest crumb was dropped
+    std::size_t forgotten = 0;   ///< crumbs forgotten by the forget distance this time
+  };
+
+  /// One cycle's desired state (what convoy_msgs/DesiredState carries).
+  struct Output
+  {
+    Status status = Status::Idle;
+    double t = 0.0;                                      ///< cycle time, s
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< desired point in odom, m
+    double path_angle = 0.0;                             ///< atan2(dy/dtau, dx/dtau), rad
+    double speed = 0.0;                                  ///< v_f of Eq 4.7, m/s, >= 0
+    double path_angle_rate = 0.0;                        ///< curvature * v_f, rad/s
+    double tau = 0.0;                                    ///< normalised time of the desired point
+    double statistical_speed = 0.0;                      ///< v of Eq 4.6 (the filter input), m/s
+    std::size_t crumbs_in_buffer = 0;
+    std::size_t crumbs_accepted = 0;
+    bool time_reset = false;  ///< this cycle's time was before the previous one: the planner was reset
+  };
+
+  /// Forgotten crumbs kept for display (the newest ones).
+  static constexpr std::size_t kForgottenKept = 256;
+
+  explicit PathPlanner(const PlannerParams& params = PlannerParams());
+
+  /// Validates (throws std::invalid_argument) and applies; the state is kept (a capacity change
+  /// keeps the newest crumbs).
+  void setParams(const PlannerParams& params);
+  const PlannerParams& params() const { return params_; }
+
+  /// Back to Idle; `t_start` is the module's start time, origin of t1 for the initial fill.
+  void reset(double t_start);
+
+  /// Process one breadcrumb (Sec 4.1): `crumb` in odom (see bodyToOdom), `follower` the follower's
+  /// position in odom now (for forgetting and the initial line), `follower_yaw` its heading (used
+  /// only when the first crumb lies on the follower).
+  CrumbReport addCrumb(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, double follower_yaw);
+
+  /// One planner cycle at time t (Sec 4.2): staleness, the low-pass of Eq 4.7, propagation of the
+  /// desired point by v_f dt of arc length (Eq 4.13). Time before the previous cycle resets.
+  Output propagate(double t);
+
+  /// The state of the last cycle (or of the last crumb, if none since).
+  const Output& output() const { return out_; }
+  Status status() const { return status_; }
+
+  const CubicPath& path() const { return path_; }
+  const BreadcrumbBuffer& buffer() const { return buffer_; }
+  const std::deque<Crumb>& forgotten() const { return forgotten_; }
+  std::size_t crumbsAccepted() const { return accepted_; }
+
+  double closestTau() const { return tau_closest_; }  ///< leader's point: closest to the newest crumb
+  double followTau() const { return tau_follow_; }    ///< one follow distance behind it (last crumb)
+  double desiredTau() const { return tau_desired_; }  ///< current desired point
+
+  /// Eq 4.1: a body-frame (x forward, y left) crumb into odom given the follower pose.
+  static Eigen::Vector2d bodyToOdom(const Eigen::Vector2d& follower, double yaw, const Eigen::Vector2d& body);
+
+  /// Sec 4.1.5, Eq 4.9-4.12: n artificial crumbs evenly on the line from the first crumb through
+  /// the follower out to `forget_distance` behind it, from that far point (k = 0) towards the first
+  /// crumb (exclusive). Times: in the thesis's module time (first crumb at t1) they run evenly from
+  /// -t1 at the far point towards t1; here absolute, i.e. t_first - 2 t1 + 2 t1 k / n.
+  static std::vector<Crumb> initialFill(double t_first, const Eigen::Vector2d& first, const Eigen::Vector2d& follower,
+                                        double follower_yaw, double forget_distance, double t1, int n);
+
+private:
+  void refit();
+  void fillOutput(double t);
+
+  PlannerParams params_;
+  BreadcrumbBuffer buffer_;
+  CubicPath path_;
+  std::deque<Crumb> forgotten_;
+  Output out_;
+
+  Status status_ = Status::Idle;
+  double t_start_;            // NaN until known
+  double last_cycle_t_;       // NaN before the first cycle
+  double last_rx_t_ = 0.0;    // stamp of the last crumb received (unique or not)
+  Crumb last_accepted_;       // last accepted real crumb (t: fit time, see time_offset_)
+  double last_accepted_t_ = 0.0;  // its real stamp
+  double time_offset_ = 0.0;  // real time minus fit time: the waits cut to max_crumb_gap_s
+  std::size_t accepted_ = 0;  // real crumbs accepted since the reset
+
+  Eigen::Vector2d prev_closest_ = Eigen::Vector2d::Zero();  // closest point at the last accepted crumb
+  double prev_closest_t_ = 0.0;
+
+  double v_stat_ = 0.0;       // v(i) of Eq 4.7 (held between crumbs)
+  double v_stat_prev_ = 0.0;  // v(i-1)
+  double v_f_ = 0.0;          // v_f(i-1)
+
+  double t_oldest_ = 0.0;     // tau normalisation of the current cubic
+  double t_span_ = 1.0;
+  double tau_closest_ = 1.0;
+  double tau_follow_ = 0.0;
+  double tau_desired_ = 0.0;
+  double path_angle_ = 0.0;   // last valid path angle (fallback where the derivative vanishes)
+};
+
+}  // namespace convoy_planner

@@ -1,0 +1,38 @@
+// Parameters of the breadcrumb path planner core (thesis Ch. 4, Table 6.1 defaults).
+#pragma once
+
+#include <string>
+
+namespace convoy_planner
+{
+/// Every tunable of the core, with the thesis's defaults. Units are in the names where SI is
+/// not obvious. validate() refuses values outside the ranges documented beside each field.
+struct PlannerParams
+{
+  double follow_distance_m = 1.0;     ///< l, arc length from the leader's point back to the desired point (Sec 4.1.3), (0, 50] m
+  double forget_distance_m = 0.5;     ///< d, crumbs farther than this behind the follower are forgotten (Sec 4.1.2), (0, 50] m
+  double cutoff_hz = 0.2;             ///< low-pass cutoff of the desired speed (Eq 4.7, omega_c = 2 pi f), (0, 100] Hz
+  double uniqueness_radius_m = 0.05;  ///< r of Eq 4.8: a crumb this close to the last accepted one is not unique, [0, 5] m
+  int capacity = 1000;                ///< ring-buffer capacity, crumbs (overflow drops the oldest), [16, 1000000]
+  int initial_fill = 10;              ///< INITIAL_FILL: artificial crumbs laid at the first crumb (Sec 4.1.5), [1, 1000]
+  double initial_time_min_s = 10.0;   ///< lower clamp of t1 (first crumb time since start) for the fill times, (0, 3600] s
+  double initial_time_max_s = 30.0;   ///< upper clamp of t1, [initial_time_min_s, 3600] s
+  double max_crumb_gap_s = 1.0;       ///< longer waits between accepted crumbs are cut to this in the fit's time, (0, 3600] s
+  double stale_timeout_s = 3.0;       ///< no crumb for this long: status STALE, speed decays to 0, (0, 3600] s
+  double closest_tau_max = 1.1;       ///< closest point to the newest crumb is searched in tau [0, this] (Sec 4.1.3), [1, 2]
+  int closest_samples = 111;          ///< coarse samples of that search before the refinement, [8, 1000000]
+  int min_fit_crumbs = 4;             ///< forgetting never leaves fewer crumbs than this (a cubic needs 4), [4, capacity / 2]
+  bool reproject_desired = false;     ///< on a new cubic: false (thesis) = desired point one follow distance behind the
+                                      ///< leader's point; true = previous desired point projected onto the new cubic
+
+  /// Angular cutoff omega_c, rad/s.
+  double cutoffRadPerSec() const;
+
+  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
+  void validate() const;
+
+  /// One line listing every value with its unit (echoed at start-up).
+  std::string describe() const;
+};
+
+}  // namespace convoy_planner

@@ -1,0 +1,299 @@
+#include "convoy_planner/path_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace convoy_planner
+{
+namespace
+{
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+PathPlanner::PathPlanner(const PlannerParams& params)
+  : params_(params), buffer_(static_cast<std::size_t>(params.capacity)), t_start_(kNaN), last_cycle_t_(kNaN)
+{
+  params_.validate();
+}
+
+void PathPlanner::setParams(const PlannerParams& params)
+{
+  params.validate();
+  params_ = params;
+  buffer_.setCapacity(static_cast<std::size_t>(params_.capacity));
+}
+
+void PathPlanner::reset(double t_start)
+{
+  buffer_.clear();
+  forgotten_.clear();
+  path_ = CubicPath();
+  status_ = Status::Idle;
+  t_start_ = t_start;
+  last_cycle_t_ = kNaN;
+  last_rx_t_ = 0.0;
+  last_accepted_ = Crumb();
+  last_accepted_t_ = 0.0;
+  time_offset_ = 0.0;
+  accepted_ = 0;
+  prev_closest_.setZero();
+  prev_closest_t_ = 0.0;
+  v_stat_ = v_stat_prev_ = v_f_ = 0.0;
+  t_oldest_ = 0.0;
+  t_span_ = 1.0;
+  tau_closest_ = 1.0;
+  tau_follow_ = tau_desired_ = 0.0;
+  path_angle_ = 0.0;
+  out_ = Output();
+}
+
+Eigen::Vector2d PathPlanner::bodyToOdom(const Eigen::Vector2d& follower, double yaw, const Eigen::Vector2d& body)
+{
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return { follower.x() + body.x() * c - body.y() * s,    // Eq 4.1a
+           follower.y() + body.x() * s + body.y() * c };  // Eq 4.1b
+}
+
+std::vector<Crumb> PathPlanner::initialFill(double t_first, const Eigen::Vector2d& first,
+                                            const Eigen::Vector2d& follower, double follower_yaw,
+                                            double forget_distance, double t1, int n)
+{
+  // Eq 4.9-4.12 in vector form: the line y = m x through the follower and the first crumb, the far
+  // point (x*, y*) at the forget distance from the follower on the side away from the crumb. The
+  // vector form needs no special case for x1 = 0 (infinite slope m).
+  Eigen::Vector2d away = follower - first;
+  if (away.norm() < 1e-9)
+  {
+    away = -Eigen::Vector2d(std::cos(follower_yaw), std::sin(follower_yaw));  // crumb on the follower: behind it
+  }
+  const Eigen::Vector2d far = follower + forget_distance * away.normalized();
+  std::vector<Crumb> fill;
+  fill.reserve(static_cast<std::size_t>(std::max(n, 0)));
+  for (int k = 0; k < n; ++k)
+  {
+    const double f = static_cast<double>(k) / n;
+    Crumb c;
+    c.p = far + f * (first - far);
+    c.t = t_first - 2.0 * t1 + 2.0 * t1 * f;
+    c.artificial = true;
+    fill.push_back(c);
+  }
+  return fill;
+}
+
+void PathPlanner::refit()
+{
+  const std::size_t n = buffer_.size();
+  t_oldest_ = buffer_.oldest().t;
+  t_span_ = buffer_.newest().t - t_oldest_;
+  if (!(t_span_ > 0.0))
+  {
+    t_span_ = 1.0;  // one time only: all tau 0, the fit degrades to a constant
+  }
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixX2d xy(n, 2);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Crumb& c = buffer_.at(i);
+    tau(i) = (c.t - t_oldest_) / t_span_;
+    xy.row(i) = c.p.transpose();
+  }
+  path_.fit(tau, xy);
+}
+
+PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower,
+                                               double follower_yaw)
+{
+  CrumbReport report;
+  if (!std::isfinite(t) || !crumb.allFinite() || !follower.allFinite() || !std::isfinite(follower_yaw))
+  {
+    report.result = CrumbResult::NonFinite;
+    return report;
+  }
+  if (status_ != Status::Idle && t <= last_rx_t_)
+  {
+    report.result = CrumbResult::OutOfOrder;
+    return report;
+  }
+  if (!std::isfinite(t_start_))
+  {
+    t_start_ = t;
+  }
+
+  if (status_ == Status::Idle)
+  {
+    // Sec 4.1.5: the first crumb and INITIAL_FILL artificial ones; speed 0 until a second real crumb
+    const double t1 = std::clamp(t - t_start_, params_.initial_time_min_s, params_.initial_time_max_s);
+    buffer_.clear();
+    for (const Crumb& c : initialFill(t, crumb, follower, follower_yaw, params_.forget_distance_m, t1,
+                                      params_.initial_fill))
+    {
+      report.overflow |= !buffer_.push(c);
+    }
+    Crumb first{ t, crumb, false };
+    report.overflow |= !buffer_.push(first);
+    refit();
+    tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
+    tau_follow_ = path_.tauAtArcLength(tau_closest_, -params_.follow_distance_m, 0.0, tau_closest_);
+    tau_desired_ = tau_follow_;
+    path_angle_ = path_.pathAngle(tau_desired_, follower_yaw);
+    prev_closest_ = path_.position(tau_closest_);
+    prev_closest_t_ = t;
+    v_stat_ = v_stat_prev_ = v_f_ = 0.0;
+    last_accepted_ = first;
+    last_accepted_t_ = t;
+    time_offset_ = 0.0;
+    last_rx_t_ = t;
+    accepted_ = 1;
+    status_ = Status::Initializing;
+    report.result = CrumbResult::Initialized;
+    fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
+    return report;
+  }
+
+  last_rx_t_ = t;
+  // Eq 4.8: not unique -> dropped, the statistical speed becomes 0, as if no crumb had come
+  if ((crumb - last_accepted_.p).norm() <= params_.uniqueness_radius_m)
+  {
+    v_stat_ = 0.0;
+    if (status_ == Status::Stale)
+    {
+      status_ = accepted_ >= 2 ? Status::Tracking : Status::Initializing;
+    }
+    fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
+    report.result = CrumbResult::NotUnique;
+    return report;
+  }
+
+  // the previous desired point, for the re-projection option
+  const Eigen::Vector2d prev_desired = path_.position(tau_desired_);
+
+  // A long wait since the last accepted crumb (a leader that stood still) would squeeze all older
+  // crumbs to one end of tau and let the cubic overshoot across the empty interval: the gap is
+  // cut to max_crumb_gap_s in the fit's time (tau is only a parameter; the speed uses real time).
+  const double gap = t - last_accepted_t_;
+  if (gap > params_.max_crumb_gap_s)
+  {
+    time_offset_ += gap - params_.max_crumb_gap_s;
+  }
+  Crumb c{ t - time_offset_, crumb, false };
+  report.overflow = !buffer_.push(c);
+  std::vector<Crumb> gone;
+  report.forgotten = buffer_.forget(follower, params_.forget_distance_m,
+                                    static_cast<std::size_t>(params_.min_fit_crumbs), &gone);
+  for (const Crumb& g : gone)
+  {
+    forgotten_.push_back(g);
+  }
+  while (forgotten_.size() > kForgottenKept)
+  {
+    forgotten_.pop_front();
+  }
+  refit();
+
+  // Sec 4.1.3: closest point to the newest crumb over tau in [0, 1.1], then one follow distance back
+  tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
+  tau_follow_ = path_.tauAtArcLength(tau_closest_, -params_.follow_distance_m, 0.0, tau_closest_);
+  if (params_.reproject_desired && status_ != Status::Initializing)
+  {
+    tau_desired_ = path_.closestTau(prev_desired, 0.0, tau_closest_, params_.closest_samples);
+  }
+  else
+  {
+    tau_desired_ = tau_follow_;
+  }
+  path_angle_ = path_.pathAngle(tau_desired_, path_angle_);
+
+  // Eq 4.6 on the closest points (the "statistical filter")
+  const Eigen::Vector2d closest = path_.position(tau_closest_);
+  const double dt = t - prev_closest_t_;
+  v_stat_ = dt > 0.0 ? (closest - prev_closest_).norm() / dt : 0.0;
+  prev_closest_ = closest;
+  prev_closest_t_ = t;
+
+  last_accepted_ = c;
+  last_accepted_t_ = t;
+  ++accepted_;
+  status_ = Status::Tracking;
+  report.result = CrumbResult::Accepted;
+  fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
+  return report;
+}
+
+PathPlanner::Output PathPlanner::propagate(double t)
+{
+  bool time_reset = false;
+  if (!std::isfinite(t))
+  {
+    out_.time_reset = false;
+    return out_;  // nothing defined to do: the last output again
+  }
+  if (std::isfinite(last_cycle_t_) && t < last_cycle_t_)
+  {
+    reset(t);
+    time_reset = true;
+  }
+  const double dt = std::isfinite(last_cycle_t_) ? t - last_cycle_t_ : 0.0;
+  last_cycle_t_ = t;
+  if (!std::isfinite(t_start_))
+  {
+    t_start_ = t;
+  }
+
+  if (status_ != Status::Idle)
+  {
+    if (t - last_rx_t_ > params_.stale_timeout_s)
+    {
+      status_ = Status::Stale;
+      v_stat_ = 0.0;
+    }
+    if (status_ == Status::Initializing)
+    {
+      v_stat_ = v_stat_prev_ = v_f_ = 0.0;
+    }
+    else if (dt > 0.0)
+    {
+      // Eq 4.7, the Tustin (bilinear) discretisation of wc / (s + wc), run every cycle
+      const double a = dt * params_.cutoffRadPerSec();
+      v_f_ = (v_f_ * (2.0 - a) + a * (v_stat_ + v_stat_prev_)) / (2.0 + a);
+      v_f_ = std::max(0.0, v_f_);
+      v_stat_prev_ = v_stat_;
+      // Eq 4.13: advance by v_f dt of arc length from the previous desired point, never past the leader's point
+      if (v_f_ > 0.0)
+      {
+        const double hi = std::max(tau_desired_, tau_closest_);
+        tau_desired_ = path_.tauAtArcLength(tau_desired_, v_f_ * dt, 0.0, hi);
+      }
+    }
+    path_angle_ = path_.pathAngle(tau_desired_, path_angle_);
+  }
+  fillOutput(t);
+  out_.time_reset = time_reset;
+  return out_;
+}
+
+void PathPlanner::fillOutput(double t)
+{
+  out_.status = status_;
+  out_.t = t;
+  out_.crumbs_in_buffer = buffer_.size();
+  out_.crumbs_accepted = accepted_;
+  out_.statistical_speed = v_stat_;
+  out_.speed = status_ == Status::Initializing ? 0.0 : v_f_;
+  out_.time_reset = false;
+  if (status_ == Status::Idle || !path_.valid())
+  {
+    out_.position.setZero();
+    out_.path_angle = 0.0;
+    out_.path_angle_rate = 0.0;
+    out_.tau = 0.0;
+    return;
+  }
+  out_.position = path_.position(tau_desired_);
+  out_.path_angle = path_angle_;
+  out_.path_angle_rate = path_.curvature(tau_desired_) * out_.speed;
+  out_.tau = tau_desired_;
+}
+
+}  // namespace convoy_planner

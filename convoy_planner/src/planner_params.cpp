@@ -1,0 +1,58 @@
+#include "convoy_planner/planner_params.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace convoy_planner
+{
+namespace
+{
+void checkRange(const char* name, double value, double lo, double hi, bool lo_open)
+{
+  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
+  if (!ok)
+  {
+    std::ostringstream s;
+    s << "parameter '" << name << "' = " << value << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi
+      << "]";
+    throw std::invalid_argument(s.str());
+  }
+}
+}  // namespace
+
+double PlannerParams::cutoffRadPerSec() const
+{
+  return 2.0 * M_PI * cutoff_hz;
+}
+
+void PlannerParams::validate() const
+{
+  checkRange("follow_distance_m", follow_distance_m, 0.0, 50.0, true);
+  checkRange("forget_distance_m", forget_distance_m, 0.0, 50.0, true);
+  checkRange("cutoff_hz", cutoff_hz, 0.0, 100.0, true);
+  checkRange("uniqueness_radius_m", uniqueness_radius_m, 0.0, 5.0, false);
+  checkRange("capacity", capacity, 16, 1000000, false);
+  checkRange("initial_fill", initial_fill, 1, 1000, false);
+  checkRange("initial_time_min_s", initial_time_min_s, 0.0, 3600.0, true);
+  checkRange("initial_time_max_s", initial_time_max_s, initial_time_min_s, 3600.0, false);
+  checkRange("max_crumb_gap_s", max_crumb_gap_s, 0.0, 3600.0, true);
+  checkRange("stale_timeout_s", stale_timeout_s, 0.0, 3600.0, true);
+  checkRange("closest_tau_max", closest_tau_max, 1.0, 2.0, false);
+  checkRange("closest_samples", closest_samples, 8, 1000000, false);
+  checkRange("min_fit_crumbs", min_fit_crumbs, 4, capacity / 2, false);
+}
+
+std::string PlannerParams::describe() const
+{
+  std::ostringstream s;
+  s << "follow_distance " << follow_distance_m << " m, forget_distance " << forget_distance_m << " m, cutoff "
+    << cutoff_hz << " Hz, uniqueness_radius " << uniqueness_radius_m << " m, capacity " << capacity
+    << " crumbs, initial_fill " << initial_fill << ", initial_time [" << initial_time_min_s << ", "
+    << initial_time_max_s << "] s, max_crumb_gap " << max_crumb_gap_s << " s, stale_timeout " << stale_timeout_s << " s, closest_tau_max " << closest_tau_max
+    << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
+    << (reproject_desired ? "true" : "false");
+  return s.str();
+}
+
+}  // namespace convoy_planner

@@ -1,0 +1,446 @@
+// gtest of the PathPlanner core against analytic leader paths (issue 4 "Must show"): a straight
+// line and the thesis's 2.75 m circle, noiseless and with 2.5 cm noise (fixed seed); forgetting;
+// a stationary noisy leader; the initial fill of Eq 4.9-4.12; stale crumbs, time going backwards,
+// non-finite and out-of-order crumbs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "convoy_planner/path_planner.h"
+
+using convoy_planner::Crumb;
+using convoy_planner::PathPlanner;
+using convoy_planner::PlannerParams;
+using Status = PathPlanner::Status;
+using Result = PathPlanner::CrumbResult;
+
+namespace
+{
+constexpr double kCycleDt = 1.0 / 30.0;  // planner rate 30 Hz
+constexpr double kCrumbPeriod = 1.0;     // Table 6.1: 1 Hz breadcrumbs
+constexpr double kRadius = 2.75;         // thesis circle, m
+
+/// Closed loop with a perfect follower (it sits on the desired point every cycle): crumbs of the
+/// leader's true position plus Gaussian noise at 1 Hz, planner cycles at 30 Hz.
+struct LoopRun
+{
+  std::function<Eigen::Vector2d(double)> leader;    // true leader position at t
+  std::function<double(const Eigen::Vector2d&)> off_path;  // distance of a point from the true path
+  // true arc length from a point back on the path to the crumb's projection onto the true path
+  std::function<double(const Eigen::Vector2d&, const Eigen::Vector2d&)> arc_behind;
+  double noise = 0.0;
+  double t_end = 60.0;
+  double t_eval = 30.0;  // evaluate after the artificial crumbs are forgotten
+  PlannerParams params;
+
+  // results
+  double max_off = 0.0, rms_off = 0.0;        // desired point from the true path, m (after each crumb)
+  double max_gap_err = 0.0, rms_gap_err = 0.0;  // |arc behind newest crumb - follow distance|, m
+  double mean_speed = 0.0;                    // mean v_f over the evaluation cycles, m/s
+  double max_buffer = 0.0;
+  std::size_t accepted = 0;
+
+  void go()
+  {
+    PathPlanner planner(params);
+    planner.reset(0.0);
+    std::mt19937 rng(42);
+    std::normal_distribution<double> g(0.0, 1.0);
+    Eigen::Vector2d follower(0.0, 0.0);
+    double yaw = 0.0;
+    double next_crumb = kCrumbPeriod;
+    int n_eval = 0, n_speed = 0;
+    double sum_off2 = 0.0, sum_gap2 = 0.0, sum_speed = 0.0;
+    for (int k = 0;; ++k)
+    {
+      const double t = k * kCycleDt;
+      if (t > t_end)
+      {
+        break;
+      }
+      if (t >= next_crumb - 1e-9)
+      {
+        next_crumb += kCrumbPeriod;
+        const Eigen::Vector2d crumb = leader(t) + noise * Eigen::Vector2d(g(rng), g(rng));
+        const auto rep = planner.addCrumb(t, crumb, follower, yaw);
+        if (t >= t_eval && rep.result == Result::Accepted)
+        {
+          const Eigen::Vector2d d = planner.output().position;
+          const double off = off_path(d);
+          const double gap = arc_behind(crumb, d) - params.follow_distance_m;
+          max_off = std::max(max_off, std::abs(off));
+          max_gap_err = std::max(max_gap_err, std::abs(gap));
+          sum_off2 += off * off;
+          sum_gap2 += gap * gap;
+          ++n_eval;
+        }
+      }
+      const PathPlanner::Output out = planner.propagate(t);
+      follower = out.position;
+      yaw = out.path_angle;
+      max_buffer = std::max<double>(max_buffer, out.crumbs_in_buffer);
+      if (t >= t_eval)
+      {
+        sum_speed += out.speed;
+        ++n_speed;
+      }
+    }
+    rms_off = std::sqrt(sum_off2 / std::max(n_eval, 1));
+    rms_gap_err = std::sqrt(sum_gap2 / std::max(n_eval, 1));
+    mean_speed = sum_speed / std::max(n_speed, 1);
+    accepted = planner.crumbsAccepted();
+    std::printf("  off path max %.2f rms %.2f mm | gap err max %.2f rms %.2f mm | mean speed %.4f m/s | "
+                "buffer max %.0f | accepted %zu\n",
+                1e3 * max_off, 1e3 * rms_off, 1e3 * max_gap_err, 1e3 * rms_gap_err, mean_speed, max_buffer, accepted);
+  }
+};
+
+LoopRun straightLine(double speed, double noise)
+{
+  LoopRun r;
+  r.leader = [speed](double t) { return Eigen::Vector2d(1.5 + speed * t, 0.0); };
+  r.off_path = [](const Eigen::Vector2d& p) { return p.y(); };
+  r.arc_behind = [](const Eigen::Vector2d& crumb, const Eigen::Vector2d& p) { return crumb.x() - p.x(); };
+  r.noise = noise;
+  return r;
+}
+
+// the leader starts at (1.5, 0) heading +x and turns left on the 2.75 m circle
+LoopRun circle(double speed, double noise)
+{
+  LoopRun r;
+  const Eigen::Vector2d centre(1.5, kRadius);
+  r.leader = [speed, centre](double t) {
+    const double phi = speed * t / kRadius;
+    return Eigen::Vector2d(centre.x() + kRadius * std::sin(phi), centre.y() - kRadius * std::cos(phi));
+  };
+  r.off_path = [centre](const Eigen::Vector2d& p) { return (p - centre).norm() - kRadius; };
+  r.arc_behind = [centre](const Eigen::Vector2d& crumb, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d q = p - centre, c = crumb - centre;
+    const double phi_p = std::atan2(q.x(), -q.y());  // angle along the circle from the start
+    const double phi_c = std::atan2(c.x(), -c.y());
+    return kRadius * std::remainder(phi_c - phi_p, 2.0 * M_PI);
+  };
+  r.noise = noise;
+  return r;
+}
+}  // namespace
+
+TEST(PathPlanner, BodyToOdomIsEq41)
+{
+  const Eigen::Vector2d p = PathPlanner::bodyToOdom(Eigen::Vector2d(1.0, 2.0), M_PI / 2, Eigen::Vector2d(1.5, 0.2));
+  // facing +y: body x forward -> odom +y, body y left -> odom -x
+  EXPECT_NEAR(p.x(), 1.0 - 0.2, 1e-12);
+  EXPECT_NEAR(p.y(), 2.0 + 1.5, 1e-12);
+}
+
+TEST(PathPlanner, InitialFillMatchesEq49To412)
+{
+  const double d = 0.5, t_first = 2.0, t1 = 2.0;
+  const Eigen::Vector2d first(1.5, 0.3);
+  const auto fill = PathPlanner::initialFill(t_first, first, Eigen::Vector2d::Zero(), 0.0, d, t1, 10);
+  ASSERT_EQ(fill.size(), 10u);
+  const double m = first.y() / first.x();                     // Eq 4.9
+  const double xs = -std::sqrt(d * d / (1.0 + m * m));        // Eq 4.12, sign opposite to x1
+  const double ys = m * xs;                                   // Eq 4.10
+  EXPECT_NEAR(fill[0].p.x(), xs, 1e-12);
+  EXPECT_NEAR(fill[0].p.y(), ys, 1e-12);
+  EXPECT_NEAR(fill[0].p.norm(), d, 1e-12) << "Eq 4.11";
+  // module time: first crumb at t1; the far crumb at -t1, evenly spaced towards t1
+  const double origin = t_first - t1;
+  EXPECT_NEAR(fill[0].t - origin, -t1, 1e-12);
+  for (std::size_t k = 0; k < fill.size(); ++k)
+  {
+    EXPECT_TRUE(fill[k].artificial);
+    const double f = k / 10.0;
+    EXPECT_NEAR((fill[k].p - (Eigen::Vector2d(xs, ys) + f * (first - Eigen::Vector2d(xs, ys)))).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(fill[k].p.y() - m * fill[k].p.x(), 0.0, 1e-12) << "on y = m x (Eq 4.10)";
+    EXPECT_NEAR(fill[k].t - origin, -t1 + 2.0 * t1 * f, 1e-12);
+  }
+  // a first crumb straight left (x1 = 0, infinite slope) still works
+  const auto left = PathPlanner::initialFill(1.0, Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d::Zero(), 0.0, d, 1.0, 10);
+  EXPECT_NEAR(left[0].p.y(), -d, 1e-12);
+}
+
+TEST(PathPlanner, FirstCrumbInitializesWithSpeedZero)
+{
+  PlannerParams p;
+  p.initial_time_min_s = 1.0;  // let t1 be the 3 s since the start
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  EXPECT_EQ(planner.propagate(0.0).status, Status::Idle);
+  const auto rep = planner.addCrumb(3.0, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d::Zero(), 0.0);
+  EXPECT_EQ(rep.result, Result::Initialized);
+  EXPECT_EQ(planner.buffer().size(), 11u) << "INITIAL_FILL 10 + the first crumb";
+  const auto out = planner.propagate(3.1);
+  EXPECT_EQ(out.status, Status::Initializing);
+  EXPECT_DOUBLE_EQ(out.speed, 0.0);
+  EXPECT_NEAR(out.position.x(), 0.5, 1e-6) << "one follow distance behind the crumb, on the line";
+  EXPECT_NEAR(out.position.y(), 0.0, 1e-9);
+  EXPECT_NEAR(out.path_angle, 0.0, 1e-9);
+  EXPECT_NEAR(planner.buffer().oldest().t, 3.0 - 2.0 * 3.0, 1e-12) << "t1 = 3 s since the start";
+  // a second real crumb starts tracking
+  planner.addCrumb(4.0, Eigen::Vector2d(1.7, 0.0), Eigen::Vector2d::Zero(), 0.0);
+  EXPECT_EQ(planner.propagate(4.1).status, Status::Tracking);
+  EXPECT_NEAR(planner.output().statistical_speed, 0.2, 1e-6);
+}
+
+TEST(PathPlanner, StraightLineNoiseless)
+{
+  LoopRun r = straightLine(0.2, 0.0);
+  r.go();
+  EXPECT_LT(r.max_off, 1e-3) << "desired point on the true path within 1 mm";
+  EXPECT_LT(r.max_gap_err, 1e-3) << "one follow distance behind the newest crumb";
+  EXPECT_NEAR(r.mean_speed, 0.2, 0.2 * 0.01) << "filtered speed converges to the true speed";
+}
+
+TEST(PathPlanner, CircleNoiseless)
+{
+  LoopRun r = circle(0.1, 0.0);
+  r.t_end = 120.0;
+  r.t_eval = 40.0;
+  r.go();
+  EXPECT_LT(r.max_off, 1e-3);
+  EXPECT_LT(r.max_gap_err, 1e-2);
+  EXPECT_NEAR(r.mean_speed, 0.1, 0.1 * 0.02);
+}
+
+// 2.5 cm noise per axis, 1 Hz crumbs: the fit averages ~25 crumbs at the thesis's ~5 cm/s
+// (6 cm/s: just above the 5 cm uniqueness radius). The maximum off-path error is ~3 cm; the RMS
+// is what meets 1 cm. Uniqueness drops crumbs whose noisy step is under 5 cm, and each drop sets
+// the speed input to 0 (Sec 4.1.4): the filtered speed then runs ~15 % low at this speed.
+TEST(PathPlanner, StraightLineNoisy)
+{
+  LoopRun r = straightLine(0.06, 0.025);
+  r.t_end = 400.0;
+  r.t_eval = 60.0;
+  r.go();
+  EXPECT_LT(r.rms_off, 1e-2) << "desired point on the true path";
+  EXPECT_LT(r.rms_gap_err, 1e-2) << "one follow distance behind the newest crumb";
+  EXPECT_LT(r.max_gap_err, 2e-2);
+  EXPECT_NEAR(r.mean_speed, 0.06, 0.06 * 0.2);
+}
+
+TEST(PathPlanner, CircleNoisy)
+{
+  LoopRun r = circle(0.06, 0.025);
+  r.t_end = 400.0;
+  r.t_eval = 60.0;
+  r.go();
+  EXPECT_LT(r.rms_off, 1e-2);
+  EXPECT_LT(r.rms_gap_err, 1e-2);
+  EXPECT_LT(r.max_gap_err, 2e-2);
+  EXPECT_NEAR(r.mean_speed, 0.06, 0.06 * 0.2);
+}
+
+TEST(PathPlanner, CircleNoisyFasterSpeedConverges)
+{
+  LoopRun r = circle(0.1, 0.025);
+  r.t_end = 300.0;
+  r.t_eval = 40.0;
+  r.go();
+  EXPECT_NEAR(r.mean_speed, 0.1, 0.1 * 0.05) << "few uniqueness drops at 10 cm/s: speed within 5 %";
+  EXPECT_LT(r.rms_off, 1.2e-2);
+  EXPECT_LT(r.rms_gap_err, 1e-2);
+}
+
+TEST(PathPlanner, StationaryNoisyLeaderGivesZeroSpeedAndBoundedBuffer)
+{
+  PlannerParams p;
+  p.capacity = 64;
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  std::mt19937 rng(42);
+  // noise with the uniqueness radius at 3 sigma of a crumb-to-crumb step (Sec 4.1.4)
+  const double sigma = p.uniqueness_radius_m / 3.0 / std::sqrt(2.0);
+  std::normal_distribution<double> g(0.0, sigma);
+  const Eigen::Vector2d leader(1.5, 0.0);
+  Eigen::Vector2d follower(0.0, 0.0);
+  const Eigen::Vector2d start_desired(0.5, 0.0);
+  double max_speed = 0.0, max_drift = 0.0, sum_speed = 0.0;
+  std::size_t max_buffer = 0;
+  double next = 1.0;
+  for (int k = 0; k < 30 * 1200; ++k)  // 20 minutes
+  {
+    const double t = k * kCycleDt;
+    if (t >= next - 1e-9)
+    {
+      next += 1.0;
+      planner.addCrumb(t, leader + Eigen::Vector2d(g(rng), g(rng)), follower, 0.0);
+    }
+    const auto out = planner.propagate(t);
+    follower = out.position;
+    max_speed = std::max(max_speed, out.speed);
+    sum_speed += out.speed;
+    if (out.status != Status::Idle)
+    {
+      max_drift = std::max(max_drift, (out.position - start_desired).norm());
+    }
+    max_buffer = std::max(max_buffer, out.crumbs_in_buffer);
+  }
+  const double mean_speed = sum_speed / (30 * 1200);
+  std::printf("  stationary: max speed %.4f m/s, mean %.5f m/s, max drift %.1f mm, max buffer %zu, accepted %zu\n",
+              max_speed, mean_speed, 1e3 * max_drift, max_buffer, planner.crumbsAccepted());
+  EXPECT_LT(mean_speed, 1e-3) << "no creep: the speed stays at 0 but for blips";
+  EXPECT_LT(max_speed, 0.05) << "a rare accepted noisy crumb gives a small blip only";
+  EXPECT_LT(max_drift, 0.2) << "the desired point stays put within the noise the fit sees";
+  EXPECT_LE(max_buffer, 64u) << "bounded by the capacity";
+  EXPECT_LT(planner.crumbsAccepted(), 1200u / 5) << "most crumbs are not unique";
+}
+
+TEST(PathPlanner, ForgettingKeepsOnlyWhatTheForgetDistanceAllows)
+{
+  LoopRun r = straightLine(0.1, 0.0);
+  r.params.forget_distance_m = 0.5;
+  r.go();
+  // window: from forget distance behind the follower (one follow distance behind the leader) to the
+  // leader: 1.5 m at 10 cm per crumb -> 16 crumbs (+1 for the crumb just beyond d that stays)
+  EXPECT_LE(r.max_buffer, 17.0);
+  EXPECT_GE(r.max_buffer, 15.0);
+  LoopRun wide = straightLine(0.1, 0.0);
+  wide.params.forget_distance_m = 1.5;
+  wide.go();
+  EXPECT_GE(wide.max_buffer, 25.0) << "a longer forget distance keeps more";
+  EXPECT_LE(wide.max_buffer, 27.0);
+}
+
+TEST(PathPlanner, UniquenessOutOfOrderAndNonFinite)
+{
+  PathPlanner planner;
+  planner.reset(0.0);
+  const Eigen::Vector2d f(0.0, 0.0);
+  EXPECT_EQ(planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.7, 0.0), f, 0.0).result, Result::Accepted);
+  EXPECT_GT(planner.output().statistical_speed, 0.1);
+  EXPECT_EQ(planner.addCrumb(3.0, Eigen::Vector2d(1.73, 0.02), f, 0.0).result, Result::NotUnique);
+  EXPECT_DOUBLE_EQ(planner.output().statistical_speed, 0.0) << "Eq 4.8: not unique -> speed input 0";
+  EXPECT_EQ(planner.crumbsAccepted(), 2u);
+  EXPECT_EQ(planner.addCrumb(2.5, Eigen::Vector2d(2.5, 0.0), f, 0.0).result, Result::OutOfOrder);
+  EXPECT_EQ(planner.addCrumb(4.0, Eigen::Vector2d(std::nan(""), 0.0), f, 0.0).result, Result::NonFinite);
+  EXPECT_EQ(planner.addCrumb(std::nan(""), Eigen::Vector2d(2.0, 0.0), f, 0.0).result, Result::NonFinite);
+  EXPECT_EQ(planner.crumbsAccepted(), 2u);
+  EXPECT_EQ(planner.buffer().size(), 12u);
+}
+
+TEST(PathPlanner, StaleCrumbsDecaySpeedToZero)
+{
+  PlannerParams p;
+  p.stale_timeout_s = 2.0;
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  double t = 0.0;
+  for (int i = 1; i <= 20; ++i)
+  {
+    planner.addCrumb(i, Eigen::Vector2d(1.5 + 0.2 * i, 0.0), planner.output().position, 0.0);
+    for (; t < i + 1.0 - 1e-9; t += kCycleDt)
+    {
+      planner.propagate(t);
+    }
+  }
+  EXPECT_EQ(planner.output().status, Status::Tracking);
+  EXPECT_GT(planner.output().speed, 0.15);
+  // no more crumbs
+  for (; t < 20.0 + p.stale_timeout_s - 0.1; t += kCycleDt)
+  {
+    planner.propagate(t);
+  }
+  EXPECT_EQ(planner.output().status, Status::Tracking) << "not yet stale";
+  for (; t < 20.0 + p.stale_timeout_s + 10.0; t += kCycleDt)
+  {
+    planner.propagate(t);
+  }
+  EXPECT_EQ(planner.output().status, Status::Stale);
+  EXPECT_LT(planner.output().speed, 1e-3) << "decayed through the low-pass";
+  const double tau_before = planner.output().tau;
+  planner.propagate(t + 1.0);
+  EXPECT_NEAR(planner.output().tau, tau_before, 1e-4) << "the desired point comes to rest";
+  // a new crumb resumes tracking
+  planner.addCrumb(t + 1.5, Eigen::Vector2d(6.0, 0.0), planner.output().position, 0.0);
+  EXPECT_EQ(planner.propagate(t + 1.6).status, Status::Tracking);
+}
+
+TEST(PathPlanner, TimeGoingBackwardsResets)
+{
+  PathPlanner planner;
+  planner.reset(0.0);
+  planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d::Zero(), 0.0);
+  EXPECT_FALSE(planner.propagate(10.0).time_reset);
+  const auto out = planner.propagate(5.0);
+  EXPECT_TRUE(out.time_reset);
+  EXPECT_EQ(out.status, Status::Idle);
+  EXPECT_EQ(planner.buffer().size(), 0u);
+  EXPECT_EQ(planner.addCrumb(5.5, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d::Zero(), 0.0).result,
+            Result::Initialized);
+}
+
+TEST(PathPlanner, PropagationAdvancesVfDtOfArcLength)
+{
+  PathPlanner planner;
+  planner.reset(0.0);
+  // a leader on a curve, so arc length is not chord length
+  auto leader = [](double t) { return Eigen::Vector2d(1.5 + 0.2 * t, 0.3 * std::sin(0.2 * t)); };
+  double t = 0.0;
+  for (int i = 1; i <= 15; ++i)
+  {
+    planner.addCrumb(i, leader(i), planner.output().position, planner.output().path_angle);
+    for (; t < i + 1.0 - 1e-9; t += kCycleDt)
+    {
+      planner.propagate(t);
+    }
+  }
+  const double tau0 = planner.output().tau;
+  const auto out = planner.propagate(t);  // one cycle after the last
+  const double s = planner.path().arcLength(tau0, out.tau);
+  EXPECT_NEAR(s, out.speed * kCycleDt, 1e-9) << "Eq 4.13 by quadrature";
+  const double tau_step = planner.path().tauAtArcLengthStepping(tau0, out.speed * kCycleDt, 0.0, 1.1);
+  EXPECT_LT((planner.path().position(tau_step) - out.position).norm(), 1e-3) << "same point as 1e-6 stepping";
+  EXPECT_NEAR(out.path_angle, std::atan2(planner.path().derivative(out.tau).y(), planner.path().derivative(out.tau).x()),
+              1e-12);
+}
+
+TEST(PathPlanner, ReprojectOptionKeepsTheDesiredPointContinuous)
+{
+  PlannerParams p;
+  p.reproject_desired = true;
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  double t = 0.0, max_jump = 0.0;
+  Eigen::Vector2d prev = Eigen::Vector2d::Zero();
+  bool have = false;
+  for (int i = 1; i <= 40; ++i)
+  {
+    planner.addCrumb(i, Eigen::Vector2d(1.5 + 0.1 * i, 0.0), planner.output().position, 0.0);
+    for (; t < i + 1.0 - 1e-9; t += kCycleDt)
+    {
+      const auto out = planner.propagate(t);
+      if (have && i > 3)
+      {
+        max_jump = std::max(max_jump, (out.position - prev).norm());
+      }
+      prev = out.position;
+      have = true;
+    }
+  }
+  EXPECT_LT(max_jump, 0.2 * kCycleDt + 1e-3) << "no jump larger than one cycle's travel";
+}
+
+TEST(PathPlanner, ParamsValidateNamesTheParameter)
+{
+  PlannerParams p;
+  EXPECT_NO_THROW(p.validate());
+  p.cutoff_hz = 0.0;
+  try
+  {
+    p.validate();
+    FAIL() << "cutoff 0 must be refused";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("cutoff_hz"), std::string::npos) << e.what();
+  }
+  PlannerParams q;
+  q.follow_distance_m = std::nan("");
+  EXPECT_THROW(q.validate(), std::invalid_argument);
+}
