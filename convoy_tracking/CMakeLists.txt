@@ -6,7 +6,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry
-  dynamic_reconfigure diagnostic_updater)
+  dynamic_reconfigure diagnostic_updater tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -15,8 +15,8 @@ generate_dynamic_reconfigure_options(cfg/SnakeTracker.cfg cfg/Interface.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES convoy_tracking_core
-  CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs convoy_msgs
+  LIBRARIES convoy_tracking_core convoy_tracking_ros
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry dynamic_reconfigure diagnostic_updater tf2_ros
   DEPENDS EIGEN3 VISP)
 
 include_directories(include)

@@ -41,7 +41,7 @@ TEST(ColourModel, CircularHueMeanAcrossZero)
   EXPECT_LT(d, 0.5) << "mean hue " << m.mean.h;
   EXPECT_NEAR(m.sigma.h, 10.1, 0.5) << "circular std of +-10 deg";
   EXPECT_LT(m.eps(rgbToHsv(255, 0, 0)), 1.0);
-  EXPECT_GT(m.eps(rgbToHsv(0, 255, 0)), 5.0);
+  EXPECT_GT(m.eps(rgbToHsv(0, 255, 0)), 3.0) << "120 deg away at k sigma = 30 deg";
 }
 
 TEST(ColourModel, SigmaFloorOnUniformPatchAndModes)

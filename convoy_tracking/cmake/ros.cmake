@@ -1,0 +1,30 @@
+# ROS wrappers, nodelets, nodes, the convoy_track CLI (included from CMakeLists.txt).
+add_library(convoy_tracking_ros src/snake_tracker_ros.cpp src/interface_ros.cpp)
+target_link_libraries(convoy_tracking_ros convoy_tracking_core ${catkin_LIBRARIES})
+add_dependencies(convoy_tracking_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
+
+add_library(convoy_tracking_nodelets src/snake_tracker_nodelet.cpp src/interface_nodelet.cpp
+  src/test_image_publisher_nodelet.cpp)
+target_link_libraries(convoy_tracking_nodelets convoy_tracking_ros ${catkin_LIBRARIES})
+
+add_executable(snake_tracker_node src/snake_tracker_node.cpp)
+target_link_libraries(snake_tracker_node ${catkin_LIBRARIES})
+add_executable(interface_node src/interface_node.cpp)
+target_link_libraries(interface_node ${catkin_LIBRARIES})
+
+install(TARGETS convoy_tracking_core convoy_tracking_ros convoy_tracking_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS snake_tracker_node interface_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
+  add_rostest_gtest(test_zero_copy test/zero_copy.test test/test_zero_copy.cpp)
+  target_link_libraries(test_zero_copy ${catkin_LIBRARIES})
+  add_dependencies(test_zero_copy convoy_tracking_nodelets snake_tracker_node interface_node)
+endif()

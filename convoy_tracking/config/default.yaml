@@ -1,0 +1,45 @@
+# convoy_tracking defaults, loaded by launch/tracking.launch into the vehicle namespace
+# (so snake_tracker/* and interface/* are the private parameters of the two nodelets).
+snake_tracker:
+  # --- colour model (thesis Eq 3.4) ---
+  mode: hsv                 # hsv | hue (hue only: infinite S and V gains) | value (grey images)
+  gain_hue: 3.0             # k_H, unitless (eps = 1 at k sigma)
+  gain_sat: 3.0             # k_S, unitless
+  gain_val: 3.0             # k_V, unitless
+  sigma_floor_hue_deg: 3.0  # floor on the learned hue std, deg (a uniform patch still works)
+  sigma_floor_sat: 0.03     # floor on the saturation std, 0..1
+  sigma_floor_val: 0.03     # floor on the value std, 0..1
+  min_saturation: 0.12      # below it a pixel's hue is undefined (never the target in hue modes), 0..1
+  # Initial target: either ~roi [x, y, w, h] (px, learned from the first image) or, when roi is
+  # absent, auto-acquisition by a coarse colour search for this colour (scenario.h Target::colour).
+  target_rgb: [230, 40, 140]      # sRGB 0..255
+  target_hsv_std: [3.0, 0.05, 0.05]  # expected spread: hue deg, S, V (floored as above)
+  # --- contour ---
+  spacing_px: 4.0           # control point spacing, px (insert / delete keeps it)
+  min_points: 12            # control points at least
+  max_points: 400           # control points at most
+  pressure_step_px: 0.6     # rho: largest move along the normal per iteration, px
+  internal_weight: 0.12     # constant-third-derivative pull per iteration, unitless 0..0.5
+  max_iterations: 40        # iterations per frame while tracking
+  reacquire_iterations: 200 # iterations on a frame that (re-)acquires the target
+  converge_px: 0.05         # converged when the RMS control point move is below this, px
+  refine_range_px: 3.0      # sub-pixel refinement of the reported contour, +- px along the normal (0: off)
+  # --- status ---
+  min_area_px2: 30.0        # smaller: lost (area collapse), px^2
+  max_colour_mismatch: 0.5  # lost when over this fraction of the interior samples do not match
+  partial_area_drop: 0.15   # flag partial when the area falls this fraction below its recent mean
+  partial_rectangularity: 0.88  # flag partial when A / (4 l h) is below this
+  search_step_px: 6         # grid step of the coarse colour search (re-acquisition), px
+  min_search_cells: 4       # smallest colour blob (grid cells) the search accepts
+
+interface:
+  # depth_gain and focal_length_px come from config/calibration.yaml (loaded after this file)
+  breadcrumb_rate_hz: 1.0   # Table 6.1 snake setFrameRate, Hz
+  depth_axis: switch        # switch (Eq 3.17) | minor | major
+  switch_angle_deg: 45.0    # Eq 3.17: minor axis below |Phi| < this, major at and above, deg
+  max_state_age_s: 0.5      # an older snake_state gives an invalid breadcrumb, s
+  use_tf: true              # camera mount from tf (base_link <- camera frame) when available
+  camera_x: 0.1             # else: optical centre in base_link, m (scenario.h Camera::mount_*)
+  camera_y: 0.0
+  camera_z: 0.3
+  calibration_timeout_s: 30.0  # the calibrate service gives up after this, s (wall time)

@@ -1,0 +1,71 @@
+// ROS wrapper of the interface (thesis Sec 3.3): SnakeState + CameraInfo -> convoy_msgs/Breadcrumb.
+//
+// Topics (relative to the vehicle namespace): sub `snake_state`, `camera/camera_info`; pub `breadcrumb`
+// at ~breadcrumb_rate_hz (Table 6.1: 1 Hz), stamped with the image time of the snake state it used;
+// service `calibrate` (convoy_msgs/Calibrate).
+// Threads: subscriptions, timer and dynamic_reconfigure run on the manager's worker threads; the
+// calibrate service has its own callback queue and spinner thread (it waits for snake states).
+// `state_mutex_` guards the latest state, intrinsics and parameters; `calibration_cv_` signals new states.
+#pragma once
+
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <convoy_msgs/Calibrate.h>
+#include <convoy_msgs/SnakeState.h>
+#include <boost/thread/recursive_mutex.hpp>
+#include <dynamic_reconfigure/server.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "convoy_tracking/InterfaceConfig.h"
+#include "convoy_tracking/relative_position.h"
+
+namespace convoy_tracking
+{
+class InterfaceRos
+{
+public:
+  InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~InterfaceRos();
+
+private:
+  void stateCallback(const convoy_msgs::SnakeStateConstPtr& msg);
+  void infoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
+  void timerCallback(const ros::TimerEvent&);
+  bool calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res);
+  void reconfigure(InterfaceConfig& config, uint32_t level);
+  Intrinsics currentIntrinsics(const convoy_msgs::SnakeState& s) const;
+
+  ros::NodeHandle nh_, pnh_;
+  ros::Subscriber state_sub_, info_sub_;
+  ros::Publisher crumb_pub_;
+  ros::Timer timer_;
+  ros::CallbackQueue service_queue_;
+  std::unique_ptr<ros::AsyncSpinner> service_spinner_;
+  ros::ServiceServer calibrate_srv_;
+  std::unique_ptr<dynamic_reconfigure::Server<InterfaceConfig>> reconfigure_server_;
+  boost::recursive_mutex reconfigure_mutex_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+
+  mutable std::mutex state_mutex_;  // protects everything below
+  std::condition_variable calibration_cv_;
+  InterfaceParams params_;
+  std::string base_frame_, calibration_file_;
+  bool use_tf_ = true;
+  double max_state_age_s_ = 0.5;
+  convoy_msgs::SnakeStateConstPtr latest_;
+  ros::Time last_crumb_stamp_;
+  bool was_lost_ = false;
+  bool have_info_ = false;
+  Intrinsics info_intrinsics_;
+  unsigned long state_count_ = 0;
+};
+
+}  // namespace convoy_tracking

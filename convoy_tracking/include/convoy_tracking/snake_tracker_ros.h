@@ -1,0 +1,67 @@
+// ROS wrapper of the snake (Image -> convoy_msgs/SnakeState), shared by the nodelet and the node.
+//
+// Topics (relative to the vehicle namespace): sub `camera/image_raw`; pub `snake_state`,
+// `camera/image_overlay` (drawn only while someone subscribes), `~view_address` (std_msgs/UInt64MultiArray
+// [image stamp ns, address of the pixel buffer the snake read]: a zero-copy check; only with ~publish_view_address).
+// Threads: the image callback and the dynamic_reconfigure callback run on the nodelet manager's
+// worker threads; `snake_mutex_` guards the snake and its parameters.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <boost/thread/recursive_mutex.hpp>
+#include <dynamic_reconfigure/server.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+
+#include "convoy_tracking/SnakeTrackerConfig.h"
+#include "convoy_tracking/image_view.h"
+#include "convoy_tracking/snake.h"
+
+namespace convoy_tracking
+{
+/// Wrapper-only options (the snake's own parameters are SnakeParams).
+struct TrackerOptions
+{
+  std::vector<int> roi;              ///< [x, y, w, h] px of the first image; empty: auto-acquire
+  std::vector<double> target_rgb{ 230, 40, 140 };  ///< colour to auto-acquire, sRGB 0..255 (scenario Target::colour)
+  std::vector<double> target_hsv_std{ 3.0, 0.05, 0.05 };  ///< its spread: hue deg, S, V
+  bool publish_view_address = false; ///< test hook: publish ~view_address
+  bool force_copy = false;           ///< test hook (negative control): copy every image before wrapping it
+  std::string validate() const;
+};
+
+class SnakeTrackerRos
+{
+public:
+  SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  void imageCallback(const sensor_msgs::ImageConstPtr& msg);
+  void reconfigure(SnakeTrackerConfig& config, uint32_t level);
+  void publishOverlay(const sensor_msgs::Image& in, const SnakeResult& r);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  ros::NodeHandle nh_, pnh_;
+  ros::Subscriber image_sub_;
+  ros::Publisher state_pub_, overlay_pub_, address_pub_;
+  std::unique_ptr<dynamic_reconfigure::Server<SnakeTrackerConfig>> reconfigure_server_;
+  boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server lock
+  diagnostic_updater::Updater diagnostics_;
+
+  std::mutex snake_mutex_;  // protects everything below
+  Snake snake_;
+  SnakeParams params_;
+  TrackerOptions options_;
+  ImageView view_;
+  bool roi_pending_ = false;
+  SnakeResult last_;
+  bool last_zero_copy_ = false;
+  unsigned long frames_ = 0, lost_frames_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace convoy_tracking

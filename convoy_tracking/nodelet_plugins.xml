@@ -1,0 +1,11 @@
+<library path="lib/libconvoy_tracking_nodelets">
+  <class name="convoy_tracking/SnakeTrackerNodelet" type="convoy_tracking::SnakeTrackerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Statistical pressure snake: camera/image_raw -> snake_state (+ lazy camera/image_overlay).</description>
+  </class>
+  <class name="convoy_tracking/InterfaceNodelet" type="convoy_tracking::InterfaceNodelet" base_class_type="nodelet::Nodelet">
+    <description>Interface: snake_state + camera/camera_info -> breadcrumb at ~breadcrumb_rate_hz; service calibrate.</description>
+  </class>
+  <class name="convoy_tracking/TestImagePublisherNodelet" type="convoy_tracking::TestImagePublisherNodelet" base_class_type="nodelet::Nodelet">
+    <description>Test helper: publishes synthetic rgba8 target images and the address of each message's pixels.</description>
+  </class>
+</library>

@@ -1,0 +1,295 @@
+#include "convoy_tracking/interface_ros.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+#include <convoy_msgs/Breadcrumb.h>
+#include <image_geometry/pinhole_camera_model.h>
+
+namespace convoy_tracking
+{
+InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
+{
+  InterfaceParams& p = params_;
+  pnh_.param("depth_gain", p.depth_gain, p.depth_gain);
+  pnh_.param("focal_length_px", p.focal_length_px, p.focal_length_px);
+  double switch_deg = p.switch_angle_rad * 180.0 / M_PI;
+  pnh_.param("switch_angle_deg", switch_deg, switch_deg);
+  p.switch_angle_rad = switch_deg * M_PI / 180.0;
+  pnh_.param("depth_axis", p.depth_axis, p.depth_axis);
+  pnh_.param("breadcrumb_rate_hz", p.breadcrumb_rate_hz, p.breadcrumb_rate_hz);
+  pnh_.param("camera_x", p.camera_in_body.x(), p.camera_in_body.x());
+  pnh_.param("camera_y", p.camera_in_body.y(), p.camera_in_body.y());
+  pnh_.param("camera_z", p.camera_in_body.z(), p.camera_in_body.z());
+  pnh_.param("use_tf", use_tf_, use_tf_);
+  pnh_.param("max_state_age_s", max_state_age_s_, max_state_age_s_);
+  pnh_.param("calibration_file", calibration_file_, std::string());
+  std::string ns = nh_.getNamespace();
+  while (!ns.empty() && ns.front() == '/')
+    ns.erase(0, 1);
+  pnh_.param("base_frame", base_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
+  std::string err = p.validate();
+  if (err.empty() && !(max_state_age_s_ > 0 && std::isfinite(max_state_age_s_)))
+    err = "parameter 'max_state_age_s' = " + std::to_string(max_state_age_s_) + " must be > 0 s";
+  if (err.empty() && (base_frame_.empty() || base_frame_.front() == '/'))
+    err = "parameter 'base_frame' = '" + base_frame_ + "' must be non-empty and not start with '/'";
+  if (!err.empty())
+    throw std::invalid_argument(err);
+  ROS_INFO_STREAM("interface: depth gain " << p.depth_gain << " m px, focal length " << p.focal_length_px
+                                           << " px (used without CameraInfo), depth axis " << p.depth_axis
+                                           << ", switch at " << switch_deg << " deg, breadcrumbs at "
+                                           << p.breadcrumb_rate_hz << " Hz in " << base_frame_);
+
+  if (use_tf_)
+    tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, nh_));
+  crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
+  state_sub_ = nh_.subscribe("snake_state", 5, &InterfaceRos::stateCallback, this);
+  info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / p.breadcrumb_rate_hz), &InterfaceRos::timerCallback, this);
+
+  reconfigure_server_.reset(new dynamic_reconfigure::Server<InterfaceConfig>(reconfigure_mutex_, pnh_));
+  InterfaceConfig cfg;
+  cfg.breadcrumb_rate_hz = p.breadcrumb_rate_hz;
+  cfg.depth_axis = p.depth_axis;
+  cfg.switch_angle_deg = switch_deg;
+  reconfigure_server_->updateConfig(cfg);
+  reconfigure_server_->setCallback([this](InterfaceConfig& c, uint32_t level) { reconfigure(c, level); });
+
+  ros::AdvertiseServiceOptions opts = ros::AdvertiseServiceOptions::create<convoy_msgs::Calibrate>(
+      "calibrate", [this](convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res) {
+        return calibrate(req, res);
+      },
+      ros::VoidConstPtr(), &service_queue_);
+  calibrate_srv_ = nh_.advertiseService(opts);
+  service_spinner_.reset(new ros::AsyncSpinner(1, &service_queue_));
+  service_spinner_->start();
+}
+
+InterfaceRos::~InterfaceRos()
+{
+  if (service_spinner_)
+    service_spinner_->stop();
+}
+
+void InterfaceRos::reconfigure(InterfaceConfig& c, uint32_t)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  InterfaceParams p = params_;
+  p.breadcrumb_rate_hz = c.breadcrumb_rate_hz;
+  p.depth_axis = c.depth_axis;
+  p.switch_angle_rad = c.switch_angle_deg * M_PI / 180.0;
+  const std::string err = p.validate();
+  if (!err.empty())
+  {
+    ROS_WARN_STREAM("interface: reconfigure rejected: " << err);
+    return;
+  }
+  if (p.breadcrumb_rate_hz != params_.breadcrumb_rate_hz)
+    timer_.setPeriod(ros::Duration(1.0 / p.breadcrumb_rate_hz));
+  params_ = p;
+}
+
+void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
+{
+  {
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    if (latest_ && msg->header.stamp < latest_->header.stamp)
+      ROS_WARN_THROTTLE(2.0, "interface: snake_state time went backwards (%.3f < %.3f); using the newer state",
+                        msg->header.stamp.toSec(), latest_->header.stamp.toSec());
+    latest_ = msg;
+    ++state_count_;
+  }
+  calibration_cv_.notify_all();
+}
+
+void InterfaceRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
+{
+  image_geometry::PinholeCameraModel model;
+  Intrinsics k;
+  std::string err;
+  try
+  {
+    model.fromCameraInfo(msg);
+    k.fx = model.fx();
+    k.fy = model.fy();
+    k.cx = model.cx();
+    k.cy = model.cy();
+    err = k.validate();
+  }
+  catch (const std::exception& e)
+  {
+    err = e.what();
+  }
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  if (!err.empty())
+  {
+    ROS_WARN_STREAM_THROTTLE(5.0, "interface: camera/camera_info rejected (" << err
+                                      << "); using the calibrated focal length " << params_.focal_length_px << " px");
+    have_info_ = false;
+    return;
+  }
+  info_intrinsics_ = k;
+  have_info_ = true;
+}
+
+Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s) const
+{
+  if (have_info_)
+    return info_intrinsics_;
+  Intrinsics k;
+  k.fx = k.fy = params_.focal_length_px;
+  k.cx = (s.image_width > 0 ? s.image_width - 1.0 : 639.0) / 2.0;
+  k.cy = (s.image_height > 0 ? s.image_height - 1.0 : 479.0) / 2.0;
+  return k;
+}
+
+void InterfaceRos::timerCallback(const ros::TimerEvent&)
+{
+  convoy_msgs::BreadcrumbPtr crumb(new convoy_msgs::Breadcrumb);
+  std::string camera_frame;
+  Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();
+  {
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    if (!latest_)
+    {
+      ROS_WARN_THROTTLE(10.0, "interface: no snake_state received yet");
+      return;
+    }
+    const convoy_msgs::SnakeState& s = *latest_;
+    crumb->header.stamp = s.header.stamp;
+    crumb->header.frame_id = base_frame_;
+    crumb->phi_rad = s.phi_rad;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    crumb->position.x = crumb->position.y = crumb->position.z = nan;
+    crumb->position_camera.x = crumb->position_camera.y = crumb->position_camera.z = nan;
+    crumb->depth_m = crumb->bearing_rad = nan;
+    const double age = (ros::Time::now() - s.header.stamp).toSec();
+    bool valid = s.status == convoy_msgs::SnakeState::STATUS_TRACKING;
+    if (valid && age > max_state_age_s_)
+    {
+      ROS_WARN_THROTTLE(5.0, "interface: latest snake_state is %.2f s old (> max_state_age_s %.2f): invalid breadcrumb",
+                        age, max_state_age_s_);
+      valid = false;
+    }
+    if (valid)
+    {
+      SnakeMeasurement m{ s.xc_px, s.yc_px, s.l_px, s.h_px, s.phi_rad };
+      const RelativePosition rp = computeRelativePosition(m, currentIntrinsics(s), params_);
+      if (!rp.valid)
+      {
+        ROS_WARN_STREAM_THROTTLE(5.0, "interface: snake_state unusable: " << rp.error);
+        valid = false;
+      }
+      else
+      {
+        crumb->depth_m = rp.depth_m;
+        crumb->bearing_rad = rp.bearing_rad;
+        crumb->depth_axis = rp.axis == DepthAxis::Major ? convoy_msgs::Breadcrumb::AXIS_MAJOR
+                                                        : convoy_msgs::Breadcrumb::AXIS_MINOR;
+        crumb->position_camera.x = rp.camera.x();
+        crumb->position_camera.y = rp.camera.y();
+        crumb->position_camera.z = rp.camera.z();
+        crumb->position.x = rp.body.x();
+        crumb->position.y = rp.body.y();
+        crumb->position.z = rp.body.z();
+        camera_frame = s.header.frame_id;
+        camera_point = rp.camera;
+        if (s.flags & (convoy_msgs::SnakeState::FLAG_PARTIAL | convoy_msgs::SnakeState::FLAG_TOUCHES_BORDER))
+          crumb->flags |= convoy_msgs::Breadcrumb::FLAG_PARTIAL;
+        if (was_lost_ || (s.flags & convoy_msgs::SnakeState::FLAG_REACQUIRED))
+          crumb->flags |= convoy_msgs::Breadcrumb::FLAG_REACQUIRED;
+      }
+    }
+    crumb->valid = valid;
+    was_lost_ = !valid;
+  }
+  // the camera mount from tf when the camera's frame is known there (static transform, latest)
+  if (crumb->valid && use_tf_ && !camera_frame.empty())
+  {
+    try
+    {
+      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(base_frame_, camera_frame, ros::Time(0));
+      const Eigen::Quaterniond q(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
+                                 t.transform.rotation.z);
+      const Eigen::Vector3d tr(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
+      const Eigen::Vector3d b = q * camera_point + tr;
+      if (b.allFinite())
+      {
+        crumb->position.x = b.x();
+        crumb->position.y = b.y();
+        crumb->position.z = b.z();
+      }
+    }
+    catch (const tf2::TransformException& e)
+    {
+      ROS_WARN_STREAM_THROTTLE(10.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " (" << e.what()
+                                                         << "); using the camera_x/y/z parameters");
+    }
+  }
+  crumb_pub_.publish(crumb);
+}
+
+bool InterfaceRos::calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res)
+{
+  // runs on the service's own spinner thread; waits for snake states from the worker threads
+  if (!(req.depth_m > 0 && std::isfinite(req.depth_m)) || !std::isfinite(req.lateral_m) || req.num_frames == 0)
+  {
+    res.success = false;
+    res.message = "need depth_m > 0, a finite lateral_m and num_frames > 0";
+    return true;
+  }
+  double timeout_s = 30.0;
+  pnh_.param("calibration_timeout_s", timeout_s, timeout_s);
+  std::unique_lock<std::mutex> lock(state_mutex_);
+  std::unique_ptr<Calibrator> cal;
+  unsigned long seen = state_count_;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!cal || cal->frames() < static_cast<int>(req.num_frames))
+  {
+    if (!calibration_cv_.wait_until(lock, deadline, [&] { return state_count_ != seen; }))
+      break;
+    seen = state_count_;
+    if (!latest_ || latest_->status != convoy_msgs::SnakeState::STATUS_TRACKING)
+      continue;
+    if (!cal)
+      cal.reset(new Calibrator(req.depth_m, req.lateral_m, currentIntrinsics(*latest_), params_));
+    cal->add(SnakeMeasurement{ latest_->xc_px, latest_->yc_px, latest_->l_px, latest_->h_px, latest_->phi_rad });
+  }
+  if (!cal)
+  {
+    res.success = false;
+    res.message = "no tracked snake_state within " + std::to_string(timeout_s) + " s";
+    return true;
+  }
+  const Calibrator::Result r = cal->result();
+  res.frames_used = static_cast<std::uint32_t>(r.frames_used);
+  res.focal_length_px = r.focal_length_px;
+  res.depth_gain = r.depth_gain;
+  res.success = r.success && r.frames_used >= static_cast<int>(req.num_frames);
+  res.message = r.message;
+  if (r.success && r.frames_used < static_cast<int>(req.num_frames))
+    res.message = "timed out after " + std::to_string(r.frames_used) + " of " + std::to_string(req.num_frames) +
+                  " frames; " + r.message;
+  if (!res.success)
+    return true;
+  const std::string file = req.output_file.empty() ? calibration_file_ : req.output_file;
+  if (!file.empty())
+  {
+    std::string err;
+    if (!writeCalibrationYaml(file, r.focal_length_px, r.depth_gain, &err))
+    {
+      res.success = false;
+      res.message = err;
+      return true;
+    }
+    res.message += ", written to " + file;
+  }
+  params_.focal_length_px = r.focal_length_px;
+  params_.depth_gain = r.depth_gain;
+  ROS_INFO_STREAM("interface: calibrated: " << res.message);
+  return true;
+}
+
+}  // namespace convoy_tracking

@@ -1,0 +1,15 @@
+// snake_tracker_node: runs convoy_tracking/SnakeTrackerNodelet in its own process (same code as the nodelet).
+#include <nodelet/loader.h>
+#include <ros/ros.h>
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "snake_tracker");
+  nodelet::Loader loader;
+  nodelet::M_string remap(ros::names::getRemappings());
+  nodelet::V_string nargv;
+  if (!loader.load(ros::this_node::getName(), "convoy_tracking/SnakeTrackerNodelet", remap, nargv))
+    return 1;
+  ros::spin();
+  return 0;
+}

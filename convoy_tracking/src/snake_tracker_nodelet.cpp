@@ -1,0 +1,19 @@
+// convoy_tracking/SnakeTrackerNodelet: builds the wrapper (all logic in snake_tracker_ros.cpp).
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "convoy_tracking/snake_tracker_ros.h"
+
+namespace convoy_tracking
+{
+class SnakeTrackerNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    try { tracker_.reset(new SnakeTrackerRos(getNodeHandle(), getPrivateNodeHandle())); }
+    catch (const std::exception& e) { NODELET_FATAL("snake tracker not started: %s", e.what()); }
+  }
+  std::unique_ptr<SnakeTrackerRos> tracker_;
+};
+}  // namespace convoy_tracking
+PLUGINLIB_EXPORT_CLASS(convoy_tracking::SnakeTrackerNodelet, nodelet::Nodelet)

@@ -1,0 +1,271 @@
+#include "convoy_tracking/snake_tracker_ros.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include <convoy_msgs/SnakeState.h>
+#include <std_msgs/UInt64MultiArray.h>
+
+namespace convoy_tracking
+{
+std::string TrackerOptions::validate() const
+{
+  std::ostringstream o;
+  if (!roi.empty() && (roi.size() != 4 || roi[2] <= 0 || roi[3] <= 0 || roi[0] < 0 || roi[1] < 0))
+    o << "parameter 'roi' must be [x, y, w, h] with x, y >= 0 and w, h > 0 (px)";
+  else if (target_rgb.size() != 3)
+    o << "parameter 'target_rgb' must have 3 values (sRGB 0..255)";
+  else if (target_hsv_std.size() != 3)
+    o << "parameter 'target_hsv_std' must have 3 values (hue deg, S, V)";
+  else
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!(target_rgb[i] >= 0 && target_rgb[i] <= 255))
+      {
+        o << "parameter 'target_rgb'[" << i << "] = " << target_rgb[i] << " is outside [0, 255]";
+        break;
+      }
+      if (!(target_hsv_std[i] >= 0 && std::isfinite(target_hsv_std[i])))
+      {
+        o << "parameter 'target_hsv_std'[" << i << "] = " << target_hsv_std[i] << " must be finite and >= 0";
+        break;
+      }
+    }
+  return o.str();
+}
+
+SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh)
+{
+  SnakeParams& p = params_;
+  std::string mode = colourModeName(p.mode);
+  pnh_.param("mode", mode, mode);
+  if (!parseColourMode(mode, &p.mode))
+    throw std::invalid_argument("parameter 'mode' = '" + mode + "' is not one of hsv, hue, value");
+  pnh_.param("gain_hue", p.gains[0], p.gains[0]);
+  pnh_.param("gain_sat", p.gains[1], p.gains[1]);
+  pnh_.param("gain_val", p.gains[2], p.gains[2]);
+  pnh_.param("sigma_floor_hue_deg", p.sigma_floor.hue_deg, p.sigma_floor.hue_deg);
+  pnh_.param("sigma_floor_sat", p.sigma_floor.sat, p.sigma_floor.sat);
+  pnh_.param("sigma_floor_val", p.sigma_floor.val, p.sigma_floor.val);
+  pnh_.param("min_saturation", p.min_saturation, p.min_saturation);
+  pnh_.param("spacing_px", p.spacing_px, p.spacing_px);
+  pnh_.param("min_points", p.min_points, p.min_points);
+  pnh_.param("max_points", p.max_points, p.max_points);
+  pnh_.param("pressure_step_px", p.pressure_step_px, p.pressure_step_px);
+  pnh_.param("internal_weight", p.internal_weight, p.internal_weight);
+  pnh_.param("max_iterations", p.max_iterations, p.max_iterations);
+  pnh_.param("reacquire_iterations", p.reacquire_iterations, p.reacquire_iterations);
+  pnh_.param("converge_px", p.converge_px, p.converge_px);
+  pnh_.param("refine_range_px", p.refine_range_px, p.refine_range_px);
+  pnh_.param("min_area_px2", p.min_area_px2, p.min_area_px2);
+  pnh_.param("max_colour_mismatch", p.max_colour_mismatch, p.max_colour_mismatch);
+  pnh_.param("partial_area_drop", p.partial_area_drop, p.partial_area_drop);
+  pnh_.param("partial_rectangularity", p.partial_rectangularity, p.partial_rectangularity);
+  pnh_.param("search_step_px", p.search_step_px, p.search_step_px);
+  pnh_.param("min_search_cells", p.min_search_cells, p.min_search_cells);
+  const std::string err = p.validate();
+  if (!err.empty())
+    throw std::invalid_argument(err);
+  TrackerOptions& o = options_;
+  pnh_.param("roi", o.roi, o.roi);
+  pnh_.param("target_rgb", o.target_rgb, o.target_rgb);
+  pnh_.param("target_hsv_std", o.target_hsv_std, o.target_hsv_std);
+  pnh_.param("publish_view_address", o.publish_view_address, o.publish_view_address);
+  pnh_.param("force_copy", o.force_copy, o.force_copy);
+  const std::string oerr = o.validate();
+  if (!oerr.empty())
+    throw std::invalid_argument(oerr);
+
+  snake_.setParams(p);
+  if (!o.roi.empty())
+    roi_pending_ = true;
+  else
+  {
+    const Hsv mean = rgbToHsv(o.target_rgb[0], o.target_rgb[1], o.target_rgb[2]);
+    Hsv sigma;
+    sigma.h = o.target_hsv_std[0];
+    sigma.s = o.target_hsv_std[1];
+    sigma.v = o.target_hsv_std[2];
+    ColourModel m = makeColourModel(mean, sigma, p.mode, p.gains, p.sigma_floor);
+    m.min_saturation = p.min_saturation;
+    snake_.setColourModel(m);
+  }
+  ROS_INFO_STREAM("snake tracker: mode " << colourModeName(p.mode) << ", gains (" << p.gains[0] << ", " << p.gains[1]
+                                         << ", " << p.gains[2] << "), spacing " << p.spacing_px << " px, max "
+                                         << p.max_iterations << " iterations/frame, "
+                                         << (o.roi.empty() ? "auto-acquire from target_rgb" : "ROI from ~roi"));
+
+  state_pub_ = nh_.advertise<convoy_msgs::SnakeState>("snake_state", 10);
+  overlay_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image_overlay", 1);
+  if (o.publish_view_address)
+    address_pub_ = pnh_.advertise<std_msgs::UInt64MultiArray>("view_address", 100);
+  diagnostics_.setHardwareID("snake_tracker");
+  diagnostics_.add("snake", this, &SnakeTrackerRos::diagnose);
+  reconfigure_server_.reset(new dynamic_reconfigure::Server<SnakeTrackerConfig>(reconfigure_mutex_, pnh_));
+  SnakeTrackerConfig cfg;
+  cfg.mode = colourModeName(p.mode);
+  cfg.gain_hue = p.gains[0];
+  cfg.gain_sat = p.gains[1];
+  cfg.gain_val = p.gains[2];
+  cfg.max_iterations = p.max_iterations;
+  cfg.pressure_step_px = p.pressure_step_px;
+  cfg.internal_weight = p.internal_weight;
+  reconfigure_server_->updateConfig(cfg);
+  reconfigure_server_->setCallback([this](SnakeTrackerConfig& c, uint32_t level) { reconfigure(c, level); });
+  // the tracking chain is never lazy: subscribe now
+  image_sub_ = nh_.subscribe("camera/image_raw", 2, &SnakeTrackerRos::imageCallback, this);
+}
+
+void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
+{
+  std::lock_guard<std::mutex> lock(snake_mutex_);
+  SnakeParams p = params_;
+  ColourMode mode;
+  if (parseColourMode(c.mode, &mode))
+    p.mode = mode;
+  p.gains = { { c.gain_hue, c.gain_sat, c.gain_val } };
+  p.max_iterations = c.max_iterations;
+  p.pressure_step_px = c.pressure_step_px;
+  p.internal_weight = c.internal_weight;
+  const std::string err = p.validate();
+  if (!err.empty())
+  {
+    ROS_WARN_STREAM("snake tracker: reconfigure rejected: " << err);
+    return;
+  }
+  params_ = p;
+  snake_.setParams(p);
+}
+
+void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(snake_mutex_);
+  ++frames_;
+  const std::uint8_t* data = msg->data.empty() ? nullptr : msg->data.data();
+  std::vector<std::uint8_t> copy;  // negative control only
+  if (options_.force_copy && data)
+  {
+    copy = msg->data;
+    data = copy.data();
+  }
+  SnakeResult r;
+  if (!view_.set(data, msg->data.size(), msg->width, msg->height, msg->step, msg->encoding))
+  {
+    last_error_ = view_.error();
+    ROS_WARN_STREAM_THROTTLE(2.0, "snake tracker: image on " << image_sub_.getTopic() << " rejected: " << last_error_);
+    r = snake_.reportBadImage();
+  }
+  else
+  {
+    last_zero_copy_ = view_.zeroCopy();
+    if (roi_pending_)
+    {
+      const Roi roi{ options_.roi[0], options_.roi[1], options_.roi[2], options_.roi[3] };
+      std::string err;
+      if (snake_.initFromRoi(view_.image(), roi, &err))
+        roi_pending_ = false;
+      else
+        ROS_WARN_STREAM_THROTTLE(2.0, "snake tracker: parameter 'roi': " << err);
+    }
+    r = snake_.track(view_.image());
+    if (options_.publish_view_address)
+    {
+      // [image stamp in ns, address of the pixels the snake read]
+      std_msgs::UInt64MultiArrayPtr a(new std_msgs::UInt64MultiArray);
+      a->data = { msg->header.stamp.toNSec(), reinterpret_cast<std::uint64_t>(view_.pixelAddress()) };
+      address_pub_.publish(a);
+    }
+  }
+  if (r.status == SnakeStatus::Lost)
+    ++lost_frames_;
+  last_ = r;
+
+  convoy_msgs::SnakeStatePtr s(new convoy_msgs::SnakeState);
+  s->header = msg->header;
+  s->status = static_cast<std::uint8_t>(r.status);
+  s->reason = static_cast<std::uint8_t>(r.reason);
+  s->flags = r.flags;
+  s->contour.resize(r.contour.size());
+  for (size_t i = 0; i < r.contour.size(); ++i)
+  {
+    s->contour[i].x = static_cast<float>(r.contour[i].x());
+    s->contour[i].y = static_cast<float>(r.contour[i].y());
+  }
+  s->area_px2 = r.moments.m00;
+  s->xc_px = r.moments.xc;
+  s->yc_px = r.moments.yc;
+  s->l_px = r.moments.l;
+  s->h_px = r.moments.h;
+  s->phi_rad = r.moments.phi;
+  s->colour_match = r.colour_match;
+  s->image_width = msg->width;
+  s->image_height = msg->height;
+  s->iterations = static_cast<std::uint32_t>(r.iterations);
+  s->processing_time_ms = static_cast<float>(r.time_ms);
+  state_pub_.publish(s);
+  if (overlay_pub_.getNumSubscribers() > 0 && view_.image().getWidth() > 0)
+    publishOverlay(*msg, r);
+  diagnostics_.update();
+}
+
+void SnakeTrackerRos::publishOverlay(const sensor_msgs::Image& in, const SnakeResult& r)
+{
+  // allocate the outgoing message first and draw straight into its buffer
+  sensor_msgs::ImagePtr out(new sensor_msgs::Image);
+  out->header = in.header;
+  out->width = in.width;
+  out->height = in.height;
+  out->encoding = "rgba8";
+  out->step = in.width * 4;
+  out->data.resize(static_cast<size_t>(out->step) * out->height);
+  const vpImage<vpRGBa>& img = view_.image();
+  std::memcpy(out->data.data(), img.bitmap, out->data.size());
+  const int w = static_cast<int>(in.width), h = static_cast<int>(in.height);
+  const std::uint8_t colour[3] = { static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 255),
+                                   static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 0), 0 };
+  auto plot = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= w || y >= h)
+      return;
+    std::uint8_t* p = &out->data[(static_cast<size_t>(y) * w + x) * 4];
+    p[0] = colour[0];
+    p[1] = colour[1];
+    p[2] = colour[2];
+  };
+  const size_t n = r.contour.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector2d a = r.contour[i], b = r.contour[(i + 1) % n];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm())));
+    for (int k = 0; k <= steps; ++k)
+    {
+      const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / steps);
+      plot(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+    }
+  }
+  if (r.status == SnakeStatus::Tracking)
+    for (int d = -4; d <= 4; ++d)
+    {
+      plot(static_cast<int>(std::lround(r.moments.xc)) + d, static_cast<int>(std::lround(r.moments.yc)));
+      plot(static_cast<int>(std::lround(r.moments.xc)), static_cast<int>(std::lround(r.moments.yc)) + d);
+    }
+  overlay_pub_.publish(out);
+}
+
+void SnakeTrackerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  // called from imageCallback (snake_mutex_ held) or the updater's own timer-less update
+  if (last_.status == SnakeStatus::Tracking)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "tracking");
+  else
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%s (%s)", statusName(last_.status),
+                  reasonName(last_.reason));
+  stat.add("frames", frames_);
+  stat.add("lost frames", lost_frames_);
+  stat.add("zero copy", last_zero_copy_);
+  stat.add("last time ms", last_.time_ms);
+  stat.add("iterations", last_.iterations);
+  stat.add("last image error", last_error_);
+}
+
+}  // namespace convoy_tracking

@@ -1,0 +1,162 @@
+// rostest: the snake tracker nodelet reads the very buffer the publisher nodelet published (zero copy),
+// the copying negative control is told apart, and the interface turns the states into breadcrumbs.
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <convoy_msgs/Breadcrumb.h>
+#include <convoy_msgs/Calibrate.h>
+#include <convoy_msgs/SnakeState.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/UInt64MultiArray.h>
+
+namespace
+{
+struct Recorder
+{
+  std::mutex mutex;  // protects the maps and messages below (written by the spinner thread)
+  std::map<std::uint64_t, std::uint64_t> published, viewed, copied;  // stamp ns -> address
+  convoy_msgs::SnakeState last_state;
+  convoy_msgs::Breadcrumb last_crumb;
+  int states = 0, crumbs = 0, valid_crumbs = 0;
+};
+
+void store(Recorder& r, std::map<std::uint64_t, std::uint64_t>& m, const std_msgs::UInt64MultiArrayConstPtr& a)
+{
+  std::lock_guard<std::mutex> lock(r.mutex);
+  if (a->data.size() == 2)
+    m[a->data[0]] = a->data[1];
+}
+
+/// Waits (with a deadline) until pred() holds; pred is called under the recorder's mutex.
+template <typename Pred>
+bool waitFor(Recorder& r, Pred pred, double timeout_s)
+{
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end)
+  {
+    {
+      std::lock_guard<std::mutex> lock(r.mutex);
+      if (pred())
+        return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+int matches(const std::map<std::uint64_t, std::uint64_t>& pub, const std::map<std::uint64_t, std::uint64_t>& seen,
+            int* compared)
+{
+  int same = 0;
+  *compared = 0;
+  for (const auto& kv : seen)
+  {
+    auto it = pub.find(kv.first);
+    if (it == pub.end())
+      continue;
+    ++*compared;
+    same += it->second == kv.second ? 1 : 0;
+  }
+  return same;
+}
+}  // namespace
+
+class ZeroCopy : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    spinner_.start();
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64MultiArray>(
+        "/follower0/test_image_publisher/published_address", 100,
+        [this](const std_msgs::UInt64MultiArrayConstPtr& a) { store(rec_, rec_.published, a); }));
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64MultiArray>(
+        "/follower0/snake_tracker/view_address", 100,
+        [this](const std_msgs::UInt64MultiArrayConstPtr& a) { store(rec_, rec_.viewed, a); }));
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64MultiArray>(
+        "/follower0/snake_tracker_copy/view_address", 100,
+        [this](const std_msgs::UInt64MultiArrayConstPtr& a) { store(rec_, rec_.copied, a); }));
+    subs_.push_back(nh_.subscribe<convoy_msgs::SnakeState>("/follower0/snake_state", 10,
+                                                           [this](const convoy_msgs::SnakeStateConstPtr& s) {
+                                                             std::lock_guard<std::mutex> lock(rec_.mutex);
+                                                             rec_.last_state = *s;
+                                                             ++rec_.states;
+                                                           }));
+    subs_.push_back(nh_.subscribe<convoy_msgs::Breadcrumb>("/follower0/breadcrumb", 10,
+                                                           [this](const convoy_msgs::BreadcrumbConstPtr& b) {
+                                                             std::lock_guard<std::mutex> lock(rec_.mutex);
+                                                             rec_.last_crumb = *b;
+                                                             ++rec_.crumbs;
+                                                             rec_.valid_crumbs += b->valid ? 1 : 0;
+                                                           }));
+  }
+  ros::NodeHandle nh_;
+  ros::AsyncSpinner spinner_{ 2 };
+  std::vector<ros::Subscriber> subs_;
+  Recorder rec_;
+};
+
+TEST_F(ZeroCopy, TrackerWrapsThePublishedBufferAndTheCopyIsDetected)
+{
+  int compared = 0;
+  ASSERT_TRUE(waitFor(rec_, [&] { return matches(rec_.published, rec_.viewed, &compared) >= 0 && compared >= 10; }, 30.0))
+      << "no view addresses to compare with the published ones";
+  std::lock_guard<std::mutex> lock(rec_.mutex);
+  const int same = matches(rec_.published, rec_.viewed, &compared);
+  EXPECT_EQ(same, compared) << "the tracker read a different buffer than the one published (a copy)";
+  int compared_copy = 0;
+  const int same_copy = matches(rec_.published, rec_.copied, &compared_copy);
+  EXPECT_GT(compared_copy, 0);
+  EXPECT_EQ(same_copy, 0) << "the negative control (force_copy) must read its own buffer";
+}
+
+TEST_F(ZeroCopy, SnakeStatesAndBreadcrumbsOfAPlateAtOneMetre)
+{
+  ASSERT_TRUE(waitFor(rec_, [&] { return rec_.valid_crumbs >= 2 && rec_.states >= 5; }, 30.0))
+      << "no valid breadcrumbs";
+  std::lock_guard<std::mutex> lock(rec_.mutex);
+  EXPECT_EQ(rec_.last_state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
+  EXPECT_NEAR(rec_.last_state.xc_px, 320.0, 0.5);
+  EXPECT_NEAR(rec_.last_state.h_px, 0.5 * 835.235 * 0.06, 0.5);
+  EXPECT_TRUE(rec_.last_crumb.valid);
+  EXPECT_EQ(rec_.last_crumb.header.frame_id, "follower0/base_link");
+  EXPECT_NEAR(rec_.last_crumb.depth_m, 1.0, 0.02);
+  EXPECT_NEAR(rec_.last_crumb.position.x, 1.1, 0.02) << "depth + camera_x";
+  EXPECT_NEAR(rec_.last_crumb.position.y, 0.0, 0.01);
+  EXPECT_NEAR(rec_.last_crumb.position_camera.z, 1.0, 0.02);
+}
+
+TEST_F(ZeroCopy, CalibrateServiceWritesTheYaml)
+{
+  ros::ServiceClient c = nh_.serviceClient<convoy_msgs::Calibrate>("/follower0/calibrate");
+  ASSERT_TRUE(c.waitForExistence(ros::Duration(20.0)));
+  std::string out;
+  ros::param::param<std::string>("~calibration_output", out, "/tmp/convoy_tracking_test_calibration.yaml");
+  convoy_msgs::Calibrate srv;
+  srv.request.depth_m = 1.0;
+  srv.request.lateral_m = 0.0;
+  srv.request.num_frames = 5;
+  srv.request.output_file = out;
+  ASSERT_TRUE(c.call(srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_EQ(srv.response.frames_used, 5u);
+  EXPECT_NEAR(srv.response.depth_gain, 50.067, 0.02 * 50.067);
+  EXPECT_NEAR(srv.response.focal_length_px, 835.235, 1e-6) << "CameraInfo fx kept for a centred target";
+  FILE* f = std::fopen(out.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::fclose(f);
+  srv.request.depth_m = -1.0;
+  ASSERT_TRUE(c.call(srv));
+  EXPECT_FALSE(srv.response.success);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_zero_copy");
+  return RUN_ALL_TESTS();
+}
