@@ -177,6 +177,10 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh)
   // absolute topic names: the recorder may be started in any namespace
   const std::string leader = "/" + params_.leader_ns + "/";
   clock_sub_ = nh.subscribe("/clock", 100, &Recorder::clockCallback, this);
+  // ~start_gate: never published; the world can wait for a subscriber here before it starts the clock
+  // (world.launch wait_for lists Twist topics), so no row of the run is missed
+  gate_sub_ = pnh.subscribe<geometry_msgs::Twist>(
+      "start_gate", 1, boost::function<void(const geometry_msgs::TwistConstPtr&)>([](const geometry_msgs::TwistConstPtr&) {}));
   leader_sub_ = nh.subscribe(leader + "base_pose_ground_truth", 50, &Recorder::leaderCallback, this);
   for (const Follower& fs : scenario_.followers)
   {

@@ -95,7 +95,7 @@ private:
   bool ok_ = false;
   bool finished_ = false;
 
-  ros::Subscriber clock_sub_, leader_sub_;
+  ros::Subscriber clock_sub_, leader_sub_, gate_sub_;
   std::optional<Pose> leader_;
   double leader_v_ = NAN;
   LeaderPath leader_path_;
