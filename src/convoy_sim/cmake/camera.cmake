@@ -11,7 +11,7 @@ add_library(convoy_sim_render
   src/camera_model.cpp)
 target_compile_options(convoy_sim_render PRIVATE -O3)
 
-if(TARGET convoy_sim_scenario AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/camera_sim_ros.cpp)  # TMPGUARD until the wrapper lands
+if(TARGET convoy_sim_scenario)
   add_library(convoy_sim_camera
     src/camera_scenario.cpp
     src/camera_sim_params.cpp

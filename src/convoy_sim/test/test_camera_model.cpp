@@ -90,3 +90,9 @@ TEST(CameraModel, LeaderBodyStaysBelowThePlate)
   EXPECT_GT(low.height, 0.0);
   EXPECT_NO_THROW(low.validate());
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

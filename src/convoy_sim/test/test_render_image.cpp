@@ -236,3 +236,9 @@ TEST(RenderImage, BadInputIsAClearError)
   EXPECT_EQ(padded[2600 - 1], 9);
   EXPECT_EQ(padded[2560 - 1], 255);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

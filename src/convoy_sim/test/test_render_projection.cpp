@@ -216,3 +216,9 @@ TEST(Projection, BackOfThePlateIsNotTheTargetColour)
   EXPECT_EQ(p[0], 70);
   EXPECT_EQ(p[1], 70);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,35 @@
+// Turns a scenario (scenario.h) into what one follower's simulated camera needs: intrinsics,
+// mount, the scene (plate, obstacles, room, distractors), noise, jitter and lighting.
+// ROS-free (links convoy_sim_render and convoy_sim_scenario); used by the camera_sim nodelet and
+// the render_frame tool, so both render the same world from the same file.
+#pragma once
+
+#include <convoy_sim/camera_model.h>
+#include <convoy_sim/renderer.h>
+#include <convoy_sim/scenario.h>
+
+#include <string>
+
+namespace convoy_sim
+{
+struct CameraSetup
+{
+  PinholeCamera camera;  ///< cx, cy < 0 in the scenario mean width / 2, height / 2 (320, 240)
+  CameraMount mount;
+  Scene scene;           ///< room around everything the scenario drives through, its obstacles, distractors
+  PlateJitter jitter;
+  std::uint64_t jitter_seed = 1;
+  double rate_hz = 30.0;
+  double noise_std = 2.0;
+  Scenario scenario;     ///< for lightingGain(t)
+};
+
+/// Throws ScenarioError when `follower` is not one of the scenario's followers (an empty name
+/// means the first follower).
+CameraSetup cameraSetupFromScenario(const Scenario& scenario, const std::string& follower);
+
+/// Room walls: the bounding box of the leader's path, the vehicles' starts and the obstacles,
+/// grown by `margin_m` on every side.
+void fitRoom(const Scenario& scenario, double margin_m, Backdrop* room);
+
+}  // namespace convoy_sim
