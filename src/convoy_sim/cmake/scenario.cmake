@@ -47,4 +47,9 @@ if(CATKIN_ENABLE_TESTING)
 
   # the recorder against fake publishers (its own master)
   add_rostest(test/test_scenario_recorder.test DEPENDENCIES recorder)
+
+  # ./convoy scenario end to end with the simulated world and bases (once their launch files exist)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launch/world.launch AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launch/sim_follower.launch)
+    add_rostest(test/test_scenario_runner.test DEPENDENCIES recorder scenario_check)
+  endif()
 endif()
