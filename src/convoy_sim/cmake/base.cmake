@@ -13,3 +13,34 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_base_leader_driver test/test_base_leader_driver.cpp)
   target_link_libraries(test_base_leader_driver convoy_sim_kinematics)
 endif()
+
+# ROS wrapper of the base: nodelet library + node (the node loads the nodelet)
+add_library(convoy_sim_base src/base_sim_ros.cpp src/base_sim_nodelet.cpp)
+target_link_libraries(convoy_sim_base convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
+add_dependencies(convoy_sim_base ${catkin_EXPORTED_TARGETS})
+add_executable(base_sim src/base_sim_node.cpp)
+target_link_libraries(base_sim ${catkin_LIBRARIES})
+
+# the world: /clock, leader driver, static tf, markers
+add_executable(world src/world_ros.cpp src/world_node.cpp)
+target_link_libraries(world convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
+add_dependencies(world ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS convoy_sim_kinematics convoy_sim_base base_sim world
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  add_rostest_gtest(test_world_contract test/test_world_contract.test test/test_world_contract.cpp)
+  target_link_libraries(test_world_contract convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
+  add_dependencies(test_world_contract world base_sim convoy_sim_base)
+  add_rostest(test/test_world_rate1.test DEPENDENCIES test_world_contract)
+  add_rostest_gtest(test_base_p2os test/test_base_p2os.test test/test_base_p2os.cpp)
+  target_link_libraries(test_base_p2os ${catkin_LIBRARIES})
+  add_dependencies(test_base_p2os base_sim convoy_sim_base)
+  roslaunch_add_file_check(launch/world.launch USE_TEST_DEPENDENCIES)
+  roslaunch_add_file_check(launch/sim_follower.launch USE_TEST_DEPENDENCIES)
+endif()

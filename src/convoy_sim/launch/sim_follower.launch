@@ -1,0 +1,38 @@
+<launch>
+  <!-- One simulated follower: a nodelet manager in ns <name> with the simulated base and the simulated camera.
+       Needs the world (world.launch) for /clock and the leader. docs/simulation.md -->
+  <arg name="scenario" doc="scenario YAML (docs/scenarios.md)"/>
+  <arg name="name" default="follower0" doc="the follower's name in the scenario = its namespace"/>
+  <arg name="manager" default="/$(arg name)/manager" doc="nodelet manager (absolute name)"/>
+  <arg name="camera" default="true" doc="load the camera_sim nodelet"/>
+  <arg name="pipeline" default="false" doc="also start the follower pipeline (convoy follower.launch)"/>
+
+  <group ns="$(arg name)">
+    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
+
+    <node pkg="nodelet" type="nodelet" name="base_sim" args="load convoy_sim/BaseSimNodelet $(arg manager)" output="screen">
+      <rosparam command="load" file="$(find convoy_sim)/config/base_follower.yaml"/>
+      <param name="odom_frame" value="$(arg name)/odom"/>
+      <param name="base_frame" value="$(arg name)/base_link"/>
+      <param name="world_frame" value="world"/>
+      <param name="scenario_file" value="$(arg scenario)"/>
+      <param name="vehicle" value="$(arg name)"/>
+    </node>
+
+    <node if="$(arg camera)" pkg="nodelet" type="nodelet" name="camera_sim"
+          args="load convoy_sim/CameraSimNodelet $(arg manager)" output="screen">
+      <param name="scenario_file" value="$(arg scenario)"/>
+      <param name="follower" value="$(arg name)"/>
+      <param name="leader_truth_topic" value="/leader/base_pose_ground_truth"/>
+    </node>
+  </group>
+
+  <!-- pipeline -->
+  <!-- enable once $(find convoy)/follower.launch exists (the lead's):
+  <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
+    <arg name="name" value="$(arg name)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="base" value="sim"/>
+  </include>
+  -->
+</launch>

@@ -1,0 +1,15 @@
+// Node base_sim: loads the BaseSimNodelet in-process, so node and nodelet run the same code.
+#include <nodelet/loader.h>
+#include <ros/ros.h>
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "base_sim");
+  nodelet::Loader loader;
+  nodelet::M_string remap(ros::names::getRemappings());
+  nodelet::V_string nargv;
+  if (!loader.load(ros::this_node::getName(), "convoy_sim/BaseSimNodelet", remap, nargv))
+    return 1;
+  ros::spin();
+  return 0;
+}
