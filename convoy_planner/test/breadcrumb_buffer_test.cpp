@@ -95,3 +95,9 @@ TEST(BreadcrumbBuffer, ForgettingKeepsTheMinimumForAFit)
   b.forget(Eigen::Vector2d(9.0, 0.0), 0.5, 4);
   EXPECT_EQ(b.size(), 4u);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

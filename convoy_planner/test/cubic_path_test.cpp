@@ -177,3 +177,9 @@ TEST(CubicPath, ClosestPointAndPathAngle)
   const double t = p.closestTau(q, 0.0, 1.1, 111);
   EXPECT_NEAR((p.position(t) - q).dot(p.derivative(t).normalized()), 0.0, 1e-7);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

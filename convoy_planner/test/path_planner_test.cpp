@@ -444,3 +444,9 @@ TEST(PathPlanner, ParamsValidateNamesTheParameter)
   q.follow_distance_m = std::nan("");
   EXPECT_THROW(q.validate(), std::invalid_argument);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

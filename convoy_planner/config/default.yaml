@@ -1,0 +1,31 @@
+# convoy_planner defaults (thesis Table 6.1 where the thesis gives a value). Loaded into the
+# planner nodelet's private namespace by launch/planner.launch. The four marked [live] can be
+# changed at run time with dynamic_reconfigure (rqt_reconfigure), the thesis's Tcl/Tk calls.
+
+# --- Table 6.1 -------------------------------------------------------------------------------
+follow_distance_m: 1.0     # [live] arc length from the leader's point on the cubic back to the desired point, m (Sec 4.1.3)
+forget_distance_m: 0.5     # [live] crumbs this far behind the follower are forgotten, m (Sec 4.1.2); also the initial line's reach (Sec 4.1.5)
+cutoff_hz: 0.2             # [live] low-pass cutoff of the desired speed, Hz (Eq 4.7 uses omega_c = 2 pi cutoff_hz)
+uniqueness_radius_m: 0.05  # [live] a crumb within this of the last accepted one is dropped and the speed input set to 0, m (Eq 4.8; 3 sigma of snake noise)
+initial_fill: 10           # INITIAL_FILL: artificial crumbs laid on the first crumb's line (Sec 4.1.5)
+
+# --- choices the thesis leaves open ------------------------------------------------------------
+capacity: 1000             # ring-buffer capacity, crumbs; overflow drops the oldest with a warning
+initial_time_min_s: 10.0   # t1 (first crumb time since start) is clamped to [min, max] s; the fill's times run
+initial_time_max_s: 30.0   #   from -t1 to t1 (Sec 4.1.5); 10 s keeps the fill's virtual speed near 0.1 m/s
+max_crumb_gap_s: 1.0       # waits between accepted crumbs longer than this are cut to it in the fit's time, s
+                           #   (a leader that stood still must not squeeze the older crumbs to one end of tau)
+stale_timeout_s: 3.0       # no breadcrumb for this long: status STALE, desired speed decays to 0 through the low-pass, s
+closest_tau_max: 1.1       # closest point to the newest crumb searched over tau in [0, this] (Sec 4.1.3)
+closest_samples: 111       # coarse samples of that search (then refined), count
+min_fit_crumbs: 4          # forgetting never leaves fewer crumbs than this (a cubic needs 4)
+reproject_desired: false   # false (thesis): on each new crumb the desired point is one follow distance behind the leader's point;
+                           #   true: the previous desired point is projected onto the new cubic (no jumps, may drift)
+
+# --- ROS side ------------------------------------------------------------------------------------
+rate_hz: 30.0              # planner cycle and output rate, Hz (sim time when /use_sim_time is set)
+odom_frame: odom           # the follower's odometry frame (planner.launch sets "<name>/odom")
+base_frame: base_link      # the follower's body frame (planner.launch sets "<name>/base_link")
+path_samples: 50           # poses in planned_path (tau 0..1), count
+tf_wait_s: 0.5             # a breadcrumb waits up to this for tf odom <- its frame at its stamp, then is dropped, s
+odom_timeout_s: 0.5        # odometry older than this is not used as the follower's position (tf is), s

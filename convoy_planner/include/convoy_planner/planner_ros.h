@@ -1,0 +1,91 @@
+// ROS wrapper of the path planner: Breadcrumb + odom/tf2 in; planned_path, breadcrumb_markers,
+// desired_state, desired_pose out at ~rate_hz. One code for the nodelet and the node.
+#pragma once
+
+#include <convoy_msgs/Breadcrumb.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <boost/thread/recursive_mutex.hpp>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "convoy_planner/PlannerConfig.h"
+#include "convoy_planner/path_planner.h"
+
+namespace convoy_planner
+{
+/// ROS-side parameters (the core's are in PlannerParams).
+struct RosParams
+{
+  double rate_hz = 30.0;             ///< planner cycle and output rate, (0, 1000] Hz
+  std::string odom_frame = "odom";   ///< the follower's odometry frame (inertial frame N)
+  std::string base_frame = "base_link";  ///< the follower's body frame
+  int path_samples = 50;             ///< poses in planned_path, [2, 10000]
+  double tf_wait_s = 0.5;            ///< a crumb waits this long for its tf before it is dropped, [0, 10] s
+  double odom_timeout_s = 0.5;       ///< odometry older than this is not used for the follower's position, (0, 60] s
+
+  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
+  void validate() const;
+};
+
+class PlannerRos
+{
+public:
+  /// nh: the vehicle's namespace (topics); pnh: private (parameters). Throws on invalid parameters.
+  PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+
+private:
+  struct Pose2
+  {
+    Eigen::Vector2d p = Eigen::Vector2d::Zero();
+    double yaw = 0.0;
+  };
+
+  void crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg);  // subscriber thread(s)
+  void odomCallback(const nav_msgs::OdometryConstPtr& msg);        // subscriber thread(s)
+  void timerCallback(const ros::TimerEvent& ev);                   // timer thread
+  void reconfigure(PlannerConfig& config, uint32_t level);         // dynamic_reconfigure thread
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  // with planner_mutex_ held
+  void processPending(const ros::Time& now);
+  bool lookupPose(const std::string& frame, const ros::Time& stamp, geometry_msgs::TransformStamped* tf,
+                  std::string* error) const;
+  Pose2 currentFollower(const ros::Time& now) const;
+  void publish(const PathPlanner::Output& out, const ros::Time& now);
+  void publishPath(const ros::Time& now);
+  void publishMarkers(const ros::Time& now, const PathPlanner::Output& out);
+
+  ros::NodeHandle nh_, pnh_;
+  std::string name_;
+  RosParams ros_params_;
+
+  std::mutex planner_mutex_;  // protects planner_, pending_, odom state, counters
+  PathPlanner planner_;
+  std::deque<convoy_msgs::BreadcrumbConstPtr> pending_;  // crumbs waiting for their tf
+  bool have_odom_ = false;
+  ros::Time odom_stamp_;
+  Pose2 odom_pose_;
+  ros::Time last_cycle_;
+  std::size_t rejected_nonfinite_ = 0, rejected_tf_ = 0, not_unique_ = 0, overflows_ = 0;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+
+  ros::Subscriber crumb_sub_, odom_sub_;
+  ros::Publisher path_pub_, markers_pub_, state_pub_, pose_pub_;
+  ros::Timer timer_;
+
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<PlannerConfig>> reconfigure_server_;
+  diagnostic_updater::Updater diagnostics_;
+};
+
+}  // namespace convoy_planner

@@ -1,0 +1,21 @@
+<!-- The breadcrumb path planner of one follower, loaded into an existing nodelet manager.
+     Topics (relative, in namespace $(arg name)): in breadcrumb, odom (+ tf); out planned_path,
+     breadcrumb_markers, desired_state, desired_pose.
+     manager: the manager's name as seen from inside the namespace (e.g. "manager" for
+     /follower0/manager, or an absolute name). -->
+<launch>
+  <arg name="manager"/>
+  <arg name="name" default="follower0"/>
+  <arg name="odom_frame" default="$(arg name)/odom"/>
+  <arg name="base_frame" default="$(arg name)/base_link"/>
+  <arg name="config" default="$(find convoy_planner)/config/default.yaml"/>
+
+  <group ns="$(arg name)">
+    <node pkg="nodelet" type="nodelet" name="planner" args="load convoy_planner/PlannerNodelet $(arg manager)"
+          output="screen">
+      <rosparam command="load" file="$(arg config)"/>
+      <param name="odom_frame" value="$(arg odom_frame)"/>
+      <param name="base_frame" value="$(arg base_frame)"/>
+    </node>
+  </group>
+</launch>

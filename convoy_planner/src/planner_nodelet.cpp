@@ -1,0 +1,18 @@
+// Nodelet convoy_planner/PlannerNodelet: builds the wrapper; all the work is in PlannerRos.
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <memory>
+
+#include "convoy_planner/planner_ros.h"
+
+namespace convoy_planner
+{
+class PlannerNodelet : public nodelet::Nodelet
+{
+  void onInit() override { planner_ = std::make_unique<PlannerRos>(getMTNodeHandle(), getMTPrivateNodeHandle(), getName()); }
+  std::unique_ptr<PlannerRos> planner_;
+};
+}  // namespace convoy_planner
+
+PLUGINLIB_EXPORT_CLASS(convoy_planner::PlannerNodelet, nodelet::Nodelet)

@@ -1,0 +1,492 @@
+#include "convoy_planner/planner_ros.h"
+
+#include <convoy_msgs/DesiredState.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Path.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace convoy_planner
+{
+namespace
+{
+void check(const char* name, double v, double lo, double hi, bool lo_open)
+{
+  if (!std::isfinite(v) || (lo_open ? v <= lo : v < lo) || v > hi)
+  {
+    std::ostringstream s;
+    s << "parameter '" << name << "' = " << v << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+    throw std::invalid_argument(s.str());
+  }
+}
+
+geometry_msgs::Quaternion yawQuaternion(double yaw)
+{
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+std_msgs::ColorRGBA colour(float r, float g, float b, float a = 1.0f)
+{
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+}  // namespace
+
+void RosParams::validate() const
+{
+  check("rate_hz", rate_hz, 0.0, 1000.0, true);
+  check("path_samples", path_samples, 2, 10000, false);
+  check("tf_wait_s", tf_wait_s, 0.0, 10.0, false);
+  check("odom_timeout_s", odom_timeout_s, 0.0, 60.0, true);
+  if (odom_frame.empty() || base_frame.empty() || odom_frame[0] == '/' || base_frame[0] == '/')
+  {
+    throw std::invalid_argument("parameters 'odom_frame' = '" + odom_frame + "' and 'base_frame' = '" + base_frame +
+                                "' must be non-empty and must not start with '/' (tf2)");
+  }
+}
+
+namespace
+{
+PlannerParams readCore(ros::NodeHandle& pnh)
+{
+  PlannerParams p;
+  pnh.param("follow_distance_m", p.follow_distance_m, p.follow_distance_m);
+  pnh.param("forget_distance_m", p.forget_distance_m, p.forget_distance_m);
+  pnh.param("cutoff_hz", p.cutoff_hz, p.cutoff_hz);
+  pnh.param("uniqueness_radius_m", p.uniqueness_radius_m, p.uniqueness_radius_m);
+  pnh.param("capacity", p.capacity, p.capacity);
+  pnh.param("initial_fill", p.initial_fill, p.initial_fill);
+  pnh.param("initial_time_min_s", p.initial_time_min_s, p.initial_time_min_s);
+  pnh.param("initial_time_max_s", p.initial_time_max_s, p.initial_time_max_s);
+  pnh.param("max_crumb_gap_s", p.max_crumb_gap_s, p.max_crumb_gap_s);
+  pnh.param("stale_timeout_s", p.stale_timeout_s, p.stale_timeout_s);
+  pnh.param("closest_tau_max", p.closest_tau_max, p.closest_tau_max);
+  pnh.param("closest_samples", p.closest_samples, p.closest_samples);
+  pnh.param("min_fit_crumbs", p.min_fit_crumbs, p.min_fit_crumbs);
+  pnh.param("reproject_desired", p.reproject_desired, p.reproject_desired);
+  p.validate();
+  return p;
+}
+
+RosParams readRos(ros::NodeHandle& pnh)
+{
+  RosParams r;
+  pnh.param("rate_hz", r.rate_hz, r.rate_hz);
+  pnh.param("odom_frame", r.odom_frame, r.odom_frame);
+  pnh.param("base_frame", r.base_frame, r.base_frame);
+  pnh.param("path_samples", r.path_samples, r.path_samples);
+  pnh.param("tf_wait_s", r.tf_wait_s, r.tf_wait_s);
+  pnh.param("odom_timeout_s", r.odom_timeout_s, r.odom_timeout_s);
+  r.validate();
+  return r;
+}
+}  // namespace
+
+PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+  : nh_(nh)
+  , pnh_(pnh)
+  , name_(name)
+  , ros_params_(readRos(pnh_))
+  , planner_(readCore(pnh_))
+  , tf_listener_(tf_buffer_, nh_)
+  , diagnostics_(nh_, pnh_, name)
+{
+  ROS_INFO_STREAM(name_ << ": " << planner_.params().describe() << "; rate " << ros_params_.rate_hz << " Hz, frames "
+                        << ros_params_.odom_frame << " <- " << ros_params_.base_frame << ", path_samples "
+                        << ros_params_.path_samples << ", tf_wait " << ros_params_.tf_wait_s << " s");
+  planner_.reset(ros::Time::now().toSec());
+  last_cycle_ = ros::Time::now();
+
+  path_pub_ = nh_.advertise<nav_msgs::Path>("planned_path", 1);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("breadcrumb_markers", 1);
+  state_pub_ = nh_.advertise<convoy_msgs::DesiredState>("desired_state", 10);
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("desired_pose", 10);
+
+  // the server reads the starting values from the parameter server and calls reconfigure() once
+  reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<PlannerConfig>>(reconfigure_mutex_, pnh_);
+  reconfigure_server_->setCallback(
+      [this](PlannerConfig& config, uint32_t level) { reconfigure(config, level); });
+
+  diagnostics_.setHardwareID(name_);
+  diagnostics_.add("planner", this, &PlannerRos::diagnose);
+
+  crumb_sub_ = nh_.subscribe("breadcrumb", 10, &PlannerRos::crumbCallback, this);
+  odom_sub_ = nh_.subscribe("odom", 10, &PlannerRos::odomCallback, this);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &PlannerRos::timerCallback, this);
+}
+
+void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
+{
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  PlannerParams p = planner_.params();
+  p.follow_distance_m = config.follow_distance_m;
+  p.forget_distance_m = config.forget_distance_m;
+  p.cutoff_hz = config.cutoff_hz;
+  p.uniqueness_radius_m = config.uniqueness_radius_m;
+  try
+  {
+    planner_.setParams(p);
+    ROS_INFO_STREAM(name_ << ": reconfigured: follow " << p.follow_distance_m << " m, forget " << p.forget_distance_m
+                          << " m, cutoff " << p.cutoff_hz << " Hz, uniqueness " << p.uniqueness_radius_m << " m");
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN_STREAM(name_ << ": reconfigure refused: " << e.what());
+    const PlannerParams& cur = planner_.params();
+    config.follow_distance_m = cur.follow_distance_m;
+    config.forget_distance_m = cur.forget_distance_m;
+    config.cutoff_hz = cur.cutoff_hz;
+    config.uniqueness_radius_m = cur.uniqueness_radius_m;
+  }
+}
+
+void PlannerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg)
+{
+  const auto& p = msg->pose.pose;
+  const double yaw = tf2::getYaw(p.orientation);
+  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(yaw))
+  {
+    ROS_WARN_THROTTLE(5.0, "%s: non-finite pose in %s: ignored", name_.c_str(), odom_sub_.getTopic().c_str());
+    return;
+  }
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != ros_params_.odom_frame)
+  {
+    ROS_WARN_THROTTLE(5.0, "%s: %s is in frame '%s', expected '%s' (~odom_frame): ignored", name_.c_str(),
+                      odom_sub_.getTopic().c_str(), msg->header.frame_id.c_str(), ros_params_.odom_frame.c_str());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  have_odom_ = true;
+  odom_stamp_ = msg->header.stamp;
+  odom_pose_.p = Eigen::Vector2d(p.position.x, p.position.y);
+  odom_pose_.yaw = yaw;
+}
+
+void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
+{
+  if (!msg->valid)
+  {
+    return;  // target lost: no measurement (the planner goes STALE after stale_timeout_s)
+  }
+  if (!std::isfinite(msg->position.x) || !std::isfinite(msg->position.y) || msg->header.stamp.isZero())
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    ++rejected_nonfinite_;
+    ROS_WARN_THROTTLE(2.0, "%s: %s: non-finite position or zero stamp in a valid breadcrumb: rejected",
+                      name_.c_str(), crumb_sub_.getTopic().c_str());
+    return;
+  }
+  if (msg->header.frame_id.empty())
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    ++rejected_tf_;
+    ROS_WARN_THROTTLE(2.0, "%s: %s: breadcrumb without header.frame_id: rejected", name_.c_str(),
+                      crumb_sub_.getTopic().c_str());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  if (pending_.size() >= 10)
+  {
+    pending_.pop_front();
+    ++rejected_tf_;
+    ROS_WARN_THROTTLE(2.0, "%s: more than 10 breadcrumbs waiting for tf: the oldest dropped", name_.c_str());
+  }
+  pending_.push_back(msg);
+  processPending(ros::Time::now());
+}
+
+bool PlannerRos::lookupPose(const std::string& frame, const ros::Time& stamp, geometry_msgs::TransformStamped* tf,
+                            std::string* error) const
+{
+  if (!tf_buffer_.canTransform(ros_params_.odom_frame, frame, stamp, ros::Duration(0), error))
+  {
+    return false;
+  }
+  try
+  {
+    *tf = tf_buffer_.lookupTransform(ros_params_.odom_frame, frame, stamp);
+    return true;
+  }
+  catch (const tf2::TransformException& e)
+  {
+    *error = e.what();
+    return false;
+  }
+}
+
+PlannerRos::Pose2 PlannerRos::currentFollower(const ros::Time& now) const
+{
+  if (have_odom_ && (now - odom_stamp_).toSec() < ros_params_.odom_timeout_s)
+  {
+    return odom_pose_;
+  }
+  Pose2 pose;
+  try
+  {
+    const auto tf = tf_buffer_.lookupTransform(ros_params_.odom_frame, ros_params_.base_frame, ros::Time(0));
+    pose.p = Eigen::Vector2d(tf.transform.translation.x, tf.transform.translation.y);
+    pose.yaw = tf2::getYaw(tf.transform.rotation);
+  }
+  catch (const tf2::TransformException&)
+  {
+    if (have_odom_)
+    {
+      pose = odom_pose_;
+    }
+  }
+  return pose;
+}
+
+void PlannerRos::processPending(const ros::Time& now)
+{
+  while (!pending_.empty())
+  {
+    const convoy_msgs::BreadcrumbConstPtr msg = pending_.front();
+    const ros::Time stamp = msg->header.stamp;
+    geometry_msgs::TransformStamped base_tf, crumb_tf;
+    std::string err;
+    bool ok = lookupPose(ros_params_.base_frame, stamp, &base_tf, &err);
+    if (ok && msg->header.frame_id != ros_params_.base_frame)
+    {
+      ok = lookupPose(msg->header.frame_id, stamp, &crumb_tf, &err);
+    }
+    if (!ok)
+    {
+      if ((now - stamp).toSec() <= ros_params_.tf_wait_s)
+      {
+        return;  // the tf may still come: retried next cycle, in order
+      }
+      ++rejected_tf_;
+      ROS_WARN_THROTTLE(2.0, "%s: no tf %s <- %s (and %s) at the breadcrumb stamp %.3f: breadcrumb dropped (%s)",
+                        name_.c_str(), ros_params_.odom_frame.c_str(), msg->header.frame_id.c_str(),
+                        ros_params_.base_frame.c_str(), stamp.toSec(), err.c_str());
+      pending_.pop_front();
+      continue;
+    }
+    pending_.pop_front();
+    const Eigen::Vector2d follower_then(base_tf.transform.translation.x, base_tf.transform.translation.y);
+    const double yaw_then = tf2::getYaw(base_tf.transform.rotation);
+    Eigen::Vector2d crumb;
+    if (msg->header.frame_id == ros_params_.base_frame)
+    {
+      crumb = PathPlanner::bodyToOdom(follower_then, yaw_then, Eigen::Vector2d(msg->position.x, msg->position.y));
+    }
+    else
+    {
+      geometry_msgs::Point out;
+      tf2::doTransform(msg->position, out, crumb_tf);
+      crumb = Eigen::Vector2d(out.x, out.y);
+    }
+    // forgetting measures from where the follower is now (Sec 4.1.2); the initial line from its
+    // position at the image time (both are the same for the thesis's 1 Hz crumbs and slow robot)
+    const Pose2 now_pose = planner_.status() == PathPlanner::Status::Idle ? Pose2{ follower_then, yaw_then }
+                                                                          : currentFollower(now);
+    const auto rep = planner_.addCrumb(stamp.toSec(), crumb, now_pose.p, now_pose.yaw);
+    switch (rep.result)
+    {
+      case PathPlanner::CrumbResult::NonFinite:
+        ++rejected_nonfinite_;
+        ROS_WARN_THROTTLE(2.0, "%s: breadcrumb non-finite after the transform: rejected", name_.c_str());
+        break;
+      case PathPlanner::CrumbResult::OutOfOrder:
+        ROS_WARN_THROTTLE(2.0, "%s: breadcrumb stamp %.3f not newer than the last one: rejected", name_.c_str(),
+                          stamp.toSec());
+        break;
+      case PathPlanner::CrumbResult::NotUnique:
+        ++not_unique_;
+        break;
+      default:
+        break;
+    }
+    if (rep.overflow)
+    {
+      ++overflows_;
+      ROS_WARN_THROTTLE(5.0, "%s: breadcrumb buffer full (capacity %d): the oldest dropped", name_.c_str(),
+                        planner_.params().capacity);
+    }
+  }
+}
+
+void PlannerRos::timerCallback(const ros::TimerEvent& /*ev*/)
+{
+  const ros::Time now = ros::Time::now();
+  PathPlanner::Output out;
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    if (now < last_cycle_)
+    {
+      ROS_WARN("%s: time went backwards (%.3f -> %.3f s): planner reset, tf buffer cleared", name_.c_str(),
+               last_cycle_.toSec(), now.toSec());
+      planner_.reset(now.toSec());
+      pending_.clear();
+      have_odom_ = false;
+      tf_buffer_.clear();
+    }
+    last_cycle_ = now;
+    processPending(now);
+    out = planner_.propagate(now.toSec());
+    publish(out, now);
+  }
+  diagnostics_.update();
+}
+
+void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now)
+{
+  convoy_msgs::DesiredStatePtr state = boost::make_shared<convoy_msgs::DesiredState>();
+  state->header.stamp = now;
+  state->header.frame_id = ros_params_.odom_frame;
+  state->status = static_cast<uint8_t>(out.status);
+  if (out.status == PathPlanner::Status::Idle)
+  {
+    const Pose2 f = currentFollower(now);  // hold still where the follower is
+    state->x = f.p.x();
+    state->y = f.p.y();
+    state->path_angle = f.yaw;
+  }
+  else
+  {
+    state->x = out.position.x();
+    state->y = out.position.y();
+    state->path_angle = out.path_angle;
+  }
+  state->speed = out.speed;
+  state->path_angle_rate = out.path_angle_rate;
+  state->tau = out.tau;
+  state->crumbs_in_buffer = static_cast<uint32_t>(out.crumbs_in_buffer);
+  state->crumbs_accepted = static_cast<uint32_t>(out.crumbs_accepted);
+
+  geometry_msgs::PoseStampedPtr pose = boost::make_shared<geometry_msgs::PoseStamped>();
+  pose->header = state->header;
+  pose->pose.position.x = state->x;
+  pose->pose.position.y = state->y;
+  pose->pose.orientation = yawQuaternion(state->path_angle);
+
+  state_pub_.publish(state);
+  pose_pub_.publish(pose);
+  if (path_pub_.getNumSubscribers() > 0)
+  {
+    publishPath(now);
+  }
+  if (markers_pub_.getNumSubscribers() > 0)
+  {
+    publishMarkers(now, out);
+  }
+}
+
+void PlannerRos::publishPath(const ros::Time& now)
+{
+  nav_msgs::PathPtr path = boost::make_shared<nav_msgs::Path>();
+  path->header.stamp = now;
+  path->header.frame_id = ros_params_.odom_frame;
+  const CubicPath& c = planner_.path();
+  if (planner_.status() != PathPlanner::Status::Idle && c.valid())
+  {
+    const int n = ros_params_.path_samples;
+    path->poses.resize(static_cast<std::size_t>(n));
+    double angle = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+      const double tau = static_cast<double>(i) / (n - 1);
+      const Eigen::Vector2d p = c.position(tau);
+      angle = c.pathAngle(tau, angle);
+      auto& ps = path->poses[static_cast<std::size_t>(i)];
+      ps.header = path->header;
+      ps.pose.position.x = p.x();
+      ps.pose.position.y = p.y();
+      ps.pose.orientation = yawQuaternion(angle);
+    }
+  }
+  path_pub_.publish(path);
+}
+
+void PlannerRos::publishMarkers(const ros::Time& now, const PathPlanner::Output& out)
+{
+  visualization_msgs::MarkerArrayPtr array = boost::make_shared<visualization_msgs::MarkerArray>();
+  auto make = [&](const std::string& ns, int type, const std_msgs::ColorRGBA& col, double size) {
+    visualization_msgs::Marker m;
+    m.header.stamp = now;
+    m.header.frame_id = ros_params_.odom_frame;
+    m.ns = ns;
+    m.id = 0;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = size;
+    m.color = col;
+    return m;
+  };
+  auto point = [](const Eigen::Vector2d& p) {
+    geometry_msgs::Point q;
+    q.x = p.x();
+    q.y = p.y();
+    return q;
+  };
+  visualization_msgs::Marker accepted = make("accepted", visualization_msgs::Marker::SPHERE_LIST, colour(0.1f, 0.8f, 0.2f), 0.05);
+  visualization_msgs::Marker artificial = make("artificial", visualization_msgs::Marker::SPHERE_LIST, colour(0.6f, 0.6f, 0.6f), 0.04);
+  visualization_msgs::Marker forgotten = make("forgotten", visualization_msgs::Marker::SPHERE_LIST, colour(0.9f, 0.1f, 0.1f, 0.6f), 0.03);
+  const BreadcrumbBuffer& b = planner_.buffer();
+  for (std::size_t i = 0; i < b.size(); ++i)
+  {
+    (b.at(i).artificial ? artificial : accepted).points.push_back(point(b.at(i).p));
+  }
+  for (const Crumb& c : planner_.forgotten())
+  {
+    forgotten.points.push_back(point(c.p));
+  }
+  for (visualization_msgs::Marker* m : { &accepted, &artificial, &forgotten })
+  {
+    if (m->points.empty())
+    {
+      m->action = visualization_msgs::Marker::DELETE;
+    }
+    array->markers.push_back(*m);
+  }
+  visualization_msgs::Marker desired = make("desired", visualization_msgs::Marker::ARROW, colour(1.0f, 0.85f, 0.0f), 0.05);
+  visualization_msgs::Marker leader = make("leader_point", visualization_msgs::Marker::SPHERE, colour(0.2f, 0.4f, 1.0f), 0.08);
+  if (out.status == PathPlanner::Status::Idle || !planner_.path().valid())
+  {
+    desired.action = leader.action = visualization_msgs::Marker::DELETE;
+  }
+  else
+  {
+    desired.pose.position = point(out.position);
+    desired.pose.orientation = yawQuaternion(out.path_angle);
+    desired.scale.x = 0.3;
+    leader.pose.position = point(planner_.path().position(planner_.closestTau()));
+  }
+  array->markers.push_back(desired);
+  array->markers.push_back(leader);
+  markers_pub_.publish(array);
+}
+
+void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  static const char* names[] = { "IDLE", "INITIALIZING", "TRACKING", "STALE" };
+  const auto st = planner_.status();
+  const auto level = st == PathPlanner::Status::Tracking     ? diagnostic_msgs::DiagnosticStatus::OK
+                     : st == PathPlanner::Status::Stale      ? diagnostic_msgs::DiagnosticStatus::WARN
+                                                             : diagnostic_msgs::DiagnosticStatus::OK;
+  stat.summary(level, names[static_cast<int>(st)]);
+  stat.add("crumbs accepted", planner_.crumbsAccepted());
+  stat.add("crumbs in buffer", planner_.buffer().size());
+  stat.add("not unique", not_unique_);
+  stat.add("rejected non-finite", rejected_nonfinite_);
+  stat.add("dropped (tf)", rejected_tf_);
+  stat.add("buffer overflows", overflows_);
+  stat.add("desired speed (m/s)", planner_.output().speed);
+}
+
+}  // namespace convoy_planner

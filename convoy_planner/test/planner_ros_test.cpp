@@ -1,0 +1,257 @@
+// rostest of convoy_planner/PlannerNodelet: a simulated follower (tf + odom) drives forward at
+// 0.1 m/s while a leader 1.5 m ahead drives at 0.3 m/s along odom x; breadcrumbs at 5 Hz in the
+// follower's base_link, stamped 50 ms in the past. Checks DesiredState, Path, markers and rates,
+// then that NaN and unknown-frame crumbs are rejected and that the state goes STALE.
+#include <convoy_msgs/Breadcrumb.h>
+#include <convoy_msgs/DesiredState.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace
+{
+constexpr double kFollowerSpeed = 0.1;  // m/s
+constexpr double kLeaderSpeed = 0.3;    // m/s (6 cm between 5 Hz crumbs: above the 5 cm uniqueness radius)
+constexpr double kLeaderStart = 1.5;    // m
+const std::string kOdom = "follower0/odom";
+const std::string kBase = "follower0/base_link";
+
+class PlannerRosTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    state_sub_ = nh_.subscribe("desired_state", 100, &PlannerRosTest::onState, this);
+    path_sub_ = nh_.subscribe("planned_path", 10, &PlannerRosTest::onPath, this);
+    markers_sub_ = nh_.subscribe("breadcrumb_markers", 10, &PlannerRosTest::onMarkers, this);
+    pose_sub_ = nh_.subscribe("desired_pose", 10, &PlannerRosTest::onPose, this);
+    crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
+    odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
+    spinner_.start();
+    start_ = ros::Time::now();
+    world_ = std::thread([this] { worldLoop(); });
+  }
+  void TearDown() override
+  {
+    stop_ = true;
+    world_.join();
+    spinner_.stop();
+  }
+
+  double followerX(const ros::Time& t) const { return kFollowerSpeed * (t - start_).toSec(); }
+  double leaderX(const ros::Time& t) const { return kLeaderStart + kLeaderSpeed * (t - start_).toSec(); }
+
+  // tf + odom at 50 Hz; crumbs at 5 Hz while crumbs_on_
+  void worldLoop()
+  {
+    tf2_ros::TransformBroadcaster tfb;
+    ros::Rate rate(50.0);
+    int k = 0;
+    while (!stop_ && ros::ok())
+    {
+      const ros::Time now = ros::Time::now();
+      geometry_msgs::TransformStamped tf;
+      tf.header.stamp = now;
+      tf.header.frame_id = kOdom;
+      tf.child_frame_id = kBase;
+      tf.transform.translation.x = followerX(now);
+      tf.transform.rotation.w = 1.0;
+      tfb.sendTransform(tf);
+      nav_msgs::Odometry odom;
+      odom.header = tf.header;
+      odom.child_frame_id = kBase;
+      odom.pose.pose.position.x = tf.transform.translation.x;
+      odom.pose.pose.orientation.w = 1.0;
+      odom.twist.twist.linear.x = kFollowerSpeed;
+      odom_pub_.publish(odom);
+      if (crumbs_on_ && k % 10 == 5)
+      {
+        convoy_msgs::Breadcrumb c;
+        c.header.stamp = now - ros::Duration(0.05);
+        c.header.frame_id = kBase;
+        c.valid = true;
+        c.position.x = leaderX(c.header.stamp) - followerX(c.header.stamp);
+        c.position.y = 0.0;
+        crumb_pub_.publish(c);
+        ++crumbs_sent_;
+      }
+      ++k;
+      rate.sleep();
+    }
+  }
+
+  void onState(const convoy_msgs::DesiredStateConstPtr& m)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    state_ = *m;
+    ++states_;
+  }
+  void onPath(const nav_msgs::PathConstPtr& m)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    path_ = *m;
+    ++paths_;
+  }
+  void onMarkers(const visualization_msgs::MarkerArrayConstPtr& m)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    for (const auto& mk : m->markers)
+    {
+      if (mk.action == visualization_msgs::Marker::ADD)
+      {
+        ns_points_[mk.ns] = mk.points.size();
+        frames_.insert(mk.header.frame_id);
+      }
+    }
+    ++marker_msgs_;
+  }
+  void onPose(const geometry_msgs::PoseStampedConstPtr& m)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    pose_ = *m;
+    ++poses_;
+  }
+
+  bool waitFor(const std::function<bool()>& cond, double timeout_s)
+  {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::WallTime::now() < end && ros::ok())
+    {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (cond())
+        {
+          return true;
+        }
+      }
+      ros::WallDuration(0.02).sleep();
+    }
+    std::lock_guard<std::mutex> l(mutex_);
+    return cond();
+  }
+
+  ros::NodeHandle nh_;
+  ros::AsyncSpinner spinner_{ 2 };
+  ros::Subscriber state_sub_, path_sub_, markers_sub_, pose_sub_;
+  ros::Publisher crumb_pub_, odom_pub_;
+  std::thread world_;
+  std::atomic<bool> stop_{ false }, crumbs_on_{ true };
+  std::atomic<int> crumbs_sent_{ 0 };
+  ros::Time start_;
+
+  std::mutex mutex_;
+  convoy_msgs::DesiredState state_;
+  nav_msgs::Path path_;
+  geometry_msgs::PoseStamped pose_;
+  std::map<std::string, std::size_t> ns_points_;
+  std::set<std::string> frames_;
+  int states_ = 0, paths_ = 0, marker_msgs_ = 0, poses_ = 0;
+};
+
+TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
+{
+  // --- tracking
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING; }, 20.0))
+      << "no TRACKING desired state (last status " << int(state_.status) << ")";
+  ASSERT_TRUE(waitFor([&] { return state_.crumbs_accepted >= 25; }, 20.0)) << "accepted " << state_.crumbs_accepted;
+
+  // --- rates over 2 s of wall time
+  int s0, p0, m0, q0;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    s0 = states_, p0 = paths_, m0 = marker_msgs_, q0 = poses_;
+  }
+  ros::WallDuration(2.0).sleep();
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    const double rs = (states_ - s0) / 2.0, rp = (paths_ - p0) / 2.0, rm = (marker_msgs_ - m0) / 2.0,
+                 rq = (poses_ - q0) / 2.0;
+    EXPECT_GT(rs, 20.0) << "desired_state rate (~30 Hz expected)";
+    EXPECT_LT(rs, 36.0);
+    EXPECT_GT(rp, 20.0) << "planned_path rate";
+    EXPECT_GT(rm, 20.0) << "breadcrumb_markers rate";
+    EXPECT_GT(rq, 20.0) << "desired_pose rate";
+  }
+
+  // --- contents
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    const ros::Time now = ros::Time::now();
+    EXPECT_EQ(state_.header.frame_id, kOdom);
+    EXPECT_NEAR(state_.y, 0.0, 0.01) << "on the leader's line";
+    EXPECT_NEAR(state_.path_angle, 0.0, 0.02);
+    EXPECT_NEAR(state_.x, leaderX(now) - 1.0, 0.15) << "about one follow distance behind the leader";
+    EXPECT_NEAR(state_.speed, kLeaderSpeed, 0.08) << "filtered speed near the leader's";
+    EXPECT_GT(state_.crumbs_in_buffer, 4u);
+    EXPECT_GE(state_.tau, 0.0);
+    EXPECT_LE(state_.tau, 1.1);
+
+    EXPECT_EQ(path_.header.frame_id, kOdom);
+    ASSERT_EQ(path_.poses.size(), 50u);
+    for (std::size_t i = 1; i < path_.poses.size(); ++i)
+    {
+      EXPECT_NEAR(path_.poses[i].pose.position.y, 0.0, 0.01);
+      EXPECT_GT(path_.poses[i].pose.position.x, path_.poses[i - 1].pose.position.x) << "path runs with the leader";
+    }
+    EXPECT_NEAR(path_.poses.back().pose.position.x, leaderX(now), 0.2) << "newest end near the leader";
+
+    EXPECT_EQ(pose_.header.frame_id, kOdom);
+    EXPECT_NEAR(pose_.pose.position.x, state_.x, 0.05);
+
+    EXPECT_GT(ns_points_["accepted"], 4u);
+    EXPECT_EQ(frames_, std::set<std::string>{ kOdom });
+    EXPECT_TRUE(ns_points_.count("artificial")) << "artificial crumbs shown apart";
+    EXPECT_GT(ns_points_["forgotten"], 0u) << "forgotten crumbs shown apart";
+    EXPECT_TRUE(ns_points_.count("desired"));
+  }
+
+  // --- bad crumbs: NaN and an unknown frame are rejected, nothing else changes
+  crumbs_on_ = false;
+  ros::WallDuration(0.3).sleep();
+  unsigned accepted0;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    accepted0 = state_.crumbs_accepted;
+  }
+  convoy_msgs::Breadcrumb bad;
+  bad.header.stamp = ros::Time::now();
+  bad.header.frame_id = kBase;
+  bad.valid = true;
+  bad.position.x = std::nan("");
+  crumb_pub_.publish(bad);
+  bad.header.frame_id = "nowhere";
+  bad.position.x = 2.0;
+  bad.header.stamp = ros::Time::now();
+  crumb_pub_.publish(bad);
+  ros::WallDuration(1.0).sleep();  // past tf_wait_s: the unknown-frame crumb is dropped
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_EQ(state_.crumbs_accepted, accepted0) << "NaN / unknown-frame crumbs must not be accepted";
+    EXPECT_EQ(state_.status, convoy_msgs::DesiredState::STATUS_TRACKING);
+  }
+
+  // --- no more crumbs: STALE after stale_timeout_s (3 s), speed decaying to 0
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_STALE; }, 6.0))
+      << "status " << int(state_.status);
+  ASSERT_TRUE(waitFor([&] { return state_.speed < 0.02; }, 8.0)) << "speed " << state_.speed;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "planner_ros_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
