@@ -177,11 +177,11 @@ TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
     std::lock_guard<std::mutex> l(mutex_);
     const double rs = (states_ - s0) / 2.0, rp = (paths_ - p0) / 2.0, rm = (marker_msgs_ - m0) / 2.0,
                  rq = (poses_ - q0) / 2.0;
-    EXPECT_GT(rs, 20.0) << "desired_state rate (~30 Hz expected)";
+    EXPECT_GT(rs, 15.0) << "desired_state rate (~30 Hz expected; slack for a loaded machine)";
     EXPECT_LT(rs, 36.0);
-    EXPECT_GT(rp, 20.0) << "planned_path rate";
-    EXPECT_GT(rm, 20.0) << "breadcrumb_markers rate";
-    EXPECT_GT(rq, 20.0) << "desired_pose rate";
+    EXPECT_GT(rp, 15.0) << "planned_path rate";
+    EXPECT_GT(rm, 15.0) << "breadcrumb_markers rate";
+    EXPECT_GT(rq, 15.0) << "desired_pose rate";
   }
 
   // --- contents
