@@ -86,7 +86,7 @@ PlanarPose extrapolate(const PlanarPose& p, double vx, double vy, double wz, dou
   return out;
 }
 
-BoxObstacle leaderBody(const PlanarPose& leader, double plate_bottom_z)
+std::vector<BoxObstacle> leaderBody(const PlanarPose& leader, double plate_bottom_z, double plate_centre_z)
 {
   BoxObstacle b;
   b.x = leader.x;
@@ -96,7 +96,17 @@ BoxObstacle leaderBody(const PlanarPose& leader, double plate_bottom_z)
   b.size_y = 0.38;
   b.height = std::max(0.02, std::min(0.22, plate_bottom_z - 0.03));
   b.colour = Rgb{ 150.f, 28.f, 24.f };  // Pioneer red
-  return b;
+  BoxObstacle mast;
+  const double behind = 0.02;  // m forward of the plate plane: hidden behind the plate from behind the leader
+  mast.x = leader.x + behind * std::cos(leader.yaw);
+  mast.y = leader.y + behind * std::sin(leader.yaw);
+  mast.yaw = leader.yaw;
+  mast.size_x = 0.015;
+  mast.size_y = 0.015;
+  mast.z_min = b.height;
+  mast.height = std::max(0.01, plate_centre_z - b.height);
+  mast.colour = Rgb{ 45.f, 45.f, 48.f };
+  return { b, mast };
 }
 
 }  // namespace convoy_sim

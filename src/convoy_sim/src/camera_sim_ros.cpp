@@ -215,8 +215,8 @@ void CameraSimRos::renderTimer(const ros::TimerEvent& ev)
   if (have_leader)
   {
     in.T_world_plate = plateInWorld(leader, s.mount.z, jitterAngles(s.jitter, stamp.toSec(), s.jitter_seed));
-    in.body_present = params_.render_leader_body;
-    in.body = leaderBody(leader, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m);
+    if (params_.render_leader_body)
+      in.vehicle_boxes = leaderBody(leader, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m, s.mount.z);
   }
   in.gain = std::max(0.0, s.scenario.lightingGain(stamp.toSec()));
   in.noise_std = s.noise_std;

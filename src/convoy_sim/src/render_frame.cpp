@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -39,6 +40,14 @@ bool parsePose(const std::string& s, PlanarPose* p)
   char c1 = 0, c2 = 0;
   ss >> p->x >> c1 >> p->y >> c2 >> p->yaw;
   return !ss.fail() && c1 == ',' && c2 == ',' && ss.peek() == EOF;
+}
+
+// CPU time of this thread, ms: what a frame costs, independent of other processes on a busy machine
+double cpuMs()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
 }
 
 struct Timing
@@ -124,8 +133,8 @@ int main(int argc, char** argv)
     FrameInput in;
     in.T_world_camera = cameraInWorld(follower_pose, s.mount);
     in.T_world_plate = plateInWorld(leader, s.mount.z, jitterAngles(s.jitter, t, s.jitter_seed));
-    in.body_present = body;
-    in.body = leaderBody(leader, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m);
+    if (body)
+      in.vehicle_boxes = leaderBody(leader, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m, s.mount.z);
     in.gain = gain >= 0.0 ? gain : scenario.lightingGain(t);
     in.noise_std = noise >= 0.0 ? noise : s.noise_std;
     in.frame_index = static_cast<std::uint64_t>(std::llround(t * s.rate_hz));
@@ -134,7 +143,7 @@ int main(int argc, char** argv)
     std::vector<std::uint8_t> rgba(static_cast<std::size_t>(4) * w * h);
     if (bench > 0)
     {
-      std::vector<double> moving, still;
+      std::vector<double> moving, still, moving_wall, still_wall;
       for (int k = 0; k < bench; ++k)
       {
         FrameInput f = in;
@@ -142,8 +151,10 @@ int main(int argc, char** argv)
         f.T_world_camera = cameraInWorld(p, s.mount);
         f.frame_index = k;
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuMs();
         renderer.render(f, rgba.data(), w, h, 4u * w);
-        moving.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        moving.push_back(cpuMs() - c0);
+        moving_wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       }
       for (int k = 0; k < bench; ++k)
       {
@@ -151,14 +162,20 @@ int main(int argc, char** argv)
         f.T_world_plate.translation().y() += 0.001 * k;
         f.frame_index = k;
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuMs();
         renderer.render(f, rgba.data(), w, h, 4u * w);
-        still.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        still.push_back(cpuMs() - c0);
+        still_wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       }
-      const Timing m = summarise(moving), c = summarise(still);
+      const Timing m = summarise(moving), c = summarise(still), mw = summarise(moving_wall), cw = summarise(still_wall);
       std::printf("render_frame bench: %dx%d, %zu obstacles, %zu distractors, noise %.1f, %d frames each\n", w, h,
                   s.scene.obstacles.size(), s.scene.backdrop.patches.size(), in.noise_std, bench);
-      std::printf("  follower moving (full re-render): mean %.2f ms, p95 %.2f ms, max %.2f ms\n", m.mean, m.p95, m.max);
-      std::printf("  follower still (static cached):   mean %.2f ms, p95 %.2f ms, max %.2f ms\n", c.mean, c.p95, c.max);
+      std::printf("  CPU time per frame (thread clock):\n");
+      std::printf("    follower moving (full re-render): mean %.2f ms, p95 %.2f ms, max %.2f ms\n", m.mean, m.p95, m.max);
+      std::printf("    follower still (static cached):   mean %.2f ms, p95 %.2f ms, max %.2f ms\n", c.mean, c.p95, c.max);
+      std::printf("  wall time per frame (includes waiting for the CPU on a busy machine):\n");
+      std::printf("    follower moving: mean %.2f ms, p95 %.2f ms;  still: mean %.2f ms, p95 %.2f ms\n", mw.mean, mw.p95,
+                  cw.mean, cw.p95);
       std::printf("  budget at %.0f Hz: %.1f ms\n", s.rate_hz, 1000.0 / s.rate_hz);
     }
     if (!out.empty())

@@ -124,22 +124,27 @@ std::vector<WallPatch> makeDistractors(const Backdrop& room, const Rgb& target_c
   // Hue family of the target (same saturation/value class, hue 25..40 deg off) alternating with others.
   const double offsets_family[] = { +32.0, -28.0, +40.0, -38.0 };
   const double unrelated_hues[] = { 215.0, 52.0, 25.0, 185.0, 270.0, 100.0 };
+  int n_family = 0, n_other = 0;
   for (int k = 0; k < count; ++k)
   {
     WallPatch p;
-    p.wall = static_cast<int>(splitmix(s) % 4u);
+    // walls in turn; along each wall, stratified so the patches spread out
+    p.wall = k % 4;
+    const int per_wall = (count + 3) / 4, slot = k / 4;
     const double lo = (p.wall % 2 == 0) ? room.min_y : room.min_x;
     const double hi = (p.wall % 2 == 0) ? room.max_y : room.max_x;
     const double w = 0.4 + 1.0 * uniform(s);
     const double h = 0.3 + 0.7 * uniform(s);
-    p.s0 = lo + 0.3 + (hi - lo - 0.6 - w) * uniform(s);
+    const double span = std::max(0.0, hi - lo - 0.6 - w);
+    p.s0 = lo + 0.3 + span * (slot + uniform(s)) / per_wall;
     p.s1 = p.s0 + w;
     p.z0 = 0.15 + 0.6 * uniform(s);
     p.z1 = p.z0 + h;
-    if (k % 2 == 0)
-      p.colour = fromHsv(th + offsets_family[(k / 2) % 4], 0.7 + 0.15 * uniform(s), 0.75 + 0.2 * uniform(s));
+    // alternate hue-family / unrelated, shifted each round of walls so every wall gets both
+    if ((k + k / 4) % 2 == 0)
+      p.colour = fromHsv(th + offsets_family[(n_family++) % 4], 0.7 + 0.15 * uniform(s), 0.75 + 0.2 * uniform(s));
     else
-      p.colour = fromHsv(unrelated_hues[(k / 2) % 6], 0.6 + 0.3 * uniform(s), 0.6 + 0.3 * uniform(s));
+      p.colour = fromHsv(unrelated_hues[(n_other++) % 6], 0.6 + 0.3 * uniform(s), 0.6 + 0.3 * uniform(s));
     p.stripes = (k % 3 == 2);
     out.push_back(p);
   }

@@ -188,6 +188,12 @@ const float* gaussTable()
 }
 
 // ---- procedural textures ------------------------------------------------------------------------
+// floor() without a libm call (|x| < 2^62, which world coordinates in metres / tile sizes are)
+inline std::int64_t ifloor(double x)
+{
+  const auto i = static_cast<std::int64_t>(x);
+  return i - (x < static_cast<double>(i));
+}
 inline float hash01(std::int64_t i, std::int64_t j, std::uint64_t salt)
 {
   const std::uint64_t h = mix64(static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull ^
@@ -200,7 +206,7 @@ inline float lines(double x, double p, double w, double fp)
 {
   if (fp >= p)
     return static_cast<float>(w / p);
-  const double m = std::fabs(x - p * std::floor(x / p + 0.5));
+  const double m = std::fabs(x - p * static_cast<double>(ifloor(x / p + 0.5)));
   const double ww = std::max(w, fp);
   return m < 0.5 * ww ? static_cast<float>(w / ww) : 0.f;
 }
@@ -210,15 +216,14 @@ inline Rgb scale(const Rgb& c, float k) { return { c.r * k, c.g * k, c.b * k }; 
 Rgb floorColour(const Backdrop& b, const Eigen::Vector3d& p, double fp)
 {
   const double tile = b.tile_m;
-  const auto ti = static_cast<std::int64_t>(std::floor(p.x() / tile));
-  const auto tj = static_cast<std::int64_t>(std::floor(p.y() / tile));
+  const std::int64_t ti = ifloor(p.x() / tile);
+  const std::int64_t tj = ifloor(p.y() / tile);
   float var = 0.9f + 0.18f * hash01(ti, tj, 17);
   if (fp > tile)
     var = 0.99f;
   // speckle inside a tile at a 5 cm scale (only where it is resolved)
   if (fp < 0.05)
-    var *= 0.96f + 0.08f * hash01(static_cast<std::int64_t>(std::floor(p.x() / 0.05)),
-                                  static_cast<std::int64_t>(std::floor(p.y() / 0.05)), 99);
+    var *= 0.96f + 0.08f * hash01(ifloor(p.x() * 20.0), ifloor(p.y() * 20.0), 99);
   const float grout = std::max(lines(p.x(), tile, 0.012, fp), lines(p.y(), tile, 0.012, fp));
   const Rgb base{ 163.f, 156.f, 142.f };
   return scale(base, var * (1.f - 0.5f * grout));
@@ -376,8 +381,8 @@ PlateGroundTruth Renderer::render(const FrameInput& in, std::uint8_t* data, int 
     throw std::invalid_argument("render: gain must be finite and >= 0, got " + std::to_string(in.gain));
   if (!std::isfinite(in.noise_std) || in.noise_std < 0.0)
     throw std::invalid_argument("render: noise_std must be finite and >= 0, got " + std::to_string(in.noise_std));
-  if (in.body_present)
-    in.body.validate();
+  for (const auto& b : in.vehicle_boxes)
+    b.validate();
 
   auto t0 = Clock::now();
   stats_ = RenderStats();
@@ -392,17 +397,35 @@ PlateGroundTruth Renderer::render(const FrameInput& in, std::uint8_t* data, int 
   stats_.static_cached = same_pose;
 
   t0 = Clock::now();
-  std::copy(static_rgb_.begin(), static_rgb_.end(), work_rgb_.begin());
-  std::copy(static_depth_.begin(), static_depth_.end(), work_depth_.begin());
-  if (in.body_present)
-    renderBox(in.body, in.T_world_camera, work_rgb_.data(), work_depth_.data(), false);
+  // moving things are drawn into work_* over a copy of the static layer, only where they can be
   const PlateGroundTruth gt = groundTruth(in);
-  if (in.plate_present)
-    renderPlate(in, gt);
+  std::vector<PixelRect> box_rects;
+  PixelRect dirty;
+  for (const auto& b : in.vehicle_boxes)
+  {
+    box_rects.push_back(boxRect(b, in.T_world_camera));
+    dirty.unite(box_rects.back());
+  }
+  const PixelRect plate_rect = in.plate_present ? plateRect(gt) : PixelRect();
+  dirty.unite(plate_rect);
+  if (!dirty.empty())
+  {
+    const int W = camera_.width;
+    for (int v = dirty.v0; v <= dirty.v1; ++v)
+    {
+      const std::size_t a = static_cast<std::size_t>(v) * W + dirty.u0, n = dirty.u1 - dirty.u0 + 1;
+      std::copy(static_rgb_.begin() + 3 * a, static_rgb_.begin() + 3 * (a + n), work_rgb_.begin() + 3 * a);
+      std::copy(static_depth_.begin() + a, static_depth_.begin() + a + n, work_depth_.begin() + a);
+    }
+  }
+  for (std::size_t k = 0; k < in.vehicle_boxes.size(); ++k)
+    renderBox(in.vehicle_boxes[k], in.T_world_camera, box_rects[k], work_rgb_.data(), work_depth_.data());
+  if (!plate_rect.empty())
+    renderPlate(gt, plate_rect);
   stats_.dynamic_ms = msSince(t0);
 
   t0 = Clock::now();
-  writeOutput(in, data, step);
+  writeOutput(in, dirty, data, step);
   stats_.output_ms = msSince(t0);
   return gt;
 }
@@ -430,7 +453,8 @@ void Renderer::renderStatic(const Eigen::Isometry3d& T)
         continue;
       }
       const Eigen::Vector3d d = row + R.col(0) * ((u - camera_.cx) / camera_.fx);
-      const double dn = d.norm();
+      // pixel footprint on a surface of normal n at depth t: ~ t |d|^2 / (f |d.n|) (|d| >= 1 here)
+      const double dn2 = d.squaredNorm();
       double tg = std::numeric_limits<double>::infinity();
       if (d.z() < -1e-12)
         tg = -c.z() / d.z();
@@ -451,8 +475,7 @@ void Renderer::renderStatic(const Eigen::Isometry3d& T)
       if (tg <= tw && std::isfinite(tg))
       {
         t = tg;
-        const double cosi = std::fabs(d.z()) / dn;
-        col = floorColour(b, c + t * d, t * dn * fpx / std::max(cosi, 0.03));
+        col = floorColour(b, c + t * d, t * dn2 * fpx / std::max(std::fabs(d.z()), 0.03));
         col = scale(col, 0.92f);
       }
       else if (wall >= 0)
@@ -461,13 +484,12 @@ void Renderer::renderStatic(const Eigen::Isometry3d& T)
         if (zw <= b.wall_height)
         {
           t = tw;
-          const double cosi = std::fabs(wall % 2 == 0 ? d.x() : d.y()) / dn;
-          col = wallColour(b, wall, c + t * d, t * dn * fpx / std::max(cosi, 0.03));
+          col = wallColour(b, wall, c + t * d, t * dn2 * fpx / std::max(std::fabs(wall % 2 == 0 ? d.x() : d.y()), 0.03));
         }
         else if (d.z() > 1e-12)
         {
           t = (b.wall_height - c.z()) / d.z();
-          col = ceilingColour(c + t * d, t * dn * fpx / std::max(d.z() / dn, 0.03));
+          col = ceilingColour(c + t * d, t * dn2 * fpx / std::max(d.z(), 0.03));
         }
       }
       px[0] = col.r; px[1] = col.g; px[2] = col.b;
@@ -475,11 +497,56 @@ void Renderer::renderStatic(const Eigen::Isometry3d& T)
     }
   }
   for (const auto& box : scene_.obstacles)
-    renderBox(box, T, static_rgb_.data(), static_depth_.data(), true);
+    renderBox(box, T, boxRect(box, T), static_rgb_.data(), static_depth_.data());
 }
 
-void Renderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T, float* rgb, float* depth, bool) const
+void Renderer::PixelRect::unite(const PixelRect& o)
 {
+  if (o.empty())
+    return;
+  if (empty())
+  {
+    *this = o;
+    return;
+  }
+  u0 = std::min(u0, o.u0); v0 = std::min(v0, o.v0);
+  u1 = std::max(u1, o.u1); v1 = std::max(v1, o.v1);
+}
+
+Renderer::PixelRect Renderer::boxRect(const BoxObstacle& box, const Eigen::Isometry3d& T) const
+{
+  const Eigen::Vector3d centre(box.x, box.y, box.z_min + 0.5 * box.height);
+  const Eigen::Matrix3d Rb = Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d half(0.5 * box.size_x, 0.5 * box.size_y, 0.5 * box.height);
+  PixelRect r;
+  if (((Rb.transpose() * (T.translation() - centre)).array().abs() <= half.array()).all())
+    return r;  // camera inside the box: ignored
+  const Eigen::Isometry3d T_cam_world = T.inverse(Eigen::Isometry);
+  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  for (int k = 0; k < 8; ++k)
+  {
+    const Eigen::Vector3d corner_box((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z());
+    const Eigen::Vector3d pc = T_cam_world * (centre + Rb * corner_box);
+    if (pc.z() <= kNear)
+      return PixelRect{ 0, 0, camera_.width - 1, camera_.height - 1 };  // a corner behind the camera: test everything
+    const Eigen::Vector2d uv = camera_.project(pc);
+    umin = std::min(umin, uv.x()); umax = std::max(umax, uv.x());
+    vmin = std::min(vmin, uv.y()); vmax = std::max(vmax, uv.y());
+  }
+  if (umax < -1.0 || vmax < -1.0 || umin > camera_.width || vmin > camera_.height)
+    return r;
+  r.u0 = std::max(0, static_cast<int>(std::floor(umin)));
+  r.u1 = std::min(camera_.width - 1, static_cast<int>(std::ceil(umax)));
+  r.v0 = std::max(0, static_cast<int>(std::floor(vmin)));
+  r.v1 = std::min(camera_.height - 1, static_cast<int>(std::ceil(vmax)));
+  return r;
+}
+
+void Renderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T, const PixelRect& rect, float* rgb,
+                         float* depth) const
+{
+  if (rect.empty())
+    return;
   // Box frame: centre at mid-height, axes along its yaw.
   const Eigen::Vector3d centre(box.x, box.y, box.z_min + 0.5 * box.height);
   const Eigen::Matrix3d Rb = Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -487,40 +554,11 @@ void Renderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T, flo
   // camera -> box frame
   const Eigen::Matrix3d Rcb = Rb.transpose() * T.linear();  // optical-frame direction -> box frame
   const Eigen::Vector3d o = Rb.transpose() * (T.translation() - centre);
-  if ((o.array().abs() <= half.array()).all())
-    return;  // camera inside the box: ignore it
-  // image bounding box of the 8 corners (whole image when a corner is behind the camera)
-  const Eigen::Isometry3d T_cam_world = T.inverse(Eigen::Isometry);
-  int u0 = 0, u1 = camera_.width - 1, v0 = 0, v1 = camera_.height - 1;
-  bool all_front = true;
-  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-  for (int k = 0; k < 8; ++k)
-  {
-    const Eigen::Vector3d corner_box((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z());
-    const Eigen::Vector3d pc = T_cam_world * (centre + Rb * corner_box);
-    if (pc.z() <= kNear)
-    {
-      all_front = false;
-      break;
-    }
-    const Eigen::Vector2d uv = camera_.project(pc);
-    umin = std::min(umin, uv.x()); umax = std::max(umax, uv.x());
-    vmin = std::min(vmin, uv.y()); vmax = std::max(vmax, uv.y());
-  }
-  if (all_front)
-  {
-    if (umax < -1.0 || vmax < -1.0 || umin > camera_.width || vmin > camera_.height)
-      return;
-    u0 = std::max(0, static_cast<int>(std::floor(umin)));
-    u1 = std::min(camera_.width - 1, static_cast<int>(std::ceil(umax)));
-    v0 = std::max(0, static_cast<int>(std::floor(vmin)));
-    v1 = std::min(camera_.height - 1, static_cast<int>(std::ceil(vmax)));
-  }
   static const float face_shade[6] = { 0.86f, 0.66f, 0.76f, 0.58f, 1.0f, 0.5f };  // +x -x +y -y +z -z
   const float tint = 0.92f + 0.16f * hash01(static_cast<std::int64_t>(box.x * 100), static_cast<std::int64_t>(box.y * 100), 5);
-  for (int v = v0; v <= v1; ++v)
+  for (int v = rect.v0; v <= rect.v1; ++v)
   {
-    for (int u = u0; u <= u1; ++u)
+    for (int u = rect.u0; u <= rect.u1; ++u)
     {
       const Eigen::Vector3d d = Rcb * camera_.ray(u, v);
       double tmin = -1e300, tmax = 1e300;
@@ -571,7 +609,30 @@ void Renderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T, flo
   }
 }
 
-void Renderer::renderPlate(const FrameInput& in, const PlateGroundTruth& gt)
+Renderer::PixelRect Renderer::plateRect(const PlateGroundTruth& gt) const
+{
+  const PlateSpec& ps = scene_.plate;
+  const Poly outer =
+      projectClipped(camera_, plateCorners(gt.T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
+  PixelRect r;
+  if (outer.n < 3)
+    return r;
+  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  for (int k = 0; k < outer.n; ++k)
+  {
+    umin = std::min(umin, outer.p[k].x()); umax = std::max(umax, outer.p[k].x());
+    vmin = std::min(vmin, outer.p[k].y()); vmax = std::max(vmax, outer.p[k].y());
+  }
+  if (!(umax >= -0.5 && vmax >= -0.5 && umin <= camera_.width - 0.5 && vmin <= camera_.height - 0.5))
+    return r;  // outside the image (or not finite)
+  r.u0 = std::max(0, static_cast<int>(std::floor(umin)));
+  r.u1 = std::min(camera_.width - 1, static_cast<int>(std::ceil(umax)));
+  r.v0 = std::max(0, static_cast<int>(std::floor(vmin)));
+  r.v1 = std::min(camera_.height - 1, static_cast<int>(std::ceil(vmax)));
+  return r;
+}
+
+void Renderer::renderPlate(const PlateGroundTruth& gt, const PixelRect& rect)
 {
   const PlateSpec& ps = scene_.plate;
   const Eigen::Isometry3d& Tcp = gt.T_camera_plate;
@@ -580,27 +641,14 @@ void Renderer::renderPlate(const FrameInput& in, const PlateGroundTruth& gt)
   inner.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m, 0.5 * ps.height_m)));
   if (!outer.valid)
     return;
-  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-  for (int k = 0; k < outer.poly.n; ++k)
-  {
-    umin = std::min(umin, outer.poly.p[k].x()); umax = std::max(umax, outer.poly.p[k].x());
-    vmin = std::min(vmin, outer.poly.p[k].y()); vmax = std::max(vmax, outer.poly.p[k].y());
-  }
-  if (umax < -0.5 || vmax < -0.5 || umin > camera_.width - 0.5 || vmin > camera_.height - 0.5)
-    return;
-  const int u0 = std::max(0, static_cast<int>(std::floor(umin)));
-  const int u1 = std::min(camera_.width - 1, static_cast<int>(std::ceil(umax)));
-  const int v0 = std::max(0, static_cast<int>(std::floor(vmin)));
-  const int v1 = std::min(camera_.height - 1, static_cast<int>(std::ceil(vmax)));
   const Eigen::Vector3d p0 = Tcp.translation();
   const Eigen::Vector3d n = Tcp.linear().col(0);
   const double np0 = n.dot(p0);
   const Rgb fill = gt.front_facing ? ps.colour : ps.back_colour;
   const Rgb edge = gt.front_facing ? ps.border_colour : ps.back_colour;
-  (void)in;
-  for (int v = v0; v <= v1; ++v)
+  for (int v = rect.v0; v <= rect.v1; ++v)
   {
-    for (int u = u0; u <= u1; ++u)
+    for (int u = rect.u0; u <= rect.u1; ++u)
     {
       const double co = outer.cover(u, v);
       if (co <= 0.0)
@@ -623,7 +671,7 @@ void Renderer::renderPlate(const FrameInput& in, const PlateGroundTruth& gt)
   }
 }
 
-void Renderer::writeOutput(const FrameInput& in, std::uint8_t* data, std::size_t step) const
+void Renderer::writeOutput(const FrameInput& in, const PixelRect& dirty, std::uint8_t* data, std::size_t step) const
 {
   const int W = camera_.width, H = camera_.height;
   const float gain = static_cast<float>(in.gain);
@@ -631,34 +679,45 @@ void Renderer::writeOutput(const FrameInput& in, std::uint8_t* data, std::size_t
   const float* g = gaussTable();
   const std::uint64_t frame_key = mix64(scene_.noise_seed * 0x9E3779B97F4A7C15ull + 0x1234567ull) ^
                                   mix64(in.frame_index + 0x5851F42D4C957F2Dull);
+  auto clampRound = [](float x) { return static_cast<std::uint8_t>(std::min(255.f, std::max(0.f, x)) + 0.5f); };
+  // pixels [a, b) of row v from `src` (a row of RGB floats indexed by column)
+  auto span = [&](int v, int a, int b, const float* src, std::uint8_t* out) {
+    if (sigma > 0.f)
+    {
+      // counter-based: the noise of pixel (u, v) depends only on (seed, frame, v, u)
+      const std::uint64_t row_key = mix64(frame_key ^ (static_cast<std::uint64_t>(v) * 0xD1B54A32D192ED03ull));
+      for (int u = a; u < b; ++u)
+      {
+        const std::uint64_t bits = mix64(row_key + static_cast<std::uint64_t>(u) * 0x9E3779B97F4A7C15ull);
+        out[4 * u] = clampRound(src[3 * u] * gain + sigma * g[bits & 0xFFFFu]);
+        out[4 * u + 1] = clampRound(src[3 * u + 1] * gain + sigma * g[(bits >> 16) & 0xFFFFu]);
+        out[4 * u + 2] = clampRound(src[3 * u + 2] * gain + sigma * g[(bits >> 32) & 0xFFFFu]);
+        out[4 * u + 3] = 255;
+      }
+    }
+    else
+    {
+      for (int u = a; u < b; ++u)
+      {
+        out[4 * u] = clampRound(src[3 * u] * gain);
+        out[4 * u + 1] = clampRound(src[3 * u + 1] * gain);
+        out[4 * u + 2] = clampRound(src[3 * u + 2] * gain);
+        out[4 * u + 3] = 255;
+      }
+    }
+  };
   for (int v = 0; v < H; ++v)
   {
     std::uint8_t* out = data + static_cast<std::size_t>(v) * step;
-    const float* src = &work_rgb_[3 * static_cast<std::size_t>(v) * W];
-    std::uint64_t ctr = mix64(frame_key ^ (static_cast<std::uint64_t>(v) * 0xD1B54A32D192ED03ull));
-    std::uint64_t bits = 0;
-    int left = 0;
-    for (int u = 0; u < W; ++u)
+    const std::size_t row = 3 * static_cast<std::size_t>(v) * W;
+    const float* st = &static_rgb_[row];
+    if (dirty.empty() || v < dirty.v0 || v > dirty.v1)
+      span(v, 0, W, st, out);
+    else
     {
-      for (int ch = 0; ch < 3; ++ch)
-      {
-        float x = src[3 * u + ch] * gain;
-        if (sigma > 0.f)
-        {
-          if (left == 0)
-          {
-            ctr += 0x9E3779B97F4A7C15ull;
-            bits = mix64(ctr);
-            left = 4;
-          }
-          x += sigma * g[bits & 0xFFFFu];
-          bits >>= 16;
-          --left;
-        }
-        x = std::min(255.f, std::max(0.f, x));
-        out[4 * u + ch] = static_cast<std::uint8_t>(x + 0.5f);
-      }
-      out[4 * u + 3] = 255;
+      span(v, 0, dirty.u0, st, out);
+      span(v, dirty.u0, dirty.u1 + 1, &work_rgb_[row], out);
+      span(v, dirty.u1 + 1, W, st, out);
     }
   }
 }

@@ -82,13 +82,19 @@ TEST(CameraModel, ExtrapolationIntegratesTheTwistExactly)
   EXPECT_NEAR(a.y, 0.5e-10, 1e-15);
 }
 
-TEST(CameraModel, LeaderBodyStaysBelowThePlate)
+TEST(CameraModel, LeaderBodyStaysBelowThePlateAndTheMastBehindIt)
 {
-  const BoxObstacle b = leaderBody({ 1, 0, 0 }, 0.3 - 0.03 - 0.015);
+  const auto boxes = leaderBody({ 1, 0, 0 }, 0.3 - 0.03 - 0.015, 0.3);
+  ASSERT_EQ(boxes.size(), 2u);
+  const BoxObstacle& b = boxes[0];
   EXPECT_LE(b.z_min + b.height, 0.255 - 0.03 + 1e-12);
-  const BoxObstacle low = leaderBody({ 1, 0, 0 }, 0.01);
-  EXPECT_GT(low.height, 0.0);
-  EXPECT_NO_THROW(low.validate());
+  const BoxObstacle& mast = boxes[1];
+  EXPECT_GT(mast.x - 0.5 * mast.size_x, 1.0) << "the mast stands in front of the plate plane (behind it for the follower)";
+  EXPECT_NEAR(mast.z_min + mast.height, 0.3, 1e-12);
+  const auto low = leaderBody({ 1, 0, 0 }, 0.01, 0.04);
+  EXPECT_GT(low[0].height, 0.0);
+  EXPECT_NO_THROW(low[0].validate());
+  EXPECT_NO_THROW(low[1].validate());
 }
 
 int main(int argc, char** argv)

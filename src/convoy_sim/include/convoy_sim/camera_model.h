@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <vector>
 
 namespace convoy_sim
 {
@@ -60,8 +61,9 @@ Eigen::Isometry3d plateInWorld(const PlanarPose& leader, double height_m, const 
 /// seconds (negative dt goes back), integrating the constant twist exactly (arcs).
 PlanarPose extrapolate(const PlanarPose& pose, double vx, double vy, double wz, double dt);
 
-/// A box standing for the vehicle carrying the plate (Pioneer 3-DX class: 0.45 x 0.38 m), kept
-/// below the plate's lower edge so it never hides the plate from a camera at the plate's height.
-BoxObstacle leaderBody(const PlanarPose& leader, double plate_bottom_z);
+/// Boxes standing for the vehicle carrying the plate: its body (Pioneer 3-DX class: 0.45 x 0.38 m,
+/// red), kept 3 cm below the plate's lower edge so it never hides the plate from a camera at the
+/// plate's height, and a thin dark mast from the body up to the plate centre, just behind the plate.
+std::vector<BoxObstacle> leaderBody(const PlanarPose& leader, double plate_bottom_z, double plate_centre_z);
 
 }  // namespace convoy_sim

@@ -32,9 +32,9 @@ struct FrameInput
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();  ///< optical frame in the world
   bool plate_present = true;                                          ///< false: no plate in the scene
   Eigen::Isometry3d T_world_plate = Eigen::Isometry3d::Identity();   ///< plate frame P in the world
-  /// Optional body of the vehicle carrying the plate (a dark box standing on the ground).
-  bool body_present = false;
-  BoxObstacle body;
+  /// Boxes that move with the vehicle carrying the plate (its body, the plate's mast; see
+  /// leaderBody()); rendered every frame, occluding like obstacles. Empty: the plate floats.
+  std::vector<BoxObstacle> vehicle_boxes;
   double gain = 1.0;             ///< lighting gain, multiplies the image (>= 0)
   double noise_std = 0.0;        ///< Gaussian sensor noise std, grey levels (>= 0)
   std::uint64_t frame_index = 0; ///< selects the noise of this frame
@@ -88,16 +88,25 @@ public:
   void invalidateCache() { cache_valid_ = false; }
 
 private:
+  struct PixelRect  ///< inclusive pixel rectangle; empty when u1 < u0
+  {
+    int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
+    bool empty() const { return u1 < u0 || v1 < v0; }
+    void unite(const PixelRect& o);
+  };
   void renderStatic(const Eigen::Isometry3d& T_world_camera);
-  void renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera, float* rgb, float* depth,
-                 bool write_all) const;
-  void renderPlate(const FrameInput& in, const PlateGroundTruth& gt);
-  void writeOutput(const FrameInput& in, std::uint8_t* data, std::size_t step) const;
+  PixelRect boxRect(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera) const;
+  void renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera, const PixelRect& rect, float* rgb,
+                 float* depth) const;
+  PixelRect plateRect(const PlateGroundTruth& gt) const;
+  void renderPlate(const PlateGroundTruth& gt, const PixelRect& rect);
+  /// work_* inside `dirty`, static_* elsewhere -> gain, noise -> data
+  void writeOutput(const FrameInput& in, const PixelRect& dirty, std::uint8_t* data, std::size_t step) const;
 
   PinholeCamera camera_;
   Scene scene_;
   std::vector<float> static_rgb_, static_depth_;  ///< cached static layer (depth along optical z)
-  std::vector<float> work_rgb_, work_depth_;      ///< this frame
+  std::vector<float> work_rgb_, work_depth_;      ///< this frame's moving things, valid inside the dirty rectangle
   Eigen::Isometry3d cached_pose_ = Eigen::Isometry3d::Identity();
   bool cache_valid_ = false;
   RenderStats stats_;
