@@ -1,13 +1,13 @@
 # Scenario for the camera_sim rostests: the leader 1.5 m ahead of follower0 (the test's fake
 # ground-truth publishers move it), one box off to the side, textured room with distractors.
 name: test_camera_sim
-duration_s: 10              # s of sim time
+duration_s: 30              # s of sim time
 rate_factor: 1.0            # sim time / wall time
 seed: 5
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:
-    - {stop: 10.0}                              # s
+    - {stop: 30.0}                              # s
   target: {width: 0.09, height: 0.06, border: 0.015}   # m
 followers:
   - name: follower0

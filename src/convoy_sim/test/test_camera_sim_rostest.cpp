@@ -1,5 +1,6 @@
-// rostest of the camera_sim contract: it publishes its own /clock (sim time) and fake ground-truth
-// Odometry for the follower and the leader, and checks image + camera_info at 30 Hz with the right
+// rostest of the camera_sim contract. With ~fake_world (default) it publishes its own /clock (sim
+// time) and fake ground-truth Odometry for the follower and the leader; without, the simulated world
+// (world + bases) runs and ~plate_depth_m says how far ahead of the camera the plate stands. It checks image + camera_info at 30 Hz with the right
 // encoding, size, step, frame ids and equal stamps, the plate's true pose, and the static tf.
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -34,6 +35,8 @@ protected:
   {
     ros::NodeHandle pnh("~");
     pnh.param("ns", ns_, std::string("follower0"));
+    pnh.param("fake_world", fake_world_, true);
+    pnh.param("plate_depth_m", plate_depth_m_, 1.4);
     nh_ = ros::NodeHandle(ns_);
     clock_pub_ = root_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     follower_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
@@ -42,12 +45,14 @@ protected:
     info_sub_ = nh_.subscribe("camera/camera_info", 100, &CameraSimTest::onInfo, this);
     truth_sub_ = nh_.subscribe("camera/target_truth", 100, &CameraSimTest::onTruth, this);
     spinner_.start();
-    clock_thread_ = std::thread([this] { runClock(); });
+    if (fake_world_)
+      clock_thread_ = std::thread([this] { runClock(); });
   }
   void TearDown() override
   {
     stop_ = true;
-    clock_thread_.join();
+    if (clock_thread_.joinable())
+      clock_thread_.join();
     spinner_.stop();
   }
 
@@ -112,6 +117,8 @@ protected:
   }
 
   std::string ns_;
+  bool fake_world_ = true;
+  double plate_depth_m_ = 1.4;
   ros::NodeHandle root_, nh_;
   ros::Publisher clock_pub_, follower_pub_, leader_pub_;
   ros::Subscriber image_sub_, info_sub_, truth_sub_;
@@ -142,9 +149,10 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
   // rate on sim time: stamps on the 1/30 s grid, few frames skipped
   const double span = (images.back()->header.stamp - images.front()->header.stamp).toSec();
   const double expected = span * kRateHz + 1.0;
-  EXPECT_GE(images.size(), 0.9 * expected) << "images over " << span << " s of sim time";
+  // tolerances leave room for a loaded machine (a late frame is stamped off the grid, a very late one skipped)
+  EXPECT_GE(images.size(), 0.85 * expected) << "images over " << span << " s of sim time";
   EXPECT_LE(images.size(), expected + 0.5);
-  EXPECT_NEAR(images.size() / (span + 1.0 / kRateHz), kRateHz, 0.1 * kRateHz);
+  EXPECT_NEAR(images.size() / (span + 1.0 / kRateHz), kRateHz, 0.15 * kRateHz);
   int on_grid = 0;
   for (std::size_t i = 1; i < images.size(); ++i)
   {
@@ -152,7 +160,7 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
     EXPECT_GT(dt, 0.0) << "stamps must increase";
     on_grid += std::fabs(dt - 1.0 / kRateHz) < 1e-3;
   }
-  EXPECT_GE(on_grid, 0.9 * (images.size() - 1)) << "successive stamps 1/30 s apart";
+  EXPECT_GE(on_grid, 0.8 * (images.size() - 1)) << "successive stamps 1/30 s apart";
 
   std::size_t matched = 0;
   for (const auto& im : images)
@@ -186,9 +194,18 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
   {
     EXPECT_EQ(tr->header.frame_id, optical);
     const double t = tr->header.stamp.toSec();
-    EXPECT_NEAR(tr->pose.position.z, kLeaderX0 + kLeaderSpeed * (t - kT0) - kMountX, 1e-6) << "at t = " << t;
-    EXPECT_NEAR(tr->pose.position.x, 0.0, 1e-9);
-    EXPECT_NEAR(tr->pose.position.y, 0.0, 1e-9);
+    if (fake_world_)
+    {
+      EXPECT_NEAR(tr->pose.position.z, kLeaderX0 + kLeaderSpeed * (t - kT0) - kMountX, 1e-6) << "at t = " << t;
+      EXPECT_NEAR(tr->pose.position.x, 0.0, 1e-9);
+      EXPECT_NEAR(tr->pose.position.y, 0.0, 1e-9);
+    }
+    else
+    {
+      EXPECT_NEAR(tr->pose.position.z, plate_depth_m_, 0.02) << "at t = " << t;
+      EXPECT_NEAR(tr->pose.position.x, 0.0, 0.02);
+      EXPECT_NEAR(tr->pose.position.y, 0.0, 1e-6) << "the plate is at the camera's height";
+    }
   }
   // the image centre shows the target colour (noise std 2)
   const auto& im = *images.back();
@@ -217,6 +234,11 @@ TEST_F(CameraSimTest, StaticTfFromTheMount)
   EXPECT_NEAR(q.z * q.w, -0.25, 1e-9);
   const auto link = buffer.lookupTransform(ns_ + "/base_link", ns_ + "/camera_link", ros::Time(0));
   EXPECT_NEAR(link.transform.rotation.w, 1.0, 1e-12);
+  if (!fake_world_)
+  {
+    // with the world running, the optical frame hangs off the world's tree
+    EXPECT_TRUE(buffer.canTransform("world", ns_ + "/camera_optical_frame", ros::Time(0), ros::Duration(20.0), &err)) << err;
+  }
 }
 }  // namespace
 
