@@ -13,6 +13,8 @@ initial_fill: 10           # INITIAL_FILL: artificial crumbs laid on the first c
 capacity: 1000             # ring-buffer capacity, crumbs; overflow drops the oldest with a warning
 initial_time_min_s: 10.0   # t1 (first crumb time since start) is clamped to [min, max] s; the fill's times run
 initial_time_max_s: 30.0   #   from -t1 to t1 (Sec 4.1.5); 10 s keeps the fill's virtual speed near 0.1 m/s
+speed_hold_s: 1.5          # a non-unique crumb zeroes the speed input only after this long without a unique one, s
+                           #   (0 = the thesis: at once; at 5 cm/s and 1 Hz that halves the speed, docs/planner.md)
 max_crumb_gap_s: 1.0       # waits between accepted crumbs longer than this are cut to it in the fit's time, s
                            #   (a leader that stood still must not squeeze the older crumbs to one end of tau)
 stale_timeout_s: 3.0       # no breadcrumb for this long: status STALE, desired speed decays to 0 through the low-pass, s

@@ -153,10 +153,16 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   }
 
   last_rx_t_ = t;
-  // Eq 4.8: not unique -> dropped, the statistical speed becomes 0, as if no crumb had come
+  // Eq 4.8: not unique -> dropped, the statistical speed becomes 0, as if no crumb had come.
+  // Improvement over the thesis: a leader whose step per crumb is near the radius (5 cm/s at 1 Hz)
+  // has every other crumb dropped, and zeroing at once halves its speed; the speed input is zeroed
+  // only once no unique crumb came for speed_hold_s (a stationary leader still gives speed 0).
   if ((crumb - last_accepted_.p).norm() <= params_.uniqueness_radius_m)
   {
-    v_stat_ = 0.0;
+    if (t - last_accepted_t_ > params_.speed_hold_s)
+    {
+      v_stat_ = 0.0;
+    }
     if (status_ == Status::Stale)
     {
       status_ = accepted_ >= 2 ? Status::Tracking : Status::Initializing;

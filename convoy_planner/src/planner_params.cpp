@@ -36,6 +36,7 @@ void PlannerParams::validate() const
   checkRange("initial_fill", initial_fill, 1, 1000, false);
   checkRange("initial_time_min_s", initial_time_min_s, 0.0, 3600.0, true);
   checkRange("initial_time_max_s", initial_time_max_s, initial_time_min_s, 3600.0, false);
+  checkRange("speed_hold_s", speed_hold_s, 0.0, 3600.0, false);
   checkRange("max_crumb_gap_s", max_crumb_gap_s, 0.0, 3600.0, true);
   checkRange("stale_timeout_s", stale_timeout_s, 0.0, 3600.0, true);
   checkRange("closest_tau_max", closest_tau_max, 1.0, 2.0, false);

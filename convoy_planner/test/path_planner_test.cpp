@@ -246,6 +246,41 @@ TEST(PathPlanner, CircleNoisyFasterSpeedConverges)
   EXPECT_LT(r.rms_gap_err, 1e-2);
 }
 
+// The thesis's own case: 5 cm/s with 1 Hz crumbs puts every step right at the 5 cm radius. Zeroing
+// the speed input on each dropped crumb (speed_hold_s = 0, the thesis) halves the filtered speed;
+// holding it for one dropped crumb (the default) keeps it within 10 %.
+TEST(PathPlanner, SpeedAtTheUniquenessRadiusIsHeldThroughDroppedCrumbs)
+{
+  LoopRun held = circle(0.05, 0.01);
+  held.t_end = 300.0;
+  held.t_eval = 60.0;
+  held.go();
+  EXPECT_NEAR(held.mean_speed, 0.05, 0.05 * 0.1) << "speed held through single non-unique crumbs";
+
+  LoopRun thesis = circle(0.05, 0.01);
+  thesis.t_end = 300.0;
+  thesis.t_eval = 60.0;
+  thesis.params.speed_hold_s = 0.0;
+  thesis.go();
+  EXPECT_LT(thesis.mean_speed, 0.05 * 0.8) << "the thesis's rule runs low at the radius";
+  EXPECT_LT(held.rms_gap_err, 1e-2);
+}
+
+TEST(PathPlanner, UniquenessHoldThenZero)
+{
+  PathPlanner planner;  // speed_hold_s 1.5 s
+  planner.reset(0.0);
+  const Eigen::Vector2d f(0.0, 0.0);
+  planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), f, 0.0);
+  planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), f, 0.0);
+  const double v = planner.output().statistical_speed;
+  EXPECT_GT(v, 0.05);
+  EXPECT_EQ(planner.addCrumb(3.0, Eigen::Vector2d(1.62, 0.0), f, 0.0).result, Result::NotUnique);
+  EXPECT_DOUBLE_EQ(planner.output().statistical_speed, v) << "1 s since the last unique crumb: held";
+  EXPECT_EQ(planner.addCrumb(4.0, Eigen::Vector2d(1.63, 0.0), f, 0.0).result, Result::NotUnique);
+  EXPECT_DOUBLE_EQ(planner.output().statistical_speed, 0.0) << "2 s > 1.5 s: the leader stands still";
+}
+
 TEST(PathPlanner, StationaryNoisyLeaderGivesZeroSpeedAndBoundedBuffer)
 {
   PlannerParams p;
@@ -308,7 +343,9 @@ TEST(PathPlanner, ForgettingKeepsOnlyWhatTheForgetDistanceAllows)
 
 TEST(PathPlanner, UniquenessOutOfOrderAndNonFinite)
 {
-  PathPlanner planner;
+  PlannerParams thesis;
+  thesis.speed_hold_s = 0.0;  // the thesis: a non-unique crumb zeroes the speed input at once
+  PathPlanner planner(thesis);
   planner.reset(0.0);
   const Eigen::Vector2d f(0.0, 0.0);
   EXPECT_EQ(planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);

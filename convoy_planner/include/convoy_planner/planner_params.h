@@ -17,6 +17,8 @@ struct PlannerParams
   int initial_fill = 10;              ///< INITIAL_FILL: artificial crumbs laid at the first crumb (Sec 4.1.5), [1, 1000]
   double initial_time_min_s = 10.0;   ///< lower clamp of t1 (first crumb time since start) for the fill times, (0, 3600] s
   double initial_time_max_s = 30.0;   ///< upper clamp of t1, [initial_time_min_s, 3600] s
+  double speed_hold_s = 1.5;          ///< a non-unique crumb zeroes the speed input (Eq 4.8) only when no unique crumb
+                                      ///< came for this long; 0 = the thesis (zero at once), [0, 3600] s. See docs/planner.md
   double max_crumb_gap_s = 1.0;       ///< longer waits between accepted crumbs are cut to this in the fit's time, (0, 3600] s
   double stale_timeout_s = 3.0;       ///< no crumb for this long: status STALE, speed decays to 0, (0, 3600] s
   double closest_tau_max = 1.1;       ///< closest point to the newest crumb is searched in tau [0, this] (Sec 4.1.3), [1, 2]
