@@ -1,0 +1,117 @@
+// Scenario -> camera setup (what the camera_sim nodelet and render_frame render) and the params' validate().
+#include <convoy_sim/camera_scenario.h>
+#include <convoy_sim/camera_sim_params.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace convoy_sim;
+
+namespace
+{
+const char* kYaml = R"(
+name: t
+duration_s: 10
+seed: 3
+leader:
+  start: {x: 1.5, y: 0.0, yaw: 0.0}
+  path:
+    - {arc: 3.1416, radius: 2.75, speed: 0.05}
+  target: {width: 0.1, height: 0.06, border: 0.02}
+followers:
+  - name: alpha
+    start: {x: 0.0, y: 0.0, yaw: 0.0}
+  - name: beta
+    start: {x: -1.0, y: 0.0, yaw: 0.0}
+camera: {width: 320, height: 240, rate_hz: 15, fx: 400, fy: 410, noise_std: 1.5, mount: {x: 0.2, z: 0.35}}
+obstacles: [{x: 3.0, y: 6.0, yaw: 0.0, size_x: 1.0, size_y: 1.0, height: 1.0}]
+target_jitter: {roll_deg: 2.0, pitch_deg: 3.0}
+background: {texture: true, distractors: 5}
+)";
+}
+
+TEST(CameraScenario, CameraMountPlateAndSceneComeFromTheScenario)
+{
+  const Scenario s = parseScenario(kYaml);
+  const CameraSetup c = cameraSetupFromScenario(s, "beta");
+  EXPECT_EQ(c.camera.width, 320);
+  EXPECT_EQ(c.camera.height, 240);
+  EXPECT_DOUBLE_EQ(c.camera.fx, 400.0);
+  EXPECT_DOUBLE_EQ(c.camera.fy, 410.0);
+  EXPECT_DOUBLE_EQ(c.camera.cx, 160.0) << "cx -1 means width / 2";
+  EXPECT_DOUBLE_EQ(c.camera.cy, 120.0);
+  EXPECT_DOUBLE_EQ(c.rate_hz, 15.0);
+  EXPECT_DOUBLE_EQ(c.noise_std, 1.5);
+  EXPECT_DOUBLE_EQ(c.mount.x, 0.2);
+  EXPECT_DOUBLE_EQ(c.mount.z, 0.35);
+  EXPECT_DOUBLE_EQ(c.scene.plate.width_m, 0.1);
+  EXPECT_DOUBLE_EQ(c.scene.plate.border_m, 0.02);
+  EXPECT_EQ(c.scene.obstacles.size(), 1u);
+  EXPECT_EQ(c.scene.backdrop.patches.size(), 5u);
+  EXPECT_NEAR(c.jitter.pitch_rad, 3.0 * M_PI / 180.0, 1e-12);
+  // the room holds the half circle (up to y = 5.5), the starts and the obstacle (to y = 6.7), with margin
+  EXPECT_LT(c.scene.backdrop.min_x, -1.0 - 3.9);
+  EXPECT_GT(c.scene.backdrop.max_y, 6.0 + 0.7 + 3.9);
+  EXPECT_GT(c.scene.backdrop.max_x, 1.5 + 2.75 + 3.9);
+  // different followers, different noise
+  EXPECT_NE(c.scene.noise_seed, cameraSetupFromScenario(s, "alpha").scene.noise_seed);
+  EXPECT_NO_THROW(Renderer(c.camera, c.scene));
+}
+
+TEST(CameraScenario, UnknownFollowerIsAClearError)
+{
+  const Scenario s = parseScenario(kYaml);
+  try
+  {
+    cameraSetupFromScenario(s, "gamma");
+    FAIL() << "expected ScenarioError";
+  }
+  catch (const ScenarioError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("'gamma'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("alpha, beta"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CameraSimParams, ValidateNamesTheParameter)
+{
+  CameraSimParams p;
+  p.base_frame = "follower0/base_link";
+  p.camera_frame = "follower0/camera_link";
+  p.optical_frame = "follower0/camera_optical_frame";
+  EXPECT_NO_THROW(p.validate());
+  auto expectError = [](CameraSimParams q, const std::string& needle) {
+    try
+    {
+      q.validate();
+      ADD_FAILURE() << "expected an error naming " << needle;
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  CameraSimParams q = p;
+  q.setup.rate_hz = 0.0;
+  expectError(q, "rate_hz");
+  q = p;
+  q.setup.noise_std = -1.0;
+  expectError(q, "noise_std");
+  q = p;
+  q.optical_frame = "/follower0/camera_optical_frame";
+  expectError(q, "optical_frame");
+  q = p;
+  q.setup.camera.fx = std::nan("");
+  expectError(q, "camera.fx");
+  q = p;
+  q.max_extrapolation_s = -0.1;
+  expectError(q, "max_extrapolation_s");
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
