@@ -206,7 +206,7 @@ inline float lines(double x, double p, double w, double fp)
 {
   if (fp >= p)
     return static_cast<float>(w / p);
-  const double m = std::fabs(x - p * static_cast<double>(ifloor(x / p + 0.5)));
+  const double m = std::fabs(x - p * static_cast<double>(ifloor(x * (1.0 / p) + 0.5)));
   const double ww = std::max(w, fp);
   return m < 0.5 * ww ? static_cast<float>(w / ww) : 0.f;
 }
@@ -215,9 +215,9 @@ inline Rgb scale(const Rgb& c, float k) { return { c.r * k, c.g * k, c.b * k }; 
 
 Rgb floorColour(const Backdrop& b, const Eigen::Vector3d& p, double fp)
 {
-  const double tile = b.tile_m;
-  const std::int64_t ti = ifloor(p.x() / tile);
-  const std::int64_t tj = ifloor(p.y() / tile);
+  const double tile = b.tile_m, inv_tile = 1.0 / tile;
+  const std::int64_t ti = ifloor(p.x() * inv_tile);
+  const std::int64_t tj = ifloor(p.y() * inv_tile);
   float var = 0.9f + 0.18f * hash01(ti, tj, 17);
   if (fp > tile)
     var = 0.99f;
@@ -457,7 +457,18 @@ void Renderer::renderStatic(const Eigen::Isometry3d& T)
       const double dn2 = d.squaredNorm();
       double tg = std::numeric_limits<double>::infinity();
       if (d.z() < -1e-12)
+      {
         tg = -c.z() / d.z();
+        // a floor point inside the room is nearer than every wall (the room is convex): skip the walls
+        const double gx = c.x() + tg * d.x(), gy = c.y() + tg * d.y();
+        if (inside_room && gx > b.min_x && gx < b.max_x && gy > b.min_y && gy < b.max_y)
+        {
+          const Rgb col = scale(floorColour(b, Eigen::Vector3d(gx, gy, 0.0), tg * dn2 * fpx / std::max(-d.z(), 0.03)), 0.92f);
+          px[0] = col.r; px[1] = col.g; px[2] = col.b;
+          static_depth_[i] = static_cast<float>(tg);
+          continue;
+        }
+      }
       double tw = std::numeric_limits<double>::infinity();
       int wall = -1;
       if (inside_room)
