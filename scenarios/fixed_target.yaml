@@ -2,7 +2,7 @@
 # distance and stops; at t = 30 s the target is moved 1.0 m further away (at 0.1 m/s) and held
 # still again; the follower follows and comes to rest at the follow distance.
 name: fixed_target
-duration_s: 60              # s of sim time
+duration_s: 75              # s of sim time (the last ~30 s: the target held still again)
 rate_factor: 1.0            # sim time / wall time
 seed: 2
 leader:

@@ -119,10 +119,13 @@ def write_launch(opts, scenario_file, info, out_dir):
         world_args["rate_factor"] = opts.rate_factor
     lines += include("$(find convoy_sim)/launch/world.launch", world_args, launch_args(world))
     declared = launch_args(follower)
-    for n in names:
+    for f in info["followers"]:
+        args = {"scenario": scenario_file, "name": f["name"], "pipeline": "true" if pipeline else "false",
+                "follow_distance": f.get("follow_distance"), "forget_distance": f.get("forget_distance")}
+        if opts.law or f.get("controller"):
+            args["law"] = opts.law or f.get("controller")
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
-                         {"scenario": scenario_file, "name": n, "pipeline": "true" if pipeline else "false"},
-                         declared)
+                         {k: v for k, v in args.items() if v is not None}, declared)
     lines += ['  <node pkg="convoy_sim" type="recorder" name="recorder" required="true" output="screen">',
               "    <param name=\"scenario_file\" value=%s/>" % quoteattr(scenario_file),
               "    <param name=\"out_dir\" value=%s/>" % quoteattr(out_dir),
@@ -187,6 +190,8 @@ def main():
     ap.add_argument("--timeout", type=float, default=None,
                     help="wall seconds before giving up (default 3 x duration / rate factor + 60)")
     ap.add_argument("--no-plot", action="store_true", help="do not run tools/plot_run.py afterwards")
+    ap.add_argument("--law", default=None,
+                    help="control law of every follower (sliding_mode | path_frame_smc); default: the scenario's")
     ap.add_argument("--verbose", action="store_true", help="show roslaunch's output (else DIR/roslaunch.log)")
     opts = ap.parse_args()
 

@@ -9,6 +9,8 @@
   <arg name="odom_frame" default="$(arg name)/odom"/>
   <arg name="base_frame" default="$(arg name)/base_link"/>
   <arg name="config" default="$(find convoy_planner)/config/default.yaml"/>
+  <arg name="follow_distance" default="1.0" doc="m, overrides the config's follow_distance_m"/>
+  <arg name="forget_distance" default="0.5" doc="m, overrides the config's forget_distance_m"/>
 
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="planner" args="load convoy_planner/PlannerNodelet $(arg manager)"
@@ -16,6 +18,8 @@
       <rosparam command="load" file="$(arg config)"/>
       <param name="odom_frame" value="$(arg odom_frame)"/>
       <param name="base_frame" value="$(arg base_frame)"/>
+      <param name="follow_distance_m" value="$(arg follow_distance)"/>
+      <param name="forget_distance_m" value="$(arg forget_distance)"/>
     </node>
   </group>
 </launch>

@@ -27,12 +27,18 @@
     </node>
   </group>
 
-  <!-- pipeline -->
-  <!-- enable once $(find convoy)/follower.launch exists (the lead's):
+  <!-- the follower pipeline (tracker, interface, planner, controller) in the same manager -->
+  <arg name="law" default="sliding_mode" doc="control law (convoy_control: sliding_mode | path_frame_smc)"/>
+  <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
+  <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="false"/>
     <arg name="base" value="sim"/>
+    <arg name="camera" value="sim"/>
+    <arg name="law" value="$(arg law)"/>
+    <arg name="follow_distance" value="$(arg follow_distance)"/>
+    <arg name="forget_distance" value="$(arg forget_distance)"/>
   </include>
-  -->
 </launch>

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""rostest checker of a closed-loop scenario run: waits for the recorder's metrics.json, then
+asserts the thresholds given as private parameters against it and against trace.csv.
+
+Parameters (all optional but out_dir; a threshold that is absent is not checked):
+  ~out_dir                 where the recorder writes (same as the recorder's)
+  ~max_desired_error_m     metrics: max desired error (after the 5 cm settle rule)
+  ~rms_desired_error_m     metrics: RMS desired error
+  ~max_path_deviation_m    metrics: max distance of the follower from the leader's true path
+  ~final_gap_max_m         |arc-length gap - follow distance| at the end, from ground truth
+  ~creep_window_s          the last this many seconds of the run, in which the leader stands still ...
+  ~creep_max_m             ... the follower's ground-truth displacement must stay under this
+  ~max_target_lost_s       metrics: time the tracker reported the target lost
+  ~min_breadcrumbs         metrics: breadcrumbs accepted
+  ~timeout_s               wall time to wait for metrics.json (default 600)
+Every measured value is printed, so the test log holds the numbers.
+"""
+import csv
+import json
+import math
+import os
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+
+NAME = "follower0"
+
+
+def load_trace(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return rows
+
+
+def num(row, key):
+    try:
+        return float(row[key])
+    except (KeyError, ValueError, TypeError):
+        return math.nan
+
+
+class ClosedLoop(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("check_closed_loop")
+        cls.out_dir = rospy.get_param("~out_dir")
+        timeout = rospy.get_param("~timeout_s", 600.0)
+        path = os.path.join(cls.out_dir, "metrics.json")
+        start = time.time()
+        deadline = start + timeout
+
+        def fresh():  # a metrics.json of this run, not one left by an earlier run
+            return os.path.exists(path) and os.path.getmtime(path) >= start - 1.0
+        while not fresh() and time.time() < deadline and not rospy.is_shutdown():
+            time.sleep(0.5)
+        if not fresh():
+            raise AssertionError("no %s after %.0f s of wall time" % (path, timeout))
+        time.sleep(0.5)  # the recorder writes the trace before the metrics; let the file settle
+        with open(path) as f:
+            cls.metrics = json.load(f)
+        cls.follower = [f for f in cls.metrics["followers"] if f["name"] == NAME][0]
+        cls.trace = load_trace(os.path.join(cls.out_dir, "trace.csv"))
+        print("[closed loop] %s: %s" % (cls.metrics.get("scenario"), json.dumps(cls.follower, sort_keys=True)))
+        sys.stdout.flush()
+
+    def threshold(self, key):
+        return rospy.get_param("~" + key, None)
+
+    def check_metric(self, param, key, minimum=False):
+        limit = self.threshold(param)
+        if limit is None:
+            self.skipTest("%s not asked for" % param)
+        value = self.follower.get(key)
+        print("[closed loop] %s = %s (limit %s %s)" % (key, value, ">=" if minimum else "<", limit))
+        self.assertIsNotNone(value, "%s could not be computed (null in metrics.json)" % key)
+        if minimum:
+            self.assertGreaterEqual(value, limit, "%s = %.4f, expected >= %.4f" % (key, value, limit))
+        else:
+            self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (key, value, limit))
+
+    def test_max_desired_error(self):
+        self.check_metric("max_desired_error_m", "max_desired_error_m")
+
+    def test_rms_desired_error(self):
+        self.check_metric("rms_desired_error_m", "rms_desired_error_m")
+
+    def test_path_deviation(self):
+        self.check_metric("max_path_deviation_m", "max_path_deviation_m")
+
+    def test_target_lost(self):
+        self.check_metric("max_target_lost_s", "target_lost_s")
+
+    def test_breadcrumbs(self):
+        self.check_metric("min_breadcrumbs", "breadcrumbs_accepted", minimum=True)
+
+    def test_final_gap(self):
+        limit = self.threshold("final_gap_max_m")
+        if limit is None:
+            self.skipTest("final_gap_max_m not asked for")
+        gaps = [num(r, NAME + "_gap_error") for r in self.trace[-20:]]
+        gaps = [g for g in gaps if math.isfinite(g)]
+        self.assertTrue(gaps, "no gap error in the trace")
+        gap = sum(gaps) / len(gaps)
+        print("[closed loop] final gap error (mean of the last second) = %.4f m (limit |.| < %.3f)" % (gap, limit))
+        self.assertLess(abs(gap), limit, "follower at %.3f m from the follow distance at the end" % gap)
+
+    def test_no_creep(self):
+        window = self.threshold("creep_window_s")
+        limit = self.threshold("creep_max_m")
+        if window is None or limit is None:
+            self.skipTest("creep not asked for")
+        t_end = num(self.trace[-1], "t")
+        rows = [r for r in self.trace if num(r, "t") >= t_end - window]
+        lx = [num(r, "leader_x") for r in rows]
+        ly = [num(r, "leader_y") for r in rows]
+        leader_moved = math.hypot(lx[-1] - lx[0], ly[-1] - ly[0])
+        self.assertLess(leader_moved, 1e-3, "the leader must stand still in the creep window")
+        fx = [num(r, NAME + "_x") for r in rows]
+        fy = [num(r, NAME + "_y") for r in rows]
+        creep = max(math.hypot(x - fx[0], y - fy[0]) for x, y in zip(fx, fy))
+        print("[closed loop] follower displacement over the last %.0f s (leader still) = %.4f m (limit %.3f)"
+              % (window, creep, limit))
+        self.assertLess(creep, limit, "the follower crept %.3f m towards a stationary leader" % creep)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("convoy", "closed_loop", ClosedLoop, sys.argv)

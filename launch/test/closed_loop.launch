@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<!-- Common closed loop of the rostests: the world, one simulated follower with the whole pipeline,
+     the recorder writing out_dir/trace.csv and metrics.json, and the checker (a rostest <test>)
+     declared by each scenario's .test file. -->
+<launch>
+  <arg name="scenario"/>
+  <arg name="out_dir"/>
+  <arg name="rate_factor" default="2.0"/>
+  <arg name="law" default="sliding_mode"/>
+  <arg name="name" default="follower0"/>
+
+  <include file="$(find convoy_sim)/launch/world.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="rate_factor" value="$(arg rate_factor)"/>
+    <arg name="wait_for" value="[/leader/cmd_vel, /$(arg name)/cmd_vel, /recorder/start_gate]"/>
+  </include>
+  <include file="$(find convoy_sim)/launch/sim_follower.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="name" value="$(arg name)"/>
+    <arg name="pipeline" value="true"/>
+    <arg name="law" value="$(arg law)"/>
+  </include>
+  <node pkg="convoy_sim" type="recorder" name="recorder" output="screen">
+    <param name="scenario_file" value="$(arg scenario)"/>
+    <param name="out_dir" value="$(arg out_dir)"/>
+    <param name="rate_hz" value="20"/>
+  </node>
+</launch>
