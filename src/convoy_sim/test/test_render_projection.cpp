@@ -204,6 +204,28 @@ TEST(Projection, PlatePartlyBehindTheCameraDoesNotCrash)
   EXPECT_FALSE(gt.in_front);
 }
 
+TEST(Projection, PlatePartlyOutsideTheImageAndFarAway)
+{
+  // half outside the right edge: the rendered part is the quadrilateral clipped to the image
+  PlateShot shot;
+  shot.plate.border_m = 0.0;
+  shot.T_camera_plate = plateFacingCamera(1.5, 0.0, 0.0, 0.0, 320.0 / 835.235 * 1.5);  // centre on u = 640
+  PlateGroundTruth gt;
+  RgbaImage img = renderPlateShot(shot, &gt);
+  EXPECT_TRUE(gt.in_front);
+  EXPECT_FALSE(gt.inside_image);
+  Measured m = measureCoverage(img, shot.plate.colour, Rgb{ 128.f, 128.f, 128.f });
+  // the image ends at u = 639.5, half a pixel left of the plate's centre line
+  const double visible = gt.inner_area_px * (0.5 - 0.5 / (gt.inner_corners_px[1].x() - gt.inner_corners_px[0].x()));
+  EXPECT_NEAR(m.area, visible, 0.01 * visible);
+  // 40 m away: a 1.9 x 1.3 px plate still has the right area and centroid
+  shot.T_camera_plate = plateFacingCamera(40.0, 0.0, 0.0, 0.0, 0.1, 0.05);
+  img = renderPlateShot(shot, &gt);
+  m = measureCoverage(img, shot.plate.colour, Rgb{ 128.f, 128.f, 128.f });
+  EXPECT_NEAR(m.area, gt.inner_area_px, 0.02 * gt.inner_area_px);
+  EXPECT_LT((m.centroid - gt.inner_centroid_px).norm(), 0.05);
+}
+
 TEST(Projection, BackOfThePlateIsNotTheTargetColour)
 {
   PlateShot shot;

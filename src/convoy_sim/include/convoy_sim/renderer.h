@@ -52,7 +52,7 @@ struct PlateGroundTruth
   /// Valid when in_front.
   std::array<Eigen::Vector2d, 4> inner_corners_px;
   std::array<Eigen::Vector2d, 4> outer_corners_px;  ///< same for the outer edge of the border
-  double inner_area_px = 0.0;              ///< area of the projected inner quadrilateral, px^2
+  double inner_area_px = 0.0;              ///< area of the projected inner quadrilateral, px^2 (whole, not clipped to the image)
   Eigen::Vector2d inner_centroid_px{ 0, 0 };  ///< its area centroid (what a region tracker measures)
   Eigen::Vector2d centre_px{ 0, 0 };       ///< projection of the plate centre (differs slightly in perspective)
   Eigen::Isometry3d T_camera_plate = Eigen::Isometry3d::Identity();  ///< plate frame in the optical frame
