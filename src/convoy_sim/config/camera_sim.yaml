@@ -4,6 +4,7 @@
 # does). Only what the scenario does not say is set here.
 follower_truth_topic: base_pose_ground_truth          # nav_msgs/Odometry in world: this follower's true pose (relative name)
 leader_truth_topic: /leader/base_pose_ground_truth    # nav_msgs/Odometry in world: the vehicle carrying the plate
+other_vehicle_topics: []     # Odometry (world) of other vehicles to draw, not track (convoys: e.g. [/leader/base_pose_ground_truth] for follower1)
 publish_tf: true             # static tf <follower>/base_link -> camera_link -> camera_optical_frame
 render_leader_body: true     # draw the plate carrier's body (red Pioneer-sized box) and the plate's mast
 max_extrapolation_s: 0.5     # s: a pose up to this far from the image stamp is extrapolated with its twist; older: held

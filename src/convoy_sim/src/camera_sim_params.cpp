@@ -31,6 +31,8 @@ void CameraSimParams::validate() const
   requireName(follower, "follower");
   requireName(follower_truth_topic, "follower_truth_topic");
   requireName(leader_truth_topic, "leader_truth_topic");
+  for (const auto& t : other_vehicle_topics)
+    requireName(t, "other_vehicle_topics[]");
   requireName(base_frame, "base_frame");
   requireName(camera_frame, "camera_frame");
   requireName(optical_frame, "optical_frame");
@@ -60,7 +62,8 @@ std::string CameraSimParams::describe() const
      << " m; " << setup.scene.obstacles.size() << " obstacles; " << setup.scene.backdrop.patches.size()
      << " distractors; room x [" << setup.scene.backdrop.min_x << ", " << setup.scene.backdrop.max_x << "] y ["
      << setup.scene.backdrop.min_y << ", " << setup.scene.backdrop.max_y << "] m\n  poses from " << follower_truth_topic
-     << " and " << leader_truth_topic << ", extrapolated up to " << max_extrapolation_s << " s";
+     << " and " << leader_truth_topic << " (+" << other_vehicle_topics.size() << " other vehicles), extrapolated up to "
+     << max_extrapolation_s << " s";
   return os.str();
 }
 

@@ -48,6 +48,7 @@ CameraSimParams loadCameraSimParams(const ros::NodeHandle& pnh)
   p.setup = cameraSetupFromScenario(scenario, p.follower);
   pnh.param("follower_truth_topic", p.follower_truth_topic, p.follower_truth_topic);
   pnh.param("leader_truth_topic", p.leader_truth_topic, p.leader_truth_topic);
+  pnh.param("other_vehicle_topics", p.other_vehicle_topics, p.other_vehicle_topics);
   p.base_frame = p.follower + "/base_link";
   p.camera_frame = p.follower + "/camera_link";
   p.optical_frame = p.follower + "/camera_optical_frame";
@@ -93,6 +94,10 @@ CameraSimRos::CameraSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(lo
                                ros::TransportHints().tcpNoDelay());
   leader_sub_ = nh.subscribe(params_.leader_truth_topic, 10, &CameraSimRos::leaderCallback, this,
                              ros::TransportHints().tcpNoDelay());
+  others_.resize(params_.other_vehicle_topics.size());
+  for (std::size_t k = 0; k < params_.other_vehicle_topics.size(); ++k)
+    other_subs_.push_back(nh.subscribe<nav_msgs::Odometry>(
+        params_.other_vehicle_topics[k], 10, [this, k](const nav_msgs::Odometry::ConstPtr& m) { otherCallback(m, k); }));
   if (params_.publish_tf)
     publishStaticTf();
   timer_ = nh.createTimer(ros::Duration(1.0 / params_.setup.rate_hz), &CameraSimRos::renderTimer, this);
@@ -115,6 +120,11 @@ void CameraSimRos::followerCallback(const nav_msgs::Odometry::ConstPtr& msg)
 void CameraSimRos::leaderCallback(const nav_msgs::Odometry::ConstPtr& msg)
 {
   storePose(msg, params_.leader_truth_topic.c_str(), &leader_);
+}
+
+void CameraSimRos::otherCallback(const nav_msgs::Odometry::ConstPtr& msg, std::size_t index)
+{
+  storePose(msg, params_.other_vehicle_topics[index].c_str(), &others_[index]);
 }
 
 void CameraSimRos::storePose(const nav_msgs::Odometry::ConstPtr& msg, const char* topic, TimedPose* out)
@@ -194,10 +204,17 @@ void CameraSimRos::renderTimer(const ros::TimerEvent& ev)
   }
   PlanarPose follower, leader;
   bool have_follower, have_leader;
+  std::vector<PlanarPose> others;
   {
     std::lock_guard<std::mutex> lock(pose_mutex_);
     have_follower = poseAt(follower_, stamp, 1e9, &follower, "follower");
     have_leader = poseAt(leader_, stamp, params_.pose_timeout_s, &leader, "leader");
+    for (const auto& o : others_)
+    {
+      PlanarPose p;
+      if (poseAt(o, stamp, params_.pose_timeout_s, &p, "other vehicle"))
+        others.push_back(p);
+    }
   }
   if (!have_follower)
   {
@@ -217,6 +234,14 @@ void CameraSimRos::renderTimer(const ros::TimerEvent& ev)
     in.T_world_plate = plateInWorld(leader, s.mount.z, jitterAngles(s.jitter, stamp.toSec(), s.jitter_seed));
     if (params_.render_leader_body)
       in.vehicle_boxes = leaderBody(leader, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m, s.mount.z);
+  }
+  const double plate_bottom = s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m;
+  for (const auto& o : others)
+  {
+    in.other_plates_in_world.push_back(plateInWorld(o, s.mount.z, Eigen::Vector3d::Zero()));
+    if (params_.render_leader_body)
+      for (const auto& b : leaderBody(o, plate_bottom, s.mount.z))
+        in.vehicle_boxes.push_back(b);
   }
   in.gain = std::max(0.0, s.scenario.lightingGain(stamp.toSec()));
   in.noise_std = s.noise_std;

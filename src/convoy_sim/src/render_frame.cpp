@@ -1,10 +1,11 @@
 // render_frame: one frame of a follower's simulated camera to a PNG, and the render benchmark.
 //
 //   render_frame [--scenario FILE] [--follower NAME] --leader X,Y,YAW --follower-pose X,Y,YAW
-//                [--t T] [--gain G] [--noise STD] [--no-body] [--no-texture] --out FILE.png
+//                [--t T] [--gain G] [--noise STD] [--no-body] [--no-texture] [--other X,Y,YAW]... --out FILE.png
 //   render_frame [--scenario FILE] [--follower NAME] [--leader ...] [--follower-pose ...] --bench N
 //
-// Poses are in the world frame (m, m, rad). Without --scenario the built-in defaults of scenario.h
+// Poses are in the world frame (m, m, rad). --other adds another vehicle (body and plate, drawn, not
+// tracked), e.g. the leader beyond the follower ahead in a convoy. Without --scenario the built-in defaults of scenario.h
 // are used. --gain overrides the scenario's lighting at --t; --t also drives the plate jitter.
 // --bench N renders N frames with the follower moving (static scene re-rendered every frame) and
 // N with it standing still (static layer cached) and prints the timings in ms.
@@ -30,7 +31,8 @@ int usage(const char* msg)
 {
   std::cerr << "render_frame: " << msg << "\n"
             << "usage: render_frame [--scenario FILE] [--follower NAME] --leader X,Y,YAW --follower-pose X,Y,YAW\n"
-            << "                    [--t T] [--gain G] [--noise STD] [--no-body] [--no-texture] (--out FILE.png | --bench N)\n";
+            << "                    [--t T] [--gain G] [--noise STD] [--no-body] [--no-texture] [--other X,Y,YAW]...\n"
+            << "                    (--out FILE.png | --bench N)\n";
   return 2;
 }
 
@@ -75,6 +77,7 @@ int main(int argc, char** argv)
   bool leader_given = false, follower_given = false, body = true, texture = true;
   double t = 0.0, gain = -1.0, noise = -1.0;
   int bench = 0;
+  std::vector<PlanarPose> others;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -89,6 +92,7 @@ int main(int argc, char** argv)
       else if (a == "--follower") follower = next();
       else if (a == "--leader") { if (!parsePose(next(), &leader)) return usage("--leader wants X,Y,YAW"); leader_given = true; }
       else if (a == "--follower-pose") { if (!parsePose(next(), &follower_pose)) return usage("--follower-pose wants X,Y,YAW"); follower_given = true; }
+      else if (a == "--other") { PlanarPose o; if (!parsePose(next(), &o)) return usage("--other wants X,Y,YAW"); others.push_back(o); }
       else if (a == "--t") t = std::stod(next());
       else if (a == "--gain") gain = std::stod(next());
       else if (a == "--noise") noise = std::stod(next());
@@ -135,6 +139,13 @@ int main(int argc, char** argv)
     in.T_world_plate = plateInWorld(leader, s.mount.z, jitterAngles(s.jitter, t, s.jitter_seed));
     if (body)
       in.vehicle_boxes = leaderBody(leader, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m, s.mount.z);
+    for (const auto& o : others)
+    {
+      in.other_plates_in_world.push_back(plateInWorld(o, s.mount.z, Eigen::Vector3d::Zero()));
+      if (body)
+        for (const auto& b : leaderBody(o, s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m, s.mount.z))
+          in.vehicle_boxes.push_back(b);
+    }
     in.gain = gain >= 0.0 ? gain : scenario.lightingGain(t);
     in.noise_std = noise >= 0.0 ? noise : s.noise_std;
     in.frame_index = static_cast<std::uint64_t>(std::llround(t * s.rate_hz));

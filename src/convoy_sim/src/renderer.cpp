@@ -377,6 +377,8 @@ PlateGroundTruth Renderer::render(const FrameInput& in, std::uint8_t* data, int 
   checkFinite(in.T_world_camera, "T_world_camera");
   if (in.plate_present)
     checkFinite(in.T_world_plate, "T_world_plate");
+  for (const auto& T : in.other_plates_in_world)
+    checkFinite(T, "other_plates_in_world");
   if (!std::isfinite(in.gain) || in.gain < 0.0)
     throw std::invalid_argument("render: gain must be finite and >= 0, got " + std::to_string(in.gain));
   if (!std::isfinite(in.noise_std) || in.noise_std < 0.0)
@@ -406,8 +408,23 @@ PlateGroundTruth Renderer::render(const FrameInput& in, std::uint8_t* data, int 
     box_rects.push_back(boxRect(b, in.T_world_camera));
     dirty.unite(box_rects.back());
   }
-  const PixelRect plate_rect = in.plate_present ? plateRect(gt) : PixelRect();
+  const PixelRect plate_rect = in.plate_present ? plateRect(gt.T_camera_plate) : PixelRect();
   dirty.unite(plate_rect);
+  // other plates, farthest first
+  std::vector<std::pair<double, Eigen::Isometry3d>> others;
+  const Eigen::Isometry3d T_cam_world = in.T_world_camera.inverse(Eigen::Isometry);
+  for (const auto& T_wp : in.other_plates_in_world)
+  {
+    const Eigen::Isometry3d T_cp = T_cam_world * T_wp;
+    others.emplace_back(T_cp.translation().z(), T_cp);
+  }
+  std::sort(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<PixelRect> other_rects;
+  for (const auto& o : others)
+  {
+    other_rects.push_back(plateRect(o.second));
+    dirty.unite(other_rects.back());
+  }
   if (!dirty.empty())
   {
     const int W = camera_.width;
@@ -420,8 +437,14 @@ PlateGroundTruth Renderer::render(const FrameInput& in, std::uint8_t* data, int 
   }
   for (std::size_t k = 0; k < in.vehicle_boxes.size(); ++k)
     renderBox(in.vehicle_boxes[k], in.T_world_camera, box_rects[k], work_rgb_.data(), work_depth_.data());
+  for (std::size_t k = 0; k < others.size(); ++k)
+    if (!other_rects[k].empty() && others[k].first > gt.T_camera_plate.translation().z())
+      renderPlate(others[k].second, other_rects[k]);
   if (!plate_rect.empty())
-    renderPlate(gt, plate_rect);
+    renderPlate(gt.T_camera_plate, plate_rect);
+  for (std::size_t k = 0; k < others.size(); ++k)
+    if (!other_rects[k].empty() && !(others[k].first > gt.T_camera_plate.translation().z()))
+      renderPlate(others[k].second, other_rects[k]);
   stats_.dynamic_ms = msSince(t0);
 
   t0 = Clock::now();
@@ -620,11 +643,11 @@ void Renderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T, con
   }
 }
 
-Renderer::PixelRect Renderer::plateRect(const PlateGroundTruth& gt) const
+Renderer::PixelRect Renderer::plateRect(const Eigen::Isometry3d& T_camera_plate) const
 {
   const PlateSpec& ps = scene_.plate;
   const Poly outer =
-      projectClipped(camera_, plateCorners(gt.T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
+      projectClipped(camera_, plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
   PixelRect r;
   if (outer.n < 3)
     return r;
@@ -643,10 +666,9 @@ Renderer::PixelRect Renderer::plateRect(const PlateGroundTruth& gt) const
   return r;
 }
 
-void Renderer::renderPlate(const PlateGroundTruth& gt, const PixelRect& rect)
+void Renderer::renderPlate(const Eigen::Isometry3d& Tcp, const PixelRect& rect)
 {
   const PlateSpec& ps = scene_.plate;
-  const Eigen::Isometry3d& Tcp = gt.T_camera_plate;
   EdgePoly outer, inner;
   outer.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m)));
   inner.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m, 0.5 * ps.height_m)));
@@ -655,8 +677,9 @@ void Renderer::renderPlate(const PlateGroundTruth& gt, const PixelRect& rect)
   const Eigen::Vector3d p0 = Tcp.translation();
   const Eigen::Vector3d n = Tcp.linear().col(0);
   const double np0 = n.dot(p0);
-  const Rgb fill = gt.front_facing ? ps.colour : ps.back_colour;
-  const Rgb edge = gt.front_facing ? ps.border_colour : ps.back_colour;
+  const bool front_facing = np0 > 0.0;  // the camera is on the coloured side (see groundTruth)
+  const Rgb fill = front_facing ? ps.colour : ps.back_colour;
+  const Rgb edge = front_facing ? ps.border_colour : ps.back_colour;
   for (int v = rect.v0; v <= rect.v1; ++v)
   {
     for (int u = rect.u0; u <= rect.u1; ++u)

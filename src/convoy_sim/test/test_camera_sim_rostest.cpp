@@ -41,6 +41,7 @@ protected:
     clock_pub_ = root_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     follower_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
     leader_pub_ = root_.advertise<nav_msgs::Odometry>("/leader/base_pose_ground_truth", 10);
+    other_pub_ = root_.advertise<nav_msgs::Odometry>("/other/base_pose_ground_truth", 10);
     image_sub_ = nh_.subscribe("camera/image_raw", 100, &CameraSimTest::onImage, this);
     info_sub_ = nh_.subscribe("camera/camera_info", 100, &CameraSimTest::onInfo, this);
     truth_sub_ = nh_.subscribe("camera/target_truth", 100, &CameraSimTest::onTruth, this);
@@ -79,6 +80,13 @@ protected:
         l.twist.twist.linear.x = kLeaderSpeed;
         follower_pub_.publish(f);
         leader_pub_.publish(l);
+        // another vehicle in view, off to the left, beyond the leader (drawn, not tracked)
+        nav_msgs::Odometry o = l;
+        o.child_frame_id = "other/base_link";
+        o.pose.pose.position.x = 4.0;
+        o.pose.pose.position.y = 0.6;
+        o.twist.twist.linear.x = 0.0;
+        other_pub_.publish(o);
       }
       ++k;
       std::this_thread::sleep_for(std::chrono::microseconds(1000));
@@ -120,7 +128,7 @@ protected:
   bool fake_world_ = true;
   double plate_depth_m_ = 1.4;
   ros::NodeHandle root_, nh_;
-  ros::Publisher clock_pub_, follower_pub_, leader_pub_;
+  ros::Publisher clock_pub_, follower_pub_, leader_pub_, other_pub_;
   ros::Subscriber image_sub_, info_sub_, truth_sub_;
   ros::AsyncSpinner spinner_{ 2 };
   std::thread clock_thread_;

@@ -54,6 +54,33 @@ TEST(RenderImage, BoxInFrontHidesThePlate)
   EXPECT_EQ(countTarget(renderPlateShot(shot)), visible);
 }
 
+TEST(RenderImage, OtherVehiclesPlatesShowAndAreOccludedToo)
+{
+  PlateShot shot;
+  shot.T_camera_plate = plateFacingCamera(1.5);
+  Scene scene;
+  FrameInput f;
+  plateShotScene(shot, &scene, &f);
+  Renderer r(shot.camera, scene);
+  RgbaImage img;
+  img.width = 640; img.height = 480; img.step = 2560;
+  img.data.resize(2560 * 480);
+  r.render(f, img.data.data(), 640, 480, 2560);
+  const int alone = countTarget(img);
+  // a second plate beside the first: twice the target pixels
+  f.other_plates_in_world = { f.T_world_camera * plateFacingCamera(1.5, 0.0, 0.0, 0.0, 0.3) };
+  r.render(f, img.data.data(), 640, 480, 2560);
+  EXPECT_NEAR(countTarget(img), 2 * alone, 0.02 * alone);
+  // one straight behind the first (smaller in the image) is hidden by it
+  f.other_plates_in_world = { f.T_world_camera * plateFacingCamera(3.0) };
+  r.render(f, img.data.data(), 640, 480, 2560);
+  EXPECT_EQ(countTarget(img), alone);
+  // one straight in front, at half the distance, covers the tracked plate: four times its area, all of it the near plate's
+  f.other_plates_in_world = { f.T_world_camera * plateFacingCamera(0.75) };
+  r.render(f, img.data.data(), 640, 480, 2560);
+  EXPECT_NEAR(countTarget(img), 4 * alone, 0.05 * 4 * alone);
+}
+
 TEST(RenderImage, LightingGainMultipliesTheImage)
 {
   PlateShot shot;

@@ -6,6 +6,7 @@
 #include <convoy_sim/camera_scenario.h>
 
 #include <string>
+#include <vector>
 
 namespace convoy_sim
 {
@@ -15,6 +16,9 @@ struct CameraSimParams
   std::string follower = "follower0";  ///< whose camera this is (a scenario follower name)
   std::string follower_truth_topic = "base_pose_ground_truth";           ///< Odometry in world, this follower
   std::string leader_truth_topic = "/leader/base_pose_ground_truth";     ///< Odometry in world, the plate carrier
+  /// Odometry (world) of other vehicles to draw (body, mast, plate) but not track: in a convoy,
+  /// the vehicles ahead of the tracked one and behind this one. Empty by default.
+  std::vector<std::string> other_vehicle_topics;
   std::string base_frame;      ///< default "<follower>/base_link"
   std::string camera_frame;    ///< default "<follower>/camera_link"
   std::string optical_frame;   ///< default "<follower>/camera_optical_frame"

@@ -2,6 +2,7 @@
 //
 //   sub  base_pose_ground_truth (nav_msgs/Odometry, world)   this follower's true pose (param follower_truth_topic)
 //   sub  /leader/base_pose_ground_truth (nav_msgs/Odometry)  the plate carrier (param leader_truth_topic)
+//   sub  other_vehicle_topics[] (nav_msgs/Odometry)           other vehicles drawn in the scene (convoys)
 //   pub  camera/image_raw (sensor_msgs/Image, rgba8, step 4*width, a new message per frame)
 //   pub  camera/camera_info (sensor_msgs/CameraInfo, same stamp and frame)
 //   pub  camera/target_truth (geometry_msgs/PoseStamped: plate centre pose in the optical frame)
@@ -20,6 +21,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace convoy_sim
 {
@@ -45,6 +47,7 @@ private:
   // multi-threaded manager is safe.
   void followerCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void leaderCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  void otherCallback(const nav_msgs::Odometry::ConstPtr& msg, std::size_t index);
   void storePose(const nav_msgs::Odometry::ConstPtr& msg, const char* topic, TimedPose* out);
   /// The pose at `stamp` (extrapolated within max_extrapolation_s); false if none.
   bool poseAt(const TimedPose& p, const ros::Time& stamp, double max_age_s, PlanarPose* out, const char* what) const;
@@ -54,11 +57,13 @@ private:
   CameraSimParams params_;
   std::unique_ptr<Renderer> renderer_;
   ros::Subscriber follower_sub_, leader_sub_;
+  std::vector<ros::Subscriber> other_subs_;
   ros::Publisher image_pub_, info_pub_, truth_pub_;
   ros::Timer timer_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  std::mutex pose_mutex_;  ///< guards follower_, leader_
+  std::mutex pose_mutex_;  ///< guards follower_, leader_, others_
   TimedPose follower_, leader_;
+  std::vector<TimedPose> others_;
   ros::Time last_stamp_;
 };
 

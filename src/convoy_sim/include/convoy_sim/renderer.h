@@ -35,6 +35,9 @@ struct FrameInput
   /// Boxes that move with the vehicle carrying the plate (its body, the plate's mast; see
   /// leaderBody()); rendered every frame, occluding like obstacles. Empty: the plate floats.
   std::vector<BoxObstacle> vehicle_boxes;
+  /// Plates of other vehicles in view (a convoy: the vehicles ahead of the one tracked), same
+  /// PlateSpec, drawn exactly like the main plate and occluded the same way; no ground truth.
+  std::vector<Eigen::Isometry3d> other_plates_in_world;
   double gain = 1.0;             ///< lighting gain, multiplies the image (>= 0)
   double noise_std = 0.0;        ///< Gaussian sensor noise std, grey levels (>= 0)
   std::uint64_t frame_index = 0; ///< selects the noise of this frame
@@ -98,8 +101,8 @@ private:
   PixelRect boxRect(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera) const;
   void renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera, const PixelRect& rect, float* rgb,
                  float* depth) const;
-  PixelRect plateRect(const PlateGroundTruth& gt) const;
-  void renderPlate(const PlateGroundTruth& gt, const PixelRect& rect);
+  PixelRect plateRect(const Eigen::Isometry3d& T_camera_plate) const;
+  void renderPlate(const Eigen::Isometry3d& T_camera_plate, const PixelRect& rect);
   /// work_* inside `dirty`, static_* elsewhere -> gain, noise -> data
   void writeOutput(const FrameInput& in, const PixelRect& dirty, std::uint8_t* data, std::size_t step) const;
 
