@@ -16,6 +16,9 @@ BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 BENCHES = {
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
+    "camera": ("simulated camera: render time per 640x480 frame, moving and still follower (convoy_sim)",
+               ["devel:convoy_sim/render_frame", "--scenario", os.path.join(ROOT, "scenarios", "corner_obstacle.yaml"),
+                "--bench", "200"]),
     "planner": ("planner core: per-crumb / per-cycle time at 50, 200, 1000 crumbs; quadrature vs 1e-6 stepping "
                 "-> docs/planner_bench.md, docs/images/planner_bench.png (convoy_planner)",
                 ["/usr/bin/python3", os.path.join(ROOT, "convoy_planner", "tools", "planner_bench.py")]),

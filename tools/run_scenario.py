@@ -140,7 +140,8 @@ def write_launch(opts, scenario_file, info, out_dir):
             if opts.record_images:
                 topics.append("/%s/camera/image_raw" % n)
         lines.append('  <node pkg="rosbag" type="record" name="record" args=%s/>'
-                     % quoteattr("-O %s %s" % (os.path.join(out_dir, "run.bag"), " ".join(topics))))
+                     % quoteattr("%s-O %s %s" % ("--lz4 " if opts.compress else "",
+                                                 os.path.join(out_dir, "run.bag"), " ".join(topics))))
     lines.append("</launch>")
     path = os.path.join(out_dir, "run.launch")
     with open(path, "w") as f:
@@ -184,6 +185,8 @@ def main():
     ap.add_argument("--rviz", action="store_true", help="also start rviz (needs a DISPLAY)")
     ap.add_argument("--record", action="store_true", help="record DIR/run.bag of the run's topics")
     ap.add_argument("--record-images", action="store_true", help="with --record, the camera images too (large)")
+    ap.add_argument("--compress", action="store_true",
+                    help="with --record, LZ4-compress the bag's chunks (images shrink most; rosbag play reads it as is)")
     ap.add_argument("--summary", action="store_true", help="print the metrics table at the end")
     ap.add_argument("--rate-factor", type=float, default=None, help="override the scenario's rate_factor")
     ap.add_argument("--rate-hz", type=float, default=20.0, help="trace rows per second of sim time (default 20)")

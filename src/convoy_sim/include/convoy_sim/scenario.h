@@ -85,8 +85,8 @@ struct Camera
   double rate_hz = 30.0;
   double fx = 835.235;
   double fy = 835.235;
-  double cx = -1.0;          ///< px; < 0 means (width - 1) / 2 ... see camera_sim docs; default image centre
-  double cy = -1.0;
+  double cx = -1.0;          ///< px; < 0 means width / 2 (the image centre, OpenCV pixel-centre convention)
+  double cy = -1.0;          ///< px; < 0 means height / 2
   double noise_std = 2.0;    ///< std of additive Gaussian sensor noise, grey levels 0..255
   double mount_x = 0.1;      ///< m, in base_link
   double mount_y = 0.0;

@@ -1,0 +1,36 @@
+<?xml version="1.0"?>
+<!-- Run the follower pipeline (tracker -> interface -> planner -> controller) again, offline, on a
+     recorded bag: a run recorded on a robot, or `./convoy scenario ... --record --record-images`.
+
+       roslaunch convoy replay.launch bag:=/path/run.bag [name:=follower0] [rate:=1.0]
+         [scenario:=/path/scenario.yaml out_dir:=/tmp/replay]   (with both: trace.csv and metrics.json again)
+
+     rosbag play publishes /clock from the bag's time (use_sim_time). Only the pipeline's inputs are
+     played (image, camera_info, odometry, tf, and ground truth when present), so the pipeline's
+     outputs come from this run, not from the bag. The commands go nowhere (no base). -->
+<launch>
+  <arg name="bag"/>
+  <arg name="name" default="follower0"/>
+  <arg name="rate" default="1.0" doc="playback speed"/>
+  <arg name="law" default="sliding_mode"/>
+  <arg name="odom_topic" default="odom" doc="the recorded base's odometry (p2os: pose)"/>
+  <arg name="scenario" default="" doc="the scenario of a simulated run: with out_dir, run the recorder too"/>
+  <arg name="out_dir" default=""/>
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="rosbag" type="play" name="play" required="true" output="screen"
+        args="--clock -r $(arg rate) -d 2 $(arg bag) --topics /$(arg name)/camera/image_raw /$(arg name)/camera/camera_info
+              /$(arg name)/$(arg odom_topic) /tf /tf_static /leader/base_pose_ground_truth /$(arg name)/base_pose_ground_truth"/>
+
+  <include file="$(find convoy)/follower.launch">
+    <arg name="name" value="$(arg name)"/>
+    <arg name="camera" value="real"/>
+    <arg name="base" value="$(eval 'p2os' if odom_topic == 'pose' else 'sim')"/>
+    <arg name="law" value="$(arg law)"/>
+  </include>
+
+  <node if="$(eval scenario != '' and out_dir != '')" pkg="convoy_sim" type="recorder" name="recorder" output="screen">
+    <param name="scenario_file" value="$(arg scenario)"/>
+    <param name="out_dir" value="$(arg out_dir)"/>
+  </node>
+</launch>
