@@ -23,7 +23,8 @@
   <depend>libopencv-dev</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
-  <test_depend>convoy_sim</test_depend>
+  <!-- only for the evaluation tools and rendered-image tests (convoy_sim_render), built when present -->
+  <build_depend>convoy_sim</build_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -15,7 +15,7 @@ snake_tracker:
   target_rgb: [230, 40, 140]      # sRGB 0..255
   target_hsv_std: [3.0, 0.05, 0.05]  # expected spread: hue deg, S, V (floored as above)
   # --- contour ---
-  spacing_px: 4.0           # control point spacing, px (insert / delete keeps it)
+  spacing_px: 2.0           # control point spacing, px (insert / delete keeps it)
   min_points: 12            # control points at least
   max_points: 400           # control points at most
   pressure_step_px: 0.6     # rho: largest move along the normal per iteration, px

@@ -2,7 +2,7 @@
      (the one the camera runs in, so the image passes by pointer).
      Topics inside the namespace: camera/image_raw, camera/camera_info -> snake_state -> breadcrumb. -->
 <launch>
-  <arg name="manager" doc="nodelet manager to load into (resolved in the follower's namespace)"/>
+  <arg name="manager" default="manager" doc="nodelet manager to load into (resolved in the follower namespace, e.g. manager -> /follower0/manager)"/>
   <arg name="name" default="follower0" doc="the follower's namespace"/>
   <arg name="config" default="$(find convoy_tracking)/config/default.yaml"/>
   <arg name="calibration_file" default="$(find convoy_tracking)/config/calibration.yaml"/>

@@ -467,6 +467,7 @@ bool Snake::reacquire(const vpImage<vpRGBa>& image)
 
 SnakeResult Snake::lostResult(LostReason reason) const
 {
+  // (the caller clears tracking_; the velocity is only used while tracking)
   SnakeResult r;
   r.status = SnakeStatus::Lost;
   r.reason = reason;
@@ -499,11 +500,62 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
     return finish(reportBadImage());
 
   const double match_needed = 1.0 - params_.max_colour_mismatch;
+  const bool was_tracking = tracking_;
   bool reacquired = false;
   double mean_eps = 0.0;
+  // a new frame: every control point may move at the full step again
+  std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
+  std::fill(last_sign_.begin(), last_sign_.end(), 0);
+  // constant-velocity prediction of the contour from the last two tracked frames
+  if (tracking_ && have_velocity_)
+  {
+    Eigen::Vector2d v = velocity_;
+    if (v.norm() > params_.max_prediction_px)
+      v *= params_.max_prediction_px / v.norm();
+    const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+    for (auto& p : contour_)
+    {
+      p += v;
+      p.x() = std::min(std::max(p.x(), 0.0), w);
+      p.y() = std::min(std::max(p.y(), 0.0), h);
+    }
+  }
   if (tracking_ && interiorMatch(image, &mean_eps) < match_needed)
     tracking_ = false;  // the target is no longer under the contour: look for it again right away
   int iterations = 0;
+  std::vector<Eigen::Vector2d> refined;
+  ContourMoments m;
+  LostReason reason = LostReason::None;
+  size_t on_border = 0;
+  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  // iterate, measure and check; returns the reason the contour is no good (None if it is)
+  auto attempt = [&](int max_iterations) {
+    iterations += iterate(image, max_iterations);
+    refined = refinedContour(image);
+    m = computeMoments(refined);
+    if (!m.valid)
+      m = computeMoments(contour_);
+    on_border = 0;
+    for (const auto& p : contour_)
+      if (p.x() <= 0.5 || p.y() <= 0.5 || p.x() >= w - 0.5 || p.y() >= h - 0.5)
+        ++on_border;
+    if (!m.valid || m.m00 < params_.min_area_px2)
+      return LostReason::AreaCollapse;
+    if (selfIntersects())
+      return LostReason::SelfIntersection;
+    if (interiorMatch(image, &mean_eps) < match_needed)
+      return LostReason::ColourMismatch;
+    if (on_border > contour_.size() / 2)
+      return LostReason::LeftImage;
+    return LostReason::None;
+  };
+  if (tracking_)
+  {
+    reason = attempt(params_.max_iterations);
+    // a contour that could not follow (it crossed itself or collapsed): restart it from the colour search
+    if (reason == LostReason::SelfIntersection || reason == LostReason::AreaCollapse)
+      tracking_ = false;
+  }
   if (!tracking_)
   {
     if (!reacquire(image))
@@ -511,35 +563,20 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
       const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
                                                 last_good_box_.x + last_good_box_.w >= static_cast<int>(image.getWidth()) - 2 ||
                                                 last_good_box_.y + last_good_box_.h >= static_cast<int>(image.getHeight()) - 2);
-      return finish(lostResult(was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch));
+      if (reason == LostReason::None)
+        reason = was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch;
+      tracking_ = false;
+      SnakeResult lost = lostResult(reason);
+      lost.iterations = iterations;
+      return finish(lost);
     }
     reacquired = true;
-    iterations = iterate(image, params_.reacquire_iterations);
+    std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
+    reason = attempt(params_.reacquire_iterations);
   }
-  else
-    iterations = iterate(image, params_.max_iterations);
 
   SnakeResult r;
   r.iterations = iterations;
-  std::vector<Eigen::Vector2d> refined = refinedContour(image);
-  ContourMoments m = computeMoments(refined);
-  if (!m.valid)
-    m = computeMoments(contour_);
-  LostReason reason = LostReason::None;
-  if (!m.valid || m.m00 < params_.min_area_px2)
-    reason = LostReason::AreaCollapse;
-  else if (selfIntersects())
-    reason = LostReason::SelfIntersection;
-  else if (interiorMatch(image, &mean_eps) < match_needed)
-    reason = LostReason::ColourMismatch;
-  // on the border
-  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
-  size_t on_border = 0;
-  for (const auto& p : contour_)
-    if (p.x() <= 0.5 || p.y() <= 0.5 || p.x() >= w - 0.5 || p.y() >= h - 0.5)
-      ++on_border;
-  if (reason == LostReason::None && on_border > contour_.size() / 2)
-    reason = LostReason::LeftImage;
   if (reason != LostReason::None)
   {
     tracking_ = false;
@@ -558,12 +595,15 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
     r.flags |= kFlagTouchesBorder | kFlagPartial;
   const double rect = m.m00 / std::max(1e-9, 4.0 * m.l * m.h);
   if (rect < params_.partial_rectangularity ||
-      (mean_area_ > 0 && !reacquired && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
+      (mean_area_ > 0 && was_tracking && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
     r.flags |= kFlagPartial;
-  if (reacquired && have_good_)
+  if (reacquired && have_good_ && !was_tracking)
     r.flags |= kFlagReacquired;
+  // velocity for the next frame's prediction (only between consecutive tracked frames)
+  have_velocity_ = have_good_ && was_tracking && !reacquired;
+  velocity_ = have_velocity_ ? Eigen::Vector2d(m.xc - last_good_.xc, m.yc - last_good_.yc) : Eigen::Vector2d::Zero();
   if (!(r.flags & kFlagPartial))
-    mean_area_ = mean_area_ > 0 && !reacquired ? 0.8 * mean_area_ + 0.2 * m.m00 : m.m00;
+    mean_area_ = mean_area_ > 0 && was_tracking ? 0.8 * mean_area_ + 0.2 * m.m00 : m.m00;
   last_good_ = m;
   have_good_ = true;
   double minx = 1e9, miny = 1e9, maxx = -1e9, maxy = -1e9;

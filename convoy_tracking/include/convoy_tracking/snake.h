@@ -117,6 +117,8 @@ private:
   ContourMoments last_good_;
   Roi last_good_box_;
   double mean_area_ = 0.0;
+  bool have_velocity_ = false;
+  Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // centroid motion between the last two tracked frames, px
 };
 
 }  // namespace convoy_tracking

@@ -15,7 +15,7 @@ struct SnakeParams
   SigmaFloor sigma_floor;                       ///< deg, unitless, unitless
   double min_saturation = 0.12;                 ///< below it a pixel's hue is undefined, [0, 1)
 
-  double spacing_px = 4.0;          ///< target distance between control points, px, [1, 50]
+  double spacing_px = 2.0;          ///< target distance between control points, px, [1, 50]
   int min_points = 12;              ///< control points kept at least, [6, 1000]
   int max_points = 400;             ///< control points at most, [min_points, 5000]
   double pressure_step_px = 0.6;    ///< rho: largest move along the normal per iteration, px, (0, 5]
@@ -25,6 +25,7 @@ struct SnakeParams
   double converge_px = 0.05;        ///< converged when the RMS move of the control points in an iteration is below this, px, (0, 10]
   double refine_range_px = 3.0;     ///< sub-pixel refinement of the reported contour searches +- this along the normal, px (0: off), [0, 10]
 
+  double max_prediction_px = 30.0;  ///< the contour is moved by the last centroid velocity, at most this, px/frame (0: off), [0, 1000]
   double min_area_px2 = 30.0;       ///< smaller: lost (area collapse), px^2, [1, 1e7]
   double max_colour_mismatch = 0.5; ///< lost when fewer than (1 - this) of the interior samples match, (0, 1)
   double partial_area_drop = 0.15;  ///< flag partial when the area drops this fraction below its recent mean, (0, 1)
