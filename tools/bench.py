@@ -14,11 +14,18 @@ BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 
 # name: (description, command: ["devel:PKG/EXE" | "tool:SCRIPT.py", args...])
 BENCHES = {
+    "closed-loop": ("the Ch. 6 scenarios in the simulated closed loop, faithful vs improved control law "
+                    "-> docs/closed_loop.md (takes minutes)", ["tool:compare_laws.py"]),
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
     "camera": ("simulated camera: render time per 640x480 frame, moving and still follower (convoy_sim)",
                ["devel:convoy_sim/render_frame", "--scenario", os.path.join(ROOT, "scenarios", "corner_obstacle.yaml"),
                 "--bench", "200"]),
+    "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080 "
+                 "-> docs/tracking_bench.csv, docs/images/tracking_bench.png (convoy_tracking)",
+                 ["tool:bench_tracking.py"]),
+    "tracking-accuracy": ("snake accuracy and robustness on rendered sequences vs ground truth "
+                          "-> docs/tracking_accuracy.csv (convoy_tracking)", ["tool:bench_tracking_accuracy.py"]),
     "planner": ("planner core: per-crumb / per-cycle time at 50, 200, 1000 crumbs; quadrature vs 1e-6 stepping "
                 "-> docs/planner_bench.md, docs/images/planner_bench.png (convoy_planner)",
                 ["/usr/bin/python3", os.path.join(ROOT, "convoy_planner", "tools", "planner_bench.py")]),
