@@ -27,6 +27,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_zero_copy test/zero_copy.test test/test_zero_copy.cpp)
   target_link_libraries(test_zero_copy ${catkin_LIBRARIES})
   add_dependencies(test_zero_copy convoy_tracking_nodelets snake_tracker_node interface_node)
+  add_rostest_gtest(test_bad_input test/bad_input.test test/test_bad_input.cpp)
+  target_link_libraries(test_bad_input ${catkin_LIBRARIES})
+  add_dependencies(test_bad_input convoy_tracking_nodelets snake_tracker_node interface_node)
 endif()
 
 # the offline tracker (./convoy track): ROS-free, core + OpenCV image reading

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -27,6 +28,8 @@ class TestImagePublisherNodelet : public nodelet::Nodelet
     pnh.param("depth_m", depth_, depth_);
     pnh.param("lateral_m", lateral_, lateral_);
     pnh.param("nan_camera_info", nan_info_, nan_info_);
+    // rgba8 (default), bgr8, mono8, rgba8_padded (step 4 w + 64), or anything else (sent as is: bad input)
+    pnh.param("encoding", encoding_, encoding_);
     std::string ns = nh.getNamespace();
     while (!ns.empty() && ns.front() == '/')
       ns.erase(0, 1);
@@ -81,6 +84,7 @@ class TestImagePublisherNodelet : public nodelet::Nodelet
     info->K = { fk, 0, cx, 0, fk, cy, 0, 0, 1 };
     info->R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
     info->P = { fk, 0, cx, 0, 0, fk, cy, 0, 0, 0, 1, 0 };
+    convert(*img);
     std_msgs::UInt64MultiArrayPtr a(new std_msgs::UInt64MultiArray);
     a->data = { img->header.stamp.toNSec(), reinterpret_cast<std::uint64_t>(img->data.data()) };
     image_pub_.publish(img);  // by shared pointer: no copy for subscribers in this manager
@@ -88,11 +92,52 @@ class TestImagePublisherNodelet : public nodelet::Nodelet
     address_pub_.publish(a);
   }
 
+  /// Re-encodes the rgba8 image in place as ~encoding.
+  void convert(sensor_msgs::Image& img) const
+  {
+    if (encoding_ == "rgba8")
+      return;
+    const int w = img.width, h = img.height;
+    std::vector<std::uint8_t> src;
+    src.swap(img.data);
+    if (encoding_ == "bgr8" || encoding_ == "mono8")
+    {
+      const int c = encoding_ == "bgr8" ? 3 : 1;
+      img.step = w * c;
+      img.data.resize(static_cast<size_t>(img.step) * h);
+      for (int i = 0; i < w * h; ++i)
+      {
+        const std::uint8_t* p = &src[4 * i];
+        if (c == 3)
+        {
+          img.data[3 * i] = p[2];
+          img.data[3 * i + 1] = p[1];
+          img.data[3 * i + 2] = p[0];
+        }
+        else
+          img.data[i] = static_cast<std::uint8_t>((p[0] + p[1] + p[2]) / 3);
+      }
+      img.encoding = encoding_;
+      return;
+    }
+    if (encoding_ == "rgba8_padded")
+    {
+      img.step = w * 4 + 64;
+      img.data.assign(static_cast<size_t>(img.step) * h, 0);
+      for (int y = 0; y < h; ++y)
+        std::copy(src.begin() + y * w * 4, src.begin() + (y + 1) * w * 4, img.data.begin() + y * img.step);
+      return;
+    }
+    img.data.swap(src);
+    img.encoding = encoding_;  // unknown to the tracker: must be rejected, not crash it
+  }
+
   ros::Publisher image_pub_, info_pub_, address_pub_;
   ros::Timer timer_;
   double depth_ = 1.0, lateral_ = 0.0;
   bool nan_info_ = false;
   std::string frame_id_;
+  std::string encoding_ = "rgba8";
 };
 }  // namespace convoy_tracking
 PLUGINLIB_EXPORT_CLASS(convoy_tracking::TestImagePublisherNodelet, nodelet::Nodelet)
