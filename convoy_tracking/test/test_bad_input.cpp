@@ -1,5 +1,6 @@
 // rostest (bad_input.test): NaN CameraInfo, an unknown encoding, bgr8 through the node executables,
 // a padded rgba8 step; plus the lazy overlay image.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -74,6 +75,7 @@ protected:
   std::vector<ros::Subscriber> subs_;
   std::mutex mutex_;  // protects f_ (written by the spinner threads)
   std::map<std::string, Follower> f_;
+  std::vector<convoy_msgs::Breadcrumb> phase_crumbs_;
 };
 }  // namespace
 
@@ -86,6 +88,7 @@ TEST_F(BadInput, EveryFollowerGivesADefinedResult)
   EXPECT_TRUE(f_["follower1"].crumb.valid);
   EXPECT_NEAR(f_["follower1"].crumb.depth_m, 1.0, 0.02);
   EXPECT_NEAR(f_["follower1"].crumb.position.y, 0.0, 0.01);
+  EXPECT_NEAR(f_["follower1"].crumb.position.x, 1.1, 0.02) << "no tf: depth + the camera_x parameter";
   // unknown encoding: lost with the bad-image reason, invalid (NaN) breadcrumbs, the nodelet alive
   EXPECT_EQ(f_["follower2"].state.status, convoy_msgs::SnakeState::STATUS_LOST);
   EXPECT_EQ(f_["follower2"].state.reason, convoy_msgs::SnakeState::REASON_BAD_IMAGE);
@@ -100,6 +103,62 @@ TEST_F(BadInput, EveryFollowerGivesADefinedResult)
   // padded rows: copied row by row, tracked
   EXPECT_EQ(f_["follower4"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
   EXPECT_NEAR(f_["follower4"].crumb.depth_m, 1.0, 0.02);
+}
+
+TEST_F(BadInput, InterfaceSurvivesNaNAndTimeGoingBackwards)
+{
+  ros::Publisher pub = nh_.advertise<convoy_msgs::SnakeState>("/follower5/snake_state", 10);
+  ros::Subscriber sub = nh_.subscribe<convoy_msgs::Breadcrumb>(
+      "/follower5/breadcrumb", 20, [this](const convoy_msgs::BreadcrumbConstPtr& b) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        phase_crumbs_.push_back(*b);
+      });
+  auto state = [](double h_px, ros::Time stamp) {
+    convoy_msgs::SnakeStatePtr s(new convoy_msgs::SnakeState);
+    s->header.stamp = stamp;
+    s->header.frame_id = "follower5/camera_optical_frame";
+    s->status = convoy_msgs::SnakeState::STATUS_TRACKING;
+    s->xc_px = 319.5;
+    s->yc_px = 239.5;
+    s->h_px = h_px;
+    s->l_px = 1.5 * 25.05705;
+    s->image_width = 640;
+    s->image_height = 480;
+    return s;
+  };
+  // publishes states for `seconds` (20 Hz) and returns the breadcrumbs that arrived meanwhile
+  auto phase = [&](double h_px, double stamp_offset_s, double seconds) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      phase_crumbs_.clear();
+    }
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end)
+    {
+      pub.publish(state(h_px, ros::Time::now() - ros::Duration(stamp_offset_s)));
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    return phase_crumbs_;
+  };
+  const double h_at_1m = 0.5 * 50.067;  // h = L f / 2 at 1.0 m
+  auto good = phase(h_at_1m, 0.0, 1.5);
+  ASSERT_GE(good.size(), 5u);
+  EXPECT_TRUE(good.back().valid);
+  EXPECT_NEAR(good.back().depth_m, 1.0, 1e-3);
+  auto nan = phase(std::nan(""), 0.0, 1.0);
+  ASSERT_GE(nan.size(), 3u) << "the interface keeps publishing";
+  EXPECT_FALSE(nan.back().valid) << "a NaN snake state gives an invalid breadcrumb";
+  auto back = phase(h_at_1m, 10.0, 1.0);  // stamps 10 s in the past: time went backwards
+  ASSERT_GE(back.size(), 3u);
+  EXPECT_FALSE(back.back().valid) << "a state older than max_state_age_s is not used";
+  auto again = phase(h_at_1m, 0.0, 1.0);
+  ASSERT_GE(again.size(), 3u);
+  EXPECT_TRUE(again.back().valid) << "recovers";
+  const auto first_valid = std::find_if(again.begin(), again.end(), [](const convoy_msgs::Breadcrumb& b) { return b.valid; });
+  ASSERT_NE(first_valid, again.end());
+  EXPECT_TRUE(first_valid->flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "the first crumb after a loss is flagged";
+  EXPECT_FALSE(again.back().flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "later ones are not";
 }
 
 int main(int argc, char** argv)
