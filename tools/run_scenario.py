@@ -255,11 +255,12 @@ def main():
             time.sleep(0.5)
             p = read_progress(out_dir)
             if p and p.get("duration_s"):
-                pct = 100.0 * p["elapsed_s"] / p["duration_s"]
+                elapsed = min(p["elapsed_s"], p["duration_s"])
+                pct = 100.0 * elapsed / p["duration_s"]
                 if pct >= next_report:
                     rtf = p.get("real_time_factor")
                     log("sim %6.1f / %.1f s (%3.0f %%), real-time factor %s" % (
-                        p["elapsed_s"], p["duration_s"], pct, "%.2f" % rtf if rtf else "-"))
+                        elapsed, p["duration_s"], pct, "%.2f" % rtf if rtf else "-"))
                     while next_report <= pct:
                         next_report += 10
             if time.monotonic() - start > timeout:

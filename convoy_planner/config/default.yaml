@@ -15,6 +15,9 @@ initial_time_min_s: 10.0   # t1 (first crumb time since start) is clamped to [mi
 initial_time_max_s: 30.0   #   from -t1 to t1 (Sec 4.1.5); 10 s keeps the fill's virtual speed near 0.1 m/s
 speed_hold_s: 1.5          # a non-unique crumb zeroes the speed input only after this long without a unique one, s
                            #   (0 = the thesis: at once; at 5 cm/s and 1 Hz that halves the speed, docs/planner.md)
+keep_follow_distance: true # the desired point never closes in on the leader past the follow distance (from the latest
+                           #   crumb, unique or not, plus v_f times the time since); false = the thesis, which coasts on
+                           #   the decaying speed after the leader stops (~v / omega_c too close)
 max_crumb_gap_s: 1.0       # waits between accepted crumbs longer than this are cut to it in the fit's time, s
                            #   (a leader that stood still must not squeeze the older crumbs to one end of tau)
 stale_timeout_s: 3.0       # no breadcrumb for this long: status STALE, desired speed decays to 0 through the low-pass, s

@@ -43,7 +43,8 @@ void PathPlanner::reset(double t_start)
   t_oldest_ = 0.0;
   t_span_ = 1.0;
   tau_closest_ = 1.0;
-  tau_follow_ = tau_desired_ = 0.0;
+  tau_follow_ = tau_desired_ = tau_cap_ = 0.0;
+  cap_t_ = 0.0;
   path_angle_ = 0.0;
   out_ = Output();
 }
@@ -137,6 +138,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
     tau_follow_ = path_.tauAtArcLength(tau_closest_, -params_.follow_distance_m, 0.0, tau_closest_);
     tau_desired_ = tau_follow_;
+    tau_cap_ = tau_follow_;
+    cap_t_ = t;
     path_angle_ = path_.pathAngle(tau_desired_, follower_yaw);
     prev_closest_ = path_.position(tau_closest_);
     prev_closest_t_ = t;
@@ -166,6 +169,15 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     if (status_ == Status::Stale)
     {
       status_ = accepted_ >= 2 ? Status::Tracking : Status::Initializing;
+    }
+    if (params_.keep_follow_distance && path_.valid())
+    {
+      // the leader is still near the last accepted crumb: the desired point stays one follow
+      // distance behind where this crumb puts it (the thesis coasts on at the decaying speed)
+      const double tc = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
+      tau_cap_ = path_.tauAtArcLength(tc, -params_.follow_distance_m, 0.0, tc);
+      cap_t_ = t;
+      tau_desired_ = std::min(tau_desired_, std::max(tau_cap_, 0.0));
     }
     fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
     report.result = CrumbResult::NotUnique;
@@ -209,6 +221,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   {
     tau_desired_ = tau_follow_;
   }
+  tau_cap_ = tau_follow_;
+  cap_t_ = t;
   path_angle_ = path_.pathAngle(tau_desired_, path_angle_);
 
   // Eq 4.6 on the closest points (the "statistical filter")
@@ -268,7 +282,14 @@ PathPlanner::Output PathPlanner::propagate(double t)
       // Eq 4.13: advance by v_f dt of arc length from the previous desired point, never past the leader's point
       if (v_f_ > 0.0)
       {
-        const double hi = std::max(tau_desired_, tau_closest_);
+        double hi = std::max(tau_desired_, tau_closest_);
+        if (params_.keep_follow_distance)
+        {
+          // no closer to the leader than the follow distance behind the latest crumb, plus what the
+          // leader can have driven since at the filtered speed
+          const double reach = v_f_ * std::max(0.0, t - cap_t_);
+          hi = std::max(tau_desired_, std::min(hi, path_.tauAtArcLength(tau_cap_, reach, 0.0, hi)));
+        }
         tau_desired_ = path_.tauAtArcLength(tau_desired_, v_f_ * dt, 0.0, hi);
       }
     }

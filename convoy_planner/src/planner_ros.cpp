@@ -72,6 +72,7 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("initial_time_max_s", p.initial_time_max_s, p.initial_time_max_s);
   pnh.param("max_crumb_gap_s", p.max_crumb_gap_s, p.max_crumb_gap_s);
   pnh.param("speed_hold_s", p.speed_hold_s, p.speed_hold_s);
+  pnh.param("keep_follow_distance", p.keep_follow_distance, p.keep_follow_distance);
   pnh.param("stale_timeout_s", p.stale_timeout_s, p.stale_timeout_s);
   pnh.param("closest_tau_max", p.closest_tau_max, p.closest_tau_max);
   pnh.param("closest_samples", p.closest_samples, p.closest_samples);

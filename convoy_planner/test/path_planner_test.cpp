@@ -4,6 +4,7 @@
 // non-finite and out-of-order crumbs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -264,6 +265,42 @@ TEST(PathPlanner, SpeedAtTheUniquenessRadiusIsHeldThroughDroppedCrumbs)
   thesis.go();
   EXPECT_LT(thesis.mean_speed, 0.05 * 0.8) << "the thesis's rule runs low at the radius";
   EXPECT_LT(held.rms_gap_err, 1e-2);
+}
+
+// Thesis Sec 6.1: the target moves 1 m and stops. The thesis's propagation coasts on the decaying
+// filtered speed and parks the desired point too close to the leader; keep_follow_distance holds it
+// one follow distance behind the (noisy, non-unique) crumbs of the stationary leader.
+double finalGapAfterStop(bool keep)
+{
+  PlannerParams p;
+  p.keep_follow_distance = keep;
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 0.005);
+  auto leader = [](double t) { return Eigen::Vector2d(1.5 + 0.1 * std::clamp(t - 10.0, 0.0, 10.0), 0.0); };
+  Eigen::Vector2d follower(0.0, 0.0);
+  double next_crumb = kCrumbPeriod;
+  for (int k = 0; k * kCycleDt <= 60.0; ++k)
+  {
+    const double t = k * kCycleDt;
+    if (t >= next_crumb - 1e-9)
+    {
+      next_crumb += kCrumbPeriod;
+      planner.addCrumb(t, leader(t) + Eigen::Vector2d(g(rng), g(rng)), follower, 0.0);
+    }
+    follower = planner.propagate(t).position;
+  }
+  return (leader(60.0) - follower).norm() - p.follow_distance_m;
+}
+
+TEST(PathPlanner, StopKeepsTheFollowDistance)
+{
+  const double kept = finalGapAfterStop(true);
+  const double thesis = finalGapAfterStop(false);
+  std::printf("  gap error after the stop: keep_follow_distance %.1f mm, without (thesis coasting) %.1f mm\n", 1e3 * kept, 1e3 * thesis);
+  EXPECT_LT(std::abs(kept), 0.015) << "one follow distance behind the stopped leader";
+  EXPECT_LT(thesis, -0.03) << "the thesis's coasting parks the desired point closer (this test can tell them apart)";
 }
 
 TEST(PathPlanner, UniquenessHoldThenZero)

@@ -134,6 +134,8 @@ private:
   double t_span_ = 1.0;
   double tau_closest_ = 1.0;
   double tau_follow_ = 0.0;
+  double tau_cap_ = 0.0;      // follow point of the latest crumb received (unique or not): keep_follow_distance
+  double cap_t_ = 0.0;        // its stamp
   double tau_desired_ = 0.0;
   double path_angle_ = 0.0;   // last valid path angle (fallback where the derivative vanishes)
 };

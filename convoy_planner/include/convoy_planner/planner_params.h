@@ -19,6 +19,9 @@ struct PlannerParams
   double initial_time_max_s = 30.0;   ///< upper clamp of t1, [initial_time_min_s, 3600] s
   double speed_hold_s = 1.5;          ///< a non-unique crumb zeroes the speed input (Eq 4.8) only when no unique crumb
                                       ///< came for this long; 0 = the thesis (zero at once), [0, 3600] s. See docs/planner.md
+  bool keep_follow_distance = true;   ///< the desired point never gets closer to the leader than the follow distance
+                                      ///< (measured from the latest crumb, unique or not, plus v_f times the time since);
+                                      ///< false = the thesis (it coasts on the decaying speed when the leader stops)
   double max_crumb_gap_s = 1.0;       ///< longer waits between accepted crumbs are cut to this in the fit's time, (0, 3600] s
   double stale_timeout_s = 3.0;       ///< no crumb for this long: status STALE, speed decays to 0, (0, 3600] s
   double closest_tau_max = 1.1;       ///< closest point to the newest crumb is searched in tau [0, this] (Sec 4.1.3), [1, 2]

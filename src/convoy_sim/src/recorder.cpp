@@ -313,7 +313,7 @@ void Recorder::clockCallback(const rosgraph_msgs::ClockConstPtr& msg)
   }
   writeProgress(t, false);
   if (t >= end_t - 1e-9)
-    finish(t);
+    finish(end_t);  // the clock may have passed the end between two callbacks: the run is duration_s long
 }
 
 void Recorder::writeRow(double t)

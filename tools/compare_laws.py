@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""compare_laws.py [--rate-factor R] [--scenarios a.yaml,b.yaml] [--laws l1,l2] [--out DIR]
+
+`./convoy bench closed-loop`: the closed loop (camera -> snake -> breadcrumbs -> planner -> controller
+-> base) of each scenario run once per control law, in the simulated world, judged from ground truth
+with the recorder's metrics (docs/metrics.md). Writes DIR/compare.csv, DIR/compare.md, and the
+table into docs/closed_loop.md between the markers <!-- compare:begin --> and <!-- compare:end -->.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_SCENARIOS = ["fixed_target.yaml", "circle_2p75.yaml", "circle_fast.yaml"]
+DEFAULT_LAWS = ["sliding_mode", "path_frame_smc"]
+COLUMNS = [("max_desired_error_m", "max desired err [cm]", 100.0),
+           ("rms_desired_error_m", "RMS desired err [cm]", 100.0),
+           ("max_path_deviation_m", "max path dev [cm]", 100.0),
+           ("rms_path_deviation_m", "RMS path dev [cm]", 100.0),
+           ("rms_gap_error_m", "RMS gap err [cm]", 100.0),
+           ("final_gap_error_m", "final gap err [cm]", 100.0),
+           ("settle_time_s", "settle [s]", 1.0),
+           ("target_lost_s", "target lost [s]", 1.0),
+           ("breadcrumbs_accepted", "crumbs", 1.0)]
+
+
+def fmt(v, scale):
+    if v is None:
+        return "null"
+    if isinstance(v, int) and scale == 1.0:
+        return str(v)
+    return "%.2f" % (v * scale)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--rate-factor", type=float, default=2.0)
+    ap.add_argument("--scenarios", default=",".join(DEFAULT_SCENARIOS))
+    ap.add_argument("--laws", default=",".join(DEFAULT_LAWS))
+    ap.add_argument("--out", default=os.path.join(ROOT, ".runs", "compare"))
+    ap.add_argument("--no-docs", action="store_true", help="do not update docs/closed_loop.md")
+    opts = ap.parse_args()
+    scenarios = [s if os.path.isabs(s) else os.path.join(ROOT, "scenarios", s) for s in opts.scenarios.split(",")]
+    laws = opts.laws.split(",")
+    os.makedirs(opts.out, exist_ok=True)
+    rows = []
+    n, i = len(scenarios) * len(laws), 0
+    for scen in scenarios:
+        name = os.path.splitext(os.path.basename(scen))[0]
+        for law in laws:
+            i += 1
+            run_dir = os.path.join(opts.out, "%s_%s" % (name, law))
+            print("[compare] %d/%d: %s with %s -> %s" % (i, n, name, law, run_dir), flush=True)
+            t0 = time.time()
+            rc = subprocess.call(["/usr/bin/python3", os.path.join(ROOT, "tools", "run_scenario.py"), scen,
+                                  "--out", run_dir, "--law", law, "--rate-factor", str(opts.rate_factor)])
+            metrics_file = os.path.join(run_dir, "metrics.json")
+            if rc != 0 or not os.path.exists(metrics_file):
+                print("[compare] %s / %s failed (exit %d)" % (name, law, rc), file=sys.stderr)
+                rows.append({"scenario": name, "law": law})
+                continue
+            with open(metrics_file) as f:
+                m = json.load(f)["followers"][0]
+            m.update({"scenario": name, "law": law, "wall_s": round(time.time() - t0, 1)})
+            rows.append(m)
+    keys = ["scenario", "law"] + [c[0] for c in COLUMNS]
+    with open(os.path.join(opts.out, "compare.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    table = ["| scenario | law | " + " | ".join(c[1] for c in COLUMNS) + " |",
+             "|---|---|" + "---|" * len(COLUMNS)]
+    for r in rows:
+        table.append("| %s | `%s` | " % (r["scenario"], r["law"])
+                     + " | ".join(fmt(r.get(k), s) for k, _, s in COLUMNS) + " |")
+    text = "\n".join(table) + "\n"
+    with open(os.path.join(opts.out, "compare.md"), "w") as f:
+        f.write(text)
+    print(text)
+    doc = os.path.join(ROOT, "docs", "closed_loop.md")
+    if not opts.no_docs and os.path.exists(doc):
+        s = open(doc).read()
+        b, e = "<!-- compare:begin -->", "<!-- compare:end -->"
+        if b in s and e in s:
+            stamp = "Measured by `./convoy bench closed-loop` (rate factor %g), %s.\n\n" % (
+                opts.rate_factor, time.strftime("%Y-%m-%d"))
+            s = s[:s.index(b) + len(b)] + "\n" + stamp + text + s[s.index(e):]
+            with open(doc, "w") as f:
+                f.write(s)
+            print("[compare] table written into %s" % doc)
+    return 0 if all("max_desired_error_m" in r for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
