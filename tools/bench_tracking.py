@@ -3,7 +3,8 @@
 
 Runs convoy_tracking's tracking_eval bench (the snake, OpenCV inRange + findContours + moments, and a
 hue mask + vpDot2, on the same rendered frames at 320x240, 640x480, 1280x960, 1920x1080) and writes
-docs/tracking_bench.csv and the plot docs/images/tracking_bench.png. Timings are this machine's, now.
+docs/tracking_bench.csv and the plot docs/images/tracking_bench.png (and the contour snapshot
+docs/images/tracking_overlay.png). Timings are this machine's, now.
 """
 import csv
 import os
@@ -24,6 +25,8 @@ def main(argv):
     rc = subprocess.call([EXE, "bench", "--out", CSV] + argv)
     if rc != 0:
         return rc
+    overlay = os.path.join(ROOT, "docs", "images", "tracking_overlay.png")
+    subprocess.call([EXE, "snapshot", "--out", overlay])
     rows = list(csv.DictReader(open(CSV)))
     import matplotlib
     matplotlib.use("Agg")

@@ -67,6 +67,10 @@ inline void sampleRgb(const vpImage<vpRGBa>& img, double x, double y, double* rg
 
 bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d)
 {
+  // bounding-box rejection first (almost every pair of a contour's segments is far apart)
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
   auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
     return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
   };
@@ -167,8 +171,10 @@ void Snake::respace()
   spacing = std::min(spacing, perimeter / params_.min_points);
   spacing = std::max(spacing, 0.25);
   scratch_.clear();
-  std::vector<double> steps;
-  std::vector<int> signs;
+  std::vector<double>& steps = scratch_steps_;  // member buffers: no allocation per iteration
+  std::vector<int>& signs = scratch_signs_;
+  steps.clear();
+  signs.clear();
   for (size_t i = 0; i < n; ++i)
   {
     const Eigen::Vector2d& p = contour_[i];

@@ -7,6 +7,8 @@
 //       1280x960, 1920x1080 (f = 835.235 px at every size: the target keeps its image size).
 //   tracking_eval accuracy [--out FILE.csv]
 //       accuracy vs ground truth and robustness; one row per metric with its goal and pass/fail.
+//   tracking_eval snapshot [--out FILE.png]
+//       the snake's contour drawn on a yawed plate and on a 30 % occluded plate (docs/images/tracking_overlay.png).
 //   tracking_eval depth-study [--out FILE.csv] [--step DEG]
 //       Fig 3.6-3.9: depth error of the major, minor and switching strategies vs yaw, for discrete
 //       roll and pitch angles, from rendered images through the snake (and from analytic moments).
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <visp3/blob/vpDot2.h>
 #include <visp3/core/vpImageConvert.h>
@@ -537,6 +540,82 @@ int accuracy(int argc, char** argv)
   return failed ? 1 : 0;
 }
 
+/// Draws the snake's contour (yellow; red while lost) and centroid into a BGR copy of the frame.
+cv::Mat overlay(const convoy_sim::RgbaImage& img, const SnakeResult& r)
+{
+  cv::Mat rgba(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.data.data()), img.step), bgr;
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  std::vector<cv::Point> pts;
+  for (const auto& p : r.contour)
+    pts.emplace_back(static_cast<int>(std::lround(p.x() * 4)), static_cast<int>(std::lround(p.y() * 4)));
+  const cv::Scalar colour = r.status == SnakeStatus::Tracking ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 0, 255);
+  cv::polylines(bgr, std::vector<std::vector<cv::Point>>{ pts }, true, colour, 1, cv::LINE_AA, 2);
+  const cv::Point c(static_cast<int>(std::lround(r.moments.xc)), static_cast<int>(std::lround(r.moments.yc)));
+  cv::drawMarker(bgr, c, colour, cv::MARKER_CROSS, 8, 1);
+  return bgr;
+}
+
+/// docs/images/tracking_overlay.png: the snake on a yawed, rolled plate over distractors, and on a
+/// 30 % occluded plate (crops around the plate, magnified).
+int snapshot(int argc, char** argv)
+{
+  const std::string out_path = argValue(argc, argv, "--out", "tracking_overlay.png");
+  std::vector<cv::Mat> panels;
+  for (int k = 0; k < 2; ++k)
+  {
+    convoy_sim::PlateShot shot;
+    shot.camera = camera(640, 480);
+    shot.background = convoy_sim::PlateShot::Background::Distractors;
+    shot.noise_std = 2.0;
+    shot.seed = 31;
+    shot.T_camera_plate = k == 0 ? convoy_sim::plateFacingCamera(1.0, 35 * M_PI / 180, 0.0, 8 * M_PI / 180)
+                                 : convoy_sim::plateFacingCamera(1.0);
+    SnakeParams p;
+    Snake snake(p);
+    snake.setColourModel(targetColourModel(p));
+    ImageView view;
+    SnakeResult r;
+    convoy_sim::RgbaImage img;
+    for (int f = 0; f < 12; ++f)
+    {
+      if (k == 1 && f == 4)
+      {
+        convoy_sim::BoxObstacle b;  // covers 30 % of the plate's width from image right (see accuracy)
+        b.x = 0.7;
+        b.size_x = 0.02;
+        b.size_y = 0.6;
+        b.y = (-0.045 + 0.3 * 0.09) * 0.7 - 0.3;
+        b.height = 1.2;
+        b.colour = { 90.f, 90.f, 200.f };
+        shot.obstacles = { b };
+      }
+      shot.frame_index = f;
+      img = convoy_sim::renderPlateShot(shot);
+      view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
+      r = snake.track(view.image());
+    }
+    cv::Mat full = overlay(img, r);
+    const cv::Rect crop(static_cast<int>(r.moments.xc) - 80, static_cast<int>(r.moments.yc) - 60, 160, 120);
+    cv::Mat big;
+    cv::resize(full(crop & cv::Rect(0, 0, full.cols, full.rows)), big, cv::Size(480, 360), 0, 0, cv::INTER_NEAREST);
+    char text[160];
+    std::snprintf(text, sizeof(text), "%s  %s%s  A=%.0f px2  Phi=%.1f deg", k == 0 ? "yaw 35, roll 8 deg" : "30 % occluded",
+                  statusName(r.status), (r.flags & kFlagPartial) ? " (partial)" : "", r.moments.m00,
+                  r.moments.phi * 180 / M_PI);
+    cv::putText(big, text, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    panels.push_back(big);
+  }
+  cv::Mat both;
+  cv::hconcat(panels, both);
+  if (!cv::imwrite(out_path, both))
+  {
+    std::cerr << "tracking_eval: cannot write " << out_path << "\n";
+    return 2;
+  }
+  std::printf("wrote %s\n", out_path.c_str());
+  return 0;
+}
+
 int depthStudy(int argc, char** argv)
 {
   const std::string out_path = argValue(argc, argv, "--out", "");
@@ -582,12 +661,14 @@ int main(int argc, char** argv)
       return accuracy(argc, argv);
     if (cmd == "depth-study")
       return depthStudy(argc, argv);
+    if (cmd == "snapshot")
+      return snapshot(argc, argv);
   }
   catch (const std::exception& e)
   {
     std::cerr << "tracking_eval: " << e.what() << "\n";
     return 2;
   }
-  std::cerr << "usage: tracking_eval bench|accuracy|depth-study [--out FILE.csv] [--frames N] [--step DEG]\n";
+  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot [--out FILE.csv] [--frames N] [--step DEG]\n";
   return 2;
 }

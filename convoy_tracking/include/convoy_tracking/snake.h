@@ -112,6 +112,8 @@ private:
   std::vector<Eigen::Vector2d> scratch_;
   std::vector<double> steps_;   // per-point pressure step, px (halved when the pressure reverses)
   std::vector<int> last_sign_;  // per-point sign of the last pressure
+  std::vector<double> scratch_steps_;
+  std::vector<int> scratch_signs_;
   bool tracking_ = false;
   bool have_good_ = false;
   ContourMoments last_good_;
