@@ -275,8 +275,9 @@ int Snake::iterate(const vpImage<vpRGBa>& image, int max_iterations)
   return it;
 }
 
-double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps) const
+double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv* matched_mean) const
 {
+  double ms = 0.0, mv = 0.0;
   const size_t n = contour_.size();
   if (n < 3)
   {
@@ -297,10 +298,23 @@ double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps) cons
     t.normalize();
     const Eigen::Vector2d nrm(-orient * t.y(), orient * t.x());
     const Eigen::Vector2d s = contour_[i] - depth * nrm;
-    const double e = sampleEps(image, s.x(), s.y());
+    double rgb[3];
+    sampleRgb(image, s.x(), s.y(), rgb);
+    const Hsv c = rgbToHsv(rgb[0], rgb[1], rgb[2]);
+    const double e = model_.eps(c);
     sum += std::min(e, 10.0);
-    matched += e < 1.0 ? 1 : 0;
+    if (e < 1.0)
+    {
+      ++matched;
+      ms += c.s;
+      mv += c.v;
+    }
     ++total;
+  }
+  if (matched_mean && matched > 0)
+  {
+    matched_mean->s = ms / matched;
+    matched_mean->v = mv / matched;
   }
   // and the centroid
   const double e = sampleEps(image, m.xc, m.yc);
@@ -533,6 +547,7 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
   ContourMoments m;
   LostReason reason = LostReason::None;
   size_t on_border = 0;
+  Hsv interior = model_.mean;
   const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
   // iterate, measure and check; returns the reason the contour is no good (None if it is)
   auto attempt = [&](int max_iterations) {
@@ -549,7 +564,7 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
       return LostReason::AreaCollapse;
     if (selfIntersects())
       return LostReason::SelfIntersection;
-    if (interiorMatch(image, &mean_eps) < match_needed)
+    if (interiorMatch(image, &mean_eps, &interior) < match_needed)
       return LostReason::ColourMismatch;
     if (on_border > contour_.size() / 2)
       return LostReason::LeftImage;
@@ -608,6 +623,13 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
   // velocity for the next frame's prediction (only between consecutive tracked frames)
   have_velocity_ = have_good_ && was_tracking && !reacquired;
   velocity_ = have_velocity_ ? Eigen::Vector2d(m.xc - last_good_.xc, m.yc - last_good_.yc) : Eigen::Vector2d::Zero();
+  // follow slow lighting changes: the model's S and V means drift towards the matched interior
+  // colour (never the hue: it names the target), only on clean frames
+  if (params_.adapt_rate > 0 && !(r.flags & kFlagPartial) && mean_eps < 0.7)
+  {
+    model_.mean.s += params_.adapt_rate * (interior.s - model_.mean.s);
+    model_.mean.v += params_.adapt_rate * (interior.v - model_.mean.v);
+  }
   if (!(r.flags & kFlagPartial))
     mean_area_ = mean_area_ > 0 && was_tracking ? 0.8 * mean_area_ + 0.2 * m.m00 : m.m00;
   last_good_ = m;

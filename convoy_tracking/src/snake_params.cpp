@@ -40,6 +40,7 @@ std::string SnakeParams::validate() const
          outside(o, "converge_px", converge_px, kTiny, 10.0, "(0, 10]") ||
          outside(o, "refine_range_px", refine_range_px, 0.0, 10.0, "[0, 10]") ||
          outside(o, "max_prediction_px", max_prediction_px, 0.0, 1000.0, "[0, 1000]") ||
+         outside(o, "adapt_rate", adapt_rate, 0.0, 0.999, "[0, 1)") ||
          outside(o, "min_area_px2", min_area_px2, 1.0, 1e7, "[1, 1e7]") ||
          outside(o, "max_colour_mismatch", max_colour_mismatch, kTiny, 1.0 - kTiny, "(0, 1)") ||
          outside(o, "partial_area_drop", partial_area_drop, kTiny, 1.0 - kTiny, "(0, 1)") ||

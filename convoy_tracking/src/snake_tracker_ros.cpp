@@ -58,6 +58,7 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("reacquire_iterations", p.reacquire_iterations, p.reacquire_iterations);
   pnh_.param("converge_px", p.converge_px, p.converge_px);
   pnh_.param("refine_range_px", p.refine_range_px, p.refine_range_px);
+  pnh_.param("adapt_rate", p.adapt_rate, p.adapt_rate);
   pnh_.param("min_area_px2", p.min_area_px2, p.min_area_px2);
   pnh_.param("max_colour_mismatch", p.max_colour_mismatch, p.max_colour_mismatch);
   pnh_.param("partial_area_drop", p.partial_area_drop, p.partial_area_drop);

@@ -96,6 +96,28 @@ TEST(Snake, HueOnlyTracksThroughBrightnessDrop)
   EXPECT_EQ(hsv.track(dark).status, SnakeStatus::Lost);
 }
 
+TEST(Snake, HsvModelFollowsSlowLightingDriftOnlyWithAdaptation)
+{
+  const Eigen::Vector2d c(160, 120);
+  auto run = [&](double adapt_rate) {
+    SnakeParams p;
+    p.adapt_rate = adapt_rate;
+    Snake snake(p);
+    auto img0 = targetImage(320, 240, c, 75, 50, 0.0, 12.0, 1.0, 2.0, 3);
+    std::string err;
+    EXPECT_TRUE(snake.initFromRoi(img0, roiAround(c, 75, 50, 8), &err)) << err;
+    int lost = 0;
+    for (int f = 0; f <= 100; ++f)  // brightness 100 % -> 60 % (the corner_obstacle scenario's dip)
+    {
+      auto img = targetImage(320, 240, c, 75, 50, 0.0, 12.0, 1.0 - 0.4 * f / 100.0, 2.0, 50 + f);
+      lost += snake.track(img).status == SnakeStatus::Lost ? 1 : 0;
+    }
+    return lost;
+  };
+  EXPECT_EQ(run(0.2), 0) << "with the S/V adaptation the hsv model follows the drift";
+  EXPECT_GT(run(0.0), 0) << "without it the value channel stops matching (the test can fail)";
+}
+
 TEST(Snake, LostWithinOneFrameWhenRemovedAndReacquired)
 {
   Snake snake;

@@ -432,6 +432,31 @@ int accuracy(int argc, char** argv)
     add("hue-only, brightness 100 -> 40 %: lost frames", lost, 0, true, "frames");
     add("hue-only, brightness 100 -> 40 %: centroid error max", percentile(ec, 1.0), 0.5, true, "px");
   }
+  // 4b. the hsv model (default mode) through the corner_obstacle scenario's dip: 100 -> 60 % over
+  // 7 s at 30 Hz and back (the model's S/V adaptation follows it)
+  {
+    convoy_sim::PlateShot shot;
+    shot.camera = cam;
+    shot.background = convoy_sim::PlateShot::Background::Distractors;
+    shot.noise_std = 2.0;
+    shot.seed = 15;
+    shot.T_camera_plate = convoy_sim::plateFacingCamera(1.2, 0.2, 0.0, 0.05, 0.05);
+    SnakeParams p;
+    Snake snake(p);
+    snake.setColourModel(targetColourModel(p));
+    ImageView view;
+    int lost = 0;
+    for (int f = 0; f <= 420; f += 2)
+    {
+      shot.gain = f <= 210 ? 1.0 - 0.4 * f / 210.0 : 0.6 + 0.4 * (f - 210) / 210.0;
+      shot.frame_index = f;
+      const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
+      view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
+      for (int rep = 0; rep < 2; ++rep)  // 30 Hz: two frames per rendered gain step
+        lost += snake.track(view.image()).status != SnakeStatus::Tracking ? 1 : 0;
+    }
+    add("hsv (adaptive S/V), brightness 100 -> 60 -> 100 % over 14 s: lost frames", lost, 0, true, "frames");
+  }
   // 5. robustness: 30 % of the plate occluded (a box between camera and plate, from image right)
   {
     convoy_sim::PlateShot shot;

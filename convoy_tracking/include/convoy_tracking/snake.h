@@ -98,7 +98,7 @@ private:
   void respace();
   double sampleEps(const vpImage<vpRGBa>& image, double x, double y) const;
   /// Fraction of interior samples that match the colour; *mean_eps gets their mean eps.
-  double interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps) const;
+  double interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv* matched_mean = nullptr) const;
   bool selfIntersects() const;
   /// The contour moved, along each control point's normal, onto the 50 % transition between the
   /// colour inside and outside (sub-pixel; the snake's own state is left as it is).

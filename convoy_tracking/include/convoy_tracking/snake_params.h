@@ -26,6 +26,7 @@ struct SnakeParams
   double refine_range_px = 3.0;     ///< sub-pixel refinement of the reported contour searches +- this along the normal, px (0: off), [0, 10]
 
   double max_prediction_px = 30.0;  ///< the contour is moved by the last centroid velocity, at most this, px/frame (0: off), [0, 1000]
+  double adapt_rate = 0.2;          ///< per tracked frame, the model's S and V means move this fraction towards the interior's (lighting drift; 0: off), [0, 1)
   double min_area_px2 = 30.0;       ///< smaller: lost (area collapse), px^2, [1, 1e7]
   double max_colour_mismatch = 0.5; ///< lost when fewer than (1 - this) of the interior samples match, (0, 1)
   double partial_area_drop = 0.15;  ///< flag partial when the area drops this fraction below its recent mean, (0, 1)
