@@ -10,7 +10,7 @@
 
 namespace convoy_tracking
 {
-InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
+InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh)
 {
   InterfaceParams& p = params_;
   pnh_.param("depth_gain", p.depth_gain, p.depth_gain);
@@ -42,6 +42,8 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
                                            << ", switch at " << switch_deg << " deg, breadcrumbs at "
                                            << p.breadcrumb_rate_hz << " Hz in " << base_frame_);
 
+  diagnostics_.setHardwareID("interface");
+  diagnostics_.add("breadcrumbs", this, &InterfaceRos::diagnose);
   if (use_tf_)
     tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, nh_));
   crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
@@ -204,6 +206,10 @@ void InterfaceRos::timerCallback(const ros::TimerEvent&)
     }
     crumb->valid = valid;
     was_lost_ = !valid;
+    ++crumbs_;
+    valid_crumbs_ += valid ? 1 : 0;
+    if (valid)
+      last_depth_m_ = crumb->depth_m;
   }
   // the camera mount from tf when the camera's frame is known there (static transform, latest)
   if (crumb->valid && use_tf_ && !camera_frame.empty())
@@ -229,6 +235,23 @@ void InterfaceRos::timerCallback(const ros::TimerEvent&)
     }
   }
   crumb_pub_.publish(crumb);
+  diagnostics_.update();
+}
+
+void InterfaceRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  if (!latest_)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no snake_state yet");
+  else if (was_lost_)
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "target lost: breadcrumbs invalid");
+  else
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "breadcrumbs valid");
+  stat.add("breadcrumbs", crumbs_);
+  stat.add("valid breadcrumbs", valid_crumbs_);
+  stat.add("last depth m", last_depth_m_);
+  stat.add("intrinsics", have_info_ ? "camera_info" : "calibrated focal length");
+  stat.add("depth gain m px", params_.depth_gain);
 }
 
 bool InterfaceRos::calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res)

@@ -15,6 +15,7 @@
 
 #include <convoy_msgs/Calibrate.h>
 #include <convoy_msgs/SnakeState.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <boost/thread/recursive_mutex.hpp>
 #include <dynamic_reconfigure/server.h>
 #include <ros/callback_queue.h>
@@ -41,6 +42,7 @@ private:
   bool calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res);
   void reconfigure(InterfaceConfig& config, uint32_t level);
   Intrinsics currentIntrinsics(const convoy_msgs::SnakeState& s) const;
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
   ros::Subscriber state_sub_, info_sub_;
@@ -51,6 +53,7 @@ private:
   ros::ServiceServer calibrate_srv_;
   std::unique_ptr<dynamic_reconfigure::Server<InterfaceConfig>> reconfigure_server_;
   boost::recursive_mutex reconfigure_mutex_;
+  diagnostic_updater::Updater diagnostics_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
@@ -66,6 +69,8 @@ private:
   bool have_info_ = false;
   Intrinsics info_intrinsics_;
   unsigned long state_count_ = 0;
+  unsigned long crumbs_ = 0, valid_crumbs_ = 0;
+  double last_depth_m_ = 0.0;
 };
 
 }  // namespace convoy_tracking
