@@ -18,9 +18,10 @@
   <arg name="camera_info" default="camera/camera_info" doc="camera:=real: the driver's camera_info topic"/>
   <arg name="start_manager" default="true" doc="false when another launch file (the sim) started the manager"/>
   <arg name="manager" default="/$(arg name)/manager" doc="the vehicle's nodelet manager"/>
-  <arg name="law" default="sliding_mode" doc="sliding_mode (the thesis) | path_frame_smc (improved)"/>
+  <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis)"/>
   <arg name="follow_distance" default="1.0" doc="planner: m behind the leader along its path"/>
   <arg name="forget_distance" default="0.5" doc="planner: crumbs this far behind the follower are forgotten, m"/>
+  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz)"/>
   <arg name="mode" default="hsv" doc="snake colour mode: hsv | hue | value"/>
   <arg name="tracking_config" default="$(find convoy_tracking)/config/default.yaml"/>
   <arg name="calibration_file" default="$(find convoy_tracking)/config/calibration.yaml"/>
@@ -49,6 +50,7 @@
     <arg name="config" value="$(arg tracking_config)"/>
     <arg name="calibration_file" value="$(arg calibration_file)"/>
   </include>
+  <param name="/$(arg name)/interface/breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
   <include file="$(find convoy_planner)/launch/planner.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>

@@ -12,7 +12,7 @@
   <arg name="bag"/>
   <arg name="name" default="follower0"/>
   <arg name="rate" default="1.0" doc="playback speed"/>
-  <arg name="law" default="sliding_mode"/>
+  <arg name="law" default="path_frame_smc"/>
   <arg name="odom_topic" default="odom" doc="the recorded base's odometry (p2os: pose)"/>
   <arg name="scenario" default="" doc="the scenario of a simulated run: with out_dir, run the recorder too"/>
   <arg name="out_dir" default=""/>

@@ -1,5 +1,5 @@
-# The thesis's 2.75 m circle driven by a vehicle at 0.5 m/s (ten times Sec 6.2's speed): one full
-# lap (34.6 s), so the follower's path-retracing and the metrics' lap handling are both exercised.
+# The thesis's 2.75 m circle driven by a vehicle at 0.5 m/s (ten times Sec 6.2's speed), on and on: the
+# run ends at 45 s while the leader still drives, past one full lap, so path-retracing and lap handling are exercised.
 # No hand-held jitter: the plate is fixed on the leader.
 name: circle_fast
 duration_s: 45              # s of sim time
@@ -9,7 +9,8 @@ leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:
     - {stop: 3.0}                               # s
-    - {arc: 6.2832, radius: 2.75, speed: 0.5}   # rad (+ left), m, m/s: one lap
+    - {arc: 12.5664, radius: 2.75, speed: 0.5}  # rad (+ left), m, m/s: two laps; the run ends while it still drives
+                                                # (the stop from 0.5 m/s is scenarios/circle_fast_stop.yaml)
   target: {width: 0.09, height: 0.06, border: 0.015}   # m
 followers:
   - name: follower0

@@ -14,10 +14,14 @@ import subprocess
 import sys
 import time
 
+import trace_metrics
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_SCENARIOS = ["fixed_target.yaml", "circle_2p75.yaml", "circle_fast.yaml"]
+DEFAULT_SCENARIOS = ["fixed_target.yaml", "circle_2p75.yaml", "circle_fast.yaml", "circle_fast_stop.yaml"]
 DEFAULT_LAWS = ["sliding_mode", "path_frame_smc"]
-COLUMNS = [("max_desired_error_m", "max desired err [cm]", 100.0),
+COLUMNS = [("max_moving_error_m", "max err, leader moving [cm]", 100.0),
+           ("rms_moving_error_m", "RMS err, leader moving [cm]", 100.0),
+           ("max_desired_error_m", "max desired err [cm]", 100.0),
            ("rms_desired_error_m", "RMS desired err [cm]", 100.0),
            ("max_path_deviation_m", "max path dev [cm]", 100.0),
            ("rms_path_deviation_m", "RMS path dev [cm]", 100.0),
@@ -66,6 +70,9 @@ def main():
             with open(metrics_file) as f:
                 m = json.load(f)["followers"][0]
             m.update({"scenario": name, "law": law, "wall_s": round(time.time() - t0, 1)})
+            mx, rms = trace_metrics.moving_desired_error(trace_metrics.load(os.path.join(run_dir, "trace.csv")),
+                                                         m["name"])
+            m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms})
             rows.append(m)
     keys = ["scenario", "law"] + [c[0] for c in COLUMNS]
     with open(os.path.join(opts.out, "compare.csv"), "w", newline="") as f:

@@ -122,6 +122,8 @@ def write_launch(opts, scenario_file, info, out_dir):
     for f in info["followers"]:
         args = {"scenario": scenario_file, "name": f["name"], "pipeline": "true" if pipeline else "false",
                 "follow_distance": f.get("follow_distance"), "forget_distance": f.get("forget_distance")}
+        if opts.breadcrumb_rate:
+            args["breadcrumb_rate_hz"] = opts.breadcrumb_rate
         if opts.law or f.get("controller"):
             args["law"] = opts.law or f.get("controller")
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
@@ -195,6 +197,8 @@ def main():
     ap.add_argument("--no-plot", action="store_true", help="do not run tools/plot_run.py afterwards")
     ap.add_argument("--law", default=None,
                     help="control law of every follower (sliding_mode | path_frame_smc); default: the scenario's")
+    ap.add_argument("--breadcrumb-rate", type=float, default=None,
+                    help="breadcrumbs per second of every follower's interface (default: its config, 1 Hz)")
     ap.add_argument("--verbose", action="store_true", help="show roslaunch's output (else DIR/roslaunch.log)")
     opts = ap.parse_args()
 

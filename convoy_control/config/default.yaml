@@ -4,7 +4,7 @@
 # through dynamic_reconfigure.
 
 # control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md)
-law: sliding_mode
+law: path_frame_smc   # the default since the closed-loop comparison (docs/closed_loop.md); sliding_mode is the thesis verbatim
 
 # --- integral sliding mode (Eq 5.3, 5.9), Table 6.1 ---
 lambda_x: 1.0        # Lambda, 1/s
@@ -26,6 +26,8 @@ max_integral_term_y: 0.2     # m
 max_integral_term_theta: 0.2 # rad
 
 # --- path_frame_smc only ---
+path_lambda_theta: 1.0         # heading Lambda of path_frame_smc, 1/s (Table 6.1's 3 with K 3 / eps 0.2 limit-cycles
+path_k_theta: 0.5              #   on a base with turn-acceleration limits and loop delay: docs/control.md), K rad/s
 cross_track_gain: 3.0          # heading offset per cross-track error (small errors), rad/m
 max_heading_offset_rad: 0.2    # bound of that offset, rad (keeps the target in the camera's ~21 deg half field of view)
 offset_speed_scale_mps: 0.02   # the offset fades in with |v| up to this speed, m/s (no turning on the spot)
@@ -42,8 +44,8 @@ axle_track_m: 0.33       # L, distance between the wheels, m
 max_speed_mps: 0.75              # forward, m/s
 max_reverse_speed_mps: 0.2       # backwards, m/s
 max_turn_rate_radps: 1.0         # |omega|, rad/s (p2os default 100 deg/s = 1.75)
-max_accel_mps2: 0.5              # |dv/dt|, m/s^2
-max_angular_accel_radps2: 2.0    # |domega/dt|, rad/s^2
+max_accel_mps2: 0.3              # |dv/dt|, m/s^2 (the Pioneer 3-DX base: ARIA TransAccel 300 mm/s^2)
+max_angular_accel_radps2: 1.7    # |domega/dt|, rad/s^2 (just under ARIA RotAccel 100 deg/s^2: the base follows the command)
 preserve_curvature: true         # a clipped speed or turn rate scales both (same path curvature)
 
 # --- loop and watchdog ---

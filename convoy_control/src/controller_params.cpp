@@ -71,6 +71,8 @@ std::string ControllerParams::validate() const
   c.range("epsilon", epsilon, 0.0, 100.0, true, "(units of s)");
   c.range("cutoff_hz", cutoff_hz, 0.0, 100.0, true, "Hz");
   c.vec("max_integral_term", max_integral_term, 0.0, 100.0, false, "(m, m, rad)");
+  c.range("path_lambda_theta", path_lambda_theta, 0.0, 100.0, false, "1/s");
+  c.range("path_k_theta", path_k_theta, 0.0, 100.0, false, "rad/s");
   c.range("cross_track_gain", cross_track_gain, 0.0, 100.0, false, "rad/m");
   c.range("max_heading_offset_rad", max_heading_offset_rad, 0.0, 1.4, false, "rad");
   c.range("offset_speed_scale_mps", offset_speed_scale_mps, 0.0, 10.0, true, "m/s");
@@ -97,6 +99,7 @@ std::string ControllerParams::describe() const
     << "heading_rate_source: " << headingRateSourceName(heading_rate_source) << "\n"
     << "anti_windup: " << (anti_windup ? "true" : "false") << ", max_integral_term: "
     << max_integral_term.transpose().format(f) << " (m, m, rad)\n"
+    << "path_lambda_theta: " << path_lambda_theta << " 1/s, path_k_theta: " << path_k_theta << " rad/s, "
     << "cross_track_gain: " << cross_track_gain << " rad/m, max_heading_offset_rad: " << max_heading_offset_rad
     << " rad, offset_speed_scale_mps: " << offset_speed_scale_mps << " m/s\n"
     << "extrapolate_desired: " << (extrapolate_desired ? "true" : "false") << " (max " << max_extrapolation_s

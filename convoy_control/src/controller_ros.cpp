@@ -48,6 +48,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "cutoff_hz", params_.cutoff_hz);
   readParam(pnh_, "anti_windup", params_.anti_windup);
   readVector(pnh_, "max_integral_term", params_.max_integral_term);
+  readParam(pnh_, "path_lambda_theta", params_.path_lambda_theta);
+  readParam(pnh_, "path_k_theta", params_.path_k_theta);
   readParam(pnh_, "cross_track_gain", params_.cross_track_gain);
   readParam(pnh_, "max_heading_offset_rad", params_.max_heading_offset_rad);
   readParam(pnh_, "offset_speed_scale_mps", params_.offset_speed_scale_mps);
@@ -102,6 +104,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   config.k_theta = params_.k.z();
   config.epsilon = params_.epsilon;
   config.cutoff_hz = params_.cutoff_hz;
+  config.path_lambda_theta = params_.path_lambda_theta;
+  config.path_k_theta = params_.path_k_theta;
   config.cross_track_gain = params_.cross_track_gain;
   config.max_heading_offset_rad = params_.max_heading_offset_rad;
   reconfigure_->updateConfig(config);
@@ -223,6 +227,8 @@ void ControllerRos::reconfigureCallback(ControllerConfig& config, uint32_t /*lev
   p.k = Eigen::Vector3d(config.k_x, config.k_y, config.k_theta);
   p.epsilon = config.epsilon;
   p.cutoff_hz = config.cutoff_hz;
+  p.path_lambda_theta = config.path_lambda_theta;
+  p.path_k_theta = config.path_k_theta;
   p.cross_track_gain = config.cross_track_gain;
   p.max_heading_offset_rad = config.max_heading_offset_rad;
   const std::string problems = p.validate();

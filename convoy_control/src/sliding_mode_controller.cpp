@@ -199,8 +199,8 @@ void SlidingModeController::pathFrame(const Pose2D& pose, const Eigen::Vector3d&
   const double e_th = out->error.z();    // th - th_p, wrapped
   const double v_d = xdot_d.head<2>().norm();
   const double w_p = xdot_d.z();
-  const double l1 = params_.lambda.x(), l3 = params_.lambda.z();
-  const double k1 = params_.k.x(), k3 = params_.k.z();
+  const double l1 = params_.lambda.x(), l3 = params_.path_lambda_theta;
+  const double k1 = params_.k.x(), k3 = params_.path_k_theta;
   const double eps = params_.epsilon;
 
   // along-track: e_a' = v cos(e_th) - v_d + w_p e_c  ->  e_a' = -l1 e_a - k1 sat(s_a / eps)

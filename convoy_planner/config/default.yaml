@@ -15,6 +15,12 @@ initial_time_min_s: 10.0   # t1 (first crumb time since start) is clamped to [mi
 initial_time_max_s: 30.0   #   from -t1 to t1 (Sec 4.1.5); 10 s keeps the fill's virtual speed near 0.1 m/s
 speed_hold_s: 1.5          # a non-unique crumb zeroes the speed input only after this long without a unique one, s
                            #   (0 = the thesis: at once; at 5 cm/s and 1 Hz that halves the speed, docs/planner.md)
+smooth_desired: true       # the published desired point moves continuously (projected onto each new cubic, then v_f plus
+                           #   a bounded catch-up towards the thesis's point); false = the thesis's jump at every crumb
+catchup_gain_per_s: 0.5    # catch-up rate per m of arc between the published and the thesis's point, 1/s
+max_catchup_mps: 0.05      # bound of that catch-up speed, m/s
+forget_search_arc_m: 4.0   # the crumb closest to the follower is searched only this far back along the crumbs, m (a path
+                           #   that crosses itself, e.g. a full lap, would otherwise keep the whole lap); 0 = the thesis
 keep_follow_distance: true # the desired point never closes in on the leader past the follow distance (from the latest
                            #   crumb, unique or not, plus v_f times the time since); false = the thesis, which coasts on
                            #   the decaying speed after the leader stops (~v / omega_c too close)

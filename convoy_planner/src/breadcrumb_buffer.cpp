@@ -30,7 +30,7 @@ void BreadcrumbBuffer::dropOldest(std::size_t k)
 }
 
 std::size_t BreadcrumbBuffer::forget(const Eigen::Vector2d& follower, double forget_distance, std::size_t min_keep,
-                                     std::vector<Crumb>* forgotten)
+                                     std::vector<Crumb>* forgotten, double max_search_arc)
 {
   if (size_ <= min_keep)
   {
@@ -39,8 +39,17 @@ std::size_t BreadcrumbBuffer::forget(const Eigen::Vector2d& follower, double for
   // closest crumb to the follower, searching from the newest (rho_i of Fig 4.3)
   std::size_t closest = size_ - 1;
   double best = std::numeric_limits<double>::infinity();
+  double arc = 0.0;  // along the crumbs, back from the newest
   for (std::size_t i = size_; i-- > 0;)
   {
+    if (i + 1 < size_)
+    {
+      arc += (at(i + 1).p - at(i).p).norm();
+    }
+    if (max_search_arc > 0.0 && arc > max_search_arc)
+    {
+      break;  // a path that crossed itself: older crumbs near the follower are not where it is now
+    }
     const double d2 = (at(i).p - follower).squaredNorm();
     if (d2 < best)
     {

@@ -43,7 +43,7 @@ void PathPlanner::reset(double t_start)
   t_oldest_ = 0.0;
   t_span_ = 1.0;
   tau_closest_ = 1.0;
-  tau_follow_ = tau_desired_ = tau_cap_ = 0.0;
+  tau_follow_ = tau_desired_ = tau_cap_ = tau_out_ = 0.0;
   cap_t_ = 0.0;
   path_angle_ = 0.0;
   out_ = Output();
@@ -138,6 +138,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
     tau_follow_ = path_.tauAtArcLength(tau_closest_, -params_.follow_distance_m, 0.0, tau_closest_);
     tau_desired_ = tau_follow_;
+    tau_out_ = tau_follow_;
     tau_cap_ = tau_follow_;
     cap_t_ = t;
     path_angle_ = path_.pathAngle(tau_desired_, follower_yaw);
@@ -186,6 +187,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
 
   // the previous desired point, for the re-projection option
   const Eigen::Vector2d prev_desired = path_.position(tau_desired_);
+  const Eigen::Vector2d prev_out = path_.position(tau_out_);
 
   // A long wait since the last accepted crumb (a leader that stood still) would squeeze all older
   // crumbs to one end of tau and let the cubic overshoot across the empty interval: the gap is
@@ -199,7 +201,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   report.overflow = !buffer_.push(c);
   std::vector<Crumb> gone;
   report.forgotten = buffer_.forget(follower, params_.forget_distance_m,
-                                    static_cast<std::size_t>(params_.min_fit_crumbs), &gone);
+                                    static_cast<std::size_t>(params_.min_fit_crumbs), &gone,
+                                    params_.forget_search_arc_m);
   for (const Crumb& g : gone)
   {
     forgotten_.push_back(g);
@@ -223,7 +226,10 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   }
   tau_cap_ = tau_follow_;
   cap_t_ = t;
-  path_angle_ = path_.pathAngle(tau_desired_, path_angle_);
+  // the published point: projected onto the new cubic (no jump) when smoothing, else the thesis's
+  tau_out_ = params_.smooth_desired ? path_.closestTau(prev_out, 0.0, tau_closest_, params_.closest_samples)
+                                    : tau_desired_;
+  path_angle_ = path_.pathAngle(tau_out_, path_angle_);
 
   // Eq 4.6 on the closest points (the "statistical filter")
   const Eigen::Vector2d closest = path_.position(tau_closest_);
@@ -282,22 +288,48 @@ PathPlanner::Output PathPlanner::propagate(double t)
       // Eq 4.13: advance by v_f dt of arc length from the previous desired point, never past the leader's point
       if (v_f_ > 0.0)
       {
-        double hi = std::max(tau_desired_, tau_closest_);
-        if (params_.keep_follow_distance)
-        {
-          // no closer to the leader than the follow distance behind the latest crumb, plus what the
-          // leader can have driven since at the filtered speed
-          const double reach = v_f_ * std::max(0.0, t - cap_t_);
-          hi = std::max(tau_desired_, std::min(hi, path_.tauAtArcLength(tau_cap_, reach, 0.0, hi)));
-        }
-        tau_desired_ = path_.tauAtArcLength(tau_desired_, v_f_ * dt, 0.0, hi);
+        tau_desired_ = path_.tauAtArcLength(tau_desired_, v_f_ * dt, 0.0, advanceLimit(t, tau_desired_));
       }
     }
-    path_angle_ = path_.pathAngle(tau_desired_, path_angle_);
+    if (!params_.smooth_desired)
+    {
+      tau_out_ = tau_desired_;
+    }
+    else if (dt > 0.0)
+    {
+      // v_f plus a bounded catch-up towards the thesis's point, never past the leader's point: the
+      // desired point stays continuous, and settles one follow distance behind the leader
+      const double gap = tau_desired_ >= tau_out_ ? path_.arcLength(tau_out_, tau_desired_)
+                                                  : -path_.arcLength(tau_desired_, tau_out_);
+      const double catchup = std::clamp(params_.catchup_gain_per_s * gap, -params_.max_catchup_mps,
+                                        params_.max_catchup_mps);
+      double step = (status_ == Status::Initializing ? catchup : v_f_ + catchup) * dt;
+      if (std::abs(step) > std::abs(gap) && (v_f_ == 0.0 || step * gap < 0.0))
+      {
+        step = gap;  // a standing desired point is reached, not passed
+      }
+      // the same limit as the thesis's point going forward; backwards (step < 0) it backs off smoothly
+      const double hi = step > 0.0 ? advanceLimit(t, tau_out_) : tau_out_;
+      tau_out_ = path_.tauAtArcLength(tau_out_, step, 0.0, hi);
+    }
+    path_angle_ = path_.pathAngle(tau_out_, path_angle_);
   }
   fillOutput(t);
   out_.time_reset = time_reset;
   return out_;
+}
+
+double PathPlanner::advanceLimit(double t, double tau_from) const
+{
+  double hi = std::max(tau_from, tau_closest_);  // never past the leader's point
+  if (params_.keep_follow_distance)
+  {
+    // no closer to the leader than the follow distance behind the latest crumb, plus what the
+    // leader can have driven since at the filtered speed
+    const double reach = v_f_ * std::max(0.0, t - cap_t_);
+    hi = std::max(tau_from, std::min(hi, path_.tauAtArcLength(tau_cap_, reach, 0.0, hi)));
+  }
+  return hi;
 }
 
 void PathPlanner::fillOutput(double t)
@@ -317,10 +349,10 @@ void PathPlanner::fillOutput(double t)
     out_.tau = 0.0;
     return;
   }
-  out_.position = path_.position(tau_desired_);
+  out_.position = path_.position(tau_out_);
   out_.path_angle = path_angle_;
-  out_.path_angle_rate = path_.curvature(tau_desired_) * out_.speed;
-  out_.tau = tau_desired_;
+  out_.path_angle_rate = path_.curvature(tau_out_) * out_.speed;
+  out_.tau = tau_out_;
 }
 
 }  // namespace convoy_planner

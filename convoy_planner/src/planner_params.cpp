@@ -36,6 +36,11 @@ void PlannerParams::validate() const
   checkRange("initial_fill", initial_fill, 1, 1000, false);
   checkRange("initial_time_min_s", initial_time_min_s, 0.0, 3600.0, true);
   checkRange("initial_time_max_s", initial_time_max_s, initial_time_min_s, 3600.0, false);
+  checkRange("catchup_gain_per_s", catchup_gain_per_s, 0.0, 100.0, false);
+  checkRange("max_catchup_mps", max_catchup_mps, 0.0, 10.0, false);
+  checkRange("catchup_gain_per_s", catchup_gain_per_s, 0.0, 100.0, false);
+  checkRange("max_catchup_mps", max_catchup_mps, 0.0, 10.0, false);
+  checkRange("forget_search_arc_m", forget_search_arc_m, 0.0, 1000.0, false);
   checkRange("speed_hold_s", speed_hold_s, 0.0, 3600.0, false);
   checkRange("max_crumb_gap_s", max_crumb_gap_s, 0.0, 3600.0, true);
   checkRange("stale_timeout_s", stale_timeout_s, 0.0, 3600.0, true);
@@ -50,7 +55,9 @@ std::string PlannerParams::describe() const
   s << "follow_distance " << follow_distance_m << " m, forget_distance " << forget_distance_m << " m, cutoff "
     << cutoff_hz << " Hz, uniqueness_radius " << uniqueness_radius_m << " m, capacity " << capacity
     << " crumbs, initial_fill " << initial_fill << ", initial_time [" << initial_time_min_s << ", "
-    << initial_time_max_s << "] s, max_crumb_gap " << max_crumb_gap_s << " s, stale_timeout " << stale_timeout_s << " s, closest_tau_max " << closest_tau_max
+    << initial_time_max_s << "] s, smooth_desired " << (smooth_desired ? "true" : "false") << " (catch-up " << catchup_gain_per_s
+    << " 1/s, max " << max_catchup_mps << " m/s), keep_follow_distance " << (keep_follow_distance ? "true" : "false")
+    << ", forget_search_arc " << forget_search_arc_m << " m, speed_hold " << speed_hold_s << " s, max_crumb_gap " << max_crumb_gap_s << " s, stale_timeout " << stale_timeout_s << " s, closest_tau_max " << closest_tau_max
     << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
     << (reproject_desired ? "true" : "false");
   return s.str();

@@ -73,6 +73,10 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("max_crumb_gap_s", p.max_crumb_gap_s, p.max_crumb_gap_s);
   pnh.param("speed_hold_s", p.speed_hold_s, p.speed_hold_s);
   pnh.param("keep_follow_distance", p.keep_follow_distance, p.keep_follow_distance);
+  pnh.param("smooth_desired", p.smooth_desired, p.smooth_desired);
+  pnh.param("forget_search_arc_m", p.forget_search_arc_m, p.forget_search_arc_m);
+  pnh.param("catchup_gain_per_s", p.catchup_gain_per_s, p.catchup_gain_per_s);
+  pnh.param("max_catchup_mps", p.max_catchup_mps, p.max_catchup_mps);
   pnh.param("stale_timeout_s", p.stale_timeout_s, p.stale_timeout_s);
   pnh.param("closest_tau_max", p.closest_tau_max, p.closest_tau_max);
   pnh.param("closest_samples", p.closest_samples, p.closest_samples);

@@ -23,6 +23,14 @@ constexpr double kCycleDt = 1.0 / 30.0;  // planner rate 30 Hz
 constexpr double kCrumbPeriod = 1.0;     // Table 6.1: 1 Hz breadcrumbs
 constexpr double kRadius = 2.75;         // thesis circle, m
 
+/// These runs judge the thesis's desired point (Sec 4.1.3, 4.2) itself, not its smoothed publication.
+PlannerParams thesisPoint()
+{
+  PlannerParams p;
+  p.smooth_desired = false;
+  return p;
+}
+
 /// Closed loop with a perfect follower (it sits on the desired point every cycle): crumbs of the
 /// leader's true position plus Gaussian noise at 1 Hz, planner cycles at 30 Hz.
 struct LoopRun
@@ -34,7 +42,7 @@ struct LoopRun
   double noise = 0.0;
   double t_end = 60.0;
   double t_eval = 30.0;  // evaluate after the artificial crumbs are forgotten
-  PlannerParams params;
+  PlannerParams params = thesisPoint();
 
   // results
   double max_off = 0.0, rms_off = 0.0;        // desired point from the true path, m (after each crumb)
@@ -303,6 +311,73 @@ TEST(PathPlanner, StopKeepsTheFollowDistance)
   EXPECT_LT(thesis, -0.03) << "the thesis's coasting parks the desired point closer (this test can tell them apart)";
 }
 
+// smooth_desired: the published point never jumps at a crumb (the thesis's jumps are the controller's
+// largest errors in the closed loop) and still converges one follow distance behind the leader.
+TEST(PathPlanner, SmoothDesiredIsContinuousAndConverges)
+{
+  for (bool smooth : { false, true })
+  {
+    PlannerParams p;
+    p.smooth_desired = smooth;
+    PathPlanner planner(p);
+    planner.reset(0.0);
+    std::mt19937 rng(11);
+    std::normal_distribution<double> g(0.0, 0.005);
+    const Eigen::Vector2d centre(1.5, kRadius);
+    auto leader = [&](double t) {
+      const double phi = 0.05 * std::max(0.0, t - 5.0) / kRadius;
+      return Eigen::Vector2d(centre.x() + kRadius * std::sin(phi), centre.y() - kRadius * std::cos(phi));
+    };
+    Eigen::Vector2d follower(0.0, 0.0), prev(0.0, 0.0);
+    double next_crumb = kCrumbPeriod, max_step = 0.0, sum_gap = 0.0;
+    int n = 0;
+    for (int k = 0; k * kCycleDt <= 120.0; ++k)
+    {
+      const double t = k * kCycleDt;
+      if (t >= next_crumb - 1e-9)
+      {
+        next_crumb += kCrumbPeriod;
+        planner.addCrumb(t, leader(t) + Eigen::Vector2d(g(rng), g(rng)), follower, 0.0);
+      }
+      const PathPlanner::Output out = planner.propagate(t);
+      if (t > 30.0)
+      {
+        max_step = std::max(max_step, (out.position - prev).norm());
+        // the true arc from the desired point to the leader, minus the follow distance
+        const Eigen::Vector2d q = out.position - centre, c = leader(t) - centre;
+        sum_gap += kRadius * std::remainder(std::atan2(c.x(), -c.y()) - std::atan2(q.x(), -q.y()), 2.0 * M_PI) - 1.0;
+        ++n;
+      }
+      prev = out.position;
+      follower = out.position;
+    }
+    const double mean_gap = sum_gap / n;
+    std::printf("  smooth_desired %d: largest step per cycle %.1f mm, mean gap error %.1f mm\n", smooth, 1e3 * max_step,
+                1e3 * mean_gap);
+    if (smooth)
+    {
+      EXPECT_LT(max_step, 0.05 * kCycleDt + 0.002) << "no jumps: at most v dt plus the bounded catch-up";
+      EXPECT_LT(std::abs(mean_gap), 0.01) << "one follow distance behind the leader on average";
+    }
+    else
+    {
+      EXPECT_GT(max_step, 0.01) << "the thesis's point jumps at crumbs (the test tells the two apart)";
+    }
+  }
+}
+
+// Two laps of the 2.75 m circle: the path crosses itself, and the search for the crumb closest to
+// the follower (bounded by forget_search_arc_m) must not pick an old crumb of the previous lap.
+TEST(PathPlanner, FullLapsKeepTheBufferLocal)
+{
+  LoopRun laps = circle(0.3, 0.0);
+  laps.t_end = 130.0;
+  laps.t_eval = 70.0;
+  laps.go();
+  EXPECT_LT(laps.max_buffer, 20.0) << "only the local crumbs";
+  EXPECT_LT(laps.max_off, 5e-3) << "desired point on the circle in the second lap";
+}
+
 TEST(PathPlanner, UniquenessHoldThenZero)
 {
   PathPlanner planner;  // speed_hold_s 1.5 s
@@ -400,7 +475,7 @@ TEST(PathPlanner, UniquenessOutOfOrderAndNonFinite)
 
 TEST(PathPlanner, StaleCrumbsDecaySpeedToZero)
 {
-  PlannerParams p;
+  PlannerParams p = thesisPoint();
   p.stale_timeout_s = 2.0;
   PathPlanner planner(p);
   planner.reset(0.0);
@@ -451,7 +526,7 @@ TEST(PathPlanner, TimeGoingBackwardsResets)
 
 TEST(PathPlanner, PropagationAdvancesVfDtOfArcLength)
 {
-  PathPlanner planner;
+  PathPlanner planner(thesisPoint());
   planner.reset(0.0);
   // a leader on a curve, so arc length is not chord length
   auto leader = [](double t) { return Eigen::Vector2d(1.5 + 0.2 * t, 0.3 * std::sin(0.2 * t)); };

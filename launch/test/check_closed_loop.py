@@ -5,6 +5,8 @@ asserts the thresholds given as private parameters against it and against trace.
 Parameters (all optional but out_dir; a threshold that is absent is not checked):
   ~out_dir                 where the recorder writes (same as the recorder's)
   ~max_desired_error_m     metrics: max desired error (after the 5 cm settle rule)
+  ~max_moving_error_m      trace: max desired error while the leader moves, after settling
+  ~rms_moving_error_m      trace: RMS of the same
   ~rms_desired_error_m     metrics: RMS desired error
   ~max_path_deviation_m    metrics: max distance of the follower from the leader's true path
   ~final_gap_max_m         |arc-length gap - follow distance| at the end, from ground truth
@@ -25,6 +27,9 @@ import unittest
 
 import rospy
 import rostest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import trace_metrics  # noqa: E402  (tools/trace_metrics.py: metrics of the trace beyond metrics.json)
 
 NAME = "follower0"
 
@@ -83,6 +88,21 @@ class ClosedLoop(unittest.TestCase):
 
     def test_max_desired_error(self):
         self.check_metric("max_desired_error_m", "max_desired_error_m")
+
+    def check_moving(self, param, index):
+        limit = self.threshold(param)
+        if limit is None:
+            self.skipTest("%s not asked for" % param)
+        value = trace_metrics.moving_desired_error(self.trace, NAME)[index]
+        print("[closed loop] %s = %s (limit < %s)" % (param[:-2] + "_m", value, limit))
+        self.assertIsNotNone(value, "the leader never moved after the follower settled")
+        self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (param, value, limit))
+
+    def test_max_moving_error(self):
+        self.check_moving("max_moving_error_m", 0)
+
+    def test_rms_moving_error(self):
+        self.check_moving("rms_moving_error_m", 1)
 
     def test_rms_desired_error(self):
         self.check_metric("rms_desired_error_m", "rms_desired_error_m")

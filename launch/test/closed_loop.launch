@@ -6,7 +6,7 @@
   <arg name="scenario"/>
   <arg name="out_dir"/>
   <arg name="rate_factor" default="2.0"/>
-  <arg name="law" default="sliding_mode"/>
+  <arg name="law" default="path_frame_smc"/>
   <arg name="name" default="follower0"/>
 
   <include file="$(find convoy_sim)/launch/world.launch">

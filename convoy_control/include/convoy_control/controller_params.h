@@ -43,6 +43,11 @@ struct ControllerParams
   Eigen::Vector3d max_integral_term = Eigen::Vector3d(0.2, 0.2, 0.2);  ///< bound of Lambda*integral [m, m, rad]
 
   // --- path_frame_smc ---
+  /// Heading loop of path_frame_smc: Lambda_theta and K_theta of its own. Table 6.1's (3, 3, eps 0.2) make
+  /// an ~18 1/s heading loop that limit-cycles with a real base's turn acceleration limit and ~0.1 s of
+  /// loop delay (docs/control.md, docs/closed_loop.md); 1 and 0.5 give ~3.5 1/s.
+  double path_lambda_theta = 1.0;         ///< 1/s
+  double path_k_theta = 0.5;              ///< rad/s
   double cross_track_gain = 3.0;          ///< heading offset per cross-track error at small errors, rad/m
   double max_heading_offset_rad = 0.2;    ///< bound of the cross-track heading offset (keeps the target in view), rad
   double offset_speed_scale_mps = 0.02;   ///< heading offset fades in with |v| up to this speed, m/s (no turning on the spot)

@@ -41,9 +41,11 @@ public:
   /// Sec 4.1.2: find the crumb closest to the follower, then walk back in time from it; the first
   /// crumb farther than `forget_distance` from that closest crumb stays, all older ones are
   /// forgotten. Never leaves fewer than `min_keep` crumbs. Forgotten crumbs are appended to
-  /// `forgotten` if given. Returns how many were forgotten.
+  /// `forgotten` if given. Returns how many were forgotten. `max_search_arc` (> 0) limits the search
+  /// for the closest crumb to this much path (along the crumbs, back from the newest): when the
+  /// leader's path crosses itself, an old crumb at the follower's place is not where it is now.
   std::size_t forget(const Eigen::Vector2d& follower, double forget_distance, std::size_t min_keep,
-                     std::vector<Crumb>* forgotten = nullptr);
+                     std::vector<Crumb>* forgotten = nullptr, double max_search_arc = 0.0);
 
   void clear();
   /// Change the capacity keeping the newest crumbs that fit.

@@ -134,6 +134,10 @@ private:
   double t_span_ = 1.0;
   double tau_closest_ = 1.0;
   double tau_follow_ = 0.0;
+  /// Highest tau a desired point at tau_from may advance to at time t (leader's point, follow-distance cap).
+  double advanceLimit(double t, double tau_from) const;
+
+  double tau_out_ = 0.0;      // the published (smoothed) desired point; tau_desired_ is the thesis's
   double tau_cap_ = 0.0;      // follow point of the latest crumb received (unique or not): keep_follow_distance
   double cap_t_ = 0.0;        // its stamp
   double tau_desired_ = 0.0;

@@ -22,6 +22,13 @@ struct PlannerParams
   bool keep_follow_distance = true;   ///< the desired point never gets closer to the leader than the follow distance
                                       ///< (measured from the latest crumb, unique or not, plus v_f times the time since);
                                       ///< false = the thesis (it coasts on the decaying speed when the leader stops)
+  bool smooth_desired = true;         ///< the published desired point moves continuously: projected onto each new
+                                      ///< cubic, then advanced by v_f plus a bounded catch-up towards the thesis's
+                                      ///< point (one follow distance behind the leader); false = the thesis's jumps
+  double catchup_gain_per_s = 0.5;    ///< catch-up rate per m of arc between the two points, 1/s, [0, 100]
+  double max_catchup_mps = 0.05;      ///< bound of the catch-up speed, m/s, [0, 10]
+  double forget_search_arc_m = 4.0;   ///< the crumb closest to the follower is searched only this far back along the
+                                      ///< crumbs (a path crossing itself, e.g. a full lap); 0 = all (the thesis), [0, 1000] m
   double max_crumb_gap_s = 1.0;       ///< longer waits between accepted crumbs are cut to this in the fit's time, (0, 3600] s
   double stale_timeout_s = 3.0;       ///< no crumb for this long: status STALE, speed decays to 0, (0, 3600] s
   double closest_tau_max = 1.1;       ///< closest point to the newest crumb is searched in tau [0, this] (Sec 4.1.3), [1, 2]

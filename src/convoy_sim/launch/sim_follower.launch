@@ -28,7 +28,8 @@
   </group>
 
   <!-- the follower pipeline (tracker, interface, planner, controller) in the same manager -->
-  <arg name="law" default="sliding_mode" doc="control law (convoy_control: sliding_mode | path_frame_smc)"/>
+  <arg name="law" default="path_frame_smc" doc="control law (convoy_control: path_frame_smc | sliding_mode)"/>
+  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz)"/>
   <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
   <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
@@ -39,6 +40,7 @@
     <arg name="camera" value="sim"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="follow_distance" value="$(arg follow_distance)"/>
+    <arg name="breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
     <arg name="forget_distance" value="$(arg forget_distance)"/>
   </include>
 </launch>

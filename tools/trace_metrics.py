@@ -1,0 +1,41 @@
+"""Metrics computed from a run's trace.csv beyond those of metrics.json (docs/metrics.md).
+
+moving_desired_error(): the desired error (follower odometry vs the planner's desired point) while
+the leader moves, after the follower first came within 5 cm of the desired point. DESIGN.md's
+desired error counts from that first instant, so its maximum is ~5 cm by construction (the tail of
+the initial catch-up); the thesis's < 4 cm (Fig 6.8) is about following a moving target, which is
+what this measures. Used by launch/test/check_closed_loop.py and tools/compare_laws.py.
+"""
+import csv
+import math
+
+SETTLE_M = 0.05          # DESIGN.md's 5 cm start rule
+MOVING_MPS = 1e-3        # the leader counts as moving above this speed
+
+
+def load(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def num(row, key):
+    try:
+        return float(row[key])
+    except (KeyError, ValueError, TypeError):
+        return math.nan
+
+
+def moving_desired_error(rows, name):
+    """(max, rms) in m of the desired error while the leader moves, after settling; (None, None) if none."""
+    settled = False
+    errors = []
+    for r in rows:
+        e = num(r, name + "_desired_error")
+        if not math.isfinite(e):
+            continue
+        settled = settled or e < SETTLE_M
+        if settled and abs(num(r, "leader_v")) > MOVING_MPS:
+            errors.append(e)
+    if not errors:
+        return None, None
+    return max(errors), math.sqrt(sum(e * e for e in errors) / len(errors))
