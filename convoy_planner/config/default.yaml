@@ -18,7 +18,7 @@ speed_hold_s: 1.5          # a non-unique crumb zeroes the speed input only afte
 smooth_desired: true       # the published desired point moves continuously (projected onto each new cubic, then v_f plus
                            #   a bounded catch-up towards the thesis's point); false = the thesis's jump at every crumb
 catchup_gain_per_s: 0.5    # catch-up rate per m of arc between the published and the thesis's point, 1/s
-max_catchup_mps: 0.05      # bound of that catch-up speed, m/s
+max_catchup_mps: 0.05      # bound of that catch-up speed, m/s (the controller's feed-forward is v_f: catch-up shows as lag)
 forget_search_arc_m: 4.0   # the crumb closest to the follower is searched only this far back along the crumbs, m (a path
                            #   that crosses itself, e.g. a full lap, would otherwise keep the whole lap); 0 = the thesis
 keep_follow_distance: true # the desired point never closes in on the leader past the follow distance (from the latest

@@ -8,9 +8,14 @@
   <arg name="pipeline" default="false" doc="also start the follower pipeline (convoy follower.launch)"/>
 
   <group ns="$(arg name)">
-    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
+      <!-- camera rendering, snake, planner and controller share it: enough threads that none waits -->
+      <param name="num_worker_threads" value="6"/>
+    </node>
 
-    <node pkg="nodelet" type="nodelet" name="base_sim" args="load convoy_sim/BaseSimNodelet $(arg manager)" output="screen">
+    <!-- the base is the robot, not its onboard computer: its own process, so the follower's image
+         processing load never delays the simulated wheels (the camera must share the pipeline's manager) -->
+    <node pkg="convoy_sim" type="base_sim" name="base_sim" output="screen">
       <rosparam command="load" file="$(find convoy_sim)/config/base_follower.yaml"/>
       <param name="odom_frame" value="$(arg name)/odom"/>
       <param name="base_frame" value="$(arg name)/base_link"/>
