@@ -70,12 +70,18 @@ protected:
     return false;
   }
 
+  // the spinner's threads write into f_: stop them and drop the subscriptions first
+  void TearDown() override
+  {
+    spinner_.stop();
+    subs_.clear();
+  }
+  std::mutex mutex_;  // protects f_ (written by the spinner threads); declared first, destroyed last
+  std::map<std::string, Follower> f_;
+  std::vector<convoy_msgs::Breadcrumb> phase_crumbs_;
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{ 2 };
   std::vector<ros::Subscriber> subs_;
-  std::mutex mutex_;  // protects f_ (written by the spinner threads)
-  std::map<std::string, Follower> f_;
-  std::vector<convoy_msgs::Breadcrumb> phase_crumbs_;
 };
 }  // namespace
 

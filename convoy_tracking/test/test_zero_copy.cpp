@@ -94,10 +94,17 @@ protected:
                                                              rec_.valid_crumbs += b->valid ? 1 : 0;
                                                            }));
   }
+  // the spinner's threads write into rec_: stop them and drop the subscriptions before rec_ goes
+  // (members are destroyed in reverse order, so rec_ is declared first and dies last)
+  void TearDown() override
+  {
+    spinner_.stop();
+    subs_.clear();
+  }
+  Recorder rec_;
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{ 2 };
   std::vector<ros::Subscriber> subs_;
-  Recorder rec_;
 };
 
 TEST_F(ZeroCopy, TrackerWrapsThePublishedBufferAndTheCopyIsDetected)
