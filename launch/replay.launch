@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- Run the follower pipeline (tracker -> interface -> planner -> controller) again, offline, on a
-     recorded bag: a run recorded on a robot, or `./convoy scenario ... --record --record-images`.
+     recorded bag: a run recorded on a robot, or one of ./convoy scenario with its record and
+     record-images options.
 
        roslaunch convoy replay.launch bag:=/path/run.bag [name:=follower0] [rate:=1.0]
          [scenario:=/path/scenario.yaml out_dir:=/tmp/replay]   (with both: trace.csv and metrics.json again)
@@ -9,7 +10,7 @@
      played (image, camera_info, odometry, tf, and ground truth when present), so the pipeline's
      outputs come from this run, not from the bag. The commands go nowhere (no base). -->
 <launch>
-  <arg name="bag"/>
+  <arg name="bag" default="" doc="the recorded bag (required; empty: rosbag play exits with its usage error)"/>
   <arg name="name" default="follower0"/>
   <arg name="rate" default="1.0" doc="playback speed"/>
   <arg name="law" default="path_frame_smc"/>

@@ -194,7 +194,7 @@ TEST(ControllerRos, DesiredStateAndOdomGiveCmdVelAndStateAtRate)
   EXPECT_NEAR(cmd_rate, kRateHz, kRateTolerance * kRateHz) << "cmd_vel rate";
   EXPECT_NEAR(state_rate, kRateHz, kRateTolerance * kRateHz) << "controller_state rate";
   const convoy_msgs::ControllerState s = h->lastState();
-  EXPECT_EQ(s.law, "sliding_mode");
+  EXPECT_EQ(s.law, "path_frame_smc") << "the default of config/default.yaml";
   EXPECT_EQ(s.header.frame_id, "follower0/odom");
   EXPECT_EQ(s.status, convoy_msgs::ControllerState::STATUS_RUNNING);
   EXPECT_NEAR(s.error[0], -1.0, 0.1) << "x~ = x - x_d with the follower at the origin, desired at x = 1";

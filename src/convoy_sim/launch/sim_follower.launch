@@ -1,7 +1,7 @@
 <launch>
   <!-- One simulated follower: a nodelet manager in ns <name> with the simulated base and the simulated camera.
        Needs the world (world.launch) for /clock and the leader. docs/simulation.md -->
-  <arg name="scenario" doc="scenario YAML (docs/scenarios.md)"/>
+  <arg name="scenario" default="$(find convoy_sim)/../../scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
   <arg name="name" default="follower0" doc="the follower's name in the scenario = its namespace"/>
   <arg name="manager" default="/$(arg name)/manager" doc="nodelet manager (absolute name)"/>
   <arg name="camera" default="true" doc="load the camera_sim nodelet"/>

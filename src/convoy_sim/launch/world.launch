@@ -1,7 +1,7 @@
 <launch>
   <!-- The simulated world: /clock, the leader (driven along the scenario's path primitives), static frames
        and markers. Sets /use_sim_time. docs/simulation.md -->
-  <arg name="scenario" doc="scenario YAML (docs/scenarios.md)"/>
+  <arg name="scenario" default="$(find convoy_sim)/../../scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
   <arg name="rate_factor" default="-1" doc="sim s per wall s; -1: the scenario's rate_factor"/>
   <arg name="wait_for" default="[/leader/cmd_vel]" doc="topics that need a subscriber before the clock starts (YAML list)"/>
   <param name="/use_sim_time" value="true"/>
