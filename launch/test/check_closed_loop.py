@@ -17,7 +17,6 @@ Parameters (all optional but out_dir; a threshold that is absent is not checked)
   ~timeout_s               wall time to wait for metrics.json (default 600)
 Every measured value is printed, so the test log holds the numbers.
 """
-import csv
 import json
 import math
 import os
@@ -30,21 +29,9 @@ import rostest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import trace_metrics  # noqa: E402  (tools/trace_metrics.py: metrics of the trace beyond metrics.json)
+from trace_metrics import load as load_trace, num  # noqa: E402  (one reader of trace.csv)
 
 NAME = "follower0"
-
-
-def load_trace(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return rows
-
-
-def num(row, key):
-    try:
-        return float(row[key])
-    except (KeyError, ValueError, TypeError):
-        return math.nan
 
 
 class ClosedLoop(unittest.TestCase):
