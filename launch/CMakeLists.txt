@@ -18,7 +18,5 @@ if(CATKIN_ENABLE_TESTING)
   # closed-loop scenarios of thesis Ch. 6, one .test per scenario over test/closed_loop.launch
   add_rostest(test/fixed_target.test)
   add_rostest(test/circle_slow.test)
-  # test/circle_fast.test (0.5 m/s) is not registered yet: in some runs the follower falls ~1.8 m
-  # behind while the leader accelerates and the plate leaves the camera's field of view (issue 5
-  # note); `./convoy bench closed-loop` measures that scenario, `rostest convoy circle_fast.test` runs it.
+  add_rostest(test/circle_fast.test)
 endif()

@@ -4,13 +4,13 @@
 # lap (34.6 s), so the follower's path-retracing and the metrics' lap handling are both exercised.
 # No hand-held jitter: the plate is fixed on the leader.
 name: circle_fast_stop
-duration_s: 45              # s of sim time
+duration_s: 48              # s of sim time
 rate_factor: 1.0            # sim time / wall time
 seed: 3
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:
-    - {stop: 3.0}                               # s
+    - {stop: 6.0}                               # s: the follower forms up 1 m behind first
     - {arc: 6.2832, radius: 2.75, speed: 0.5}   # rad (+ left), m, m/s: one lap
   target: {width: 0.09, height: 0.06, border: 0.015}   # m
 followers:

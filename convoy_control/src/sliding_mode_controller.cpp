@@ -197,7 +197,7 @@ void SlidingModeController::pathFrame(const Pose2D& pose, const Eigen::Vector3d&
   const double e_a = c * ex + sn * ey;   // along-track, + ahead of the desired point
   const double e_c = -sn * ex + c * ey;  // cross-track, + left of the path
   const double e_th = out->error.z();    // th - th_p, wrapped
-  const double v_d = xdot_d.head<2>().norm();
+  const double v_d = c * xdot_d.x() + sn * xdot_d.y();  // signed: the desired point may back off
   const double w_p = xdot_d.z();
   const double l1 = params_.lambda.x(), l3 = params_.path_lambda_theta;
   const double k1 = params_.k.x(), k3 = params_.path_k_theta;

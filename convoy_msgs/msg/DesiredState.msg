@@ -15,8 +15,11 @@ uint8 status
 float64 x                    # desired position, m, in header.frame_id
 float64 y                    # m
 float64 path_angle           # theta_p = atan2(dy/dtau, dx/dtau) (Eq 4.15, REP-103), rad, from odom x, CCW, in (-pi, pi]
-float64 speed                # low-pass filtered desired speed v_f (Eq 4.7), m/s, >= 0
-float64 path_angle_rate      # d(theta_p)/dt, rad/s (0 when the planner leaves it to the controller)
+float64 speed                # speed of the desired point along the path, the controller's feed-forward, m/s:
+                             # filtered_speed when smoothing is off (the thesis); with smooth_desired v_f plus
+                             # the bounded catch-up, acceleration-limited, negative while the point backs off
+float64 filtered_speed       # low-pass filtered desired speed v_f (Eq 4.7), m/s, >= 0
+float64 path_angle_rate      # d(theta_p)/dt = curvature * speed, rad/s (0 when the planner leaves it to the controller)
 float64 tau                  # normalised time of the desired point on the cubic (0 oldest crumb, 1 newest)
 
 uint32 crumbs_in_buffer      # breadcrumbs the cubic is fitted to (artificial included)

@@ -18,7 +18,15 @@ speed_hold_s: 1.5          # a non-unique crumb zeroes the speed input only afte
 smooth_desired: true       # the published desired point moves continuously (projected onto each new cubic, then v_f plus
                            #   a bounded catch-up towards the thesis's point); false = the thesis's jump at every crumb
 catchup_gain_per_s: 0.5    # catch-up rate per m of arc between the published and the thesis's point, 1/s
-max_catchup_mps: 0.05      # bound of that catch-up speed, m/s (the controller's feed-forward is v_f: catch-up shows as lag)
+max_catchup_mps: 0.05      # bound of that catch-up speed, m/s ...
+catchup_speed_fraction: 0.3  #   ... or this fraction of v_f, whichever is larger (a 0.5 m/s leader is caught up at 0.15 m/s)
+max_point_accel_mps2: 0.25 # the published point's speed changes at most this fast, m/s^2, and it brakes to meet the
+                           #   follow-distance cap (keep it under the controller's and the base's limits); 0 = unlimited.
+                           #   DesiredState.speed is that point's own speed: the controller's feed-forward matches it
+restart_speed_after_stop: true  # after a standstill Eq 4.6 measures the first step from the last crumb (the leader still
+                           #   stood then), not from the last accepted crumb long before; false = the thesis
+chord_parametrization: true  # tau runs with the distance along the crumbs, not their time: a cubic in time cannot follow a
+                           #   leader that speeds up from rest and swings across the path at the corner; false = the thesis
 forget_search_arc_m: 4.0   # the crumb closest to the follower is searched only this far back along the crumbs, m (a path
                            #   that crosses itself, e.g. a full lap, would otherwise keep the whole lap); 0 = the thesis
 keep_follow_distance: true # the desired point never closes in on the leader past the follow distance (from the latest

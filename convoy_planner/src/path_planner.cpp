@@ -9,6 +9,7 @@ namespace convoy_planner
 namespace
 {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
 PathPlanner::PathPlanner(const PlannerParams& params)
@@ -40,6 +41,9 @@ void PathPlanner::reset(double t_start)
   prev_closest_.setZero();
   prev_closest_t_ = 0.0;
   v_stat_ = v_stat_prev_ = v_f_ = 0.0;
+  stopped_ = false;
+  point_speed_ = 0.0;
+  cap_speed_ = kInf;
   t_oldest_ = 0.0;
   t_span_ = 1.0;
   tau_closest_ = 1.0;
@@ -86,20 +90,25 @@ std::vector<Crumb> PathPlanner::initialFill(double t_first, const Eigen::Vector2
 void PathPlanner::refit()
 {
   const std::size_t n = buffer_.size();
-  t_oldest_ = buffer_.oldest().t;
-  t_span_ = buffer_.newest().t - t_oldest_;
-  if (!(t_span_ > 0.0))
-  {
-    t_span_ = 1.0;  // one time only: all tau 0, the fit degrades to a constant
-  }
   Eigen::VectorXd tau(n);
   Eigen::MatrixX2d xy(n, 2);
   for (std::size_t i = 0; i < n; ++i)
   {
     const Crumb& c = buffer_.at(i);
-    tau(i) = (c.t - t_oldest_) / t_span_;
     xy.row(i) = c.p.transpose();
+    // chord length: the distance along the crumbs so far; the thesis: the crumb's (fit) time
+    tau(i) = params_.chord_parametrization ? (i == 0 ? 0.0 : tau(i - 1) + (c.p - buffer_.at(i - 1).p).norm()) : c.t;
   }
+  double span = tau(n - 1) - tau(0);
+  if (params_.chord_parametrization && !(span > 1e-9))
+  {
+    for (std::size_t i = 0; i < n; ++i)
+      tau(i) = buffer_.at(i).t;  // all crumbs on one spot: fall back to time
+    span = tau(n - 1) - tau(0);
+  }
+  t_oldest_ = tau(0);
+  t_span_ = span > 0.0 ? span : 1.0;  // one time only: all tau 0, the fit degrades to a constant
+  tau = (tau.array() - t_oldest_) / t_span_;
   path_.fit(tau, xy);
 }
 
@@ -145,6 +154,9 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     prev_closest_ = path_.position(tau_closest_);
     prev_closest_t_ = t;
     v_stat_ = v_stat_prev_ = v_f_ = 0.0;
+    stopped_ = false;
+    point_speed_ = 0.0;
+    cap_speed_ = kInf;
     last_accepted_ = first;
     last_accepted_t_ = t;
     time_offset_ = 0.0;
@@ -156,6 +168,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     return report;
   }
 
+  const double prev_rx_t = last_rx_t_;
   last_rx_t_ = t;
   // Eq 4.8: not unique -> dropped, the statistical speed becomes 0, as if no crumb had come.
   // Improvement over the thesis: a leader whose step per crumb is near the radius (5 cm/s at 1 Hz)
@@ -166,6 +179,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     if (t - last_accepted_t_ > params_.speed_hold_s)
     {
       v_stat_ = 0.0;
+      stopped_ = true;
     }
     if (status_ == Status::Stale)
     {
@@ -178,6 +192,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
       const double tc = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
       tau_cap_ = path_.tauAtArcLength(tc, -params_.follow_distance_m, 0.0, tc);
       cap_t_ = t;
+      // the leader moved less than the radius since the last accepted crumb: it drives no faster than that
+      cap_speed_ = (crumb - last_accepted_.p).norm() / std::max(t - last_accepted_t_, 1e-3);
       tau_desired_ = std::min(tau_desired_, std::max(tau_cap_, 0.0));
     }
     fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
@@ -233,8 +249,14 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
 
   // Eq 4.6 on the closest points (the "statistical filter")
   const Eigen::Vector2d closest = path_.position(tau_closest_);
-  const double dt = t - prev_closest_t_;
+  // after a stop the leader stood within the radius of the last accepted crumb until the previous
+  // crumb: measured from there, not from the last accepted crumb (which may be long before)
+  const double since = params_.restart_speed_after_stop && stopped_ ? std::max(prev_closest_t_, prev_rx_t) : prev_closest_t_;
+  const double dt = t - since;
   v_stat_ = dt > 0.0 ? (closest - prev_closest_).norm() / dt : 0.0;
+  stopped_ = false;
+  // a braking leader: the cap moves on at no more than the speed just measured (v_f lags it)
+  cap_speed_ = v_stat_;
   prev_closest_ = closest;
   prev_closest_t_ = t;
 
@@ -294,6 +316,7 @@ PathPlanner::Output PathPlanner::propagate(double t)
     if (!params_.smooth_desired)
     {
       tau_out_ = tau_desired_;
+      point_speed_ = status_ == Status::Initializing ? 0.0 : v_f_;
     }
     else if (dt > 0.0)
     {
@@ -301,16 +324,32 @@ PathPlanner::Output PathPlanner::propagate(double t)
       // desired point stays continuous, and settles one follow distance behind the leader
       const double gap = tau_desired_ >= tau_out_ ? path_.arcLength(tau_out_, tau_desired_)
                                                   : -path_.arcLength(tau_desired_, tau_out_);
-      const double catchup = std::clamp(params_.catchup_gain_per_s * gap, -params_.max_catchup_mps,
-                                        params_.max_catchup_mps);
-      double step = (status_ == Status::Initializing ? catchup : v_f_ + catchup) * dt;
-      if (std::abs(step) > std::abs(gap) && (v_f_ == 0.0 || step * gap < 0.0))
+      const double bound = std::max(params_.max_catchup_mps, params_.catchup_speed_fraction * v_f_);
+      const double catchup = std::clamp(params_.catchup_gain_per_s * gap, -bound, bound);
+      double v = status_ == Status::Initializing ? catchup : v_f_ + catchup;
+      const double a = params_.max_point_accel_mps2;
+      if (a > 0.0)
+      {
+        v = std::clamp(v, point_speed_ - a * dt, point_speed_ + a * dt);  // a speed profile the base can drive
+      }
+      // the same limit as the thesis's point going forward; backwards (v < 0) it backs off smoothly
+      const double hi = v > 0.0 ? advanceLimit(t, tau_out_) : tau_out_;
+      if (v > 0.0 && a > 0.0)
+      {
+        // brake so as to meet that limit at its own speed (the follow-distance cap moves on at the
+        // leader's speed bound; a standing limit is met at rest)
+        const double limit_speed = params_.keep_follow_distance ? std::min(v_f_, cap_speed_) : 0.0;
+        v = std::min(v, limit_speed + std::sqrt(2.0 * a * path_.arcLength(tau_out_, hi)));
+      }
+      double step = v * dt;
+      if (v_f_ == 0.0 && step * gap > 0.0 && std::abs(step) > std::abs(gap))
       {
         step = gap;  // a standing desired point is reached, not passed
       }
-      // the same limit as the thesis's point going forward; backwards (step < 0) it backs off smoothly
-      const double hi = step > 0.0 ? advanceLimit(t, tau_out_) : tau_out_;
+      const double before = tau_out_;
       tau_out_ = path_.tauAtArcLength(tau_out_, step, 0.0, hi);
+      const double moved = tau_out_ >= before ? path_.arcLength(before, tau_out_) : -path_.arcLength(tau_out_, before);
+      point_speed_ = moved / dt;
     }
     path_angle_ = path_.pathAngle(tau_out_, path_angle_);
   }
@@ -326,7 +365,7 @@ double PathPlanner::advanceLimit(double t, double tau_from) const
   {
     // no closer to the leader than the follow distance behind the latest crumb, plus what the
     // leader can have driven since at the filtered speed
-    const double reach = v_f_ * std::max(0.0, t - cap_t_);
+    const double reach = std::min(v_f_, cap_speed_) * std::max(0.0, t - cap_t_);
     hi = std::max(tau_from, std::min(hi, path_.tauAtArcLength(tau_cap_, reach, 0.0, hi)));
   }
   return hi;
@@ -339,7 +378,8 @@ void PathPlanner::fillOutput(double t)
   out_.crumbs_in_buffer = buffer_.size();
   out_.crumbs_accepted = accepted_;
   out_.statistical_speed = v_stat_;
-  out_.speed = status_ == Status::Initializing ? 0.0 : v_f_;
+  out_.filtered_speed = status_ == Status::Initializing ? 0.0 : v_f_;
+  out_.speed = status_ == Status::Idle ? 0.0 : point_speed_;
   out_.time_reset = false;
   if (status_ == Status::Idle || !path_.valid())
   {

@@ -38,8 +38,8 @@ void PlannerParams::validate() const
   checkRange("initial_time_max_s", initial_time_max_s, initial_time_min_s, 3600.0, false);
   checkRange("catchup_gain_per_s", catchup_gain_per_s, 0.0, 100.0, false);
   checkRange("max_catchup_mps", max_catchup_mps, 0.0, 10.0, false);
-  checkRange("catchup_gain_per_s", catchup_gain_per_s, 0.0, 100.0, false);
-  checkRange("max_catchup_mps", max_catchup_mps, 0.0, 10.0, false);
+  checkRange("catchup_speed_fraction", catchup_speed_fraction, 0.0, 10.0, false);
+  checkRange("max_point_accel_mps2", max_point_accel_mps2, 0.0, 100.0, false);
   checkRange("forget_search_arc_m", forget_search_arc_m, 0.0, 1000.0, false);
   checkRange("speed_hold_s", speed_hold_s, 0.0, 3600.0, false);
   checkRange("max_crumb_gap_s", max_crumb_gap_s, 0.0, 3600.0, true);
@@ -56,9 +56,10 @@ std::string PlannerParams::describe() const
     << cutoff_hz << " Hz, uniqueness_radius " << uniqueness_radius_m << " m, capacity " << capacity
     << " crumbs, initial_fill " << initial_fill << ", initial_time [" << initial_time_min_s << ", "
     << initial_time_max_s << "] s, smooth_desired " << (smooth_desired ? "true" : "false") << " (catch-up " << catchup_gain_per_s
-    << " 1/s, max " << max_catchup_mps << " m/s), keep_follow_distance " << (keep_follow_distance ? "true" : "false")
+    << " 1/s, max " << max_catchup_mps << " m/s or " << catchup_speed_fraction << " v_f, point accel " << max_point_accel_mps2
+    << " m/s^2), restart_speed_after_stop " << (restart_speed_after_stop ? "true" : "false") << ", keep_follow_distance " << (keep_follow_distance ? "true" : "false")
     << ", forget_search_arc " << forget_search_arc_m << " m, speed_hold " << speed_hold_s << " s, max_crumb_gap " << max_crumb_gap_s << " s, stale_timeout " << stale_timeout_s << " s, closest_tau_max " << closest_tau_max
-    << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
+    << ", chord_parametrization " << (chord_parametrization ? "true" : "false") << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
     << (reproject_desired ? "true" : "false");
   return s.str();
 }

@@ -77,11 +77,15 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("forget_search_arc_m", p.forget_search_arc_m, p.forget_search_arc_m);
   pnh.param("catchup_gain_per_s", p.catchup_gain_per_s, p.catchup_gain_per_s);
   pnh.param("max_catchup_mps", p.max_catchup_mps, p.max_catchup_mps);
+  pnh.param("catchup_speed_fraction", p.catchup_speed_fraction, p.catchup_speed_fraction);
+  pnh.param("max_point_accel_mps2", p.max_point_accel_mps2, p.max_point_accel_mps2);
+  pnh.param("restart_speed_after_stop", p.restart_speed_after_stop, p.restart_speed_after_stop);
   pnh.param("stale_timeout_s", p.stale_timeout_s, p.stale_timeout_s);
   pnh.param("closest_tau_max", p.closest_tau_max, p.closest_tau_max);
   pnh.param("closest_samples", p.closest_samples, p.closest_samples);
   pnh.param("min_fit_crumbs", p.min_fit_crumbs, p.min_fit_crumbs);
   pnh.param("reproject_desired", p.reproject_desired, p.reproject_desired);
+  pnh.param("chord_parametrization", p.chord_parametrization, p.chord_parametrization);
   p.validate();
   return p;
 }
@@ -368,6 +372,7 @@ void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now)
     state->path_angle = out.path_angle;
   }
   state->speed = out.speed;
+  state->filtered_speed = out.filtered_speed;
   state->path_angle_rate = out.path_angle_rate;
   state->tau = out.tau;
   state->crumbs_in_buffer = static_cast<uint32_t>(out.crumbs_in_buffer);
@@ -493,6 +498,7 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("dropped (tf)", rejected_tf_);
   stat.add("buffer overflows", overflows_);
   stat.add("desired speed (m/s)", planner_.output().speed);
+  stat.add("filtered speed v_f (m/s)", planner_.output().filtered_speed);
 }
 
 }  // namespace convoy_planner

@@ -92,7 +92,7 @@ struct LoopRun
       max_buffer = std::max<double>(max_buffer, out.crumbs_in_buffer);
       if (t >= t_eval)
       {
-        sum_speed += out.speed;
+        sum_speed += out.filtered_speed;
         ++n_speed;
       }
     }
@@ -270,6 +270,7 @@ TEST(PathPlanner, SpeedAtTheUniquenessRadiusIsHeldThroughDroppedCrumbs)
   thesis.t_end = 300.0;
   thesis.t_eval = 60.0;
   thesis.params.speed_hold_s = 0.0;
+  thesis.params.restart_speed_after_stop = false;
   thesis.go();
   EXPECT_LT(thesis.mean_speed, 0.05 * 0.8) << "the thesis's rule runs low at the radius";
   EXPECT_LT(held.rms_gap_err, 1e-2);
@@ -419,8 +420,8 @@ TEST(PathPlanner, StationaryNoisyLeaderGivesZeroSpeedAndBoundedBuffer)
     }
     const auto out = planner.propagate(t);
     follower = out.position;
-    max_speed = std::max(max_speed, out.speed);
-    sum_speed += out.speed;
+    max_speed = std::max(max_speed, out.filtered_speed);
+    sum_speed += out.filtered_speed;
     if (out.status != Status::Idle)
     {
       max_drift = std::max(max_drift, (out.position - start_desired).norm());
@@ -431,7 +432,9 @@ TEST(PathPlanner, StationaryNoisyLeaderGivesZeroSpeedAndBoundedBuffer)
   std::printf("  stationary: max speed %.4f m/s, mean %.5f m/s, max drift %.1f mm, max buffer %zu, accepted %zu\n",
               max_speed, mean_speed, 1e3 * max_drift, max_buffer, planner.crumbsAccepted());
   EXPECT_LT(mean_speed, 1e-3) << "no creep: the speed stays at 0 but for blips";
-  EXPECT_LT(max_speed, 0.05) << "a rare accepted noisy crumb gives a small blip only";
+  // a rare accepted noisy crumb gives a small blip only: with restart_speed_after_stop it is measured
+  // over one crumb period (the radius plus noise per second, then low-passed), not over the whole wait
+  EXPECT_LT(max_speed, 0.075);
   EXPECT_LT(max_drift, 0.2) << "the desired point stays put within the noise the fit sees";
   EXPECT_LE(max_buffer, 64u) << "bounded by the capacity";
   EXPECT_LT(planner.crumbsAccepted(), 1200u / 5) << "most crumbs are not unique";
@@ -592,6 +595,186 @@ TEST(PathPlanner, ParamsValidateNamesTheParameter)
   PlannerParams q;
   q.follow_distance_m = std::nan("");
   EXPECT_THROW(q.validate(), std::invalid_argument);
+}
+
+// ---- a leader that starts from rest, drives the 2.75 m circle at 0.5 m/s and may stop again ----
+// (scenarios/circle_fast*.yaml without the camera): stands at (1.5, 0) until t_go, accelerates at
+// 0.25 m/s^2 to 0.5 m/s on the circle, optionally brakes at 0.25 m/s^2 from t_stop. A perfect
+// follower sits on the published point; crumbs at 1 Hz, noiseless.
+struct StartStopRun
+{
+  PlannerParams params;
+  double t_go = 3.0, t_stop = 1e9, t_end = 30.0;
+  double v_max = 0.5, accel = 0.25;
+  double crumb_period = kCrumbPeriod;
+
+  // results
+  double max_off = 0.0;          // published point from the true path (line behind the start + circle), m
+  double max_jump = 0.0;         // largest move of the published point in one cycle, m
+  double max_speed_mismatch = 0.0;  // |speed - distance moved / dt| over cycles without a crumb, m/s
+  double max_accel = 0.0;        // |d speed / dt| over cycles without a crumb, m/s^2
+  double t_speed_80 = -1.0;      // first time since t_go the filtered speed reaches 80 % of v_max, s
+  double max_lag = 0.0;          // largest (leader arc - point arc - follow distance): too far behind, m
+  double min_gap = 1e9;          // smallest (leader arc - point arc - follow distance): too close if < 0, m
+  double final_gap = 0.0;        // the same at t_end, m
+
+  double arcOfLeader(double t) const
+  {
+    const double tu = std::max(0.0, t - t_go);
+    const double t_acc = v_max / accel;
+    double s = tu < t_acc ? 0.5 * accel * tu * tu : 0.5 * v_max * t_acc + v_max * (tu - t_acc);
+    if (t > t_stop)
+    {
+      const double tb = std::min(t - t_stop, v_max / accel);  // braking from v_max (t_stop after t_acc)
+      s = arcOfLeader(t_stop) + v_max * tb - 0.5 * accel * tb * tb;
+    }
+    return s;
+  }
+  static Eigen::Vector2d onPath(double s)
+  {
+    if (s <= 0.0)
+      return { 1.5 + s, 0.0 };
+    const double phi = s / kRadius;
+    return { 1.5 + kRadius * std::sin(phi), kRadius - kRadius * std::cos(phi) };
+  }
+  // (arc, distance from the path) of a point, the lap chosen nearest the arc `hint`
+  static std::pair<double, double> project(const Eigen::Vector2d& p, double hint)
+  {
+    const Eigen::Vector2d c(1.5, kRadius);
+    const Eigen::Vector2d q = p - c;
+    double phi = std::atan2(q.x(), -q.y());
+    phi += 2.0 * M_PI * std::round((hint / kRadius - phi) / (2.0 * M_PI));
+    std::pair<double, double> on_circle{ kRadius * phi, std::abs(q.norm() - kRadius) };
+    if (p.x() <= 1.5 && hint < kRadius * M_PI && std::abs(p.y()) < on_circle.second)
+      return { p.x() - 1.5, std::abs(p.y()) };
+    return on_circle;
+  }
+
+  void go()
+  {
+    max_off = max_jump = max_speed_mismatch = max_accel = max_lag = final_gap = 0.0;
+    t_speed_80 = -1.0;
+    min_gap = 1e9;
+    PathPlanner planner(params);
+    planner.reset(0.0);
+    Eigen::Vector2d follower(0.0, 0.0), prev(0.0, 0.0);
+    double yaw = 0.0, prev_speed = 0.0;
+    bool have_prev = false;
+    double next_crumb = crumb_period;
+    for (int k = 0; k * kCycleDt <= t_end + 1e-9; ++k)
+    {
+      const double t = k * kCycleDt;
+      bool crumb = false;
+      if (t >= next_crumb - 1e-9)
+      {
+        next_crumb += crumb_period;
+        planner.addCrumb(t, onPath(arcOfLeader(t)), follower, yaw);
+        crumb = true;
+      }
+      const PathPlanner::Output out = planner.propagate(t);
+      if (out.status == Status::Idle)
+        continue;
+      follower = out.position;
+      yaw = out.path_angle;
+      const auto [arc, off] = project(out.position, arcOfLeader(t) - params.follow_distance_m);
+      if (out.status == Status::Tracking)
+      {
+        max_off = std::max(max_off, off);
+        const double gap = arcOfLeader(t) - arc - params.follow_distance_m;
+        if (t > t_go)
+        {
+          max_lag = std::max(max_lag, gap);
+          min_gap = std::min(min_gap, gap);
+        }
+        final_gap = gap;
+      }
+      if (have_prev)
+      {
+        const double moved = (out.position - prev).norm();
+        max_jump = std::max(max_jump, moved);
+        if (!crumb)
+        {
+          max_speed_mismatch = std::max(max_speed_mismatch, std::abs(std::abs(out.speed) - moved / kCycleDt));
+          max_accel = std::max(max_accel, std::abs(out.speed - prev_speed) / kCycleDt);
+        }
+      }
+      if (t_speed_80 < 0.0 && t > t_go && out.filtered_speed >= 0.8 * v_max)
+        t_speed_80 = t - t_go;
+      prev = out.position;
+      prev_speed = out.speed;
+      have_prev = true;
+    }
+    std::printf("  off path max %.1f mm | jump max %.1f mm | speed vs motion %.4f m/s | accel max %.3f m/s^2 | "
+                "80 %% speed after %.2f s | lag max %.0f mm | gap min %.0f mm, final %.0f mm\n",
+                1e3 * max_off, 1e3 * max_jump, max_speed_mismatch, max_accel, t_speed_80, 1e3 * max_lag,
+                1e3 * min_gap, 1e3 * final_gap);
+  }
+};
+
+// chord_parametrization: the leader stood, then drives off round the corner. A cubic in time has
+// the slow initial line and the fast arc at very different rates of tau and swings across the path
+// (the follower once turned away from the leader and lost it at 0.5 m/s); in chord length it does not.
+TEST(PathPlanner, ChordParametrizationHoldsTheCornerFromRest)
+{
+  StartStopRun chord;
+  chord.go();
+  StartStopRun time;
+  time.params.chord_parametrization = false;
+  time.go();
+  EXPECT_LT(chord.max_off, 0.02) << "chord length: the published point stays on the leader's path";
+  EXPECT_GT(time.max_off, 2.0 * chord.max_off) << "time (the thesis): the fit swings off the path";
+}
+
+// The published speed is the published point's own speed (the controller feeds it forward), and
+// it changes no faster than max_point_accel_mps2, so the point is a trajectory the base can drive.
+TEST(PathPlanner, PublishedSpeedIsThePointsOwnAndDrivable)
+{
+  StartStopRun run;
+  run.go();
+  EXPECT_LT(run.max_speed_mismatch, 2e-3) << "speed = distance moved per cycle";
+  EXPECT_LE(run.max_accel, run.params.max_point_accel_mps2 + 1e-6);
+  const double v_top = run.v_max * (1.0 + run.params.catchup_speed_fraction);  // v_f plus the catch-up
+  EXPECT_LT(run.max_jump, v_top * kCycleDt + 2e-3) << "no jumps at the crumbs";
+  EXPECT_LT(run.final_gap, 0.02) << "caught up to one follow distance behind the leader";
+  EXPECT_GT(run.final_gap, -0.02);
+}
+
+// restart_speed_after_stop: after a standstill Eq 4.6 measures the first step over the whole wait
+// (the last accepted crumb is from before it) and the speed estimate starts near 0.
+TEST(PathPlanner, RestartAfterAStopMeasuresFromTheLastCrumb)
+{
+  StartStopRun restart;
+  restart.t_go = 20.0;
+  restart.t_end = 45.0;
+  restart.go();
+  StartStopRun thesis = restart;
+  thesis.params.restart_speed_after_stop = false;
+  thesis.go();
+  EXPECT_LT(restart.max_lag, thesis.max_lag - 0.1) << "the point falls less far behind the starting leader";
+}
+
+// Braking from 0.5 m/s at 0.25 m/s^2: the cap of keep_follow_distance moves on at no more than the
+// speed of the last crumb interval and is re-anchored by each crumb, so the published point stops
+// one follow distance behind; how close it comes meanwhile is set by how late the crumbs tell of
+// the braking (1 Hz: ~12 cm; 5 Hz: a few cm). The thesis coasts on the filtered speed.
+TEST(PathPlanner, StopFromSpeedKeepsTheFollowDistance)
+{
+  StartStopRun run;
+  run.t_stop = 15.0;
+  run.t_end = 30.0;
+  run.go();
+  StartStopRun fast = run;
+  fast.crumb_period = 0.2;
+  fast.go();
+  StartStopRun thesis = run;
+  thesis.params.keep_follow_distance = false;
+  thesis.params.smooth_desired = false;
+  thesis.go();
+  EXPECT_GT(run.min_gap, -0.15) << "1 Hz crumbs: the braking is seen up to a crumb interval late";
+  EXPECT_GT(fast.min_gap, -0.05) << "5 Hz crumbs";
+  EXPECT_LT(std::abs(run.final_gap), 0.03) << "parks one follow distance behind";
+  EXPECT_LT(std::abs(fast.final_gap), 0.03);
+  EXPECT_LT(thesis.min_gap, -0.4) << "the thesis coasts on the filtered speed (this test tells them apart)";
 }
 
 int main(int argc, char** argv)

@@ -50,8 +50,11 @@ public:
     double t = 0.0;                                      ///< cycle time, s
     Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< desired point in odom, m
     double path_angle = 0.0;                             ///< atan2(dy/dtau, dx/dtau), rad
-    double speed = 0.0;                                  ///< v_f of Eq 4.7, m/s, >= 0
-    double path_angle_rate = 0.0;                        ///< curvature * v_f, rad/s
+    double speed = 0.0;           ///< speed of the published point along the path (the controller's feed-forward),
+                                  ///< m/s: v_f (Eq 4.7) without smooth_desired; with it v_f plus the catch-up,
+                                  ///< acceleration-limited, negative while the point backs off
+    double filtered_speed = 0.0;  ///< v_f of Eq 4.7, m/s, >= 0 (0 while initializing)
+    double path_angle_rate = 0.0; ///< curvature * speed, rad/s
     double tau = 0.0;                                    ///< normalised time of the desired point
     double statistical_speed = 0.0;                      ///< v of Eq 4.6 (the filter input), m/s
     std::size_t crumbs_in_buffer = 0;
@@ -129,9 +132,11 @@ private:
   double v_stat_ = 0.0;       // v(i) of Eq 4.7 (held between crumbs)
   double v_stat_prev_ = 0.0;  // v(i-1)
   double v_f_ = 0.0;          // v_f(i-1)
+  bool stopped_ = false;      // the speed input was zeroed by speed_hold_s: the leader stood (restart_speed_after_stop)
+  double point_speed_ = 0.0;  // speed of the published point in the last cycle, m/s (signed)
 
-  double t_oldest_ = 0.0;     // tau normalisation of the current cubic
-  double t_span_ = 1.0;
+  double t_oldest_ = 0.0;     // tau normalisation of the current cubic (time or chord length at tau 0)
+  double t_span_ = 1.0;       // and its span (s or m)
   double tau_closest_ = 1.0;
   double tau_follow_ = 0.0;
   /// Highest tau a desired point at tau_from may advance to at time t (leader's point, follow-distance cap).
@@ -140,6 +145,8 @@ private:
   double tau_out_ = 0.0;      // the published (smoothed) desired point; tau_desired_ is the thesis's
   double tau_cap_ = 0.0;      // follow point of the latest crumb received (unique or not): keep_follow_distance
   double cap_t_ = 0.0;        // its stamp
+  double cap_speed_ = 0.0;    // the leader's speed bound since then: after a unique crumb Eq 4.6's speed, after a
+                              // non-unique one its mean speed since the last accepted crumb
   double tau_desired_ = 0.0;
   double path_angle_ = 0.0;   // last valid path angle (fallback where the derivative vanishes)
 };

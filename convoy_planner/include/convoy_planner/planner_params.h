@@ -27,6 +27,13 @@ struct PlannerParams
                                       ///< point (one follow distance behind the leader); false = the thesis's jumps
   double catchup_gain_per_s = 0.5;    ///< catch-up rate per m of arc between the two points, 1/s, [0, 100]
   double max_catchup_mps = 0.05;      ///< bound of the catch-up speed, m/s, [0, 10]
+  double catchup_speed_fraction = 0.3;  ///< the bound grows with the speed: max(max_catchup_mps, this * v_f), [0, 10]
+  double max_point_accel_mps2 = 0.25; ///< the published point's speed changes at most this fast and it brakes to
+                                      ///< meet the follow-distance cap at the cap's speed (a trajectory the base can
+                                      ///< drive; keep it under the controller's limit); 0 = unlimited, [0, 100] m/s^2
+  bool restart_speed_after_stop = true;  ///< the first unique crumb after a stop (speed input zeroed by speed_hold_s)
+                                      ///< measures Eq 4.6 from the last crumb received, when the leader still stood,
+                                      ///< not from the last accepted one long before; false = the thesis
   double forget_search_arc_m = 4.0;   ///< the crumb closest to the follower is searched only this far back along the
                                       ///< crumbs (a path crossing itself, e.g. a full lap); 0 = all (the thesis), [0, 1000] m
   double max_crumb_gap_s = 1.0;       ///< longer waits between accepted crumbs are cut to this in the fit's time, (0, 3600] s
@@ -34,6 +41,10 @@ struct PlannerParams
   double closest_tau_max = 1.1;       ///< closest point to the newest crumb is searched in tau [0, this] (Sec 4.1.3), [1, 2]
   int closest_samples = 111;          ///< coarse samples of that search before the refinement, [8, 1000000]
   int min_fit_crumbs = 4;             ///< forgetting never leaves fewer crumbs than this (a cubic needs 4), [4, capacity / 2]
+  bool chord_parametrization = true;  ///< the cubic's parameter tau runs with the distance along the crumbs (chord
+                                      ///< length) instead of their time: a leader that speeds up or stops no
+                                      ///< longer bends the fit (a cubic in time cannot follow a speed change and
+                                      ///< swings across the path at a corner); false = the thesis (time)
   bool reproject_desired = false;     ///< on a new cubic: false (thesis) = desired point one follow distance behind the
                                       ///< leader's point; true = previous desired point projected onto the new cubic
 

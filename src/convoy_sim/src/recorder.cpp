@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -218,6 +219,27 @@ Recorder::~Recorder()
     std::fclose(trace_);
 }
 
+Recorder::Pose Recorder::fromOdometry(const nav_msgs::Odometry& msg)
+{
+  Pose p{ msg.pose.pose.position.x, msg.pose.pose.position.y, yawOf(msg.pose.pose.orientation) };
+  p.t = msg.header.stamp.toSec();
+  p.v = std::isfinite(msg.twist.twist.linear.x) ? msg.twist.twist.linear.x : 0.0;
+  p.omega = std::isfinite(msg.twist.twist.angular.z) ? msg.twist.twist.angular.z : 0.0;
+  return p;
+}
+
+Recorder::Pose Recorder::at(const Pose& p, double t)
+{
+  const double dt = std::clamp(t - p.t, -kMaxAlignS, kMaxAlignS);
+  Pose q = p;
+  const double mid = p.yaw + 0.5 * p.omega * dt;
+  q.x += p.v * dt * std::cos(mid);
+  q.y += p.v * dt * std::sin(mid);
+  q.yaw = std::atan2(std::sin(p.yaw + p.omega * dt), std::cos(p.yaw + p.omega * dt));
+  q.t = t;
+  return q;
+}
+
 void Recorder::leaderCallback(const nav_msgs::OdometryConstPtr& msg)
 {
   if (!finitePose(*msg))
@@ -225,7 +247,7 @@ void Recorder::leaderCallback(const nav_msgs::OdometryConstPtr& msg)
     ROS_WARN_THROTTLE(5.0, "recorder: /%s/base_pose_ground_truth: non-finite pose ignored", params_.leader_ns.c_str());
     return;
   }
-  leader_ = Pose{ msg->pose.pose.position.x, msg->pose.pose.position.y, yawOf(msg->pose.pose.orientation) };
+  leader_ = fromOdometry(*msg);
   leader_v_ = msg->twist.twist.linear.x;
 }
 
@@ -236,7 +258,7 @@ void Recorder::truthCallback(FollowerState* f, const nav_msgs::OdometryConstPtr&
     ROS_WARN_THROTTLE(5.0, "recorder: /%s/base_pose_ground_truth: non-finite pose ignored", f->name.c_str());
     return;
   }
-  f->truth = Pose{ msg->pose.pose.position.x, msg->pose.pose.position.y, yawOf(msg->pose.pose.orientation) };
+  f->truth = fromOdometry(*msg);
 }
 
 void Recorder::odomCallback(FollowerState* f, const nav_msgs::OdometryConstPtr& msg)
@@ -246,7 +268,7 @@ void Recorder::odomCallback(FollowerState* f, const nav_msgs::OdometryConstPtr& 
     ROS_WARN_THROTTLE(5.0, "recorder: /%s/%s: non-finite pose ignored", f->name.c_str(), params_.odom_topic.c_str());
     return;
   }
-  const Pose p{ msg->pose.pose.position.x, msg->pose.pose.position.y, yawOf(msg->pose.pose.orientation) };
+  const Pose p = fromOdometry(*msg);
   f->odom = p;
   f->odom_v = msg->twist.twist.linear.x;
   f->odom_omega = msg->twist.twist.angular.z;
@@ -324,10 +346,11 @@ void Recorder::writeRow(double t)
   line = buf;
   if (leader_)
   {
-    leader_path_.add(Eigen::Vector2d(leader_->x, leader_->y), leader_->yaw);
-    field(line, leader_->x);
-    field(line, leader_->y);
-    field(line, leader_->yaw);
+    const Pose leader = at(*leader_, t);
+    leader_path_.add(Eigen::Vector2d(leader.x, leader.y), leader.yaw);
+    field(line, leader.x);
+    field(line, leader.y);
+    field(line, leader.yaw);
     field(line, leader_v_);
   }
   else
@@ -338,32 +361,43 @@ void Recorder::writeRow(double t)
   for (auto& fp : followers_)
   {
     FollowerState& f = *fp;
+    const Pose truth = f.truth ? at(*f.truth, t) : Pose{ NAN, NAN, NAN };
+    const Pose odom = f.odom ? at(*f.odom, t) : Pose{ NAN, NAN, NAN };
+    // the desired point moves along its path angle at its speed
+    double des_x = NAN, des_y = NAN;
+    if (f.desired)
+    {
+      const double dt = std::clamp(t - f.desired->header.stamp.toSec(), -kMaxAlignS, kMaxAlignS);
+      const double v = std::isfinite(f.desired->speed) ? f.desired->speed : 0.0;
+      des_x = f.desired->x + v * dt * std::cos(f.desired->path_angle);
+      des_y = f.desired->y + v * dt * std::sin(f.desired->path_angle);
+    }
     FollowerSample sample;
     sample.t_s = t;
     if (f.truth)
-      sample.truth = Eigen::Vector2d(f.truth->x, f.truth->y);
+      sample.truth = Eigen::Vector2d(truth.x, truth.y);
     if (f.odom)
-      sample.odom = Eigen::Vector2d(f.odom->x, f.odom->y);
+      sample.odom = Eigen::Vector2d(odom.x, odom.y);
     const bool des_ok = f.desired && f.desired->status != convoy_msgs::DesiredState::STATUS_IDLE;
-    if (des_ok)
-      sample.desired = Eigen::Vector2d(f.desired->x, f.desired->y);
+    if (des_ok && std::isfinite(des_x) && std::isfinite(des_y))
+      sample.desired = Eigen::Vector2d(des_x, des_y);
     if (f.desired)
       sample.crumbs_accepted = f.desired->crumbs_accepted;
     if (f.snake)
       sample.snake_status = f.snake->status;
     const FollowerRowMetrics m = f.metrics->update(sample, leader_path_);
 
-    field(line, f.truth ? f.truth->x : NAN);
-    field(line, f.truth ? f.truth->y : NAN);
-    field(line, f.truth ? f.truth->yaw : NAN);
-    field(line, f.odom ? f.odom->x : NAN);
-    field(line, f.odom ? f.odom->y : NAN);
-    field(line, f.odom ? f.odom->yaw : NAN);
+    field(line, truth.x);
+    field(line, truth.y);
+    field(line, truth.yaw);
+    field(line, odom.x);
+    field(line, odom.y);
+    field(line, odom.yaw);
     field(line, f.odom ? f.odom_v : NAN);
     field(line, f.odom ? f.odom_omega : NAN);
     field(line, f.desired ? f.desired->status : NAN);
-    field(line, f.desired ? f.desired->x : NAN);
-    field(line, f.desired ? f.desired->y : NAN);
+    field(line, des_x);
+    field(line, des_y);
     field(line, f.desired ? f.desired->path_angle : NAN);
     field(line, f.desired ? f.desired->speed : NAN);
     field(line, f.desired ? f.desired->path_angle_rate : NAN);

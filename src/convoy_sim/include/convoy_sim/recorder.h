@@ -55,7 +55,13 @@ private:
   struct Pose
   {
     double x, y, yaw;
+    double t = 0.0, v = 0.0, omega = 0.0;  // stamp (s) and body twist (m/s, rad/s)
   };
+  /// Rows compare values from topics published at different instants: each pose is brought to the
+  /// row time by its own twist (midpoint rule), by at most kMaxAlignS either way.
+  static constexpr double kMaxAlignS = 0.1;
+  static Pose at(const Pose& p, double t);
+  static Pose fromOdometry(const nav_msgs::Odometry& msg);
   struct StampedPose
   {
     double t;
