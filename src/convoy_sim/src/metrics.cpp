@@ -381,4 +381,16 @@ std::string toJson(const RunSummary& run)
   return os.str();
 }
 
+TimedPose alignToTime(const TimedPose& p, double t, double max_dt)
+{
+  const double dt = std::clamp(t - p.t, -max_dt, max_dt);
+  TimedPose q = p;
+  const double mid = p.yaw + 0.5 * p.omega * dt;
+  q.x += p.v * dt * std::cos(mid);
+  q.y += p.v * dt * std::sin(mid);
+  q.yaw = std::atan2(std::sin(p.yaw + p.omega * dt), std::cos(p.yaw + p.omega * dt));
+  q.t = p.t + dt;
+  return q;
+}
+
 }  // namespace convoy_sim

@@ -221,23 +221,14 @@ Recorder::~Recorder()
 
 Recorder::Pose Recorder::fromOdometry(const nav_msgs::Odometry& msg)
 {
-  Pose p{ msg.pose.pose.position.x, msg.pose.pose.position.y, yawOf(msg.pose.pose.orientation) };
+  Pose p;
+  p.x = msg.pose.pose.position.x;
+  p.y = msg.pose.pose.position.y;
+  p.yaw = yawOf(msg.pose.pose.orientation);
   p.t = msg.header.stamp.toSec();
   p.v = std::isfinite(msg.twist.twist.linear.x) ? msg.twist.twist.linear.x : 0.0;
   p.omega = std::isfinite(msg.twist.twist.angular.z) ? msg.twist.twist.angular.z : 0.0;
   return p;
-}
-
-Recorder::Pose Recorder::at(const Pose& p, double t)
-{
-  const double dt = std::clamp(t - p.t, -kMaxAlignS, kMaxAlignS);
-  Pose q = p;
-  const double mid = p.yaw + 0.5 * p.omega * dt;
-  q.x += p.v * dt * std::cos(mid);
-  q.y += p.v * dt * std::sin(mid);
-  q.yaw = std::atan2(std::sin(p.yaw + p.omega * dt), std::cos(p.yaw + p.omega * dt));
-  q.t = t;
-  return q;
 }
 
 void Recorder::leaderCallback(const nav_msgs::OdometryConstPtr& msg)
@@ -361,8 +352,8 @@ void Recorder::writeRow(double t)
   for (auto& fp : followers_)
   {
     FollowerState& f = *fp;
-    const Pose truth = f.truth ? at(*f.truth, t) : Pose{ NAN, NAN, NAN };
-    const Pose odom = f.odom ? at(*f.odom, t) : Pose{ NAN, NAN, NAN };
+    const Pose truth = f.truth ? at(*f.truth, t) : Pose{ NAN, NAN, NAN, t };
+    const Pose odom = f.odom ? at(*f.odom, t) : Pose{ NAN, NAN, NAN, t };
     // the desired point moves along its path angle at its speed
     double des_x = NAN, des_y = NAN;
     if (f.desired)

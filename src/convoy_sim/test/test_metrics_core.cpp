@@ -35,6 +35,35 @@ FollowerSample at(double t, const Vector2d& truth)
 }
 }  // namespace
 
+// A sample brought to the row time by its own twist: a straight line exactly, an arc to second
+// order in omega dt, never more than max_dt either way.
+TEST(AlignToTime, StraightArcAndClamp)
+{
+  convoy_sim::TimedPose p;
+  p.x = 1.0;
+  p.y = 2.0;
+  p.yaw = M_PI / 2.0;
+  p.t = 10.0;
+  p.v = 0.5;
+  const convoy_sim::TimedPose a = convoy_sim::alignToTime(p, 10.04, 0.1);
+  EXPECT_NEAR(a.x, 1.0, kTol);
+  EXPECT_NEAR(a.y, 2.0 + 0.5 * 0.04, kTol);
+  EXPECT_NEAR(a.t, 10.04, kTol);
+  const convoy_sim::TimedPose back = convoy_sim::alignToTime(p, 9.98, 0.1);
+  EXPECT_NEAR(back.y, 2.0 - 0.5 * 0.02, kTol) << "earlier rows go back along the twist";
+  const convoy_sim::TimedPose far = convoy_sim::alignToTime(p, 12.0, 0.1);
+  EXPECT_NEAR(far.y, 2.0 + 0.5 * 0.1, kTol) << "clamped to max_dt";
+  // on the 2.75 m circle at 0.5 m/s, 33 ms: the exact arc endpoint within 1e-6 m
+  convoy_sim::TimedPose c;
+  c.v = 0.5;
+  c.omega = 0.5 / 2.75;
+  const double dt = 1.0 / 30.0, phi = c.omega * dt;
+  const convoy_sim::TimedPose q = convoy_sim::alignToTime(c, dt, 0.1);
+  EXPECT_NEAR(q.x, 2.75 * std::sin(phi), 1e-6);
+  EXPECT_NEAR(q.y, 2.75 * (1.0 - std::cos(phi)), 1e-6);
+  EXPECT_NEAR(q.yaw, phi, kTol);
+}
+
 TEST(MetricsParams, ValidateNamesTheParameter)
 {
   MetricsParams p;

@@ -34,6 +34,19 @@ enum SnakeStatus : int
   SNAKE_LOST = 2
 };
 
+/// A planar pose with its stamp and body twist (a sample of an Odometry-like topic).
+struct TimedPose
+{
+  double x = 0.0, y = 0.0, yaw = 0.0;  ///< m, m, rad
+  double t = 0.0;                      ///< stamp, s
+  double v = 0.0, omega = 0.0;         ///< forward speed m/s, turn rate rad/s
+};
+
+/// The pose brought to time t by its own twist (midpoint rule: exact for a constant twist up to
+/// second order in omega dt), by at most max_dt either way. A trace row compares topics published
+/// at different instants; at 0.5 m/s a sample 33 ms old is 1.7 cm behind.
+TimedPose alignToTime(const TimedPose& p, double t, double max_dt);
+
 /// Signed distance from point p (world) to the footprint of box b: > 0 outside, < 0 inside (minus the
 /// distance to the nearest side), m.
 double boxDistance(const Obstacle& b, const Eigen::Vector2d& p);

@@ -52,15 +52,14 @@ public:
   static std::vector<std::string> columns(const std::vector<std::string>& follower_names);
 
 private:
-  struct Pose
-  {
-    double x, y, yaw;
-    double t = 0.0, v = 0.0, omega = 0.0;  // stamp (s) and body twist (m/s, rad/s)
-  };
+  using Pose = TimedPose;
   /// Rows compare values from topics published at different instants: each pose is brought to the
-  /// row time by its own twist (midpoint rule), by at most kMaxAlignS either way.
+  /// row time by its own twist (alignToTime), by at most kMaxAlignS either way.
   static constexpr double kMaxAlignS = 0.1;
-  static Pose at(const Pose& p, double t);
+  static Pose at(const Pose& p, double t)
+  {
+    return alignToTime(p, t, kMaxAlignS);
+  }
   static Pose fromOdometry(const nav_msgs::Odometry& msg);
   struct StampedPose
   {
