@@ -19,4 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/fixed_target.test)
   add_rostest(test/circle_slow.test)
   add_rostest(test/circle_fast.test)
+  # bag record (with images) and replay of the pipeline on it
+  add_rostest(test/replay.test)
 endif()

@@ -17,10 +17,13 @@
   <arg name="odom_topic" default="odom" doc="the recorded base's odometry (p2os: pose)"/>
   <arg name="scenario" default="" doc="the scenario of a simulated run: with out_dir, run the recorder too"/>
   <arg name="out_dir" default=""/>
+  <arg name="quiet" default="false" doc="true: rosbag play without its progress line"/>
+  <arg if="$(arg quiet)" name="play_quiet" value="-q"/>
+  <arg unless="$(arg quiet)" name="play_quiet" value=""/>
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="rosbag" type="play" name="play" required="true" output="screen"
-        args="--clock -r $(arg rate) -d 2 $(arg bag) --topics /$(arg name)/camera/image_raw /$(arg name)/camera/camera_info
+        args="--clock $(arg play_quiet) -r $(arg rate) -d 2 $(arg bag) --topics /$(arg name)/camera/image_raw /$(arg name)/camera/camera_info
               /$(arg name)/$(arg odom_topic) /tf /tf_static /leader/base_pose_ground_truth /$(arg name)/base_pose_ground_truth"/>
 
   <include file="$(find convoy)/follower.launch">
