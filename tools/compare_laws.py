@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""compare_laws.py [--rate-factor R] [--scenarios a.yaml,b.yaml] [--laws l1,l2] [--out DIR]
+"""compare_laws.py [--rate-factor R] [--scenarios a.yaml,b.yaml] [--laws l1,l2] [--breadcrumb-rates 1,5]
+                 [--markers NAME] [--out DIR]
 
 `./convoy bench closed-loop`: the closed loop (camera -> snake -> breadcrumbs -> planner -> controller
 -> base) of each scenario run once per control law, in the simulated world, judged from ground truth
 with the recorder's metrics (docs/metrics.md). Writes DIR/compare.csv, DIR/compare.md, and the
-table into docs/closed_loop.md between the markers <!-- compare:begin --> and <!-- compare:end -->.
+table into docs/closed_loop.md between the markers <!-- NAME:begin --> and <!-- NAME:end --> (NAME
+`compare` by default). `./convoy bench crumb-rate` runs the 0.5 m/s scenarios at several breadcrumb rates
+(markers `crumbrate`).
 """
 import argparse
 import csv
@@ -27,6 +30,7 @@ COLUMNS = [("max_moving_error_m", "max err, leader moving [cm]", 100.0),
            ("rms_path_deviation_m", "RMS path dev [cm]", 100.0),
            ("rms_gap_error_m", "RMS gap err [cm]", 100.0),
            ("final_gap_error_m", "final gap err [cm]", 100.0),
+           ("min_gap_error_m", "min gap err [cm]", 100.0),
            ("settle_time_s", "settle [s]", 1.0),
            ("target_lost_s", "target lost [s]", 1.0),
            ("breadcrumbs_accepted", "crumbs", 1.0)]
@@ -42,48 +46,53 @@ def fmt(v, scale):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--rate-factor", type=float, default=2.0)
+    ap.add_argument("--rate-factor", type=float, default=1.5)  # as the rostests; above ~1.5 the camera starves 2 cores
     ap.add_argument("--scenarios", default=",".join(DEFAULT_SCENARIOS))
     ap.add_argument("--laws", default=",".join(DEFAULT_LAWS))
     ap.add_argument("--out", default=os.path.join(ROOT, ".runs", "compare"))
+    ap.add_argument("--breadcrumb-rates", default="1", help="comma-separated interface rates, Hz (Table 6.1: 1)")
+    ap.add_argument("--markers", default="compare", help="the docs/closed_loop.md section to write")
+    ap.add_argument("--bench-name", default="closed-loop", help="named in the table's stamp")
     ap.add_argument("--no-docs", action="store_true", help="do not update docs/closed_loop.md")
     opts = ap.parse_args()
+    rates = [float(r) for r in opts.breadcrumb_rates.split(",")]
     scenarios = [s if os.path.isabs(s) else os.path.join(ROOT, "scenarios", s) for s in opts.scenarios.split(",")]
     laws = opts.laws.split(",")
     os.makedirs(opts.out, exist_ok=True)
     rows = []
-    n, i = len(scenarios) * len(laws), 0
-    for scen in scenarios:
+    runs = [(scen, law, hz) for scen in scenarios for law in laws for hz in rates]
+    for i, (scen, law, hz) in enumerate(runs, 1):
         name = os.path.splitext(os.path.basename(scen))[0]
-        for law in laws:
-            i += 1
-            run_dir = os.path.join(opts.out, "%s_%s" % (name, law))
-            print("[compare] %d/%d: %s with %s -> %s" % (i, n, name, law, run_dir), flush=True)
-            t0 = time.time()
-            rc = subprocess.call(["/usr/bin/python3", os.path.join(ROOT, "tools", "run_scenario.py"), scen,
-                                  "--out", run_dir, "--law", law, "--rate-factor", str(opts.rate_factor)])
-            metrics_file = os.path.join(run_dir, "metrics.json")
-            if rc != 0 or not os.path.exists(metrics_file):
-                print("[compare] %s / %s failed (exit %d)" % (name, law, rc), file=sys.stderr)
-                rows.append({"scenario": name, "law": law})
-                continue
-            with open(metrics_file) as f:
-                m = json.load(f)["followers"][0]
-            m.update({"scenario": name, "law": law, "wall_s": round(time.time() - t0, 1)})
-            mx, rms = trace_metrics.moving_desired_error(trace_metrics.load(os.path.join(run_dir, "trace.csv")),
-                                                         m["name"])
-            m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms})
-            rows.append(m)
-    keys = ["scenario", "law"] + [c[0] for c in COLUMNS]
+        run_dir = os.path.join(opts.out, "%s_%s%s" % (name, law, "" if hz == 1.0 else "_%ghz" % hz))
+        print("[compare] %d/%d: %s with %s, %g crumbs/s -> %s" % (i, len(runs), name, law, hz, run_dir), flush=True)
+        t0 = time.time()
+        rc = subprocess.call(["/usr/bin/python3", os.path.join(ROOT, "tools", "run_scenario.py"), scen,
+                              "--out", run_dir, "--law", law, "--rate-factor", str(opts.rate_factor),
+                              "--breadcrumb-rate", str(hz)])
+        metrics_file = os.path.join(run_dir, "metrics.json")
+        if rc != 0 or not os.path.exists(metrics_file):
+            print("[compare] %s / %s failed (exit %d)" % (name, law, rc), file=sys.stderr)
+            rows.append({"scenario": name, "law": law, "crumb_hz": hz})
+            continue
+        with open(metrics_file) as f:
+            m = json.load(f)["followers"][0]
+        m.update({"scenario": name, "law": law, "crumb_hz": hz, "wall_s": round(time.time() - t0, 1)})
+        trace = trace_metrics.load(os.path.join(run_dir, "trace.csv"))
+        mx, rms = trace_metrics.moving_desired_error(trace, m["name"])
+        m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms,
+                  "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"])})
+        rows.append(m)
+    keys = ["scenario", "law", "crumb_hz"] + [c[0] for c in COLUMNS]
     with open(os.path.join(opts.out, "compare.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
         for r in rows:
             w.writerow(r)
-    table = ["| scenario | law | " + " | ".join(c[1] for c in COLUMNS) + " |",
-             "|---|---|" + "---|" * len(COLUMNS)]
+    many = len(rates) > 1
+    table = ["| scenario | law | " + ("crumbs/s | " if many else "") + " | ".join(c[1] for c in COLUMNS) + " |",
+             "|---|---|" + ("---|" if many else "") + "---|" * len(COLUMNS)]
     for r in rows:
-        table.append("| %s | `%s` | " % (r["scenario"], r["law"])
+        table.append("| %s | `%s` | " % (r["scenario"], r["law"]) + ("%g | " % r["crumb_hz"] if many else "")
                      + " | ".join(fmt(r.get(k), s) for k, _, s in COLUMNS) + " |")
     text = "\n".join(table) + "\n"
     with open(os.path.join(opts.out, "compare.md"), "w") as f:
@@ -92,10 +101,10 @@ def main():
     doc = os.path.join(ROOT, "docs", "closed_loop.md")
     if not opts.no_docs and os.path.exists(doc):
         s = open(doc).read()
-        b, e = "<!-- compare:begin -->", "<!-- compare:end -->"
+        b, e = "<!-- %s:begin -->" % opts.markers, "<!-- %s:end -->" % opts.markers
         if b in s and e in s:
-            stamp = "Measured by `./convoy bench closed-loop` (rate factor %g), %s.\n\n" % (
-                opts.rate_factor, time.strftime("%Y-%m-%d"))
+            stamp = "Measured by `./convoy bench %s` (rate factor %g), %s.\n\n" % (
+                opts.bench_name, opts.rate_factor, time.strftime("%Y-%m-%d"))
             s = s[:s.index(b) + len(b)] + "\n" + stamp + text + s[s.index(e):]
             with open(doc, "w") as f:
                 f.write(s)

@@ -5,6 +5,9 @@ the leader moves, after the follower first came within 5 cm of the desired point
 desired error counts from that first instant, so its maximum is ~5 cm by construction (the tail of
 the initial catch-up); the thesis's < 4 cm (Fig 6.8) is about following a moving target, which is
 what this measures. Used by launch/test/check_closed_loop.py and tools/compare_laws.py.
+
+min_gap_error(): the closest the follower came to the leader, as gap error (negative: closer than the
+follow distance) — what a stop costs.
 """
 import csv
 import math
@@ -39,3 +42,10 @@ def moving_desired_error(rows, name):
     if not errors:
         return None, None
     return max(errors), math.sqrt(sum(e * e for e in errors) / len(errors))
+
+
+def min_gap_error(rows, name):
+    """Most negative gap error in m (how much closer than the follow distance the follower came, from
+    ground truth, every row); None if there is none."""
+    gaps = [g for g in (num(r, name + "_gap_error") for r in rows) if math.isfinite(g)]
+    return min(gaps) if gaps else None

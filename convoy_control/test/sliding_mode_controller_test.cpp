@@ -213,6 +213,26 @@ TEST(SlidingMode, EquivalentControlReproducesFeasibleDesiredRate)
   EXPECT_GT(o2.v, 0.0);
 }
 
+// The planner's desired point backs off (negative speed) after it overshot the follow-distance cap:
+// on the point with its heading, both laws feed that signed speed forward (the path-frame law once
+// took the norm of the desired velocity and drove forwards at |v_d|).
+TEST(BothLaws, BackingDesiredPointIsFedForwardWithItsSign)
+{
+  for (ControlLaw law : { ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC })
+  {
+    ControllerParams p = noLimits(law);
+    SlidingModeController c(p);
+    const double th = 0.4, v = -0.1;
+    ASSERT_TRUE(c.setDesired(desired(0.0, 1.0, 2.0, th, v)));
+    c.update(0.0, Pose2D{ 1.0, 2.0, th });
+    ASSERT_TRUE(c.setDesired(desired(0.1, 1.0 + v * 0.1 * std::cos(th), 2.0 + v * 0.1 * std::sin(th), th, v)));
+    const ControlOutput o = c.update(0.1, Pose2D{ 1.0 + v * 0.1 * std::cos(th), 2.0 + v * 0.1 * std::sin(th), th });
+    ASSERT_TRUE(o.valid);
+    EXPECT_NEAR(o.v, v, 1e-6) << "law " << static_cast<int>(law);
+    EXPECT_NEAR(o.omega, 0.0, 1e-6);
+  }
+}
+
 TEST(SlidingMode, MatchesHandComputedEq59)
 {
   ControllerParams p = noLimits(ControlLaw::SLIDING_MODE);
