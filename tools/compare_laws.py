@@ -44,6 +44,36 @@ def fmt(v, scale):
     return "%.2f" % (v * scale)
 
 
+def plot_gap(runs, png):
+    """Gap error and desired speed over time, one line per run (label, run_dir) of one scenario."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    for label, run_dir in runs:
+        path = os.path.join(run_dir, "trace.csv")
+        if not os.path.exists(path):
+            continue
+        rows = trace_metrics.load(path)
+        t = [trace_metrics.num(r, "t") for r in rows]
+        a.plot(t, [100.0 * trace_metrics.num(r, "follower0_gap_error") for r in rows], label=label)
+        b.plot(t, [trace_metrics.num(r, "follower0_odom_v") for r in rows], label=label)
+    a.axhline(0.0, color="k", lw=0.5)
+    a.set_ylabel("gap error [cm]\n(< 0: closer than the follow distance)")
+    a.legend()
+    a.grid(True, alpha=0.3)
+    b.plot(t, [trace_metrics.num(r, "leader_v") for r in rows], "k--", lw=0.8, label="leader")
+    b.set_ylabel("speed [m/s]")
+    b.set_xlabel("t [s]")
+    b.legend()
+    b.grid(True, alpha=0.3)
+    fig.suptitle(os.path.splitext(os.path.basename(png))[0])
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
+    print("[compare] wrote %s" % png)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rate-factor", type=float, default=1.5)  # as the rostests; above ~1.5 the camera starves 2 cores
@@ -98,6 +128,13 @@ def main():
     with open(os.path.join(opts.out, "compare.md"), "w") as f:
         f.write(text)
     print(text)
+    if len(rates) > 1 and not opts.no_docs:
+        for scen in scenarios:
+            name = os.path.splitext(os.path.basename(scen))[0]
+            for law in laws:
+                plot_gap([("%g crumbs/s" % hz, os.path.join(opts.out, "%s_%s%s" % (
+                    name, law, "" if hz == 1.0 else "_%ghz" % hz))) for hz in rates],
+                    os.path.join(ROOT, "docs", "images", "%s_%s_crumb_rates.png" % (opts.markers, name)))
     doc = os.path.join(ROOT, "docs", "closed_loop.md")
     if not opts.no_docs and os.path.exists(doc):
         s = open(doc).read()
