@@ -167,12 +167,25 @@ def fmt(v, unit=""):
     return "%s%s" % (v, unit)
 
 
-def print_summary(metrics):
+def print_summary(metrics, trace_path=None):
+    """The metrics table; with the trace, also the error while the leader moves and the closest
+    approach (tools/trace_metrics.py), the numbers docs/closed_loop.md and the rostests quote."""
+    if trace_path and os.path.exists(trace_path):
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import trace_metrics
+        rows = trace_metrics.load(trace_path)
+        for f in metrics["followers"]:
+            mx, rms = trace_metrics.moving_desired_error(rows, f["name"])
+            f["max_moving_error_m"], f["rms_moving_error_m"] = mx, rms
+            f["min_gap_error_m"] = trace_metrics.min_gap_error(rows, f["name"])
     print("scenario %s: %.1f s of sim time in %s s wall (real-time factor %s)" % (
         metrics["scenario"], metrics["sim_duration_s"], fmt(metrics["wall_duration_s"]),
         fmt(metrics["real_time_factor"])))
     keys = ["rms_desired_error_m", "max_desired_error_m", "rms_path_deviation_m", "max_path_deviation_m",
             "rms_gap_error_m", "min_clearance_m", "collisions", "target_lost_s", "breadcrumbs_accepted"]
+    if trace_path:
+        keys[2:2] = ["max_moving_error_m", "rms_moving_error_m"]
+        keys.insert(keys.index("rms_gap_error_m") + 1, "min_gap_error_m")
     names = [f["name"] for f in metrics["followers"]]
     width = max([len(k) for k in keys] + [6])
     print("  " + "metric".ljust(width) + "".join(n.rjust(14) for n in names))
@@ -294,7 +307,7 @@ def main():
         metrics = json.load(f)
     log("done: %s, %s" % (metrics_path, os.path.join(out_dir, "trace.csv")))
     if opts.summary:
-        print_summary(metrics)
+        print_summary(metrics, os.path.join(out_dir, "trace.csv"))
 
     plot = os.path.join(ROOT, "tools", "plot_run.py")
     if os.path.exists(plot) and not opts.no_plot:
