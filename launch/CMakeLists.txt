@@ -21,4 +21,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/circle_fast.test)
   # bag record (with images) and replay of the pipeline on it
   add_rostest(test/replay.test)
+  # a convoy of three: the second follower tracks the first
+  add_rostest(test/convoy.test)
 endif()

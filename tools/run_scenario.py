@@ -120,8 +120,11 @@ def write_launch(opts, scenario_file, info, out_dir):
     lines += include("$(find convoy_sim)/launch/world.launch", world_args, launch_args(world))
     declared = launch_args(follower)
     for f in info["followers"]:
+        target = f.get("follows", "leader")
+        others = ["/%s/base_pose_ground_truth" % v for v in ["leader"] + names if v not in (f["name"], target)]
         args = {"scenario": scenario_file, "name": f["name"], "pipeline": "true" if pipeline else "false",
-                "follow_distance": f.get("follow_distance"), "forget_distance": f.get("forget_distance")}
+                "follow_distance": f.get("follow_distance"), "forget_distance": f.get("forget_distance"),
+                "target": target, "other_vehicles": "[%s]" % ", ".join(others)}
         if opts.breadcrumb_rate:
             args["breadcrumb_rate_hz"] = opts.breadcrumb_rate
         if opts.law or f.get("controller"):

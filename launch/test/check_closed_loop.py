@@ -15,6 +15,7 @@ Parameters (all optional but out_dir; a threshold that is absent is not checked)
   ~max_target_lost_s       metrics: time the tracker reported the target lost
   ~min_breadcrumbs         metrics: breadcrumbs accepted
   ~timeout_s               wall time to wait for metrics.json (default 600)
+  ~followers               the followers to check, each against the same thresholds (default [follower0])
 Every measured value is printed, so the test log holds the numbers.
 """
 import json
@@ -31,7 +32,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import trace_metrics  # noqa: E402  (tools/trace_metrics.py: metrics of the trace beyond metrics.json)
 from trace_metrics import load as load_trace, num  # noqa: E402  (one reader of trace.csv)
 
-NAME = "follower0"
 
 
 class ClosedLoop(unittest.TestCase):
@@ -53,10 +53,19 @@ class ClosedLoop(unittest.TestCase):
         time.sleep(0.5)  # the recorder writes the trace before the metrics; let the file settle
         with open(path) as f:
             cls.metrics = json.load(f)
-        cls.follower = [f for f in cls.metrics["followers"] if f["name"] == NAME][0]
+        cls.names = rospy.get_param("~followers", ["follower0"])
+        cls.followers = {f["name"]: f for f in cls.metrics["followers"]}
         cls.trace = load_trace(os.path.join(cls.out_dir, "trace.csv"))
-        print("[closed loop] %s: %s" % (cls.metrics.get("scenario"), json.dumps(cls.follower, sort_keys=True)))
+        for name in cls.names:
+            print("[closed loop] %s: %s" % (cls.metrics.get("scenario"), json.dumps(cls.followers.get(name), sort_keys=True)))
         sys.stdout.flush()
+
+    def each(self, check):
+        """check(name) for every follower asked for, each failure reported with its follower."""
+        for name in self.names:
+            with self.subTest(follower=name):
+                self.assertIn(name, self.followers, "no %s in metrics.json" % name)
+                check(name)
 
     def threshold(self, key):
         return rospy.get_param("~" + key, None)
@@ -65,13 +74,16 @@ class ClosedLoop(unittest.TestCase):
         limit = self.threshold(param)
         if limit is None:
             self.skipTest("%s not asked for" % param)
-        value = self.follower.get(key)
-        print("[closed loop] %s = %s (limit %s %s)" % (key, value, ">=" if minimum else "<", limit))
-        self.assertIsNotNone(value, "%s could not be computed (null in metrics.json)" % key)
-        if minimum:
-            self.assertGreaterEqual(value, limit, "%s = %.4f, expected >= %.4f" % (key, value, limit))
-        else:
-            self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (key, value, limit))
+
+        def check(name):
+            value = self.followers[name].get(key)
+            print("[closed loop] %s %s = %s (limit %s %s)" % (name, key, value, ">=" if minimum else "<", limit))
+            self.assertIsNotNone(value, "%s could not be computed (null in metrics.json)" % key)
+            if minimum:
+                self.assertGreaterEqual(value, limit, "%s = %.4f, expected >= %.4f" % (key, value, limit))
+            else:
+                self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (key, value, limit))
+        self.each(check)
 
     def test_max_desired_error(self):
         self.check_metric("max_desired_error_m", "max_desired_error_m")
@@ -80,10 +92,13 @@ class ClosedLoop(unittest.TestCase):
         limit = self.threshold(param)
         if limit is None:
             self.skipTest("%s not asked for" % param)
-        value = trace_metrics.moving_desired_error(self.trace, NAME)[index]
-        print("[closed loop] %s = %s (limit < %s)" % (param[:-2] + "_m", value, limit))
-        self.assertIsNotNone(value, "the leader never moved after the follower settled")
-        self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (param, value, limit))
+
+        def check(name):
+            value = trace_metrics.moving_desired_error(self.trace, name)[index]
+            print("[closed loop] %s %s = %s (limit < %s)" % (name, param[:-2] + "_m", value, limit))
+            self.assertIsNotNone(value, "the leader never moved after the follower settled")
+            self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (param, value, limit))
+        self.each(check)
 
     def test_max_moving_error(self):
         self.check_moving("max_moving_error_m", 0)
@@ -107,12 +122,16 @@ class ClosedLoop(unittest.TestCase):
         limit = self.threshold("final_gap_max_m")
         if limit is None:
             self.skipTest("final_gap_max_m not asked for")
-        gaps = [num(r, NAME + "_gap_error") for r in self.trace[-20:]]
-        gaps = [g for g in gaps if math.isfinite(g)]
-        self.assertTrue(gaps, "no gap error in the trace")
-        gap = sum(gaps) / len(gaps)
-        print("[closed loop] final gap error (mean of the last second) = %.4f m (limit |.| < %.3f)" % (gap, limit))
-        self.assertLess(abs(gap), limit, "follower at %.3f m from the follow distance at the end" % gap)
+
+        def check(name):
+            gaps = [num(r, name + "_gap_error") for r in self.trace[-20:]]
+            gaps = [g for g in gaps if math.isfinite(g)]
+            self.assertTrue(gaps, "no gap error in the trace")
+            gap = sum(gaps) / len(gaps)
+            print("[closed loop] %s final gap error (mean of the last second) = %.4f m (limit |.| < %.3f)"
+                  % (name, gap, limit))
+            self.assertLess(abs(gap), limit, "follower at %.3f m from the follow distance at the end" % gap)
+        self.each(check)
 
     def test_no_creep(self):
         window = self.threshold("creep_window_s")
@@ -125,12 +144,15 @@ class ClosedLoop(unittest.TestCase):
         ly = [num(r, "leader_y") for r in rows]
         leader_moved = math.hypot(lx[-1] - lx[0], ly[-1] - ly[0])
         self.assertLess(leader_moved, 1e-3, "the leader must stand still in the creep window")
-        fx = [num(r, NAME + "_x") for r in rows]
-        fy = [num(r, NAME + "_y") for r in rows]
-        creep = max(math.hypot(x - fx[0], y - fy[0]) for x, y in zip(fx, fy))
-        print("[closed loop] follower displacement over the last %.0f s (leader still) = %.4f m (limit %.3f)"
-              % (window, creep, limit))
-        self.assertLess(creep, limit, "the follower crept %.3f m towards a stationary leader" % creep)
+
+        def check(name):
+            fx = [num(r, name + "_x") for r in rows]
+            fy = [num(r, name + "_y") for r in rows]
+            creep = max(math.hypot(x - fx[0], y - fy[0]) for x, y in zip(fx, fy))
+            print("[closed loop] %s displacement over the last %.0f s (leader still) = %.4f m (limit %.3f)"
+                  % (name, window, creep, limit))
+            self.assertLess(creep, limit, "the follower crept %.3f m towards a stationary leader" % creep)
+        self.each(check)
 
 
 if __name__ == "__main__":

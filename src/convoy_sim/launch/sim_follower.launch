@@ -6,6 +6,8 @@
   <arg name="manager" default="/$(arg name)/manager" doc="nodelet manager (absolute name)"/>
   <arg name="camera" default="true" doc="load the camera_sim nodelet"/>
   <arg name="pipeline" default="false" doc="also start the follower pipeline (convoy follower.launch)"/>
+  <arg name="target" default="leader" doc="the vehicle whose plate the camera sees (leader, or the follower ahead in a convoy)"/>
+  <arg name="other_vehicles" default="[]" doc="ground-truth topics of the other vehicles, drawn as bodies (occluders)"/>
 
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
@@ -28,7 +30,8 @@
           args="load convoy_sim/CameraSimNodelet $(arg manager)" output="screen">
       <param name="scenario_file" value="$(arg scenario)"/>
       <param name="follower" value="$(arg name)"/>
-      <param name="leader_truth_topic" value="/leader/base_pose_ground_truth"/>
+      <param name="leader_truth_topic" value="/$(arg target)/base_pose_ground_truth"/>
+      <rosparam param="other_vehicle_topics" subst_value="true">$(arg other_vehicles)</rosparam>
     </node>
   </group>
 

@@ -189,6 +189,11 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh)
     FollowerState* fp = f.get();
     f->name = fs.name;
     f->metrics = std::make_unique<FollowerMetrics>(fs.name, fs.follow_distance_m, scenario_.obstacles, metrics_params_);
+    f->path = LeaderPath(metrics_params_);
+    f->reference = &leader_path_;
+    for (const auto& ahead : followers_)
+      if (ahead->name == fs.follows)
+        f->reference = &ahead->path;  // a convoy: gap and path deviation against the vehicle ahead
     const std::string ns = "/" + fs.name + "/";
     f->subs.push_back(nh.subscribe<nav_msgs::Odometry>(
         ns + "base_pose_ground_truth", 50, [this, fp](const nav_msgs::OdometryConstPtr& m) { truthCallback(fp, m); }));
@@ -376,7 +381,9 @@ void Recorder::writeRow(double t)
       sample.crumbs_accepted = f.desired->crumbs_accepted;
     if (f.snake)
       sample.snake_status = f.snake->status;
-    const FollowerRowMetrics m = f.metrics->update(sample, leader_path_);
+    if (f.truth)
+      f.path.add(Eigen::Vector2d(truth.x, truth.y), truth.yaw);
+    const FollowerRowMetrics m = f.metrics->update(sample, *f.reference);
 
     field(line, truth.x);
     field(line, truth.y);

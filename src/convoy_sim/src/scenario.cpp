@@ -306,6 +306,7 @@ Follower readFollower(const YAML::Node& n, const std::string& path, std::size_t 
   f.follow_distance_m = r.number("follow_distance", f.follow_distance_m, positive, "> 0 (m)");
   f.forget_distance_m = r.number("forget_distance", f.forget_distance_m, positive, "> 0 (m)");
   f.controller = r.string("controller", f.controller);
+  f.follows = r.string("follows", f.follows);
   if (r.has("odometry"))
   {
     MapReader o(r.get("odometry"), r.keyPath("odometry"));
@@ -389,8 +390,14 @@ Scenario readScenario(const YAML::Node& root)
     fail("followers", "must list at least one follower");
   std::set<std::string> names;
   for (std::size_t i = 0; i < s.followers.size(); ++i)
-    if (!names.insert(s.followers[i].name).second)
-      fail(indexed("followers", i) + ".name", "duplicate follower name '" + s.followers[i].name + "'");
+  {
+    const Follower& f = s.followers[i];
+    if (f.follows != "leader" && names.count(f.follows) == 0)
+      fail(indexed("followers", i) + ".follows",
+           "must be 'leader' or the name of a follower listed before this one, got '" + f.follows + "'");
+    if (!names.insert(f.name).second)
+      fail(indexed("followers", i) + ".name", "duplicate follower name '" + f.name + "'");
+  }
 
   if (r.has("camera"))
     s.camera = readCamera(r.get("camera"), "camera");

@@ -194,6 +194,17 @@ TEST(ScenarioParse, AllExampleScenariosParse)
   }
 }
 
+// A convoy: each follower names the vehicle whose plate it tracks (default the leader).
+TEST(ScenarioParse, ConvoyFollowersNameTheVehicleAhead)
+{
+  const convoy_sim::Scenario s = convoy_sim::parseScenario(
+      "leader: {path: [{stop: 1}]}\nfollowers: [{name: a}, {name: b, follows: a}, {name: c, follows: leader}]\n");
+  ASSERT_EQ(s.followers.size(), 3u);
+  EXPECT_EQ(s.followers[0].follows, "leader");
+  EXPECT_EQ(s.followers[1].follows, "a");
+  EXPECT_EQ(s.followers[2].follows, "leader");
+}
+
 TEST(ScenarioParse, CircleScenarioIsTheThesisCircle)
 {
   const Scenario s = convoy_sim::loadScenario(CONVOY_SCENARIOS_DIR "/circle_2p75.yaml");
@@ -276,6 +287,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "followers[0].follow_distance: must be > 0" },
         BadCase{ "duplicate_names", kLeader + "followers: [{name: a}, {name: a}]\n", "followers[1].name: duplicate" },
         BadCase{ "bad_name", kLeader + "followers: [{name: 'fol lower'}]\n", "followers[0].name: must be a plain ROS name" },
+        BadCase{ "follows_unknown", kLeader + "followers: [{name: a, follows: b}]\n", "followers[0].follows: must be 'leader' or" },
+        BadCase{ "follows_later", kLeader + "followers: [{name: a, follows: b}, {name: b}]\n", "followers[0].follows:" },
+        BadCase{ "follows_itself", kLeader + "followers: [{name: a, follows: a}]\n", "followers[0].follows:" },
         BadCase{ "reserved_name", kLeader + "followers: [{name: leader}]\n", "followers[0].name: 'leader' is reserved" },
         BadCase{ "cmd_vel_with_path", "leader: {mode: cmd_vel, path: [{stop: 1}]}\n" + kFollowers,
                  "leader.path: must be empty when leader.mode is 'cmd_vel'" },

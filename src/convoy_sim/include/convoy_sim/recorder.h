@@ -81,6 +81,8 @@ private:
     geometry_msgs::TwistConstPtr cmd;
     convoy_msgs::ControllerStateConstPtr ctrl;
     std::unique_ptr<FollowerMetrics> metrics;
+    LeaderPath path;                        // its own ground-truth path (for a follower behind it)
+    const LeaderPath* reference = nullptr;  // the path of the vehicle it follows (the leader's, or one ahead)
     std::vector<ros::Subscriber> subs;
   };
 

@@ -74,6 +74,8 @@ struct Follower
   double follow_distance_m = 1.0; ///< this follower's planner follow distance
   double forget_distance_m = 0.5; ///< this follower's planner forget distance
   std::string controller = "";    ///< control law name; empty: the controller's default
+  std::string follows = "leader"; ///< the vehicle whose plate this follower's camera tracks: "leader" or an
+                                  ///< earlier follower's name (a convoy)
   OdometryErrors odometry;
 };
 
