@@ -15,13 +15,19 @@ BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 # name: (description, command: ["devel:PKG/EXE" | "tool:SCRIPT.py", args...])
 BENCHES = {
     "closed-loop": ("the Ch. 6 scenarios in the simulated closed loop, faithful vs improved control law "
-                    "-> docs/closed_loop.md (takes minutes)", ["tool:compare_laws.py"]),
+                    "-> docs/closed_loop.md (takes minutes)", ["tool:compare_laws.py", "--leader-position", "off"]),
     "crumb-rate": ("the Ch. 6 scenarios and the 0.5 m/s stop at 1, 2 and 5 breadcrumbs/s, improved law "
                    "-> docs/closed_loop.md (takes ~10 minutes)",
                    ["tool:compare_laws.py", "--laws", "path_frame_smc", "--scenarios",
                     "fixed_target.yaml,circle_2p75.yaml,circle_fast.yaml,circle_fast_stop.yaml", "--breadcrumb-rates", "1,2,5",
-                                       "--markers", "crumbrate", "--bench-name", "crumb-rate",
+                    "--leader-position", "off", "--markers", "crumbrate", "--bench-name", "crumb-rate",
                                        "--out", os.path.join(ROOT, ".runs", "crumbrate")]),
+    "leader-position": ("the Ch. 6 scenarios and the 0.5 m/s stop with the planner's cap on the tracker's every-frame "
+                        "relative position (leader_position:=true), 1 crumb/s -> docs/closed_loop.md (takes ~5 minutes)",
+                        ["tool:compare_laws.py", "--laws", "path_frame_smc", "--scenarios",
+                         "fixed_target.yaml,circle_2p75.yaml,circle_fast.yaml,circle_fast_stop.yaml", "--leader-position",
+                         "on", "--markers", "leaderpos", "--bench-name", "leader-position",
+                         "--out", os.path.join(ROOT, ".runs", "leaderpos")]),
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
     "camera": ("simulated camera: render time per 640x480 frame, moving and still follower (convoy_sim)",

@@ -81,6 +81,8 @@ def main():
     ap.add_argument("--laws", default=",".join(DEFAULT_LAWS))
     ap.add_argument("--out", default=os.path.join(ROOT, ".runs", "compare"))
     ap.add_argument("--breadcrumb-rates", default="1", help="comma-separated interface rates, Hz (Table 6.1: 1)")
+    ap.add_argument("--leader-position", choices=["on", "off"], default=None,
+                    help="the planner's cap on the tracker's every-frame relative position (default: the launch's)")
     ap.add_argument("--markers", default="compare", help="the docs/closed_loop.md section to write")
     ap.add_argument("--bench-name", default="closed-loop", help="named in the table's stamp")
     ap.add_argument("--no-docs", action="store_true", help="do not update docs/closed_loop.md")
@@ -93,12 +95,13 @@ def main():
     runs = [(scen, law, hz) for scen in scenarios for law in laws for hz in rates]
     for i, (scen, law, hz) in enumerate(runs, 1):
         name = os.path.splitext(os.path.basename(scen))[0]
-        run_dir = os.path.join(opts.out, "%s_%s%s" % (name, law, "" if hz == 1.0 else "_%ghz" % hz))
+        run_dir = os.path.join(opts.out, "%s_%s%s%s" % (name, law, "" if hz == 1.0 else "_%ghz" % hz,
+                                                       "_lp" if opts.leader_position == "on" else ""))
         print("[compare] %d/%d: %s with %s, %g crumbs/s -> %s" % (i, len(runs), name, law, hz, run_dir), flush=True)
         t0 = time.time()
         rc = subprocess.call(["/usr/bin/python3", os.path.join(ROOT, "tools", "run_scenario.py"), scen,
                               "--out", run_dir, "--law", law, "--rate-factor", str(opts.rate_factor),
-                              "--breadcrumb-rate", str(hz)])
+                              "--breadcrumb-rate", str(hz)] + (["--leader-position", opts.leader_position] if opts.leader_position else []))
         metrics_file = os.path.join(run_dir, "metrics.json")
         if rc != 0 or not os.path.exists(metrics_file):
             print("[compare] %s / %s failed (exit %d)" % (name, law, rc), file=sys.stderr)
@@ -132,16 +135,18 @@ def main():
         for scen in scenarios:
             name = os.path.splitext(os.path.basename(scen))[0]
             for law in laws:
-                plot_gap([("%g crumbs/s" % hz, os.path.join(opts.out, "%s_%s%s" % (
-                    name, law, "" if hz == 1.0 else "_%ghz" % hz))) for hz in rates],
+                plot_gap([("%g crumbs/s" % hz, os.path.join(opts.out, "%s_%s%s%s" % (
+                    name, law, "" if hz == 1.0 else "_%ghz" % hz, "_lp" if opts.leader_position == "on" else "")))
+                          for hz in rates],
                     os.path.join(ROOT, "docs", "images", "%s_%s_crumb_rates.png" % (opts.markers, name)))
     doc = os.path.join(ROOT, "docs", "closed_loop.md")
     if not opts.no_docs and os.path.exists(doc):
         s = open(doc).read()
         b, e = "<!-- %s:begin -->" % opts.markers, "<!-- %s:end -->" % opts.markers
         if b in s and e in s:
-            stamp = "Measured by `./convoy bench %s` (rate factor %g), %s.\n\n" % (
-                opts.bench_name, opts.rate_factor, time.strftime("%Y-%m-%d"))
+            stamp = "Measured by `./convoy bench %s` (rate factor %g%s), %s.\n\n" % (
+                opts.bench_name, opts.rate_factor,
+                ", leader_position %s" % opts.leader_position if opts.leader_position else "", time.strftime("%Y-%m-%d"))
             s = s[:s.index(b) + len(b)] + "\n" + stamp + text + s[s.index(e):]
             with open(doc, "w") as f:
                 f.write(s)

@@ -127,6 +127,8 @@ def write_launch(opts, scenario_file, info, out_dir):
                 "target": target, "other_vehicles": "[%s]" % ", ".join(others)}
         if opts.breadcrumb_rate:
             args["breadcrumb_rate_hz"] = opts.breadcrumb_rate
+        if opts.leader_position:
+            args["leader_position"] = "true" if opts.leader_position == "on" else "false"
         if opts.law or f.get("controller"):
             args["law"] = opts.law or f.get("controller")
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
@@ -213,6 +215,9 @@ def main():
     ap.add_argument("--no-plot", action="store_true", help="do not run tools/plot_run.py afterwards")
     ap.add_argument("--law", default=None,
                     help="control law of every follower (sliding_mode | path_frame_smc); default: the scenario's")
+    ap.add_argument("--leader-position", choices=["on", "off"], default=None,
+                    help="the planner's cap on the tracker's every-frame relative position (default on; off = the "
+                         "thesis's cap from the breadcrumbs only; docs/planner.md)")
     ap.add_argument("--breadcrumb-rate", type=float, default=None,
                     help="breadcrumbs per second of every follower's interface (default: its config, 1 Hz)")
     ap.add_argument("--verbose", action="store_true", help="show roslaunch's output (else DIR/roslaunch.log)")

@@ -48,3 +48,5 @@ base_frame: base_link      # the follower's body frame (planner.launch sets "<na
 path_samples: 50           # poses in planned_path (tau 0..1), count
 tf_wait_s: 0.5             # a breadcrumb waits up to this for tf odom <- its frame at its stamp, then is dropped, s
 odom_timeout_s: 0.5        # odometry older than this is not used as the follower's position (tf is), s
+# use_leader_position (false) is set by follower.launch (leader_position:=true): the cap also follows the
+#   tracker's every-frame relative position on leader_position (docs/planner.md)

@@ -269,6 +269,21 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   return report;
 }
 
+bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
+{
+  if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !std::isfinite(t) ||
+      !position.allFinite() || t < cap_t_)
+    return false;
+  const Eigen::Vector2d d = path_.derivative(tau_closest_);
+  if (!(d.norm() > 1e-9))
+    return false;
+  const double ahead = (position - path_.position(tau_closest_)).dot(d.normalized());  // + beyond the newest crumb
+  tau_cap_ = path_.tauAtArcLength(tau_follow_, ahead, 0.0, params_.closest_tau_max);
+  cap_t_ = t;
+  tau_desired_ = std::min(tau_desired_, std::max(tau_cap_, 0.0));
+  return true;
+}
+
 PathPlanner::Output PathPlanner::propagate(double t)
 {
   bool time_reset = false;

@@ -99,6 +99,7 @@ RosParams readRos(ros::NodeHandle& pnh)
   pnh.param("path_samples", r.path_samples, r.path_samples);
   pnh.param("tf_wait_s", r.tf_wait_s, r.tf_wait_s);
   pnh.param("odom_timeout_s", r.odom_timeout_s, r.odom_timeout_s);
+  pnh.param("use_leader_position", r.use_leader_position, r.use_leader_position);
   r.validate();
   return r;
 }
@@ -133,6 +134,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   diagnostics_.add("planner", this, &PlannerRos::diagnose);
 
   crumb_sub_ = nh_.subscribe("breadcrumb", 10, &PlannerRos::crumbCallback, this);
+  if (ros_params_.use_leader_position)
+    position_sub_ = nh_.subscribe("leader_position", 10, &PlannerRos::leaderPositionCallback, this);
   odom_sub_ = nh_.subscribe("odom", 10, &PlannerRos::odomCallback, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &PlannerRos::timerCallback, this);
 }
@@ -215,6 +218,35 @@ void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
   }
   pending_.push_back(msg);
   processPending(ros::Time::now());
+}
+
+void PlannerRos::leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
+{
+  // not a breadcrumb: where the leader is now, for the follow-distance cap only; anything doubtful is skipped
+  if (!msg->valid || !std::isfinite(msg->position.x) || !std::isfinite(msg->position.y) || msg->header.stamp.isZero() ||
+      msg->header.frame_id.empty())
+    return;
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  geometry_msgs::TransformStamped base_tf, pos_tf;
+  std::string err;
+  if (!lookupPose(ros_params_.base_frame, msg->header.stamp, &base_tf, &err))
+    return;
+  Eigen::Vector2d pos;
+  if (msg->header.frame_id == ros_params_.base_frame)
+  {
+    pos = PathPlanner::bodyToOdom(Eigen::Vector2d(base_tf.transform.translation.x, base_tf.transform.translation.y),
+                                  tf2::getYaw(base_tf.transform.rotation),
+                                  Eigen::Vector2d(msg->position.x, msg->position.y));
+  }
+  else
+  {
+    if (!lookupPose(msg->header.frame_id, msg->header.stamp, &pos_tf, &err))
+      return;
+    geometry_msgs::Point out;
+    tf2::doTransform(msg->position, out, pos_tf);
+    pos = Eigen::Vector2d(out.x, out.y);
+  }
+  planner_.observeLeader(msg->header.stamp.toSec(), pos);
 }
 
 bool PlannerRos::lookupPose(const std::string& frame, const ros::Time& stamp, geometry_msgs::TransformStamped* tf,

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "convoy_planner/path_planner.h"
@@ -607,6 +608,7 @@ struct StartStopRun
   double t_go = 3.0, t_stop = 1e9, t_end = 30.0;
   double v_max = 0.5, accel = 0.25;
   double crumb_period = kCrumbPeriod;
+  bool observe_leader = false;  // observeLeader() every cycle (the tracker's every-frame position)
 
   // results
   double max_off = 0.0;          // published point from the true path (line behind the start + circle), m
@@ -671,6 +673,8 @@ struct StartStopRun
         planner.addCrumb(t, onPath(arcOfLeader(t)), follower, yaw);
         crumb = true;
       }
+      if (observe_leader && !crumb)
+        planner.observeLeader(t, onPath(arcOfLeader(t)));
       const PathPlanner::Output out = planner.propagate(t);
       if (out.status == Status::Idle)
         continue;
@@ -775,6 +779,32 @@ TEST(PathPlanner, StopFromSpeedKeepsTheFollowDistance)
   EXPECT_LT(std::abs(run.final_gap), 0.03) << "parks one follow distance behind";
   EXPECT_LT(std::abs(fast.final_gap), 0.03);
   EXPECT_LT(thesis.min_gap, -0.4) << "the thesis coasts on the filtered speed (this test tells them apart)";
+  // observeLeader: the cap follows where the leader is every cycle, crumbs still at 1 Hz
+  StartStopRun observed = run;
+  observed.observe_leader = true;
+  observed.go();
+  EXPECT_GT(observed.min_gap, -0.02) << "the braking is seen within a cycle";
+  EXPECT_LT(std::abs(observed.final_gap), 0.03);
+  EXPECT_LT(observed.max_speed_mismatch, 2e-3);
+}
+
+// observeLeader leaves a steadily driving leader's desired point alone (it re-anchors the cap where
+// the crumbs would put it) and is refused without a fit of real crumbs or for bad input.
+TEST(PathPlanner, ObserveLeaderKeepsSteadyFollowingAndRejectsBadInput)
+{
+  StartStopRun plain;
+  plain.go();
+  StartStopRun observed;
+  observed.observe_leader = true;
+  observed.go();
+  EXPECT_LT(std::abs(observed.final_gap - plain.final_gap), 0.005);
+  EXPECT_LT(observed.max_off, 0.01);
+  PathPlanner planner;
+  planner.reset(0.0);
+  EXPECT_FALSE(planner.observeLeader(1.0, Eigen::Vector2d(1.0, 0.0))) << "idle: nothing to cap";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(planner.observeLeader(nan, Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_FALSE(planner.observeLeader(1.0, Eigen::Vector2d(nan, 0.0)));
 }
 
 int main(int argc, char** argv)

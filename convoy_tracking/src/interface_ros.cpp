@@ -47,6 +47,7 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   if (use_tf_)
     tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, nh_));
   crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
+  position_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("leader_position", 10);
   state_sub_ = nh_.subscribe("snake_state", 5, &InterfaceRos::stateCallback, this);
   info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / p.breadcrumb_rate_hz), &InterfaceRos::timerCallback, this);
@@ -104,6 +105,20 @@ void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
     ++state_count_;
   }
   calibration_cv_.notify_all();
+  if (position_pub_.getNumSubscribers() > 0)
+  {
+    // the same relative position at the camera rate, not a breadcrumb (the planner's fit takes those
+    // at breadcrumb_rate_hz): for whoever needs to know where the leader is now
+    convoy_msgs::BreadcrumbPtr pos(new convoy_msgs::Breadcrumb);
+    std::string camera_frame;
+    Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();
+    {
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      fillCrumb(*msg, pos.get(), &camera_frame, &camera_point);
+    }
+    toBase(pos.get(), camera_frame, camera_point);
+    position_pub_.publish(pos);
+  }
 }
 
 void InterfaceRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
@@ -147,6 +162,83 @@ Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s) con
   return k;
 }
 
+void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Breadcrumb* crumb, std::string* camera_frame,
+                             Eigen::Vector3d* camera_point) const
+{
+  crumb->header.stamp = s.header.stamp;
+  crumb->header.frame_id = base_frame_;
+  crumb->phi_rad = s.phi_rad;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  crumb->position.x = crumb->position.y = crumb->position.z = nan;
+  crumb->position_camera.x = crumb->position_camera.y = crumb->position_camera.z = nan;
+  crumb->depth_m = crumb->bearing_rad = nan;
+  const double age = (ros::Time::now() - s.header.stamp).toSec();
+  bool valid = s.status == convoy_msgs::SnakeState::STATUS_TRACKING;
+  if (valid && age > max_state_age_s_)
+  {
+    ROS_WARN_THROTTLE(5.0, "interface: latest snake_state is %.2f s old (> max_state_age_s %.2f): invalid breadcrumb",
+                      age, max_state_age_s_);
+    valid = false;
+  }
+  if (valid)
+  {
+    SnakeMeasurement m{ s.xc_px, s.yc_px, s.l_px, s.h_px, s.phi_rad };
+    const RelativePosition rp = computeRelativePosition(m, currentIntrinsics(s), params_);
+    if (!rp.valid)
+    {
+      ROS_WARN_STREAM_THROTTLE(5.0, "interface: snake_state unusable: " << rp.error);
+      valid = false;
+    }
+    else
+    {
+      crumb->depth_m = rp.depth_m;
+      crumb->bearing_rad = rp.bearing_rad;
+      crumb->depth_axis = rp.axis == DepthAxis::Major ? convoy_msgs::Breadcrumb::AXIS_MAJOR
+                                                      : convoy_msgs::Breadcrumb::AXIS_MINOR;
+      crumb->position_camera.x = rp.camera.x();
+      crumb->position_camera.y = rp.camera.y();
+      crumb->position_camera.z = rp.camera.z();
+      crumb->position.x = rp.body.x();
+      crumb->position.y = rp.body.y();
+      crumb->position.z = rp.body.z();
+      *camera_frame = s.header.frame_id;
+      *camera_point = rp.camera;
+      if (s.flags & (convoy_msgs::SnakeState::FLAG_PARTIAL | convoy_msgs::SnakeState::FLAG_TOUCHES_BORDER))
+        crumb->flags |= convoy_msgs::Breadcrumb::FLAG_PARTIAL;
+      if (was_lost_ || (s.flags & convoy_msgs::SnakeState::FLAG_REACQUIRED))
+        crumb->flags |= convoy_msgs::Breadcrumb::FLAG_REACQUIRED;
+    }
+  }
+  crumb->valid = valid;
+}
+
+void InterfaceRos::toBase(convoy_msgs::Breadcrumb* crumb, const std::string& camera_frame,
+                          const Eigen::Vector3d& camera_point)
+{
+  // the camera mount from tf when the camera's frame is known there (static transform, latest)
+  if (!crumb->valid || !use_tf_ || camera_frame.empty())
+    return;
+  try
+  {
+    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(base_frame_, camera_frame, ros::Time(0));
+    const Eigen::Quaterniond q(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
+                               t.transform.rotation.z);
+    const Eigen::Vector3d tr(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
+    const Eigen::Vector3d b = q * camera_point + tr;
+    if (b.allFinite())
+    {
+      crumb->position.x = b.x();
+      crumb->position.y = b.y();
+      crumb->position.z = b.z();
+    }
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN_STREAM_THROTTLE(10.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " (" << e.what()
+                                                       << "); using the camera_x/y/z parameters");
+  }
+}
+
 void InterfaceRos::timerCallback(const ros::TimerEvent&)
 {
   convoy_msgs::BreadcrumbPtr crumb(new convoy_msgs::Breadcrumb);
@@ -159,81 +251,14 @@ void InterfaceRos::timerCallback(const ros::TimerEvent&)
       ROS_WARN_THROTTLE(10.0, "interface: no snake_state received yet");
       return;
     }
-    const convoy_msgs::SnakeState& s = *latest_;
-    crumb->header.stamp = s.header.stamp;
-    crumb->header.frame_id = base_frame_;
-    crumb->phi_rad = s.phi_rad;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    crumb->position.x = crumb->position.y = crumb->position.z = nan;
-    crumb->position_camera.x = crumb->position_camera.y = crumb->position_camera.z = nan;
-    crumb->depth_m = crumb->bearing_rad = nan;
-    const double age = (ros::Time::now() - s.header.stamp).toSec();
-    bool valid = s.status == convoy_msgs::SnakeState::STATUS_TRACKING;
-    if (valid && age > max_state_age_s_)
-    {
-      ROS_WARN_THROTTLE(5.0, "interface: latest snake_state is %.2f s old (> max_state_age_s %.2f): invalid breadcrumb",
-                        age, max_state_age_s_);
-      valid = false;
-    }
-    if (valid)
-    {
-      SnakeMeasurement m{ s.xc_px, s.yc_px, s.l_px, s.h_px, s.phi_rad };
-      const RelativePosition rp = computeRelativePosition(m, currentIntrinsics(s), params_);
-      if (!rp.valid)
-      {
-        ROS_WARN_STREAM_THROTTLE(5.0, "interface: snake_state unusable: " << rp.error);
-        valid = false;
-      }
-      else
-      {
-        crumb->depth_m = rp.depth_m;
-        crumb->bearing_rad = rp.bearing_rad;
-        crumb->depth_axis = rp.axis == DepthAxis::Major ? convoy_msgs::Breadcrumb::AXIS_MAJOR
-                                                        : convoy_msgs::Breadcrumb::AXIS_MINOR;
-        crumb->position_camera.x = rp.camera.x();
-        crumb->position_camera.y = rp.camera.y();
-        crumb->position_camera.z = rp.camera.z();
-        crumb->position.x = rp.body.x();
-        crumb->position.y = rp.body.y();
-        crumb->position.z = rp.body.z();
-        camera_frame = s.header.frame_id;
-        camera_point = rp.camera;
-        if (s.flags & (convoy_msgs::SnakeState::FLAG_PARTIAL | convoy_msgs::SnakeState::FLAG_TOUCHES_BORDER))
-          crumb->flags |= convoy_msgs::Breadcrumb::FLAG_PARTIAL;
-        if (was_lost_ || (s.flags & convoy_msgs::SnakeState::FLAG_REACQUIRED))
-          crumb->flags |= convoy_msgs::Breadcrumb::FLAG_REACQUIRED;
-      }
-    }
-    crumb->valid = valid;
-    was_lost_ = !valid;
+    fillCrumb(*latest_, crumb.get(), &camera_frame, &camera_point);
+    was_lost_ = !crumb->valid;
     ++crumbs_;
-    valid_crumbs_ += valid ? 1 : 0;
-    if (valid)
+    valid_crumbs_ += crumb->valid ? 1 : 0;
+    if (crumb->valid)
       last_depth_m_ = crumb->depth_m;
   }
-  // the camera mount from tf when the camera's frame is known there (static transform, latest)
-  if (crumb->valid && use_tf_ && !camera_frame.empty())
-  {
-    try
-    {
-      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(base_frame_, camera_frame, ros::Time(0));
-      const Eigen::Quaterniond q(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
-                                 t.transform.rotation.z);
-      const Eigen::Vector3d tr(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
-      const Eigen::Vector3d b = q * camera_point + tr;
-      if (b.allFinite())
-      {
-        crumb->position.x = b.x();
-        crumb->position.y = b.y();
-        crumb->position.z = b.z();
-      }
-    }
-    catch (const tf2::TransformException& e)
-    {
-      ROS_WARN_STREAM_THROTTLE(10.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " (" << e.what()
-                                                         << "); using the camera_x/y/z parameters");
-    }
-  }
+  toBase(crumb.get(), camera_frame, camera_point);
   crumb_pub_.publish(crumb);
   diagnostics_.update();
 }

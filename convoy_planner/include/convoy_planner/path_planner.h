@@ -80,6 +80,13 @@ public:
   /// only when the first crumb lies on the follower).
   CrumbReport addCrumb(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, double follower_yaw);
 
+  /// Where the leader is at time t between breadcrumbs (the tracker's relative position every frame,
+  /// in odom). With keep_follow_distance and a fit of real crumbs, the follow-distance cap is
+  /// re-anchored one follow distance behind it, its progress since the newest crumb measured along
+  /// the cubic's tangent there; the fit and the speed are untouched. A braking leader is then seen
+  /// within a frame instead of a crumb interval. Returns whether the cap moved.
+  bool observeLeader(double t, const Eigen::Vector2d& position);
+
   /// One planner cycle at time t (Sec 4.2): staleness, the low-pass of Eq 4.7, propagation of the
   /// desired point by v_f dt of arc length (Eq 4.13). Time before the previous cycle resets.
   Output propagate(double t);

@@ -30,6 +30,8 @@ struct RosParams
   int path_samples = 50;             ///< poses in planned_path, [2, 10000]
   double tf_wait_s = 0.5;            ///< a crumb waits this long for its tf before it is dropped, [0, 10] s
   double odom_timeout_s = 0.5;       ///< odometry older than this is not used for the follower's position, (0, 60] s
+  bool use_leader_position = false;  ///< also subscribe leader_position (the tracker's relative position every
+                                     ///< frame) and re-anchor the follow-distance cap on it (PathPlanner::observeLeader)
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
@@ -49,6 +51,7 @@ private:
   };
 
   void crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg);  // subscriber thread(s)
+  void leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& msg);
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);        // subscriber thread(s)
   void timerCallback(const ros::TimerEvent& ev);                   // timer thread
   void reconfigure(PlannerConfig& config, uint32_t level);         // dynamic_reconfigure thread
@@ -79,6 +82,7 @@ private:
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
 
+  ros::Subscriber position_sub_;
   ros::Subscriber crumb_sub_, odom_sub_;
   ros::Publisher path_pub_, markers_pub_, state_pub_, pose_pub_;
   ros::Timer timer_;

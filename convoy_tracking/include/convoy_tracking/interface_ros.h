@@ -13,6 +13,7 @@
 #include <mutex>
 #include <string>
 
+#include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/Calibrate.h>
 #include <convoy_msgs/SnakeState.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -39,6 +40,11 @@ private:
   void stateCallback(const convoy_msgs::SnakeStateConstPtr& msg);
   void infoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
   void timerCallback(const ros::TimerEvent&);
+  /// The relative position of snake state s as a breadcrumb (valid or not) in base_frame_; the caller
+  /// holds state_mutex_. camera_frame / camera_point: for the tf mount correction (toBase).
+  void fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Breadcrumb* crumb, std::string* camera_frame,
+                 Eigen::Vector3d* camera_point) const;
+  void toBase(convoy_msgs::Breadcrumb* crumb, const std::string& camera_frame, const Eigen::Vector3d& camera_point);
   bool calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res);
   void reconfigure(InterfaceConfig& config, uint32_t level);
   Intrinsics currentIntrinsics(const convoy_msgs::SnakeState& s) const;
@@ -47,6 +53,7 @@ private:
   ros::NodeHandle nh_, pnh_;
   ros::Subscriber state_sub_, info_sub_;
   ros::Publisher crumb_pub_;
+  ros::Publisher position_pub_;  // leader_position: every snake state's relative position (only when subscribed)
   ros::Timer timer_;
   ros::CallbackQueue service_queue_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
