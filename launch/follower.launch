@@ -21,7 +21,7 @@
   <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis)"/>
   <arg name="follow_distance" default="1.0" doc="planner: m behind the leader along its path"/>
   <arg name="forget_distance" default="0.5" doc="planner: crumbs this far behind the follower are forgotten, m"/>
-  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; use 5 for leaders much faster than 5 cm/s: a braking leader is seen sooner, docs/closed_loop.md)"/>
+  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
   <arg name="leader_position" default="true" doc="planner: also re-anchor the follow-distance cap on the tracker's relative position every frame (a braking leader is seen at once; false = the thesis; docs/planner.md)"/>
   <arg name="mode" default="hsv" doc="snake colour mode: hsv | hue | value"/>
   <arg name="tracking_config" default="$(find convoy_tracking)/config/default.yaml"/>

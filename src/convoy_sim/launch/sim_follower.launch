@@ -37,7 +37,7 @@
 
   <!-- the follower pipeline (tracker, interface, planner, controller) in the same manager -->
   <arg name="law" default="path_frame_smc" doc="control law (convoy_control: path_frame_smc | sliding_mode)"/>
-  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; use 5 for leaders much faster than 5 cm/s: a braking leader is seen sooner, docs/closed_loop.md)"/>
+  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
   <arg name="leader_position" default="true" doc="planner: cap on the tracker's every-frame relative position too (false = the thesis)"/>
   <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
   <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
