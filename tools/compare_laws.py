@@ -44,14 +44,20 @@ def fmt(v, scale):
     return "%.2f" % (v * scale)
 
 
+def run_dir(out, name, law, hz, leader_position):
+    """Where one run of the table goes: the default crumb rate and cap add nothing to the name."""
+    return os.path.join(out, "%s_%s%s%s" % (name, law, "" if hz == 1.0 else "_%ghz" % hz,
+                                            "_lp" if leader_position == "on" else ""))
+
+
 def plot_gap(runs, png):
     """Gap error and desired speed over time, one line per run (label, run_dir) of one scenario."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    for label, run_dir in runs:
-        path = os.path.join(run_dir, "trace.csv")
+    for label, directory in runs:
+        path = os.path.join(directory, "trace.csv")
         if not os.path.exists(path):
             continue
         rows = trace_metrics.load(path)
@@ -95,14 +101,13 @@ def main():
     runs = [(scen, law, hz) for scen in scenarios for law in laws for hz in rates]
     for i, (scen, law, hz) in enumerate(runs, 1):
         name = os.path.splitext(os.path.basename(scen))[0]
-        run_dir = os.path.join(opts.out, "%s_%s%s%s" % (name, law, "" if hz == 1.0 else "_%ghz" % hz,
-                                                       "_lp" if opts.leader_position == "on" else ""))
-        print("[compare] %d/%d: %s with %s, %g crumbs/s -> %s" % (i, len(runs), name, law, hz, run_dir), flush=True)
+        out_dir = run_dir(opts.out, name, law, hz, opts.leader_position)
+        print("[compare] %d/%d: %s with %s, %g crumbs/s -> %s" % (i, len(runs), name, law, hz, out_dir), flush=True)
         t0 = time.time()
         rc = subprocess.call(["/usr/bin/python3", os.path.join(ROOT, "tools", "run_scenario.py"), scen,
-                              "--out", run_dir, "--law", law, "--rate-factor", str(opts.rate_factor),
+                              "--out", out_dir, "--law", law, "--rate-factor", str(opts.rate_factor),
                               "--breadcrumb-rate", str(hz)] + (["--leader-position", opts.leader_position] if opts.leader_position else []))
-        metrics_file = os.path.join(run_dir, "metrics.json")
+        metrics_file = os.path.join(out_dir, "metrics.json")
         if rc != 0 or not os.path.exists(metrics_file):
             print("[compare] %s / %s failed (exit %d)" % (name, law, rc), file=sys.stderr)
             rows.append({"scenario": name, "law": law, "crumb_hz": hz})
@@ -110,7 +115,7 @@ def main():
         with open(metrics_file) as f:
             m = json.load(f)["followers"][0]
         m.update({"scenario": name, "law": law, "crumb_hz": hz, "wall_s": round(time.time() - t0, 1)})
-        trace = trace_metrics.load(os.path.join(run_dir, "trace.csv"))
+        trace = trace_metrics.load(os.path.join(out_dir, "trace.csv"))
         mx, rms = trace_metrics.moving_desired_error(trace, m["name"])
         m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms,
                   "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"])})
@@ -135,8 +140,7 @@ def main():
         for scen in scenarios:
             name = os.path.splitext(os.path.basename(scen))[0]
             for law in laws:
-                plot_gap([("%g crumbs/s" % hz, os.path.join(opts.out, "%s_%s%s%s" % (
-                    name, law, "" if hz == 1.0 else "_%ghz" % hz, "_lp" if opts.leader_position == "on" else "")))
+                plot_gap([("%g crumbs/s" % hz, run_dir(opts.out, name, law, hz, opts.leader_position))
                           for hz in rates],
                     os.path.join(ROOT, "docs", "images", "%s_%s_crumb_rates.png" % (opts.markers, name)))
     doc = os.path.join(ROOT, "docs", "closed_loop.md")

@@ -24,6 +24,8 @@ import time
 import xml.etree.ElementTree as ET
 from xml.sax.saxutils import quoteattr
 
+import trace_metrics  # tools/, beside this script
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # Topics in the bag with --record (camera images are left out: 37 MB/s each; add --record-images).
@@ -176,8 +178,6 @@ def print_summary(metrics, trace_path=None):
     """The metrics table; with the trace, also the error while the leader moves and the closest
     approach (tools/trace_metrics.py), the numbers docs/closed_loop.md and the rostests quote."""
     if trace_path and os.path.exists(trace_path):
-        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-        import trace_metrics
         rows = trace_metrics.load(trace_path)
         for f in metrics["followers"]:
             mx, rms = trace_metrics.moving_desired_error(rows, f["name"])

@@ -337,8 +337,7 @@ PathPlanner::Output PathPlanner::propagate(double t)
     {
       // v_f plus a bounded catch-up towards the thesis's point, never past the leader's point: the
       // desired point stays continuous, and settles one follow distance behind the leader
-      const double gap = tau_desired_ >= tau_out_ ? path_.arcLength(tau_out_, tau_desired_)
-                                                  : -path_.arcLength(tau_desired_, tau_out_);
+      const double gap = path_.arcLength(tau_out_, tau_desired_);  // signed
       const double bound = std::max(params_.max_catchup_mps, params_.catchup_speed_fraction * v_f_);
       const double catchup = std::clamp(params_.catchup_gain_per_s * gap, -bound, bound);
       double v = status_ == Status::Initializing ? catchup : v_f_ + catchup;
@@ -363,7 +362,7 @@ PathPlanner::Output PathPlanner::propagate(double t)
       }
       const double before = tau_out_;
       tau_out_ = path_.tauAtArcLength(tau_out_, step, 0.0, hi);
-      const double moved = tau_out_ >= before ? path_.arcLength(before, tau_out_) : -path_.arcLength(tau_out_, before);
+      const double moved = path_.arcLength(before, tau_out_);  // signed
       point_speed_ = moved / dt;
     }
     path_angle_ = path_.pathAngle(tau_out_, path_angle_);

@@ -227,26 +227,37 @@ void PlannerRos::leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& m
       msg->header.frame_id.empty())
     return;
   std::lock_guard<std::mutex> lock(planner_mutex_);
-  geometry_msgs::TransformStamped base_tf, pos_tf;
-  std::string err;
-  if (!lookupPose(ros_params_.base_frame, msg->header.stamp, &base_tf, &err))
-    return;
   Eigen::Vector2d pos;
-  if (msg->header.frame_id == ros_params_.base_frame)
+  Pose2 follower;
+  std::string err;
+  if (!toOdom(*msg, &pos, &follower, &err))
+    return;
+  planner_.observeLeader(msg->header.stamp.toSec(), pos);
+}
+
+bool PlannerRos::toOdom(const convoy_msgs::Breadcrumb& msg, Eigen::Vector2d* position, Pose2* follower,
+                        std::string* error) const
+{
+  geometry_msgs::TransformStamped base_tf, crumb_tf;
+  const bool in_base = msg.header.frame_id == ros_params_.base_frame;
+  if (!lookupPose(ros_params_.base_frame, msg.header.stamp, &base_tf, error) ||
+      (!in_base && !lookupPose(msg.header.frame_id, msg.header.stamp, &crumb_tf, error)))
   {
-    pos = PathPlanner::bodyToOdom(Eigen::Vector2d(base_tf.transform.translation.x, base_tf.transform.translation.y),
-                                  tf2::getYaw(base_tf.transform.rotation),
-                                  Eigen::Vector2d(msg->position.x, msg->position.y));
+    return false;
+  }
+  follower->p = Eigen::Vector2d(base_tf.transform.translation.x, base_tf.transform.translation.y);
+  follower->yaw = tf2::getYaw(base_tf.transform.rotation);
+  if (in_base)
+  {
+    *position = PathPlanner::bodyToOdom(follower->p, follower->yaw, Eigen::Vector2d(msg.position.x, msg.position.y));
   }
   else
   {
-    if (!lookupPose(msg->header.frame_id, msg->header.stamp, &pos_tf, &err))
-      return;
     geometry_msgs::Point out;
-    tf2::doTransform(msg->position, out, pos_tf);
-    pos = Eigen::Vector2d(out.x, out.y);
+    tf2::doTransform(msg.position, out, crumb_tf);
+    *position = Eigen::Vector2d(out.x, out.y);
   }
-  planner_.observeLeader(msg->header.stamp.toSec(), pos);
+  return true;
 }
 
 bool PlannerRos::lookupPose(const std::string& frame, const ros::Time& stamp, geometry_msgs::TransformStamped* tf,
@@ -297,14 +308,10 @@ void PlannerRos::processPending(const ros::Time& now)
   {
     const convoy_msgs::BreadcrumbConstPtr msg = pending_.front();
     const ros::Time stamp = msg->header.stamp;
-    geometry_msgs::TransformStamped base_tf, crumb_tf;
+    Eigen::Vector2d crumb;
+    Pose2 then;
     std::string err;
-    bool ok = lookupPose(ros_params_.base_frame, stamp, &base_tf, &err);
-    if (ok && msg->header.frame_id != ros_params_.base_frame)
-    {
-      ok = lookupPose(msg->header.frame_id, stamp, &crumb_tf, &err);
-    }
-    if (!ok)
+    if (!toOdom(*msg, &crumb, &then, &err))
     {
       if ((now - stamp).toSec() <= ros_params_.tf_wait_s)
       {
@@ -318,23 +325,9 @@ void PlannerRos::processPending(const ros::Time& now)
       continue;
     }
     pending_.pop_front();
-    const Eigen::Vector2d follower_then(base_tf.transform.translation.x, base_tf.transform.translation.y);
-    const double yaw_then = tf2::getYaw(base_tf.transform.rotation);
-    Eigen::Vector2d crumb;
-    if (msg->header.frame_id == ros_params_.base_frame)
-    {
-      crumb = PathPlanner::bodyToOdom(follower_then, yaw_then, Eigen::Vector2d(msg->position.x, msg->position.y));
-    }
-    else
-    {
-      geometry_msgs::Point out;
-      tf2::doTransform(msg->position, out, crumb_tf);
-      crumb = Eigen::Vector2d(out.x, out.y);
-    }
     // forgetting measures from where the follower is now (Sec 4.1.2); the initial line from its
     // position at the image time (both are the same for the thesis's 1 Hz crumbs and slow robot)
-    const Pose2 now_pose = planner_.status() == PathPlanner::Status::Idle ? Pose2{ follower_then, yaw_then }
-                                                                          : currentFollower(now);
+    const Pose2 now_pose = planner_.status() == PathPlanner::Status::Idle ? then : currentFollower(now);
     const auto rep = planner_.addCrumb(stamp.toSec(), crumb, now_pose.p, now_pose.yaw);
     switch (rep.result)
     {

@@ -96,6 +96,11 @@ void InterfaceRos::reconfigure(InterfaceConfig& c, uint32_t)
 
 void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
 {
+  // the same relative position at the camera rate, not a breadcrumb (the planner's fit takes those
+  // at breadcrumb_rate_hz): for whoever needs to know where the leader is now
+  convoy_msgs::BreadcrumbPtr pos;
+  std::string camera_frame;
+  Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
     if (latest_ && msg->header.stamp < latest_->header.stamp)
@@ -103,19 +108,15 @@ void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
                         msg->header.stamp.toSec(), latest_->header.stamp.toSec());
     latest_ = msg;
     ++state_count_;
-  }
-  calibration_cv_.notify_all();
-  if (position_pub_.getNumSubscribers() > 0)
-  {
-    // the same relative position at the camera rate, not a breadcrumb (the planner's fit takes those
-    // at breadcrumb_rate_hz): for whoever needs to know where the leader is now
-    convoy_msgs::BreadcrumbPtr pos(new convoy_msgs::Breadcrumb);
-    std::string camera_frame;
-    Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();
+    if (position_pub_.getNumSubscribers() > 0)
     {
-      std::lock_guard<std::mutex> lock(state_mutex_);
+      pos.reset(new convoy_msgs::Breadcrumb);
       fillCrumb(*msg, pos.get(), &camera_frame, &camera_point);
     }
+  }
+  calibration_cv_.notify_all();
+  if (pos)
+  {
     toBase(pos.get(), camera_frame, camera_point);
     position_pub_.publish(pos);
   }

@@ -62,6 +62,9 @@ private:
   bool lookupPose(const std::string& frame, const ros::Time& stamp, geometry_msgs::TransformStamped* tf,
                   std::string* error) const;
   Pose2 currentFollower(const ros::Time& now) const;
+  /// A breadcrumb-type message's position in odom, and the follower's pose, at its stamp (tf); false
+  /// with *error when a transform is not there (yet).
+  bool toOdom(const convoy_msgs::Breadcrumb& msg, Eigen::Vector2d* position, Pose2* follower, std::string* error) const;
   void publish(const PathPlanner::Output& out, const ros::Time& now);
   void publishPath(const ros::Time& now);
   void publishMarkers(const ros::Time& now, const PathPlanner::Output& out);
