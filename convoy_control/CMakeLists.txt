@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs convoy_msgs dynamic_reconfigure diagnostic_updater)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs convoy_msgs convoy_common dynamic_reconfigure diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 
 generate_dynamic_reconfigure_options(cfg/Controller.cfg)

@@ -15,6 +15,7 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>convoy_msgs</depend>
+  <depend>convoy_common</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>diagnostic_updater</depend>
   <depend>eigen</depend>

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(convoy_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
-add_message_files(FILES SnakeState.msg Breadcrumb.msg DesiredState.msg ControllerState.msg)
+add_message_files(FILES SnakeState.msg Breadcrumb.msg DesiredState.msg ControllerState.msg StageTiming.msg)
 add_service_files(FILES Calibrate.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

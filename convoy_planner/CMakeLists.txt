@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs convoy_msgs
+  roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs convoy_msgs convoy_common
   tf2 tf2_ros tf2_geometry_msgs dynamic_reconfigure diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 

@@ -17,6 +17,7 @@
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>convoy_msgs</depend>
+  <depend>convoy_common</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>

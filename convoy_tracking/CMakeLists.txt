@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry
+  roscpp nodelet pluginlib sensor_msgs geometry_msgs std_msgs convoy_msgs convoy_common image_geometry
   dynamic_reconfigure diagnostic_updater tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED)
@@ -25,7 +25,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${VISP_
 # --- ROS-free core: snake, colour model, moments, image view, interface maths ---
 add_library(convoy_tracking_core
   src/colour_model.cpp src/moments.cpp src/image_view.cpp src/snake_params.cpp src/snake.cpp
-  src/relative_position.cpp)
+  src/relative_position.cpp src/breadcrumb_schedule.cpp)
 target_link_libraries(convoy_tracking_core ${VISP_LIBRARIES})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
@@ -41,4 +41,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_colour_image convoy_tracking_core)
   catkin_add_gtest(test_relative_position test/test_relative_position.cpp)
   target_link_libraries(test_relative_position convoy_tracking_core)
+  catkin_add_gtest(test_breadcrumb_schedule test/test_breadcrumb_schedule.cpp)
+  target_link_libraries(test_breadcrumb_schedule convoy_tracking_core)
 endif()

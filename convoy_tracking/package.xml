@@ -14,6 +14,7 @@
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
   <depend>convoy_msgs</depend>
+  <depend>convoy_common</depend>
   <depend>image_geometry</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>diagnostic_updater</depend>

@@ -23,6 +23,8 @@
   <arg name="forget_distance" default="0.5" doc="planner: crumbs this far behind the follower are forgotten, m"/>
   <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
   <arg name="leader_position" default="true" doc="planner: also re-anchor the follow-distance cap on the tracker's relative position every frame (a braking leader is seen at once; false = the thesis; docs/planner.md)"/>
+  <arg name="cycle" default="timer" doc="timer: planner and controller at their rate_hz; frame: one cycle of each per camera frame, at its stamp (the lock-step simulation)"/>
+  <arg name="cmd_vel_stamped" default="false" doc="controller: geometry_msgs/TwistStamped on cmd_vel (the simulator; lock-step needs it) instead of Twist (p2os, RosAria)"/>
   <arg name="mode" default="hsv" doc="snake colour mode: hsv | hue | value"/>
   <arg name="tracking_config" default="$(find convoy_tracking)/config/default.yaml"/>
   <arg name="calibration_file" default="$(find convoy_tracking)/config/calibration.yaml"/>
@@ -68,6 +70,12 @@
     <arg name="law" value="$(arg law)"/>
     <arg name="config" value="$(arg control_config)"/>
   </include>
+  <!-- after the configs: these win over their files' defaults -->
+  <group if="$(eval cycle == 'frame')">
+    <param name="/$(arg name)/planner/cycle" value="leader_position"/>
+    <param name="/$(arg name)/controller/cycle" value="desired_state"/>
+  </group>
+  <param name="/$(arg name)/controller/cmd_vel_stamped" value="$(arg cmd_vel_stamped)"/>
 
   <!-- p2os starts with its motors disabled: enable them once (p2os_msgs/MotorState where
        installed, else std_msgs/Int32 for the simulated p2os contract; see docs/bases.md) -->

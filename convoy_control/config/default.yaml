@@ -49,5 +49,9 @@ max_angular_accel_radps2: 1.7    # |domega/dt|, rad/s^2 (just under ARIA RotAcce
 preserve_curvature: true         # a clipped speed or turn rate scales both (same path curvature)
 
 # --- loop and watchdog ---
-rate_hz: 30.0      # cmd_vel and controller_state rate on ROS (sim) time, Hz, >= 10
+cycle: timer       # timer: a cycle at rate_hz; desired_state: one cycle per desired state at its stamp (one command
+                   #   per camera frame; the lock-step simulation sets it), the timer then only brakes when they stop
+rate_hz: 30.0      # cmd_vel and controller_state rate on ROS (sim) time, Hz, >= 10 (cycle: desired_state: watchdog rate)
 timeout_s: 0.5     # zero command when desired_state or odom is older than this, s
+cmd_vel_stamped: false  # publish geometry_msgs/TwistStamped (stamp: the camera image behind the command) instead of Twist
+                   #   (p2os and RosAria take Twist; the simulator takes either, lock-step needs the stamp)

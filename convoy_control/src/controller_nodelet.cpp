@@ -10,7 +10,8 @@ class ControllerNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    controller_ = std::make_unique<ControllerRos>(getMTNodeHandle(), getMTPrivateNodeHandle(), getName());
+    // the single-threaded queue: callbacks in arrival order (odometry before the desired state that follows it)
+    controller_ = std::make_unique<ControllerRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
   }
   std::unique_ptr<ControllerRos> controller_;
 };

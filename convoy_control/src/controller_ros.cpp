@@ -1,7 +1,9 @@
 #include "convoy_control/controller_ros.h"
 
 #include <convoy_msgs/ControllerState.h>
+#include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -65,6 +67,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "preserve_curvature", params_.preserve_curvature);
   readParam(pnh_, "rate_hz", ros_params_.rate_hz);
   readParam(pnh_, "timeout_s", ros_params_.timeout_s);
+  readParam(pnh_, "cycle", ros_params_.cycle);
+  readParam(pnh_, "cmd_vel_stamped", ros_params_.cmd_vel_stamped);
 
   std::string problems = params_.validate();
   if (!(ros_params_.rate_hz >= 10.0 && ros_params_.rate_hz <= 1000.0))
@@ -73,15 +77,24 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   if (!(ros_params_.timeout_s > 0.0 && ros_params_.timeout_s <= 10.0))
     problems += (problems.empty() ? "" : "; ") + std::string("timeout_s = ") + std::to_string(ros_params_.timeout_s) +
                 ": allowed (0, 10] s";
+  if (ros_params_.cycle != "timer" && ros_params_.cycle != "desired_state")
+    problems += (problems.empty() ? "" : "; ") + std::string("cycle = '") + ros_params_.cycle +
+                "': allowed timer, desired_state";
   if (!problems.empty())
     throw std::invalid_argument(name_ + ": invalid parameters: " + problems);
+  input_cycles_ = ros_params_.cycle == "desired_state";
   controller_ = std::make_unique<SlidingModeController>(params_);
-  ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\nrate_hz: " << ros_params_.rate_hz
-                        << " Hz, timeout_s: " << ros_params_.timeout_s << " s");
+  ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\ncycle: " << ros_params_.cycle << ", rate_hz: "
+                        << ros_params_.rate_hz << " Hz, timeout_s: " << ros_params_.timeout_s << " s, cmd_vel "
+                        << (ros_params_.cmd_vel_stamped ? "TwistStamped" : "Twist"));
 
   // --- outputs first, and brake on start ---
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  if (ros_params_.cmd_vel_stamped)
+    cmd_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel", 10);
+  else
+    cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = nh_.advertise<convoy_msgs::ControllerState>("controller_state", 10);
+  timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
   publishZero();
 
   // --- diagnostics ---
@@ -128,7 +141,15 @@ ControllerRos::~ControllerRos()
 
 void ControllerRos::publishZero()
 {
-  if (cmd_pub_)
+  if (!cmd_pub_)
+    return;
+  if (ros_params_.cmd_vel_stamped)
+  {
+    auto cmd = boost::make_shared<geometry_msgs::TwistStamped>();
+    cmd->header.stamp = ros::Time::now();
+    cmd_pub_.publish(cmd);
+  }
+  else
     cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
 }
 
@@ -139,20 +160,31 @@ void ControllerRos::resetInputs()
   controller_->reset();
 }
 
-// runs on a manager thread
+// runs on the nodelet's queue
 void ControllerRos::desiredCallback(const convoy_msgs::DesiredState::ConstPtr& msg)
 {
+  const convoy_common::StageClock clock;
+  // input cycles run at the desired state's stamp, so nothing depends on when it arrived
+  const ros::Time now = input_cycles_ && !msg->header.stamp.isZero() ? msg->header.stamp : ros::Time::now();
+  storeDesired(*msg, now);
+  if (input_cycles_)
+    cycle(now, &clock);
+}
+
+void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros::Time& now)
+{
   std::lock_guard<std::mutex> lock(state_mutex_);
+  desired_source_ = !msg.source_stamp.isZero() ? msg.source_stamp : msg.header.stamp;
   const char* bad = nullptr;
-  if (!std::isfinite(msg->x))
+  if (!std::isfinite(msg.x))
     bad = "x";
-  else if (!std::isfinite(msg->y))
+  else if (!std::isfinite(msg.y))
     bad = "y";
-  else if (!std::isfinite(msg->path_angle))
+  else if (!std::isfinite(msg.path_angle))
     bad = "path_angle";
-  else if (!std::isfinite(msg->speed))
+  else if (!std::isfinite(msg.speed))
     bad = "speed";
-  else if (!std::isfinite(msg->path_angle_rate))
+  else if (!std::isfinite(msg.path_angle_rate))
     bad = "path_angle_rate";
   if (bad)
   {
@@ -161,27 +193,26 @@ void ControllerRos::desiredCallback(const convoy_msgs::DesiredState::ConstPtr& m
     desired_invalid_ = true;
     return;
   }
-  const ros::Time now = ros::Time::now();
   DesiredPoint d;
-  d.stamp_s = msg->header.stamp.isZero() ? now.toSec() : msg->header.stamp.toSec();
-  d.x = msg->x;
-  d.y = msg->y;
-  d.path_angle = msg->path_angle;
-  d.speed = msg->speed;
-  d.path_angle_rate = msg->path_angle_rate;
+  d.stamp_s = msg.header.stamp.isZero() ? now.toSec() : msg.header.stamp.toSec();
+  d.x = msg.x;
+  d.y = msg.y;
+  d.path_angle = msg.path_angle;
+  d.speed = msg.speed;
+  d.path_angle_rate = msg.path_angle_rate;
   if (!controller_->setDesired(d))
   {
-    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards ("
-                                                 << msg->header.stamp << "): controller reset");
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards (" << msg.header.stamp
+                                                 << "): controller reset");
     controller_->reset();
     controller_->setDesired(d);
   }
   desired_invalid_ = false;
   have_desired_ = true;
   desired_arrival_ = now;
-  planner_status_ = msg->status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg->status)
-                                                                           : PlannerStatus::IDLE;
-  desired_frame_ = msg->header.frame_id;
+  planner_status_ = msg.status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg.status)
+                                                                          : PlannerStatus::IDLE;
+  desired_frame_ = msg.header.frame_id;
 }
 
 // runs on a manager thread
@@ -201,7 +232,8 @@ void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
   pose_ = Pose2D{p.position.x, p.position.y, yawOf(p.orientation)};
   odom_invalid_ = false;
   have_odom_ = true;
-  odom_arrival_ = ros::Time::now();
+  // input cycles age it by its stamp (repeatable); timer cycles by its arrival
+  odom_arrival_ = input_cycles_ && !msg->header.stamp.isZero() ? msg->header.stamp : ros::Time::now();
   odom_frame_ = msg->header.frame_id;
 }
 
@@ -246,11 +278,30 @@ void ControllerRos::reconfigureCallback(ControllerConfig& config, uint32_t /*lev
 // runs on a manager thread, at rate_hz of ROS time
 void ControllerRos::timerCallback(const ros::TimerEvent&)
 {
+  const ros::Time now = ros::Time::now();
+  if (input_cycles_)
+  {
+    // the watchdog of input cycles: no desired state for timeout_s -> a cycle now (it brakes: stale)
+    std::unique_lock<std::mutex> lock(state_mutex_);
+    const bool silent = last_cycle_.isZero() ? now.toSec() > ros_params_.timeout_s
+                                             : (now - last_cycle_).toSec() > ros_params_.timeout_s;
+    if (!silent || now.isZero())
+      return;
+    lock.unlock();
+    cycle(now, nullptr);
+    return;
+  }
+  const convoy_common::StageClock clock;
+  cycle(now, &clock);
+}
+
+void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock* clock)
+{
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
   auto state = boost::make_shared<convoy_msgs::ControllerState>();
+  ros::Time source;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
-    const ros::Time now = ros::Time::now();
     if (!last_cycle_.isZero() && now < last_cycle_)
     {
       ROS_WARN_STREAM(name_ << ": time went backwards (" << last_cycle_ << " -> " << now
@@ -299,7 +350,11 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
 
     cmd->linear.x = out.v;
     cmd->angular.z = out.omega;
+    // the command answers the newest camera image behind the desired state (the cycle's time if none)
+    source = have_desired_ && !desired_source_.isZero() && status != ControlStatus::STOPPED_STALE ? desired_source_
+                                                                                                   : now;
     state->header.stamp = now;
+    state->source_stamp = source;
     state->header.frame_id = !desired_frame_.empty() ? desired_frame_ : odom_frame_;
     state->law = lawName(params_.law);
     state->status = static_cast<uint8_t>(status);
@@ -319,8 +374,27 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
     state->omega = out.omega;
     state->saturated = out.saturated;
   }
-  cmd_pub_.publish(cmd);
+  if (ros_params_.cmd_vel_stamped)
+  {
+    auto stamped = boost::make_shared<geometry_msgs::TwistStamped>();
+    stamped->header.stamp = source;
+    stamped->header.frame_id = odom_frame_.empty() ? std::string() : odom_frame_;
+    stamped->twist = *cmd;
+    cmd_pub_.publish(stamped);
+  }
+  else
+    cmd_pub_.publish(cmd);
   state_pub_.publish(state);
+  if (clock && timing_pub_.getNumSubscribers() > 0)
+  {
+    auto timing = boost::make_shared<convoy_msgs::StageTiming>();
+    timing->header.stamp = source;
+    timing->stage = "controller";
+    timing->cpu_ms = clock->cpuMs();
+    timing->start_mono_s = clock->startMonoS();
+    timing->end_mono_s = convoy_common::StageClock::monoS();
+    timing_pub_.publish(timing);
+  }
   cmd_freq_->tick();
   diagnostics_.update();
 }

@@ -6,6 +6,7 @@
 # header.frame_id: the follower's odometry frame (odom)
 
 std_msgs/Header header
+time source_stamp            # the desired state's source_stamp: the newest camera image behind this command
 
 string law                   # control law in use, e.g. "sliding_mode"
 

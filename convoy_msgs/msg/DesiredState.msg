@@ -5,6 +5,8 @@
 # header.frame_id: the follower's odometry frame (inertial frame N, REP-105 odom)
 
 std_msgs/Header header
+time source_stamp            # stamp of the newest camera image that went into this state (breadcrumb or
+                             # leader position); zero before the first (latency: image -> command)
 
 uint8 STATUS_IDLE=0          # no breadcrumb yet: hold still (speed 0)
 uint8 STATUS_INITIALIZING=1  # only the first crumb and the artificial fill: speed 0 (Sec 4.1.5)

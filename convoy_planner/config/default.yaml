@@ -42,7 +42,9 @@ reproject_desired: false   # false (thesis): on each new crumb the desired point
                            #   true: the previous desired point is projected onto the new cubic (no jumps, may drift)
 
 # --- ROS side ------------------------------------------------------------------------------------
-rate_hz: 30.0              # planner cycle and output rate, Hz (sim time when /use_sim_time is set)
+cycle: timer               # timer: a cycle at rate_hz; leader_position: one cycle per leader_position message (every
+                           #   camera frame, at its stamp; the lock-step simulation sets it, docs/simulation.md)
+rate_hz: 30.0              # planner cycle and output rate with cycle: timer, Hz (sim time when /use_sim_time is set)
 odom_frame: odom           # the follower's odometry frame (planner.launch sets "<name>/odom")
 base_frame: base_link      # the follower's body frame (planner.launch sets "<name>/base_link")
 path_samples: 50           # poses in planned_path (tau 0..1), count

@@ -10,7 +10,8 @@ namespace convoy_planner
 {
 class PlannerNodelet : public nodelet::Nodelet
 {
-  void onInit() override { planner_ = std::make_unique<PlannerRos>(getMTNodeHandle(), getMTPrivateNodeHandle(), getName()); }
+  // the single-threaded queue: tf, odometry and breadcrumbs handled one at a time in arrival order
+  void onInit() override { planner_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName()); }
   std::unique_ptr<PlannerRos> planner_;
 };
 }  // namespace convoy_planner

@@ -1,6 +1,7 @@
 #include "convoy_planner/planner_ros.h"
 
 #include <convoy_msgs/DesiredState.h>
+#include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Path.h>
 #include <tf2/utils.h>
@@ -50,6 +51,8 @@ void RosParams::validate() const
   check("path_samples", path_samples, 2, 10000, false);
   check("tf_wait_s", tf_wait_s, 0.0, 10.0, false);
   check("odom_timeout_s", odom_timeout_s, 0.0, 60.0, true);
+  if (cycle != "timer" && cycle != "leader_position")
+    throw std::invalid_argument("parameter 'cycle' = '" + cycle + "' must be timer or leader_position");
   if (odom_frame.empty() || base_frame.empty() || odom_frame[0] == '/' || base_frame[0] == '/')
   {
     throw std::invalid_argument("parameters 'odom_frame' = '" + odom_frame + "' and 'base_frame' = '" + base_frame +
@@ -100,6 +103,7 @@ RosParams readRos(ros::NodeHandle& pnh)
   pnh.param("tf_wait_s", r.tf_wait_s, r.tf_wait_s);
   pnh.param("odom_timeout_s", r.odom_timeout_s, r.odom_timeout_s);
   pnh.param("use_leader_position", r.use_leader_position, r.use_leader_position);
+  pnh.param("cycle", r.cycle, r.cycle);
   r.validate();
   return r;
 }
@@ -111,10 +115,12 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   , name_(name)
   , ros_params_(readRos(pnh_))
   , planner_(readCore(pnh_))
-  , tf_listener_(tf_buffer_, nh_)
+  , tf_listener_(tf_buffer_, nh_, false)  // on the nodelet's queue: tf in order with the crumbs
   , diagnostics_(nh_, pnh_, name)
 {
-  ROS_INFO_STREAM(name_ << ": " << planner_.params().describe() << "; rate " << ros_params_.rate_hz << " Hz, frames "
+  input_cycles_ = ros_params_.cycle == "leader_position";
+  ROS_INFO_STREAM(name_ << ": " << planner_.params().describe() << "; cycle " << ros_params_.cycle << ", rate "
+                        << ros_params_.rate_hz << " Hz, frames "
                         << ros_params_.odom_frame << " <- " << ros_params_.base_frame << ", path_samples "
                         << ros_params_.path_samples << ", tf_wait " << ros_params_.tf_wait_s << " s");
   planner_.reset(ros::Time::now().toSec());
@@ -124,6 +130,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("breadcrumb_markers", 1);
   state_pub_ = nh_.advertise<convoy_msgs::DesiredState>("desired_state", 10);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("desired_pose", 10);
+  timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
 
   // the server reads the starting values from the parameter server and calls reconfigure() once
   reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<PlannerConfig>>(reconfigure_mutex_, pnh_);
@@ -134,10 +141,11 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   diagnostics_.add("planner", this, &PlannerRos::diagnose);
 
   crumb_sub_ = nh_.subscribe("breadcrumb", 10, &PlannerRos::crumbCallback, this);
-  if (ros_params_.use_leader_position)
+  if (ros_params_.use_leader_position || input_cycles_)
     position_sub_ = nh_.subscribe("leader_position", 10, &PlannerRos::leaderPositionCallback, this);
   odom_sub_ = nh_.subscribe("odom", 10, &PlannerRos::odomCallback, this);
-  timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &PlannerRos::timerCallback, this);
+  if (!input_cycles_)
+    timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &PlannerRos::timerCallback, this);
 }
 
 void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
@@ -217,22 +225,45 @@ void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
     ROS_WARN_THROTTLE(2.0, "%s: more than 10 breadcrumbs waiting for tf: the oldest dropped", name_.c_str());
   }
   pending_.push_back(msg);
-  processPending(ros::Time::now());
+  source_ = std::max(source_, msg->header.stamp);
+  if (!input_cycles_)
+    processPending(ros::Time::now());  // input cycles: the frame's leader position follows and runs the cycle
 }
 
 void PlannerRos::leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
 {
-  // not a breadcrumb: where the leader is now, for the follow-distance cap only; anything doubtful is skipped
-  if (!msg->valid || !std::isfinite(msg->position.x) || !std::isfinite(msg->position.y) || msg->header.stamp.isZero() ||
-      msg->header.frame_id.empty())
-    return;
-  std::lock_guard<std::mutex> lock(planner_mutex_);
-  Eigen::Vector2d pos;
-  Pose2 follower;
-  std::string err;
-  if (!toOdom(*msg, &pos, &follower, &err))
-    return;
-  planner_.observeLeader(msg->header.stamp.toSec(), pos);
+  const convoy_common::StageClock clock;
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    // not a breadcrumb: where the leader is now, for the follow-distance cap only; anything doubtful is skipped
+    if (ros_params_.use_leader_position && msg->valid && std::isfinite(msg->position.x) &&
+        std::isfinite(msg->position.y) && !msg->header.stamp.isZero() && !msg->header.frame_id.empty())
+    {
+      Eigen::Vector2d pos;
+      Pose2 follower;
+      std::string err;
+      if (toOdom(*msg, &pos, &follower, &err))
+        planner_.observeLeader(msg->header.stamp.toSec(), pos);
+    }
+    if (!msg->header.stamp.isZero())
+      source_ = std::max(source_, msg->header.stamp);
+    if (!input_cycles_)
+      return;
+    // one cycle per camera frame, at the frame's stamp, answering that frame
+    const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+    cycle(stamp, stamp);
+  }
+  if (timing_pub_.getNumSubscribers() > 0)
+  {
+    auto timing = boost::make_shared<convoy_msgs::StageTiming>();
+    timing->header.stamp = msg->header.stamp;
+    timing->stage = "planner";
+    timing->cpu_ms = clock.cpuMs();
+    timing->start_mono_s = clock.startMonoS();
+    timing->end_mono_s = convoy_common::StageClock::monoS();
+    timing_pub_.publish(timing);
+  }
+  diagnostics_.update();
 }
 
 bool PlannerRos::toOdom(const convoy_msgs::Breadcrumb& msg, Eigen::Vector2d* position, Pose2* follower,
@@ -263,7 +294,8 @@ bool PlannerRos::toOdom(const convoy_msgs::Breadcrumb& msg, Eigen::Vector2d* pos
 bool PlannerRos::lookupPose(const std::string& frame, const ros::Time& stamp, geometry_msgs::TransformStamped* tf,
                             std::string* error) const
 {
-  if (!tf_buffer_.canTransform(ros_params_.odom_frame, frame, stamp, ros::Duration(0), error))
+  // no timeout: tf arrives on this nodelet's queue, so waiting here could only wait for nothing
+  if (!tf_buffer_.canTransform(ros_params_.odom_frame, frame, stamp, error))
   {
     return false;
   }
@@ -356,31 +388,34 @@ void PlannerRos::processPending(const ros::Time& now)
 
 void PlannerRos::timerCallback(const ros::TimerEvent& /*ev*/)
 {
-  const ros::Time now = ros::Time::now();
-  PathPlanner::Output out;
   {
     std::lock_guard<std::mutex> lock(planner_mutex_);
-    if (now < last_cycle_)
-    {
-      ROS_WARN("%s: time went backwards (%.3f -> %.3f s): planner reset, tf buffer cleared", name_.c_str(),
-               last_cycle_.toSec(), now.toSec());
-      planner_.reset(now.toSec());
-      pending_.clear();
-      have_odom_ = false;
-      tf_buffer_.clear();
-    }
-    last_cycle_ = now;
-    processPending(now);
-    out = planner_.propagate(now.toSec());
-    publish(out, now);
+    cycle(ros::Time::now(), source_);
   }
   diagnostics_.update();
 }
 
-void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now)
+void PlannerRos::cycle(const ros::Time& now, const ros::Time& source)
+{
+  if (now < last_cycle_)
+  {
+    ROS_WARN("%s: time went backwards (%.3f -> %.3f s): planner reset, tf buffer cleared", name_.c_str(),
+             last_cycle_.toSec(), now.toSec());
+    planner_.reset(now.toSec());
+    pending_.clear();
+    have_odom_ = false;
+    tf_buffer_.clear();
+  }
+  last_cycle_ = now;
+  processPending(now);
+  publish(planner_.propagate(now.toSec()), now, source);
+}
+
+void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now, const ros::Time& source)
 {
   convoy_msgs::DesiredStatePtr state = boost::make_shared<convoy_msgs::DesiredState>();
   state->header.stamp = now;
+  state->source_stamp = source;
   state->header.frame_id = ros_params_.odom_frame;
   state->status = static_cast<uint8_t>(out.status);
   if (out.status == PathPlanner::Status::Idle)

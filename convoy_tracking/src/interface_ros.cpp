@@ -1,5 +1,8 @@
 #include "convoy_tracking/interface_ros.h"
 
+#include <convoy_common/stage_clock.h>
+#include <convoy_msgs/StageTiming.h>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -45,12 +48,13 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   diagnostics_.setHardwareID("interface");
   diagnostics_.add("breadcrumbs", this, &InterfaceRos::diagnose);
   if (use_tf_)
-    tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, nh_));
+    tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, nh_, false));  // on this queue, in order
   crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
   position_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("leader_position", 10);
   state_sub_ = nh_.subscribe("snake_state", 5, &InterfaceRos::stateCallback, this);
   info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
-  timer_ = nh_.createTimer(ros::Duration(1.0 / p.breadcrumb_rate_hz), &InterfaceRos::timerCallback, this);
+  timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
+  schedule_.reset(new BreadcrumbSchedule(p.breadcrumb_rate_hz));
 
   reconfigure_server_.reset(new dynamic_reconfigure::Server<InterfaceConfig>(reconfigure_mutex_, pnh_));
   InterfaceConfig cfg;
@@ -90,15 +94,17 @@ void InterfaceRos::reconfigure(InterfaceConfig& c, uint32_t)
     return;
   }
   if (p.breadcrumb_rate_hz != params_.breadcrumb_rate_hz)
-    timer_.setPeriod(ros::Duration(1.0 / p.breadcrumb_rate_hz));
+    schedule_->setRate(p.breadcrumb_rate_hz);
   params_ = p;
 }
 
 void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
 {
-  // the same relative position at the camera rate, not a breadcrumb (the planner's fit takes those
-  // at breadcrumb_rate_hz): for whoever needs to know where the leader is now
-  convoy_msgs::BreadcrumbPtr pos;
+  const convoy_common::StageClock clock;
+  // a breadcrumb when this state is the first at or after a point of the breadcrumb grid; and the
+  // same relative position for every state on leader_position, not a breadcrumb (the planner's fit
+  // takes those at breadcrumb_rate_hz): for whoever needs to know where the leader is now
+  convoy_msgs::BreadcrumbPtr crumb, pos;
   std::string camera_frame;
   Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();
   {
@@ -108,6 +114,16 @@ void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
                         msg->header.stamp.toSec(), latest_->header.stamp.toSec());
     latest_ = msg;
     ++state_count_;
+    if (schedule_->due(static_cast<std::int64_t>(msg->header.stamp.toNSec())))
+    {
+      crumb.reset(new convoy_msgs::Breadcrumb);
+      fillCrumb(*msg, crumb.get(), &camera_frame, &camera_point);
+      was_lost_ = !crumb->valid;
+      ++crumbs_;
+      valid_crumbs_ += crumb->valid ? 1 : 0;
+      if (crumb->valid)
+        last_depth_m_ = crumb->depth_m;
+    }
     if (position_pub_.getNumSubscribers() > 0)
     {
       pos.reset(new convoy_msgs::Breadcrumb);
@@ -115,11 +131,29 @@ void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
     }
   }
   calibration_cv_.notify_all();
+  // the frame's breadcrumb before its leader position: a planner that cycles on leader_position has it then
+  if (crumb)
+  {
+    toBase(crumb.get(), camera_frame, camera_point);
+    crumb_pub_.publish(crumb);
+  }
   if (pos)
   {
     toBase(pos.get(), camera_frame, camera_point);
     position_pub_.publish(pos);
   }
+  if (timing_pub_.getNumSubscribers() > 0)
+  {
+    convoy_msgs::StageTimingPtr timing(new convoy_msgs::StageTiming);
+    timing->header.stamp = msg->header.stamp;
+    timing->stage = "interface";
+    timing->cpu_ms = clock.cpuMs();
+    timing->start_mono_s = clock.startMonoS();
+    timing->end_mono_s = convoy_common::StageClock::monoS();
+    timing_pub_.publish(timing);
+  }
+  if (crumb)
+    diagnostics_.update();
 }
 
 void InterfaceRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
@@ -238,30 +272,6 @@ void InterfaceRos::toBase(convoy_msgs::Breadcrumb* crumb, const std::string& cam
     ROS_WARN_STREAM_THROTTLE(10.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " (" << e.what()
                                                        << "); using the camera_x/y/z parameters");
   }
-}
-
-void InterfaceRos::timerCallback(const ros::TimerEvent&)
-{
-  convoy_msgs::BreadcrumbPtr crumb(new convoy_msgs::Breadcrumb);
-  std::string camera_frame;
-  Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();
-  {
-    std::lock_guard<std::mutex> lock(state_mutex_);
-    if (!latest_)
-    {
-      ROS_WARN_THROTTLE(10.0, "interface: no snake_state received yet");
-      return;
-    }
-    fillCrumb(*latest_, crumb.get(), &camera_frame, &camera_point);
-    was_lost_ = !crumb->valid;
-    ++crumbs_;
-    valid_crumbs_ += crumb->valid ? 1 : 0;
-    if (crumb->valid)
-      last_depth_m_ = crumb->depth_m;
-  }
-  toBase(crumb.get(), camera_frame, camera_point);
-  crumb_pub_.publish(crumb);
-  diagnostics_.update();
 }
 
 void InterfaceRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)

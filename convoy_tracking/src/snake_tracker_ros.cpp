@@ -1,5 +1,8 @@
 #include "convoy_tracking/snake_tracker_ros.h"
 
+#include <convoy_common/stage_clock.h>
+#include <convoy_msgs/StageTiming.h>
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -115,6 +118,7 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   reconfigure_server_->updateConfig(cfg);
   reconfigure_server_->setCallback([this](SnakeTrackerConfig& c, uint32_t level) { reconfigure(c, level); });
   // the tracking chain is never lazy: subscribe now
+  timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
   image_sub_ = nh_.subscribe("camera/image_raw", 2, &SnakeTrackerRos::imageCallback, this);
 }
 
@@ -141,6 +145,7 @@ void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
 
 void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
 {
+  const convoy_common::StageClock clock;
   std::lock_guard<std::mutex> lock(snake_mutex_);
   ++frames_;
   const std::uint8_t* data = msg->data.empty() ? nullptr : msg->data.data();
@@ -205,6 +210,16 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
   s->iterations = static_cast<std::uint32_t>(r.iterations);
   s->processing_time_ms = static_cast<float>(r.time_ms);
   state_pub_.publish(s);
+  if (timing_pub_.getNumSubscribers() > 0)
+  {
+    convoy_msgs::StageTimingPtr timing(new convoy_msgs::StageTiming);
+    timing->header.stamp = msg->header.stamp;
+    timing->stage = "tracker";
+    timing->cpu_ms = clock.cpuMs();
+    timing->start_mono_s = clock.startMonoS();
+    timing->end_mono_s = convoy_common::StageClock::monoS();
+    timing_pub_.publish(timing);
+  }
   if (overlay_pub_.getNumSubscribers() > 0 && view_.image().getWidth() > 0)
     publishOverlay(*msg, r);
   diagnostics_.update();

@@ -10,15 +10,19 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs
-  visualization_msgs tf2 tf2_ros tf2_geometry_msgs convoy_msgs)
+  visualization_msgs tf2 tf2_ros tf2_geometry_msgs topic_tools convoy_msgs convoy_common message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
+# the world's state: every vehicle at one instant, in one message (docs/simulation.md)
+add_message_files(DIRECTORY msg FILES VehicleState.msg WorldState.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES convoy_sim_scenario convoy_sim_metrics convoy_sim_kinematics convoy_sim_render
-  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros convoy_msgs
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros convoy_msgs message_runtime
   DEPENDS EIGEN3 OpenCV)
 
 include_directories(include)
@@ -31,4 +35,4 @@ foreach(_part scenario base camera)
 endforeach()
 
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(FILES nodelet_plugins_base.xml nodelet_plugins_camera.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(FILES nodelet_plugins_base.xml nodelet_plugins_vehicle.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -23,6 +23,10 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>convoy_msgs</depend>
+  <depend>convoy_common</depend>
+  <depend>topic_tools</depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
@@ -30,6 +34,6 @@
   <test_depend>gtest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins_base.xml"/>
-    <nodelet plugin="${prefix}/nodelet_plugins_camera.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins_vehicle.xml"/>
   </export>
 </package>

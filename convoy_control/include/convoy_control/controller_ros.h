@@ -1,16 +1,24 @@
 // ROS wrapper of the follower's controller: owns the subscriptions, publications, parameters,
-// dynamic_reconfigure and diagnostics, and runs SlidingModeController at ~rate_hz on ROS time
-// (sim time when /use_sim_time is set). Used by the nodelet and, through it, the node.
+// dynamic_reconfigure and diagnostics, and runs SlidingModeController once per cycle. Used by the
+// nodelet and, through it, the node.
+//
+// Cycles (~cycle): "timer" runs at ~rate_hz on ROS time (sim time when /use_sim_time is set);
+// "desired_state" runs once per desired state, at its stamp (one command per camera frame: the
+// lock-step simulation needs it), with the timer kept as a watchdog that brakes when desired
+// states stop for longer than timeout_s.
 //
 // Topics (relative to the vehicle namespace):
 //   sub desired_state (convoy_msgs/DesiredState), odom (nav_msgs/Odometry),
 //       snake_state (convoy_msgs/SnakeState: STATUS_LOST -> zero command)
-//   pub cmd_vel (geometry_msgs/Twist, at rate_hz), controller_state (convoy_msgs/ControllerState)
-// Threads: every callback (subscriptions, timer, dynamic_reconfigure) may run on the nodelet
-// manager's threads; state_mutex_ guards everything they share.
+//   pub cmd_vel (geometry_msgs/Twist; TwistStamped with ~cmd_vel_stamped, stamp = the newest camera
+//       image behind the command), controller_state (convoy_msgs/ControllerState),
+//       pipeline_timing (convoy_msgs/StageTiming, stage "controller")
+// Threads: the nodelet gives its single-threaded queue, so callbacks run one at a time and in
+// arrival order; state_mutex_ still guards everything they share.
 #ifndef CONVOY_CONTROL_CONTROLLER_ROS_H
 #define CONVOY_CONTROL_CONTROLLER_ROS_H
 
+#include <convoy_common/stage_clock.h>
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/SnakeState.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -33,8 +41,10 @@ namespace convoy_control
 {
 struct RosParams
 {
-  double rate_hz = 30.0;    ///< control (cmd_vel) rate, Hz, >= 10
+  double rate_hz = 30.0;    ///< control (cmd_vel) rate, Hz, >= 10 (cycle "timer"; the watchdog's rate otherwise)
   double timeout_s = 0.5;   ///< watchdog: zero command when desired state or odometry is older, s
+  std::string cycle = "timer";  ///< "timer" (rate_hz) | "desired_state" (one cycle per desired state)
+  bool cmd_vel_stamped = false; ///< publish geometry_msgs/TwistStamped instead of Twist
 };
 
 class ControllerRos
@@ -47,9 +57,14 @@ public:
 
 private:
   void desiredCallback(const convoy_msgs::DesiredState::ConstPtr& msg);
+  /// Validates and keeps a desired state received at `now`. Call unlocked.
+  void storeDesired(const convoy_msgs::DesiredState& msg, const ros::Time& now);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg);
   void timerCallback(const ros::TimerEvent& event);
+  /// One control cycle at `now`: supervise, control, publish cmd_vel and controller_state; with a
+  /// clock, also the stage's timing. Call unlocked.
+  void cycle(const ros::Time& now, const convoy_common::StageClock* clock);
   void reconfigureCallback(ControllerConfig& config, uint32_t level);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void publishZero();
@@ -65,6 +80,8 @@ private:
   bool have_desired_ = false, have_odom_ = false, have_snake_ = false;
   bool desired_invalid_ = false, odom_invalid_ = false, snake_lost_ = false;
   ros::Time desired_arrival_, odom_arrival_, last_cycle_;
+  ros::Time desired_source_;  // the desired state's source_stamp (or stamp): the camera image behind it
+  bool input_cycles_ = false; // cycle == "desired_state"
   PlannerStatus planner_status_ = PlannerStatus::IDLE;
   std::string desired_frame_, odom_frame_;
   Pose2D pose_;
@@ -73,7 +90,7 @@ private:
   bool was_running_ = false;
 
   ros::Subscriber desired_sub_, odom_sub_, snake_sub_;
-  ros::Publisher cmd_pub_, state_pub_;
+  ros::Publisher cmd_pub_, state_pub_, timing_pub_;
   ros::Timer timer_;
 
   boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server mutex

@@ -1,7 +1,15 @@
 // ROS wrapper of the path planner: Breadcrumb + odom/tf2 in; planned_path, breadcrumb_markers,
-// desired_state, desired_pose out at ~rate_hz. One code for the nodelet and the node.
+// desired_state, desired_pose, pipeline_timing (stage "planner") out once per cycle. One code for
+// the nodelet and the node.
+//
+// Cycles (~cycle): "timer" at ~rate_hz of ROS time; "leader_position" once per message on
+// leader_position (the interface's relative position of every camera frame, valid or not), at its
+// stamp: one desired state per frame (the lock-step simulation needs it).
+// Threads: the nodelet gives its single-threaded queue, and the tf listener uses it too, so tf,
+// odometry and breadcrumbs are handled one at a time in arrival order.
 #pragma once
 
+#include <convoy_common/stage_clock.h>
 #include <convoy_msgs/Breadcrumb.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -32,6 +40,7 @@ struct RosParams
   double odom_timeout_s = 0.5;       ///< odometry older than this is not used for the follower's position, (0, 60] s
   bool use_leader_position = false;  ///< also subscribe leader_position (the tracker's relative position every
                                      ///< frame) and re-anchor the follow-distance cap on it (PathPlanner::observeLeader)
+  std::string cycle = "timer";       ///< "timer" (rate_hz) | "leader_position" (one cycle per leader_position message)
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
@@ -54,6 +63,8 @@ private:
   void leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& msg);
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);        // subscriber thread(s)
   void timerCallback(const ros::TimerEvent& ev);                   // timer thread
+  /// One planner cycle at `now` (the newest camera image behind it: `source`). Call with planner_mutex_ held.
+  void cycle(const ros::Time& now, const ros::Time& source);
   void reconfigure(PlannerConfig& config, uint32_t level);         // dynamic_reconfigure thread
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
@@ -65,7 +76,7 @@ private:
   /// A breadcrumb-type message's position in odom, and the follower's pose, at its stamp (tf); false
   /// with *error when a transform is not there (yet).
   bool toOdom(const convoy_msgs::Breadcrumb& msg, Eigen::Vector2d* position, Pose2* follower, std::string* error) const;
-  void publish(const PathPlanner::Output& out, const ros::Time& now);
+  void publish(const PathPlanner::Output& out, const ros::Time& now, const ros::Time& source);
   void publishPath(const ros::Time& now);
   void publishMarkers(const ros::Time& now, const PathPlanner::Output& out);
 
@@ -80,6 +91,8 @@ private:
   ros::Time odom_stamp_;
   Pose2 odom_pose_;
   ros::Time last_cycle_;
+  ros::Time source_;          // newest stamp of a breadcrumb or leader position received (DesiredState.source_stamp)
+  bool input_cycles_ = false; // cycle == "leader_position"
   std::size_t rejected_nonfinite_ = 0, rejected_tf_ = 0, not_unique_ = 0, overflows_ = 0;
 
   tf2_ros::Buffer tf_buffer_;
@@ -87,7 +100,7 @@ private:
 
   ros::Subscriber position_sub_;
   ros::Subscriber crumb_sub_, odom_sub_;
-  ros::Publisher path_pub_, markers_pub_, state_pub_, pose_pub_;
+  ros::Publisher path_pub_, markers_pub_, state_pub_, pose_pub_, timing_pub_;
   ros::Timer timer_;
 
   boost::recursive_mutex reconfigure_mutex_;

@@ -1,10 +1,13 @@
 // ROS wrapper of the interface (thesis Sec 3.3): SnakeState + CameraInfo -> convoy_msgs/Breadcrumb.
 //
 // Topics (relative to the vehicle namespace): sub `snake_state`, `camera/camera_info`; pub `breadcrumb`
-// at ~breadcrumb_rate_hz (Table 6.1: 1 Hz), stamped with the image time of the snake state it used;
-// service `calibrate` (convoy_msgs/Calibrate).
-// Threads: subscriptions, timer and dynamic_reconfigure run on the manager's worker threads; the
-// calibrate service has its own callback queue and spinner thread (it waits for snake states).
+// at ~breadcrumb_rate_hz (Table 6.1: 1 Hz): the first snake state at or after each point of that
+// grid of image stamps (BreadcrumbSchedule), stamped with its image time; `leader_position` (the same
+// relative position for every snake state, after the frame's breadcrumb); `pipeline_timing`
+// (convoy_msgs/StageTiming, stage "interface"); service `calibrate` (convoy_msgs/Calibrate).
+// Threads: subscriptions, the tf listener and dynamic_reconfigure run on the nodelet's single-threaded
+// queue, in arrival order; the calibrate service has its own callback queue and spinner thread (it
+// waits for snake states).
 // `state_mutex_` guards the latest state, intrinsics and parameters; `calibration_cv_` signals new states.
 #pragma once
 
@@ -26,6 +29,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "convoy_tracking/InterfaceConfig.h"
+#include "convoy_tracking/breadcrumb_schedule.h"
 #include "convoy_tracking/relative_position.h"
 
 namespace convoy_tracking
@@ -39,7 +43,6 @@ public:
 private:
   void stateCallback(const convoy_msgs::SnakeStateConstPtr& msg);
   void infoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
-  void timerCallback(const ros::TimerEvent&);
   /// The relative position of snake state s as a breadcrumb (valid or not) in base_frame_; the caller
   /// holds state_mutex_. camera_frame / camera_point: for the tf mount correction (toBase).
   void fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Breadcrumb* crumb, std::string* camera_frame,
@@ -54,7 +57,7 @@ private:
   ros::Subscriber state_sub_, info_sub_;
   ros::Publisher crumb_pub_;
   ros::Publisher position_pub_;  // leader_position: every snake state's relative position (only when subscribed)
-  ros::Timer timer_;
+  ros::Publisher timing_pub_;
   ros::CallbackQueue service_queue_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
   ros::ServiceServer calibrate_srv_;
@@ -71,7 +74,7 @@ private:
   bool use_tf_ = true;
   double max_state_age_s_ = 0.5;
   convoy_msgs::SnakeStateConstPtr latest_;
-  ros::Time last_crumb_stamp_;
+  std::unique_ptr<BreadcrumbSchedule> schedule_;
   bool was_lost_ = false;
   bool have_info_ = false;
   Intrinsics info_intrinsics_;

@@ -47,7 +47,7 @@ private:
 
   ros::NodeHandle nh_, pnh_;
   ros::Subscriber image_sub_;
-  ros::Publisher state_pub_, overlay_pub_, address_pub_;
+  ros::Publisher state_pub_, overlay_pub_, address_pub_, timing_pub_;
   std::unique_ptr<dynamic_reconfigure::Server<SnakeTrackerConfig>> reconfigure_server_;
   boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server lock
   diagnostic_updater::Updater diagnostics_;

@@ -5,13 +5,16 @@
 add_library(convoy_sim_kinematics
   src/diff_drive_params.cpp
   src/diff_drive.cpp
-  src/leader_driver.cpp)
+  src/leader_driver.cpp
+  src/vehicle_plant.cpp)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_base_diff_drive test/test_base_diff_drive.cpp)
   target_link_libraries(test_base_diff_drive convoy_sim_kinematics)
   catkin_add_gtest(test_base_leader_driver test/test_base_leader_driver.cpp)
   target_link_libraries(test_base_leader_driver convoy_sim_kinematics)
+  catkin_add_gtest(test_vehicle_plant test/test_vehicle_plant.cpp)
+  target_link_libraries(test_vehicle_plant convoy_sim_kinematics)
 endif()
 
 # ROS wrapper of the base: nodelet library + node (the node loads the nodelet)
@@ -21,10 +24,10 @@ add_dependencies(convoy_sim_base ${catkin_EXPORTED_TARGETS})
 add_executable(base_sim src/base_sim_node.cpp)
 target_link_libraries(base_sim ${catkin_LIBRARIES})
 
-# the world: /clock, leader driver, static tf, markers
+# the world: /clock, every vehicle's base, leader driver, /world/state, lock-step, static tf, markers
 add_executable(world src/world_ros.cpp src/world_node.cpp)
-target_link_libraries(world convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
-add_dependencies(world ${catkin_EXPORTED_TARGETS})
+target_link_libraries(world convoy_sim_base convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
+add_dependencies(world ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS convoy_sim_kinematics convoy_sim_base base_sim world
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,8 +1,8 @@
-# Camera part of convoy_sim (owner: sim_camera), included by the package CMakeLists.txt.
-#   convoy_sim_render         ROS-free renderer core (Eigen): pinhole camera, scene, renderer, camera geometry
-#   convoy_sim_camera         camera_sim wrapper (scenario -> scene, params, ROS wrapper)
-#   convoy_sim_camera_nodelet nodelet convoy_sim/CameraSimNodelet;  camera_sim node (loads the nodelet)
-#   render_frame              CLI: one frame of a scenario to PNG, and the render benchmark (--bench N)
+# Camera part of convoy_sim, included by the package CMakeLists.txt.
+#   convoy_sim_render          ROS-free renderer core (Eigen): pinhole camera, scene, renderer, camera geometry
+#   convoy_sim_camera          scenario -> camera setup, vehicle_sim params and ROS wrapper (odometry + camera)
+#   convoy_sim_vehicle_nodelet nodelet convoy_sim/VehicleSimNodelet;  vehicle_sim node (loads the nodelet)
+#   render_frame               CLI: one frame of a scenario to PNG, and the render benchmark (--bench N)
 
 add_library(convoy_sim_render
   src/render_camera.cpp
@@ -14,21 +14,21 @@ target_compile_options(convoy_sim_render PRIVATE -O3)
 if(TARGET convoy_sim_scenario)
   add_library(convoy_sim_camera
     src/camera_scenario.cpp
-    src/camera_sim_params.cpp
-    src/camera_sim_ros.cpp)
+    src/vehicle_sim_params.cpp
+    src/vehicle_sim_ros.cpp)
   target_link_libraries(convoy_sim_camera convoy_sim_render convoy_sim_scenario ${catkin_LIBRARIES})
-  add_dependencies(convoy_sim_camera ${catkin_EXPORTED_TARGETS})
+  add_dependencies(convoy_sim_camera ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
-  add_library(convoy_sim_camera_nodelet src/camera_sim_nodelet.cpp)
-  target_link_libraries(convoy_sim_camera_nodelet convoy_sim_camera ${catkin_LIBRARIES})
+  add_library(convoy_sim_vehicle_nodelet src/vehicle_sim_nodelet.cpp)
+  target_link_libraries(convoy_sim_vehicle_nodelet convoy_sim_camera ${catkin_LIBRARIES})
 
-  add_executable(camera_sim src/camera_sim_node.cpp)
-  target_link_libraries(camera_sim ${catkin_LIBRARIES})
+  add_executable(vehicle_sim src/vehicle_sim_node.cpp)
+  target_link_libraries(vehicle_sim ${catkin_LIBRARIES})
 
   add_executable(render_frame src/render_frame.cpp)
   target_link_libraries(render_frame convoy_sim_camera convoy_sim_render convoy_sim_scenario ${OpenCV_LIBRARIES})
 
-  install(TARGETS convoy_sim_camera convoy_sim_camera_nodelet camera_sim render_frame
+  install(TARGETS convoy_sim_camera convoy_sim_vehicle_nodelet vehicle_sim render_frame
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -14,7 +14,7 @@ target_link_libraries(scenario_check convoy_sim_scenario)
 # --- recorder (roscpp wrapper around the metrics core) ----------------------------------------
 add_library(convoy_sim_recorder src/recorder.cpp)
 target_link_libraries(convoy_sim_recorder convoy_sim_metrics convoy_sim_scenario ${catkin_LIBRARIES})
-add_dependencies(convoy_sim_recorder ${catkin_EXPORTED_TARGETS})
+add_dependencies(convoy_sim_recorder ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(recorder src/recorder_node.cpp)
 target_link_libraries(recorder convoy_sim_recorder ${catkin_LIBRARIES})

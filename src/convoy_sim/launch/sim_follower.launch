@@ -1,37 +1,27 @@
 <launch>
-  <!-- One simulated follower: a nodelet manager in ns <name> with the simulated base and the simulated camera.
-       Needs the world (world.launch) for /clock and the leader. docs/simulation.md -->
+  <!-- One simulated follower: a nodelet manager in ns <name> with the vehicle's simulated devices
+       (odometry and camera from the world's /world/state) and, with pipeline:=true, the follower
+       pipeline. Needs the world (world.launch), which simulates every base. docs/simulation.md -->
   <arg name="scenario" default="$(find convoy_sim)/../../scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
   <arg name="name" default="follower0" doc="the follower's name in the scenario = its namespace"/>
   <arg name="manager" default="/$(arg name)/manager" doc="nodelet manager (absolute name)"/>
-  <arg name="camera" default="true" doc="load the camera_sim nodelet"/>
+  <arg name="camera" default="true" doc="render the camera (false: odometry only)"/>
   <arg name="pipeline" default="false" doc="also start the follower pipeline (convoy follower.launch)"/>
-  <arg name="target" default="leader" doc="the vehicle whose plate the camera sees (leader, or the follower ahead in a convoy)"/>
-  <arg name="other_vehicles" default="[]" doc="ground-truth topics of the other vehicles, drawn as bodies (occluders)"/>
+  <arg name="lockstep" default="true" doc="the world runs in lock-step: one planner and controller cycle per camera frame (must match the world)"/>
+  <arg name="target" default="" doc="the vehicle whose plate the camera sees; empty: the scenario's follows"/>
 
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
       <!-- camera rendering, snake, planner and controller share it: enough threads that none waits -->
       <param name="num_worker_threads" value="6"/>
     </node>
-
-    <!-- the base is the robot, not its onboard computer: its own process, so the follower's image
-         processing load never delays the simulated wheels (the camera must share the pipeline's manager) -->
-    <node pkg="convoy_sim" type="base_sim" name="base_sim" output="screen">
-      <rosparam command="load" file="$(find convoy_sim)/config/base_follower.yaml"/>
-      <param name="odom_frame" value="$(arg name)/odom"/>
-      <param name="base_frame" value="$(arg name)/base_link"/>
-      <param name="world_frame" value="world"/>
+    <node pkg="nodelet" type="nodelet" name="vehicle_sim"
+          args="load convoy_sim/VehicleSimNodelet $(arg manager)" output="screen">
+      <rosparam command="load" file="$(find convoy_sim)/config/vehicle_sim.yaml"/>
       <param name="scenario_file" value="$(arg scenario)"/>
       <param name="vehicle" value="$(arg name)"/>
-    </node>
-
-    <node if="$(arg camera)" pkg="nodelet" type="nodelet" name="camera_sim"
-          args="load convoy_sim/CameraSimNodelet $(arg manager)" output="screen">
-      <param name="scenario_file" value="$(arg scenario)"/>
-      <param name="follower" value="$(arg name)"/>
-      <param name="leader_truth_topic" value="/$(arg target)/base_pose_ground_truth"/>
-      <rosparam param="other_vehicle_topics" subst_value="true">$(arg other_vehicles)</rosparam>
+      <param name="camera" value="$(arg camera)"/>
+      <param if="$(eval target != '')" name="target" value="$(arg target)"/>
     </node>
   </group>
 
@@ -52,5 +42,7 @@
     <arg name="breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
     <arg name="leader_position" value="$(arg leader_position)"/>
     <arg name="forget_distance" value="$(arg forget_distance)"/>
+    <arg name="cycle" value="$(eval 'frame' if lockstep else 'timer')"/>
+    <arg name="cmd_vel_stamped" value="true"/>
   </include>
 </launch>

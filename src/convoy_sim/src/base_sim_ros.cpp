@@ -65,21 +65,26 @@ void BaseSimParams::validate() const
   require(scenario_file.empty() || !vehicle.empty(), "vehicle", vehicle, "\"leader\" or a follower name when scenario_file is set");
 }
 
+void readDiffDriveParams(const ros::NodeHandle& nh, DiffDriveParams& d)
+{
+  nh.param("axle_track_m", d.axle_track_m, d.axle_track_m);
+  nh.param("wheel_diameter_m", d.wheel_diameter_m, d.wheel_diameter_m);
+  nh.param("max_speed_mps", d.max_speed_mps, d.max_speed_mps);
+  nh.param("max_yaw_rate_dps", d.max_yaw_rate_dps, d.max_yaw_rate_dps);
+  nh.param("max_accel_mps2", d.max_accel_mps2, d.max_accel_mps2);
+  nh.param("max_yaw_accel_dps2", d.max_yaw_accel_dps2, d.max_yaw_accel_dps2);
+  nh.param("cmd_timeout_s", d.cmd_timeout_s, d.cmd_timeout_s);
+  nh.param("wheel_radius_error_right", d.wheel_radius_error_right, d.wheel_radius_error_right);
+  nh.param("wheel_radius_error_left", d.wheel_radius_error_left, d.wheel_radius_error_left);
+  nh.param("slip_noise", d.slip_noise, d.slip_noise);
+  nh.param("encoder_ticks_per_m", d.encoder_ticks_per_m, d.encoder_ticks_per_m);
+}
+
 BaseSimParams loadBaseSimParams(const ros::NodeHandle& pnh)
 {
   BaseSimParams p;
   DiffDriveParams& d = p.drive;
-  pnh.param("axle_track_m", d.axle_track_m, d.axle_track_m);
-  pnh.param("wheel_diameter_m", d.wheel_diameter_m, d.wheel_diameter_m);
-  pnh.param("max_speed_mps", d.max_speed_mps, d.max_speed_mps);
-  pnh.param("max_yaw_rate_dps", d.max_yaw_rate_dps, d.max_yaw_rate_dps);
-  pnh.param("max_accel_mps2", d.max_accel_mps2, d.max_accel_mps2);
-  pnh.param("max_yaw_accel_dps2", d.max_yaw_accel_dps2, d.max_yaw_accel_dps2);
-  pnh.param("cmd_timeout_s", d.cmd_timeout_s, d.cmd_timeout_s);
-  pnh.param("wheel_radius_error_right", d.wheel_radius_error_right, d.wheel_radius_error_right);
-  pnh.param("wheel_radius_error_left", d.wheel_radius_error_left, d.wheel_radius_error_left);
-  pnh.param("slip_noise", d.slip_noise, d.slip_noise);
-  pnh.param("encoder_ticks_per_m", d.encoder_ticks_per_m, d.encoder_ticks_per_m);
+  readDiffDriveParams(pnh, d);
   int seed = static_cast<int>(d.seed);
   const bool seed_given = pnh.getParam("seed", seed);
   d.seed = static_cast<std::uint32_t>(seed);

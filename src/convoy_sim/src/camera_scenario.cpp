@@ -117,4 +117,30 @@ CameraSetup cameraSetupFromScenario(const Scenario& s, const std::string& follow
   return c;
 }
 
+FrameInput frameInput(const CameraSetup& s, const PlanarPose& self, const PlanarPose* target,
+                      const std::vector<PlanarPose>& others, double t_s, std::uint64_t index, bool bodies)
+{
+  FrameInput in;
+  in.T_world_camera = cameraInWorld(self, s.mount);
+  const double plate_bottom = s.mount.z - 0.5 * s.scene.plate.height_m - s.scene.plate.border_m;
+  in.plate_present = target != nullptr;
+  if (target)
+  {
+    in.T_world_plate = plateInWorld(*target, s.mount.z, jitterAngles(s.jitter, t_s, s.jitter_seed));
+    if (bodies)
+      in.vehicle_boxes = leaderBody(*target, plate_bottom, s.mount.z);
+  }
+  for (const PlanarPose& o : others)
+  {
+    in.other_plates_in_world.push_back(plateInWorld(o, s.mount.z, Eigen::Vector3d::Zero()));
+    if (bodies)
+      for (const BoxObstacle& b : leaderBody(o, plate_bottom, s.mount.z))
+        in.vehicle_boxes.push_back(b);
+  }
+  in.gain = std::max(0.0, s.scenario.lightingGain(t_s));
+  in.noise_std = s.noise_std;
+  in.frame_index = index;
+  return in;
+}
+
 }  // namespace convoy_sim

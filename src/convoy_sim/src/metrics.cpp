@@ -373,7 +373,20 @@ std::string toJson(const RunSummary& run)
     os << "      \"target_lost_s\": " << jsonNumber(f.target_lost_s) << ",\n";
     os << "      \"breadcrumbs_accepted\": " << jsonNumber(f.breadcrumbs_accepted) << ",\n";
     os << "      \"settle_time_s\": " << jsonNumber(f.settle_time_s) << ",\n";
-    os << "      \"final_gap_error_m\": " << jsonNumber(f.final_gap_error_m) << "\n";
+    os << "      \"final_gap_error_m\": " << jsonNumber(f.final_gap_error_m) << ",\n";
+    const auto pct = [](const Percentiles& p) {
+      return "{\"median\": " + jsonNumber(p.median) + ", \"p99\": " + jsonNumber(p.p99) +
+             ", \"n\": " + std::to_string(p.n) + "}";
+    };
+    os << "      \"pipeline_ms\": " << pct(f.pipeline_ms) << ",\n";
+    os << "      \"stage_cpu_ms\": {";
+    bool first = true;
+    for (const auto& [stage, p] : f.stage_cpu_ms)
+    {
+      os << (first ? "" : ", ") << jsonString(stage) << ": " << pct(p);
+      first = false;
+    }
+    os << "}\n";
     os << "    }";
   }
   os << (run.followers.empty() ? "]\n" : "\n  ]\n");
@@ -391,6 +404,54 @@ TimedPose alignToTime(const TimedPose& p, double t, double max_dt)
   q.yaw = std::atan2(std::sin(p.yaw + p.omega * dt), std::cos(p.yaw + p.omega * dt));
   q.t = p.t + dt;
   return q;
+}
+
+Percentiles percentiles(std::vector<double> values)
+{
+  Percentiles p;
+  p.n = values.size();
+  if (values.empty())
+    return p;
+  std::sort(values.begin(), values.end());
+  const auto rank = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+    return values[std::min(values.size() - 1, k == 0 ? 0 : k - 1)];
+  };
+  p.median = rank(0.5);
+  p.p99 = rank(0.99);
+  return p;
+}
+
+void PipelineTiming::add(const std::string& stage, std::int64_t frame_ns, double cpu_ms, double start_mono_s,
+                         double end_mono_s)
+{
+  if (!std::isfinite(cpu_ms) || !std::isfinite(start_mono_s) || !std::isfinite(end_mono_s))
+    return;
+  cpu_[stage].push_back(cpu_ms);
+  if (stage == "tracker")
+    tracker_start_.emplace(frame_ns, start_mono_s);
+  else if (stage == "controller")
+    controller_end_.emplace(frame_ns, end_mono_s);  // the first command answering the frame
+}
+
+Percentiles PipelineTiming::latencyMs() const
+{
+  std::vector<double> ms;
+  for (const auto& [frame, start] : tracker_start_)
+  {
+    const auto it = controller_end_.find(frame);
+    if (it != controller_end_.end() && it->second >= start)
+      ms.push_back(1e3 * (it->second - start));
+  }
+  return percentiles(std::move(ms));
+}
+
+std::map<std::string, Percentiles> PipelineTiming::stageCpuMs() const
+{
+  std::map<std::string, Percentiles> out;
+  for (const auto& [stage, v] : cpu_)
+    out[stage] = percentiles(v);
+  return out;
 }
 
 }  // namespace convoy_sim

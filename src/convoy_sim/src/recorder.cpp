@@ -1,6 +1,8 @@
 // Run recorder (docs/metrics.md): trace.csv rows at a fixed sim rate, metrics.json at the end.
 #include "convoy_sim/recorder.h"
 
+#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <tf2/utils.h>
 
 #include <sys/stat.h>
@@ -70,20 +72,6 @@ bool writeFileAtomically(const std::string& path, const std::string& text)
   return std::rename(tmp.c_str(), path.c_str()) == 0;
 }
 
-double yawOf(const geometry_msgs::Quaternion& q)
-{
-  const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  if (!std::isfinite(n) || n < 1e-12)
-    return NAN;
-  return tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w));
-}
-
-bool finitePose(const nav_msgs::Odometry& m)
-{
-  const auto& p = m.pose.pose.position;
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(yawOf(m.pose.pose.orientation));
-}
-
 /// One CSV field: %.9g, "nan" for a missing value.
 void field(std::string& line, double v)
 {
@@ -112,9 +100,9 @@ void RecorderParams::validate() const
           ">= 0 m");
   require(std::isfinite(settle_threshold_m) && settle_threshold_m > 0.0, "settle_threshold_m", settle_threshold_m,
           "> 0 m");
-  require(std::isfinite(odom_history_s) && odom_history_s > 0.0, "odom_history_s", odom_history_s, "> 0 s");
-  if (leader_ns.empty() || odom_topic.empty())
-    throw std::invalid_argument("~leader_ns and ~odom_topic must not be empty");
+  require(std::isfinite(lag_s) && lag_s >= 0.0 && lag_s <= 60.0, "lag_s", lag_s, "in [0, 60] s");
+  if (leader_ns.empty())
+    throw std::invalid_argument("~leader_ns must not be empty");
 }
 
 std::vector<std::string> Recorder::columns(const std::vector<std::string>& follower_names)
@@ -126,16 +114,16 @@ std::vector<std::string> Recorder::columns(const std::vector<std::string>& follo
   return c;
 }
 
-Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh)
+Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
 {
   pnh.param("scenario_file", params_.scenario_file, params_.scenario_file);
   pnh.param("out_dir", params_.out_dir, params_.out_dir);
   pnh.param("rate_hz", params_.rate_hz, params_.rate_hz);
   pnh.param("leader_ns", params_.leader_ns, params_.leader_ns);
-  pnh.param("odom_topic", params_.odom_topic, params_.odom_topic);
   pnh.param("footprint_radius_m", params_.footprint_radius_m, params_.footprint_radius_m);
   pnh.param("settle_threshold_m", params_.settle_threshold_m, params_.settle_threshold_m);
-  pnh.param("odom_history_s", params_.odom_history_s, params_.odom_history_s);
+  pnh.param("lag_s", params_.lag_s, params_.lag_s);
+  pnh.param("gate_topics", params_.gate_topics, params_.gate_topics);
   try
   {
     params_.validate();
@@ -175,14 +163,10 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh)
     std::fprintf(trace_, "%s%s", i ? "," : "", cols[i].c_str());
   std::fprintf(trace_, "\n");
 
-  // absolute topic names: the recorder may be started in any namespace
-  const std::string leader = "/" + params_.leader_ns + "/";
-  clock_sub_ = nh.subscribe("/clock", 100, &Recorder::clockCallback, this);
-  // ~start_gate: never published; the world can wait for a subscriber here before it starts the clock
-  // (world.launch wait_for lists Twist topics), so no row of the run is missed
-  gate_sub_ = pnh.subscribe<geometry_msgs::Twist>(
-      "start_gate", 1, boost::function<void(const geometry_msgs::TwistConstPtr&)>([](const geometry_msgs::TwistConstPtr&) {}));
-  leader_sub_ = nh.subscribe(leader + "base_pose_ground_truth", 50, &Recorder::leaderCallback, this);
+  // absolute topic names: the recorder may be started in any namespace; queues long enough that
+  // nothing is dropped while the rows wait lag_s for the slowest topic
+  constexpr uint32_t kQueue = 1000;
+  state_sub_ = nh.subscribe("/world/state", kQueue, &Recorder::stateCallback, this);
   for (const Follower& fs : scenario_.followers)
   {
     auto f = std::make_unique<FollowerState>();
@@ -195,26 +179,34 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh)
       if (ahead->name == fs.follows)
         f->reference = &ahead->path;  // a convoy: gap and path deviation against the vehicle ahead
     const std::string ns = "/" + fs.name + "/";
-    f->subs.push_back(nh.subscribe<nav_msgs::Odometry>(
-        ns + "base_pose_ground_truth", 50, [this, fp](const nav_msgs::OdometryConstPtr& m) { truthCallback(fp, m); }));
-    f->subs.push_back(nh.subscribe<nav_msgs::Odometry>(
-        ns + params_.odom_topic, 50, [this, fp](const nav_msgs::OdometryConstPtr& m) { odomCallback(fp, m); }));
     f->subs.push_back(nh.subscribe<convoy_msgs::DesiredState>(
-        ns + "desired_state", 50, [fp](const convoy_msgs::DesiredStateConstPtr& m) { fp->desired = m; }));
+        ns + "desired_state", kQueue,
+        [fp](const convoy_msgs::DesiredStateConstPtr& m) { fp->desired.add(m->header.stamp.toSec(), m); }));
     f->subs.push_back(nh.subscribe<convoy_msgs::Breadcrumb>(
-        ns + "breadcrumb", 50, [this, fp](const convoy_msgs::BreadcrumbConstPtr& m) { crumbCallback(fp, m); }));
+        ns + "breadcrumb", kQueue,
+        [fp](const convoy_msgs::BreadcrumbConstPtr& m) { fp->crumbs.add(m->header.stamp.toSec(), m); }));
     f->subs.push_back(nh.subscribe<convoy_msgs::SnakeState>(
-        ns + "snake_state", 50, [fp](const convoy_msgs::SnakeStateConstPtr& m) { fp->snake = m; }));
+        ns + "snake_state", kQueue,
+        [fp](const convoy_msgs::SnakeStateConstPtr& m) { fp->snake.add(m->header.stamp.toSec(), m); }));
     f->subs.push_back(nh.subscribe<convoy_msgs::ControllerState>(
-        ns + "controller_state", 50, [fp](const convoy_msgs::ControllerStateConstPtr& m) { fp->ctrl = m; }));
-    f->subs.push_back(nh.subscribe<geometry_msgs::Twist>(
-        ns + "cmd_vel", 50, [fp](const geometry_msgs::TwistConstPtr& m) { fp->cmd = m; }));
+        ns + "controller_state", kQueue,
+        [fp](const convoy_msgs::ControllerStateConstPtr& m) { fp->ctrl.add(m->header.stamp.toSec(), m); }));
+    f->subs.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+        ns + "cmd_vel", kQueue,
+        boost::function<void(const topic_tools::ShapeShifter::ConstPtr&)>(
+            [this, fp](const topic_tools::ShapeShifter::ConstPtr& m) { cmdCallback(fp, m); })));
+    f->subs.push_back(nh.subscribe<convoy_msgs::StageTiming>(
+        ns + "pipeline_timing", kQueue, [fp](const convoy_msgs::StageTimingConstPtr& m) {
+          fp->timing.add(m->stage, static_cast<std::int64_t>(m->header.stamp.toNSec()), m->cpu_ms, m->start_mono_s,
+                         m->end_mono_s);
+        }));
     followers_.push_back(std::move(f));
   }
+  gate_timer_ = nh.createWallTimer(ros::WallDuration(0.05), &Recorder::gateTimer, this);
   ROS_INFO("recorder: scenario '%s' (%zu follower(s), %.1f s of sim time), %.1f rows/s of sim time into %s, "
-           "footprint radius %.3f m",
+           "%.2f s behind the world's state, footprint radius %.3f m",
            scenario_.name.c_str(), followers_.size(), scenario_.duration_s, params_.rate_hz, trace_path.c_str(),
-           params_.footprint_radius_m);
+           params_.lag_s, params_.footprint_radius_m);
   ok_ = true;
 }
 
@@ -224,95 +216,117 @@ Recorder::~Recorder()
     std::fclose(trace_);
 }
 
-Recorder::Pose Recorder::fromOdometry(const nav_msgs::Odometry& msg)
+void Recorder::gateTimer(const ros::WallTimerEvent&)
 {
+  // ~start_gate once every topic asked for has a publisher connected (the world waits for it)
+  std::string missing;
+  if (state_sub_.getNumPublishers() == 0)
+    missing += " /world/state";
+  for (const auto& f : followers_)
+    for (const ros::Subscriber& s : f->subs)
+      for (const std::string& t : params_.gate_topics)
+        if (s.getTopic() == "/" + f->name + "/" + t && s.getNumPublishers() == 0)
+          missing += " " + s.getTopic();
+  if (!missing.empty())
+  {
+    ROS_INFO_THROTTLE(5.0, "recorder: waiting for publishers on%s", missing.c_str());
+    return;
+  }
+  gate_timer_.stop();
+  gate_sub_ = pnh_.subscribe<geometry_msgs::Twist>(
+      "start_gate", 1, boost::function<void(const geometry_msgs::TwistConstPtr&)>([](const geometry_msgs::TwistConstPtr&) {}));
+  ROS_INFO("recorder: every input connected: ~start_gate open");
+}
+
+void Recorder::cmdCallback(FollowerState* f, const topic_tools::ShapeShifter::ConstPtr& msg)
+{
+  Command c;
+  double t = ros::Time::now().toSec();  // an unstamped Twist: when it arrived
+  try
+  {
+    if (msg->getDataType() == "geometry_msgs/TwistStamped")
+    {
+      const auto m = msg->instantiate<geometry_msgs::TwistStamped>();
+      c.v = m->twist.linear.x;
+      c.omega = m->twist.angular.z;
+      t = m->header.stamp.toSec();
+    }
+    else if (msg->getDataType() == "geometry_msgs/Twist")
+    {
+      const auto m = msg->instantiate<geometry_msgs::Twist>();
+      c.v = m->linear.x;
+      c.omega = m->angular.z;
+    }
+    else
+      return;
+  }
+  catch (const std::exception&)
+  {
+    return;
+  }
+  f->cmd.add(t, c);
+}
+
+std::optional<Recorder::Pose> Recorder::vehicleAt(std::size_t index, double t, bool odom) const
+{
+  const convoy_sim::WorldStateConstPtr* s = states_.at(t);
+  if (!s || index >= (*s)->vehicles.size())
+    return std::nullopt;
+  const convoy_sim::VehicleState& v = (*s)->vehicles[index];
   Pose p;
-  p.x = msg.pose.pose.position.x;
-  p.y = msg.pose.pose.position.y;
-  p.yaw = yawOf(msg.pose.pose.orientation);
-  p.t = msg.header.stamp.toSec();
-  p.v = std::isfinite(msg.twist.twist.linear.x) ? msg.twist.twist.linear.x : 0.0;
-  p.omega = std::isfinite(msg.twist.twist.angular.z) ? msg.twist.twist.angular.z : 0.0;
-  return p;
-}
-
-void Recorder::leaderCallback(const nav_msgs::OdometryConstPtr& msg)
-{
-  if (!finitePose(*msg))
+  p.t = (*s)->header.stamp.toSec();
+  if (odom)
   {
-    ROS_WARN_THROTTLE(5.0, "recorder: /%s/base_pose_ground_truth: non-finite pose ignored", params_.leader_ns.c_str());
-    return;
+    p.x = v.odom.x;
+    p.y = v.odom.y;
+    p.yaw = v.odom.theta;
+    p.v = v.odom_v;
+    p.omega = v.odom_omega;
   }
-  leader_ = fromOdometry(*msg);
-  leader_v_ = msg->twist.twist.linear.x;
-}
-
-void Recorder::truthCallback(FollowerState* f, const nav_msgs::OdometryConstPtr& msg)
-{
-  if (!finitePose(*msg))
+  else
   {
-    ROS_WARN_THROTTLE(5.0, "recorder: /%s/base_pose_ground_truth: non-finite pose ignored", f->name.c_str());
-    return;
+    p.x = v.truth.x;
+    p.y = v.truth.y;
+    p.yaw = v.truth.theta;
+    p.v = v.truth_v;
+    p.omega = v.truth_omega;
   }
-  f->truth = fromOdometry(*msg);
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
+    return std::nullopt;
+  if (!std::isfinite(p.v))
+    p.v = 0.0;
+  if (!std::isfinite(p.omega))
+    p.omega = 0.0;
+  return alignToTime(p, t, kMaxAlignS);
 }
 
-void Recorder::odomCallback(FollowerState* f, const nav_msgs::OdometryConstPtr& msg)
-{
-  if (!finitePose(*msg))
-  {
-    ROS_WARN_THROTTLE(5.0, "recorder: /%s/%s: non-finite pose ignored", f->name.c_str(), params_.odom_topic.c_str());
-    return;
-  }
-  const Pose p = fromOdometry(*msg);
-  f->odom = p;
-  f->odom_v = msg->twist.twist.linear.x;
-  f->odom_omega = msg->twist.twist.angular.z;
-  const double t = msg->header.stamp.toSec();
-  if (!f->odom_history.empty() && t < f->odom_history.back().t)
-  {
-    ROS_WARN_THROTTLE(5.0, "recorder: /%s/%s: stamp went backwards (%.3f after %.3f): odometry history reset",
-                      f->name.c_str(), params_.odom_topic.c_str(), t, f->odom_history.back().t);
-    f->odom_history.clear();
-  }
-  f->odom_history.push_back({ t, p });
-  while (!f->odom_history.empty() && f->odom_history.front().t < t - params_.odom_history_s)
-    f->odom_history.pop_front();
-}
-
-void Recorder::crumbCallback(FollowerState* f, const convoy_msgs::BreadcrumbConstPtr& msg)
-{
-  f->crumb = msg;
-  f->crumb_new = true;
-  f->crumb_odom_x = f->crumb_odom_y = NAN;
-  const double bx = msg->position.x, by = msg->position.y;
-  if (!msg->valid || !std::isfinite(bx) || !std::isfinite(by) || f->odom_history.empty())
-    return;
-  // the odometry pose nearest the crumb's (image) stamp
-  const double t = msg->header.stamp.toSec();
-  const StampedPose* best = &f->odom_history.front();
-  for (const StampedPose& s : f->odom_history)
-    if (std::abs(s.t - t) < std::abs(best->t - t))
-      best = &s;
-  const double c = std::cos(best->pose.yaw), s = std::sin(best->pose.yaw);
-  f->crumb_odom_x = best->pose.x + c * bx - s * by;
-  f->crumb_odom_y = best->pose.y + s * bx + c * by;
-}
-
-void Recorder::clockCallback(const rosgraph_msgs::ClockConstPtr& msg)
+void Recorder::stateCallback(const convoy_sim::WorldStateConstPtr& msg)
 {
   if (finished_)
     return;
-  const double t = msg->clock.toSec();
+  const double t = msg->header.stamp.toSec();
   if (!std::isfinite(t))
     return;
-  if (last_clock_t_ && t < *last_clock_t_)
+  if (last_state_t_ && t <= *last_state_t_)
   {
-    ROS_WARN_THROTTLE(5.0, "recorder: /clock went backwards (%.3f after %.3f): ignored until it passes %.3f", t,
-                      *last_clock_t_, *last_clock_t_);
+    ROS_WARN_THROTTLE(5.0, "recorder: /world/state went backwards (%.3f after %.3f): ignored until it passes %.3f", t,
+                      *last_state_t_, *last_state_t_);
     return;
   }
-  last_clock_t_ = t;
+  if (!indexed_)
+  {
+    for (std::size_t i = 0; i < msg->vehicles.size(); ++i)
+    {
+      if (msg->vehicles[i].name == params_.leader_ns)
+        leader_index_ = i;
+      for (auto& f : followers_)
+        if (msg->vehicles[i].name == f->name)
+          f->vehicle = i;
+    }
+    indexed_ = true;
+  }
+  last_state_t_ = t;
+  states_.add(t, msg);
   if (!start_t_)
   {
     start_t_ = t;
@@ -320,34 +334,35 @@ void Recorder::clockCallback(const rosgraph_msgs::ClockConstPtr& msg)
     next_row_ = static_cast<long>(std::ceil(t * params_.rate_hz - 1e-9));
   }
   const double end_t = *start_t_ + scenario_.duration_s;
-  // every grid time k / rate_hz up to now (and not past the end) gets a row of the latest values
+  // every grid time k / rate_hz that the world has passed by lag_s (everything stamped up to it has
+  // arrived) and not past the end gets a row
   for (;;)
   {
     const double row_t = static_cast<double>(next_row_) / params_.rate_hz;
-    if (row_t > t + 1e-9 || row_t > end_t + 1e-9)
+    if (row_t > t - params_.lag_s + 1e-9 || row_t > end_t + 1e-9)
       break;
-    writeRow(row_t);
+    writeRow(row_t, static_cast<double>(next_row_ - 1) / params_.rate_hz);
     ++next_row_;
   }
-  writeProgress(t, false);
-  if (t >= end_t - 1e-9)
-    finish(end_t);  // the clock may have passed the end between two callbacks: the run is duration_s long
+  writeProgress(std::min(t, end_t), false);
+  if (t >= end_t + params_.lag_s - 1e-9)
+    finish(end_t);  // the run is duration_s long
 }
 
-void Recorder::writeRow(double t)
+void Recorder::writeRow(double t, double previous_t)
 {
   std::string line;
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.6f", t);
   line = buf;
-  if (leader_)
+  const std::optional<Pose> leader = vehicleAt(leader_index_, t, false);
+  if (leader)
   {
-    const Pose leader = at(*leader_, t);
-    leader_path_.add(Eigen::Vector2d(leader.x, leader.y), leader.yaw);
-    field(line, leader.x);
-    field(line, leader.y);
-    field(line, leader.yaw);
-    field(line, leader_v_);
+    leader_path_.add(Eigen::Vector2d(leader->x, leader->y), leader->yaw);
+    field(line, leader->x);
+    field(line, leader->y);
+    field(line, leader->yaw);
+    field(line, leader->v);
   }
   else
   {
@@ -357,31 +372,55 @@ void Recorder::writeRow(double t)
   for (auto& fp : followers_)
   {
     FollowerState& f = *fp;
-    const Pose truth = f.truth ? at(*f.truth, t) : Pose{ NAN, NAN, NAN, t };
-    const Pose odom = f.odom ? at(*f.odom, t) : Pose{ NAN, NAN, NAN, t };
+    const std::optional<Pose> truth_opt = vehicleAt(f.vehicle, t, false);
+    const std::optional<Pose> odom_opt = vehicleAt(f.vehicle, t, true);
+    const Pose truth = truth_opt ? *truth_opt : Pose{ NAN, NAN, NAN, t };
+    const Pose odom = odom_opt ? *odom_opt : Pose{ NAN, NAN, NAN, t };
+    const convoy_msgs::DesiredStateConstPtr* dp = f.desired.at(t);
+    const convoy_msgs::DesiredStateConstPtr desired = dp ? *dp : nullptr;
+    const convoy_msgs::SnakeStateConstPtr* sp = f.snake.at(t);
+    const convoy_msgs::SnakeStateConstPtr snake = sp ? *sp : nullptr;
+    const convoy_msgs::ControllerStateConstPtr* cp = f.ctrl.at(t);
+    const convoy_msgs::ControllerStateConstPtr ctrl = cp ? *cp : nullptr;
+    const Command* cmd = f.cmd.at(t);
+    const convoy_msgs::BreadcrumbConstPtr* crp = f.crumbs.at(t);
+    const convoy_msgs::BreadcrumbConstPtr crumb = crp ? *crp : nullptr;
+    const bool crumb_new = crumb && crumb->header.stamp.toSec() > previous_t + 1e-9;
+    double crumb_odom_x = NAN, crumb_odom_y = NAN;
+    if (crumb && crumb->valid && std::isfinite(crumb->position.x) && std::isfinite(crumb->position.y))
+    {
+      // the crumb into odom with the odometry at its (image) stamp
+      const std::optional<Pose> then = vehicleAt(f.vehicle, crumb->header.stamp.toSec(), true);
+      if (then)
+      {
+        const double c = std::cos(then->yaw), s = std::sin(then->yaw);
+        crumb_odom_x = then->x + c * crumb->position.x - s * crumb->position.y;
+        crumb_odom_y = then->y + s * crumb->position.x + c * crumb->position.y;
+      }
+    }
     // the desired point moves along its path angle at its speed
     double des_x = NAN, des_y = NAN;
-    if (f.desired)
+    if (desired)
     {
-      const double dt = std::clamp(t - f.desired->header.stamp.toSec(), -kMaxAlignS, kMaxAlignS);
-      const double v = std::isfinite(f.desired->speed) ? f.desired->speed : 0.0;
-      des_x = f.desired->x + v * dt * std::cos(f.desired->path_angle);
-      des_y = f.desired->y + v * dt * std::sin(f.desired->path_angle);
+      const double dt = std::clamp(t - desired->header.stamp.toSec(), -kMaxAlignS, kMaxAlignS);
+      const double v = std::isfinite(desired->speed) ? desired->speed : 0.0;
+      des_x = desired->x + v * dt * std::cos(desired->path_angle);
+      des_y = desired->y + v * dt * std::sin(desired->path_angle);
     }
     FollowerSample sample;
     sample.t_s = t;
-    if (f.truth)
+    if (truth_opt)
       sample.truth = Eigen::Vector2d(truth.x, truth.y);
-    if (f.odom)
+    if (odom_opt)
       sample.odom = Eigen::Vector2d(odom.x, odom.y);
-    const bool des_ok = f.desired && f.desired->status != convoy_msgs::DesiredState::STATUS_IDLE;
+    const bool des_ok = desired && desired->status != convoy_msgs::DesiredState::STATUS_IDLE;
     if (des_ok && std::isfinite(des_x) && std::isfinite(des_y))
       sample.desired = Eigen::Vector2d(des_x, des_y);
-    if (f.desired)
-      sample.crumbs_accepted = f.desired->crumbs_accepted;
-    if (f.snake)
-      sample.snake_status = f.snake->status;
-    if (f.truth)
+    if (desired)
+      sample.crumbs_accepted = desired->crumbs_accepted;
+    if (snake)
+      sample.snake_status = snake->status;
+    if (truth_opt)
       f.path.add(Eigen::Vector2d(truth.x, truth.y), truth.yaw);
     const FollowerRowMetrics m = f.metrics->update(sample, *f.reference);
 
@@ -391,40 +430,47 @@ void Recorder::writeRow(double t)
     field(line, odom.x);
     field(line, odom.y);
     field(line, odom.yaw);
-    field(line, f.odom ? f.odom_v : NAN);
-    field(line, f.odom ? f.odom_omega : NAN);
-    field(line, f.desired ? f.desired->status : NAN);
+    field(line, odom_opt ? odom.v : NAN);
+    field(line, odom_opt ? odom.omega : NAN);
+    field(line, desired ? desired->status : NAN);
     field(line, des_x);
     field(line, des_y);
-    field(line, f.desired ? f.desired->path_angle : NAN);
-    field(line, f.desired ? f.desired->speed : NAN);
-    field(line, f.desired ? f.desired->path_angle_rate : NAN);
+    field(line, desired ? desired->path_angle : NAN);
+    field(line, desired ? desired->speed : NAN);
+    field(line, desired ? desired->path_angle_rate : NAN);
     field(line, opt(m.desired_error));
     field(line, opt(m.path_deviation));
     field(line, opt(m.gap_error));
     field(line, opt(m.clearance));
-    field(line, f.snake ? f.snake->status : NAN);
-    field(line, f.snake ? f.snake->phi_rad : NAN);
-    field(line, f.snake ? f.snake->area_px2 : NAN);
-    field(line, f.crumb_new ? 1.0 : 0.0);
-    field(line, f.crumb ? (f.crumb->valid ? 1.0 : 0.0) : NAN);
-    field(line, f.crumb && f.crumb->valid ? f.crumb->position.x : NAN);
-    field(line, f.crumb && f.crumb->valid ? f.crumb->position.y : NAN);
-    field(line, f.crumb_odom_x);
-    field(line, f.crumb_odom_y);
-    field(line, f.cmd ? f.cmd->linear.x : NAN);
-    field(line, f.cmd ? f.cmd->angular.z : NAN);
-    field(line, f.ctrl ? f.ctrl->status : NAN);
+    field(line, snake ? snake->status : NAN);
+    field(line, snake ? snake->phi_rad : NAN);
+    field(line, snake ? snake->area_px2 : NAN);
+    field(line, crumb_new ? 1.0 : 0.0);
+    field(line, crumb ? (crumb->valid ? 1.0 : 0.0) : NAN);
+    field(line, crumb && crumb->valid ? crumb->position.x : NAN);
+    field(line, crumb && crumb->valid ? crumb->position.y : NAN);
+    field(line, crumb_odom_x);
+    field(line, crumb_odom_y);
+    field(line, cmd ? cmd->v : NAN);
+    field(line, cmd ? cmd->omega : NAN);
+    field(line, ctrl ? ctrl->status : NAN);
     for (int i = 0; i < 3; ++i)
-      field(line, f.ctrl ? f.ctrl->error[i] : NAN);
+      field(line, ctrl ? ctrl->error[i] : NAN);
     for (int i = 0; i < 3; ++i)
-      field(line, f.ctrl ? f.ctrl->sliding_surface[i] : NAN);
+      field(line, ctrl ? ctrl->sliding_surface[i] : NAN);
     for (int i = 0; i < 2; ++i)
-      field(line, f.ctrl ? f.ctrl->u_eq[i] : NAN);
+      field(line, ctrl ? ctrl->u_eq[i] : NAN);
     for (int i = 0; i < 2; ++i)
-      field(line, f.ctrl ? f.ctrl->wheel_rates[i] : NAN);
-    f.crumb_new = false;
+      field(line, ctrl ? ctrl->wheel_rates[i] : NAN);
+    // what later rows can no longer ask for
+    f.desired.prune(t);
+    f.snake.prune(t);
+    f.ctrl.prune(t);
+    f.cmd.prune(t);
+    f.crumbs.prune(t);
   }
+  // crumbs look their odometry up at their stamp, up to a few seconds back
+  states_.prune(t - 5.0);
   line += "\n";
   std::fputs(line.c_str(), trace_);
 }
@@ -458,7 +504,12 @@ void Recorder::finish(double t)
   if (wall > 0.0)
     run.real_time_factor = run.sim_duration_s / wall;
   for (const auto& f : followers_)
-    run.followers.push_back(f->metrics->summary());
+  {
+    FollowerSummary s = f->metrics->summary();
+    s.pipeline_ms = f->timing.latencyMs();
+    s.stage_cpu_ms = f->timing.stageCpuMs();
+    run.followers.push_back(s);
+  }
   const std::string path = params_.out_dir + "/metrics.json";
   if (!writeFileAtomically(path, toJson(run)))
     ROS_ERROR("recorder: cannot write %s", path.c_str());

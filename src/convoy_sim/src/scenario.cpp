@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -373,8 +374,16 @@ Scenario readScenario(const YAML::Node& root)
   Scenario s;
   s.name = r.string("name", s.name);
   s.duration_s = r.number("duration_s", s.duration_s, positive, "> 0 (s)");
-  s.rate_factor = r.number("rate_factor", s.rate_factor, [](double v) { return v > 0.0 && v <= 1000.0; },
-                           "in (0, 1000] (sim time / wall time)");
+  if (r.has("rate_factor") && r.get("rate_factor").IsScalar() && r.get("rate_factor").Scalar() == "max")
+    s.rate_factor = std::numeric_limits<double>::infinity();
+  else
+    s.rate_factor = r.number("rate_factor", s.rate_factor, [](double v) { return v > 0.0 && v <= 1000.0; },
+                             "in (0, 1000] (sim time / wall time) or max");
+  s.lockstep = r.boolean("lockstep", s.lockstep);
+  if (std::isinf(s.rate_factor) && !s.lockstep)
+    fail("rate_factor", "max needs lockstep: true (a free-running world is paced by the wall clock)");
+  s.pipeline_latency_s = r.number("pipeline_latency_s", s.pipeline_latency_s,
+                                  [](double v) { return v >= 0.0 && v <= 1.0; }, "in [0, 1] (s)");
   s.seed = r.integer("seed", s.seed);
 
   if (!r.has("leader"))

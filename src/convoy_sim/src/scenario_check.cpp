@@ -1,6 +1,7 @@
 // scenario_check FILE [--json]: validates a scenario file (docs/scenarios.md).
 // Exit 0 when it is valid (prints a one-line summary, or with --json the values tools need);
 // exit 2 with one line "scenario_check: FILE: key.path: problem" when it is not.
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -20,6 +21,10 @@ std::string quoted(const std::string& s)
     out += c;
   }
   return out + "\"";
+}
+std::string rate(const convoy_sim::Scenario& s)
+{
+  return std::isinf(s.rate_factor) ? std::string("max") : std::to_string(s.rate_factor);
 }
 }  // namespace
 
@@ -50,11 +55,14 @@ int main(int argc, char** argv)
     if (!json)
     {
       std::cout << "ok: " << s.name << ": " << s.followers.size() << " follower(s), " << s.duration_s
-                << " s of sim time at rate factor " << s.rate_factor << std::endl;
+                << " s of sim time at rate factor " << rate(s) << (s.lockstep ? ", lock-step" : ", free-running")
+                << std::endl;
       return 0;
     }
     std::cout << "{\"name\": " << quoted(s.name) << ", \"duration_s\": " << s.duration_s
-              << ", \"rate_factor\": " << s.rate_factor << ", \"seed\": " << s.seed << ", \"leader_mode\": "
+              << ", \"rate_factor\": " << (std::isinf(s.rate_factor) ? "\"max\"" : std::to_string(s.rate_factor))
+              << ", \"lockstep\": " << (s.lockstep ? "true" : "false")
+              << ", \"pipeline_latency_s\": " << s.pipeline_latency_s << ", \"seed\": " << s.seed << ", \"leader_mode\": "
               << quoted(s.leader.mode) << ", \"obstacles\": " << s.obstacles.size() << ", \"followers\": [";
     for (std::size_t i = 0; i < s.followers.size(); ++i)
     {

@@ -12,7 +12,9 @@ int main(int argc, char** argv)
     convoy_sim::WorldRos world(nh, pnh);
     ros::AsyncSpinner spinner(1);
     spinner.start();
-    world.run();
+    const int rc = world.run();
+    ros::shutdown();
+    return rc;
   }
   catch (const std::exception& e)
   {

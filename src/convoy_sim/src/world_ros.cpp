@@ -1,25 +1,33 @@
 #include "convoy_sim/world_ros.h"
 
+#include <algorithm>
 #include <chrono>
-#include <map>
-#include <set>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include <convoy_sim/WorldState.h>
 #include <geometry_msgs/TransformStamped.h>
-#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/master.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Bool.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
+
+#include "convoy_sim/base_sim_ros.h"
 
 namespace convoy_sim
 {
 namespace
 {
+constexpr std::int64_t kNsPerS = 1000000000LL;
+
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
   geometry_msgs::Quaternion q;
@@ -28,14 +36,9 @@ geometry_msgs::Quaternion yawQuaternion(double yaw)
   return q;
 }
 
-double yawOf(const geometry_msgs::Quaternion& q)
-{
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
-
 void require(bool ok, const std::string& name, double value, const std::string& range)
 {
-  if (!ok || !std::isfinite(value))
+  if (!ok || std::isnan(value))
     throw std::invalid_argument(name + " = " + std::to_string(value) + ": must be " + range);
 }
 
@@ -48,28 +51,89 @@ std_msgs::ColorRGBA rgba(const int c[3], double a = 1.0)
   col.a = static_cast<float>(a);
   return col;
 }
+
+ros::Time toTime(std::int64_t ns)
+{
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(ns));
+  return t;
+}
+
+double toSec(std::int64_t ns)
+{
+  return static_cast<double>(ns) / static_cast<double>(kNsPerS);
+}
+
+void fillOdometry(nav_msgs::Odometry& m, const ros::Time& stamp, const std::string& frame, const std::string& child,
+                  const Pose2D& pose, const BodyTwist& twist)
+{
+  m.header.stamp = stamp;
+  m.header.frame_id = frame;
+  m.child_frame_id = child;
+  m.pose.pose.position.x = pose.x;
+  m.pose.pose.position.y = pose.y;
+  m.pose.pose.orientation = yawQuaternion(pose.yaw);
+  m.twist.twist.linear.x = twist.v;
+  m.twist.twist.angular.z = twist.omega;
+}
+
+/// The stages of a follower's chain in the order a frame passes them, with the nodelet that does each.
+const std::vector<std::pair<std::string, std::string>>& chainStages()
+{
+  static const std::vector<std::pair<std::string, std::string>> stages = {
+    { "camera", "vehicle_sim" }, { "tracker", "snake_tracker" }, { "interface", "interface" },
+    { "planner", "planner" },   { "controller", "controller" }
+  };
+  return stages;
+}
 }  // namespace
 
 void WorldParams::validate() const
 {
   if (scenario_file.empty())
     throw std::invalid_argument("scenario_file = '': required (a scenario YAML, docs/scenarios.md)");
-  if (rate_factor >= 0.0)
-    require(rate_factor > 0.0 && rate_factor <= 100.0, "rate_factor", rate_factor, "in (0, 100] (sim s per wall s)");
-  require(step_s > 0.0 && step_s <= 0.01, "step_s", step_s, "in (0, 0.01] s");
+  if (rate_factor >= 0.0 && !std::isinf(rate_factor))
+    require(rate_factor > 0.0 && rate_factor <= 1000.0, "rate_factor", rate_factor,
+            "in (0, 1000] (sim s per wall s), \"max\", or < 0 for the scenario's");
+  require(lockstep >= -1 && lockstep <= 1, "lockstep", lockstep, "-1 (the scenario's), 0 or 1");
+  require(lockstep_timeout_s > 0.0 && lockstep_timeout_s <= 3600.0, "lockstep_timeout_s", lockstep_timeout_s,
+          "in (0, 3600] s (wall)");
+  require(startup_timeout_s > 0.0 && startup_timeout_s <= 3600.0, "startup_timeout_s", startup_timeout_s,
+          "in (0, 3600] s (wall)");
+  require(state_rate_hz >= 1.0 && state_rate_hz <= 1000.0, "state_rate_hz", state_rate_hz, "in [1, 1000] Hz");
   require(leader_cmd_rate_hz >= 10.0 && leader_cmd_rate_hz <= 1000.0, "leader_cmd_rate_hz", leader_cmd_rate_hz,
           "in [10, 1000] Hz");
-  require(startup_timeout_s >= 0.0, "startup_timeout_s", startup_timeout_s, ">= 0 s");
+  require(reference_step_s > 0.0 && reference_step_s <= 0.01, "reference_step_s", reference_step_s, "in (0, 0.01] s");
+  require(std::isnan(pipeline_latency_s) || pipeline_latency_s < 0.0 || pipeline_latency_s <= 1.0,
+          "pipeline_latency_s", pipeline_latency_s, "in [0, 1] s, or < 0 for the scenario's");
   driver.validate();
+  leader_base.validate();
+  follower_base.validate();
 }
 
 WorldParams loadWorldParams(const ros::NodeHandle& pnh)
 {
   WorldParams p;
   pnh.param("scenario_file", p.scenario_file, p.scenario_file);
-  pnh.param("rate_factor", p.rate_factor, p.rate_factor);
-  pnh.param("step_s", p.step_s, p.step_s);
+  XmlRpc::XmlRpcValue rate;
+  if (pnh.getParam("rate_factor", rate))
+  {
+    if (rate.getType() == XmlRpc::XmlRpcValue::TypeString && static_cast<std::string>(rate) == "max")
+      p.rate_factor = std::numeric_limits<double>::infinity();
+    else if (rate.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+      p.rate_factor = static_cast<double>(rate);
+    else if (rate.getType() == XmlRpc::XmlRpcValue::TypeInt)
+      p.rate_factor = static_cast<int>(rate);
+    else
+      throw std::invalid_argument("rate_factor: must be a number or \"max\"");
+  }
+  pnh.param("lockstep", p.lockstep, p.lockstep);
+  pnh.param("pipeline_latency_s", p.pipeline_latency_s, p.pipeline_latency_s);
+  pnh.param("lockstep_timeout_s", p.lockstep_timeout_s, p.lockstep_timeout_s);
+  pnh.param("startup_timeout_s", p.startup_timeout_s, p.startup_timeout_s);
+  pnh.param("state_rate_hz", p.state_rate_hz, p.state_rate_hz);
   pnh.param("leader_cmd_rate_hz", p.leader_cmd_rate_hz, p.leader_cmd_rate_hz);
+  pnh.param("reference_step_s", p.reference_step_s, p.reference_step_s);
   pnh.param("leader_name", p.leader_name, p.leader_name);
   pnh.param("world_frame", p.world_frame, p.world_frame);
   pnh.param("leader_feedback", p.leader_feedback, p.leader_feedback);
@@ -77,9 +141,13 @@ WorldParams loadWorldParams(const ros::NodeHandle& pnh)
   pnh.param("leader_k_x", p.driver.k_x, p.driver.k_x);
   pnh.param("leader_k_y", p.driver.k_y, p.driver.k_y);
   pnh.param("leader_k_theta", p.driver.k_theta, p.driver.k_theta);
-  pnh.param("startup_timeout_s", p.startup_timeout_s, p.startup_timeout_s);
+  readDiffDriveParams(ros::NodeHandle(pnh, "leader_base"), p.leader_base);
+  readDiffDriveParams(ros::NodeHandle(pnh, "follower_base"), p.follower_base);
   p.wait_for_subscribers.clear();
   pnh.param("wait_for_subscribers", p.wait_for_subscribers, p.wait_for_subscribers);
+  pnh.param("state_subscribers", p.state_subscribers, p.state_subscribers);
+  pnh.param("chain_topics", p.chain_topics, p.chain_topics);
+  pnh.param("error_file", p.error_file, p.error_file);
   p.validate();
   return p;
 }
@@ -87,40 +155,142 @@ WorldParams loadWorldParams(const ros::NodeHandle& pnh)
 WorldRos::WorldRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadWorldParams(pnh)), nh_(nh), pnh_(pnh)
 {
   scenario_ = loadScenario(params_.scenario_file);  // throws ScenarioError naming the key
-  if (params_.rate_factor < 0.0)
-    params_.rate_factor = scenario_.rate_factor;
-  require(params_.rate_factor > 0.0, "rate_factor", params_.rate_factor, "> 0");
+  rate_ = params_.rate_factor < 0.0 ? scenario_.rate_factor : params_.rate_factor;
+  lockstep_ = params_.lockstep < 0 ? scenario_.lockstep : params_.lockstep == 1;
+  latency_s_ = params_.pipeline_latency_s < 0.0 ? scenario_.pipeline_latency_s : params_.pipeline_latency_s;
+  if (std::isinf(rate_) && !lockstep_)
+    throw std::invalid_argument("rate_factor = max needs lock-step (a free-running world is paced by the wall clock)");
+
+  // the vehicles: leader first (index 0), then the followers; one RNG stream each from the scenario's seed
+  const auto seed_of = [this](std::size_t index) {
+    return static_cast<std::uint32_t>(scenario_.seed) * 1000u + static_cast<std::uint32_t>(index);
+  };
+  DiffDriveParams lp = params_.leader_base;
+  lp.seed = seed_of(0);
+  plants_.emplace_back(params_.leader_name, lp, scenario_.leader.start);
+  for (std::size_t i = 0; i < scenario_.followers.size(); ++i)
+  {
+    const Follower& f = scenario_.followers[i];
+    DiffDriveParams fp = params_.follower_base;
+    fp.wheel_radius_error_right = f.odometry.wheel_radius_error_right;
+    fp.wheel_radius_error_left = f.odometry.wheel_radius_error_left;
+    fp.slip_noise = f.odometry.slip_noise;
+    fp.seed = seed_of(i + 1);
+    plants_.emplace_back(f.name, fp, f.start);
+  }
+
   const std::string leader = "/" + params_.leader_name;
   if (scenario_.leader.mode == "path")
-  {
     reference_ = std::make_unique<LeaderReference>(scenario_.leader.start, scenario_.leader.path, params_.driver.accel_mps2);
-    cmd_pub_ = nh_.advertise<geometry_msgs::Twist>(leader + "/cmd_vel", 10);
-    truth_sub_ = nh_.subscribe(leader + "/base_pose_ground_truth", 10, &WorldRos::truthCallback, this,
-                               ros::TransportHints().tcpNoDelay());
-    if (!pnh_.hasParam("wait_for_subscribers"))
-      params_.wait_for_subscribers.push_back(leader + "/cmd_vel");
+  else
+    leader_cmd_sub_ = nh_.subscribe(leader + "/cmd_vel", 10, &WorldRos::leaderCmdCallback, this,
+                                    ros::TransportHints().tcpNoDelay());
+
+  followers_.resize(scenario_.followers.size());
+  for (std::size_t i = 0; i < followers_.size(); ++i)
+  {
+    FollowerLink& f = followers_[i];
+    f.name = scenario_.followers[i].name;
+    f.plant = i + 1;
+    const std::string ns = "/" + f.name + "/";
+    f.cmd_sub = nh_.subscribe<topic_tools::ShapeShifter>(
+        ns + "cmd_vel", 10,
+        boost::function<void(const topic_tools::ShapeShifter::ConstPtr&)>(
+            [this, i](const topic_tools::ShapeShifter::ConstPtr& m) { cmdCallback(i, m); }),
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    if (lockstep_)
+      f.timing_sub = nh_.subscribe<convoy_msgs::StageTiming>(
+          ns + "pipeline_timing", 50,
+          boost::function<void(const convoy_msgs::StageTiming::ConstPtr&)>(
+              [this, i](const convoy_msgs::StageTiming::ConstPtr& m) { timingCallback(i, m); }));
   }
+
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  state_pub_ = nh_.advertise<convoy_sim::WorldState>("/world/state", 100);
+  leader_odom_pub_ = nh_.advertise<nav_msgs::Odometry>(leader + "/odom", 10);
+  leader_truth_pub_ = nh_.advertise<nav_msgs::Odometry>(leader + "/base_pose_ground_truth", 10);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   done_pub_ = pnh_.advertise<std_msgs::Bool>("done", 1, true);
   ROS_INFO_STREAM("world: scenario '" << scenario_.name << "' (" << params_.scenario_file << "), duration "
-                  << scenario_.duration_s << " s, rate factor " << params_.rate_factor << ", step " << params_.step_s
-                  << " s, leader mode " << scenario_.leader.mode << " (" << scenario_.leader.path.size()
-                  << " segments), " << scenario_.followers.size() << " follower(s)");
+                  << scenario_.duration_s << " s, " << (lockstep_ ? "lock-step" : "free-running")
+                  << ", rate factor " << (std::isinf(rate_) ? std::string("max") : std::to_string(rate_))
+                  << ", pipeline latency " << latency_s_ << " s, camera frames at " << scenario_.camera.rate_hz
+                  << " Hz, states at " << params_.state_rate_hz << " Hz, leader mode " << scenario_.leader.mode
+                  << " (" << scenario_.leader.path.size() << " segments), " << scenario_.followers.size()
+                  << " follower(s)");
 }
 
-void WorldRos::truthCallback(const nav_msgs::Odometry::ConstPtr& msg)
+void WorldRos::cmdCallback(std::size_t index, const topic_tools::ShapeShifter::ConstPtr& msg)
 {
-  const auto& p = msg->pose.pose;
-  const double yaw = yawOf(p.orientation);
-  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(yaw))
+  double v = 0.0, w = 0.0;
+  bool stamped = false;
+  std::int64_t stamp_ns = 0;
+  try
   {
-    ROS_WARN_THROTTLE(1.0, "world: non-finite leader ground truth ignored");
+    if (msg->getDataType() == "geometry_msgs/TwistStamped")
+    {
+      const auto m = msg->instantiate<geometry_msgs::TwistStamped>();
+      v = m->twist.linear.x;
+      w = m->twist.angular.z;
+      stamped = true;
+      stamp_ns = static_cast<std::int64_t>(m->header.stamp.toNSec());
+    }
+    else if (msg->getDataType() == "geometry_msgs/Twist")
+    {
+      const auto m = msg->instantiate<geometry_msgs::Twist>();
+      v = m->linear.x;
+      w = m->angular.z;
+    }
+    else
+    {
+      ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel of type %s ignored: Twist or TwistStamped expected",
+                        followers_[index].name.c_str(), msg->getDataType().c_str());
+      return;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel unreadable (%s): ignored", followers_[index].name.c_str(), e.what());
     return;
   }
-  std::lock_guard<std::mutex> lock(truth_mutex_);
-  truth_ = Pose2D{ p.position.x, p.position.y, yaw };
-  truth_stamp_ = msg->header.stamp.toSec();
+  std::lock_guard<std::mutex> lock(mutex_);
+  FollowerLink& f = followers_[index];
+  ++f.commands;
+  // lock-step: the command of the frame at `stamp` reaches the wheels at stamp + latency; free-running
+  // (or an unstamped command): now, as it arrives
+  const double apply = lockstep_ && stamped ? toSec(stamp_ns) + latency_s_ : now_s_;
+  if (lockstep_ && !stamped)
+    ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel is an unstamped Twist: lock-step cannot tell which frame it answers "
+                           "(run the controller with cmd_vel_stamped: true); applied as it arrives",
+                      f.name.c_str());
+  if (apply < now_s_ - 1e-9)
+    ++f.late;
+  if (!plants_[f.plant].command(apply, v, w))
+  {
+    ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel non-finite (%g, %g): ignored", f.name.c_str(), v, w);
+    return;
+  }
+  // the answer to the frame being waited for (a command stamped earlier, e.g. a controller's zero at
+  // start-up, answers nothing)
+  if (stamped && stamp_ns == awaited_ns_)
+  {
+    f.last_cmd_ns = stamp_ns;
+    answered_.notify_all();
+  }
+}
+
+void WorldRos::timingCallback(std::size_t index, const convoy_msgs::StageTiming::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::int64_t& s = followers_[index].stage_ns[msg->stage];
+  s = std::max(s, static_cast<std::int64_t>(msg->header.stamp.toNSec()));
+}
+
+void WorldRos::leaderCmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!plants_[0].command(now_s_, msg->linear.x, msg->angular.z))
+    ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel non-finite: ignored", params_.leader_name.c_str());
 }
 
 void WorldRos::publishStatic()
@@ -225,134 +395,290 @@ std::map<std::string, std::set<std::string>> subscribersByTopic()
 }
 }  // namespace
 
-void WorldRos::waitForSubscribers()
+bool WorldRos::waitForNodes()
 {
-  // The clock does not start before the bases listen, so the leader starts its path at t = 0.
+  // The clock does not start before everything that must see t = 0 listens: the topics the
+  // launch file names (the recorder's gate), one /world/state subscriber per follower (its vehicle
+  // nodelet) and, in lock-step, every follower's whole chain and its command connection.
   std::vector<ros::Publisher> probes;
   for (const std::string& topic : params_.wait_for_subscribers)
-    probes.push_back(topic == cmd_pub_.getTopic() ? cmd_pub_ : nh_.advertise<geometry_msgs::Twist>(topic, 1));
+    probes.push_back(nh_.advertise<geometry_msgs::Twist>(topic, 1));
+  const std::size_t state_subs =
+      params_.state_subscribers >= 0 ? static_cast<std::size_t>(params_.state_subscribers) : followers_.size();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.startup_timeout_s);
+  std::string missing;
   while (ros::ok())
   {
-    bool all = true;
-    std::string missing;
+    missing.clear();
     for (std::size_t i = 0; i < probes.size(); ++i)
       if (probes[i].getNumSubscribers() == 0)
-      {
-        all = false;
         missing += " " + params_.wait_for_subscribers[i];
+    if (state_pub_.getNumSubscribers() < state_subs)
+      missing += " /world/state (" + std::to_string(state_pub_.getNumSubscribers()) + " of " +
+                 std::to_string(state_subs) + " subscribers)";
+    auto subs = subscribersByTopic();
+    if (lockstep_)
+      for (const FollowerLink& f : followers_)
+      {
+        if (f.cmd_sub.getNumPublishers() == 0)
+          missing += " /" + f.name + "/cmd_vel (no controller connected)";
+        for (const std::string& t : params_.chain_topics)
+          if (subs["/" + f.name + "/" + t].empty())
+            missing += " /" + f.name + "/" + t;
       }
-    if (all && !probes.empty())
+    if (missing.empty())
     {
-      // ... and every node behind them listens to /clock, connected, so it sees t = 0 on
-      auto subs = subscribersByTopic();
+      // ... and every node behind the probed topics listens to /clock, connected, so it sees t = 0 on
       const auto& clock_nodes = subs["/clock"];
       for (const std::string& topic : params_.wait_for_subscribers)
         for (const std::string& node : subs[ros::names::resolve(topic)])
           if (!clock_nodes.count(node))
-          {
-            all = false;
             missing += " /clock (by " + node + ")";
-          }
       if (clock_pub_.getNumSubscribers() < clock_nodes.size())
-      {
-        all = false;
         missing += " /clock (connecting)";
-      }
     }
-    if (all)
+    if (missing.empty())
       break;
     if (ros::WallTime::now() > deadline)
     {
-      ROS_WARN_STREAM("world: starting the clock although nobody subscribes to" << missing << " after "
-                      << params_.startup_timeout_s << " s");
+      if (lockstep_)
+      {
+        fail("lock-step: not every node is up after " + std::to_string(params_.startup_timeout_s) +
+             " s (wall): waiting for" + missing);
+        return false;
+      }
+      ROS_WARN_STREAM("world: starting the clock although waiting for" << missing << " after "
+                                                                       << params_.startup_timeout_s << " s");
       break;
     }
     ros::WallDuration(0.01).sleep();
   }
-  ros::WallDuration(0.1).sleep();  // let the new subscribers' /clock connections settle
+  ros::WallDuration(0.2).sleep();  // let the last connections settle
+  return ros::ok();
 }
 
 void WorldRos::driveLeader(double t)
 {
+  // in-process: the leader's true pose and the reference at the same instant, no transport delay
   BodyTwist cmd;
   if (!reference_->finished())
   {
-    // hold each command for one period: take the reference half a period ahead
-    const double lead = 0.5 / params_.leader_cmd_rate_hz;
-    const BodyTwist ff = reference_->twistAhead(lead);
-    cmd = ff;
-    Pose2D truth;
-    double stamp;
-    {
-      std::lock_guard<std::mutex> lock(truth_mutex_);
-      truth = truth_;
-      stamp = truth_stamp_;
-    }
-    if (params_.leader_feedback && stamp >= 0.0 && stamp <= t && !ref_history_.empty() &&
-        stamp >= ref_history_.front().first)
-    {
-      // the reference at the truth's stamp (history is in 1-step increments)
-      const std::size_t i = std::min(ref_history_.size() - 1,
-                                     static_cast<std::size_t>(std::lround((stamp - ref_history_.front().first) / params_.step_s)));
-      cmd = trackReference(ref_history_[i].second, ff, truth, params_.driver);
-    }
+    // the command is held for one period: take the reference half a period ahead
+    const BodyTwist ff = reference_->twistAhead(0.5 / params_.leader_cmd_rate_hz);
+    cmd = params_.leader_feedback ? trackReference(reference_->pose(), ff, plants_[0].base().truePose(), params_.driver)
+                                  : ff;
   }
-  geometry_msgs::TwistPtr msg(new geometry_msgs::Twist);
-  msg->linear.x = cmd.v;
-  msg->angular.z = cmd.omega;
-  cmd_pub_.publish(msg);
+  plants_[0].command(t, cmd.v, cmd.omega);
 }
 
-void WorldRos::run()
+void WorldRos::publishState(std::int64_t t_ns, bool frame, std::uint64_t frame_index)
+{
+  const ros::Time stamp = toTime(t_ns);
+  rosgraph_msgs::ClockPtr clock(new rosgraph_msgs::Clock);
+  clock->clock = stamp;
+  clock_pub_.publish(clock);
+
+  convoy_sim::WorldStatePtr s(new convoy_sim::WorldState);
+  s->header.stamp = stamp;
+  s->header.frame_id = params_.world_frame;
+  s->frame = frame;
+  s->frame_index = frame_index;
+  s->lockstep = lockstep_;
+  nav_msgs::OdometryPtr odom(new nav_msgs::Odometry), truth(new nav_msgs::Odometry);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s->vehicles.resize(plants_.size());
+    for (std::size_t i = 0; i < plants_.size(); ++i)
+    {
+      const VehiclePlant& p = plants_[i];
+      convoy_sim::VehicleState& v = s->vehicles[i];
+      v.name = p.name();
+      const DiffDrive& b = p.base();
+      v.truth.x = b.truePose().x;
+      v.truth.y = b.truePose().y;
+      v.truth.theta = b.truePose().yaw;
+      v.truth_v = b.trueTwist().v;
+      v.truth_omega = b.trueTwist().omega;
+      v.odom.x = b.odomPose().x;
+      v.odom.y = b.odomPose().y;
+      v.odom.theta = b.odomPose().yaw;
+      v.odom_v = b.odomTwist().v;
+      v.odom_omega = b.odomTwist().omega;
+      const BodyTwist c = p.executing();
+      v.command.linear.x = c.v;
+      v.command.angular.z = c.omega;
+    }
+    const DiffDrive& l = plants_[0].base();
+    fillOdometry(*odom, stamp, params_.leader_name + "/odom", params_.leader_name + "/base_link", l.odomPose(),
+                 l.odomTwist());
+    fillOdometry(*truth, stamp, params_.world_frame, params_.leader_name + "/base_link", l.truePose(), l.trueTwist());
+  }
+  state_pub_.publish(s);
+  // the leader has no vehicle nodelet: its odometry, truth and tf for rviz and tools come from here
+  geometry_msgs::TransformStamped t;
+  t.header = odom->header;
+  t.child_frame_id = odom->child_frame_id;
+  t.transform.translation.x = odom->pose.pose.position.x;
+  t.transform.translation.y = odom->pose.pose.position.y;
+  t.transform.rotation = odom->pose.pose.orientation;
+  tf_.sendTransform(t);
+  leader_odom_pub_.publish(odom);
+  leader_truth_pub_.publish(truth);
+}
+
+std::string WorldRos::whoIsLate(const FollowerLink& f, std::int64_t t_ns) const
+{
+  std::ostringstream os;
+  std::string first_silent;
+  os << "the frame at " << toSec(t_ns) << " s got no command from /" << f.name << "/controller within "
+     << params_.lockstep_timeout_s << " s (wall); last frame each stage reported:";
+  for (const auto& [stage, node] : chainStages())
+  {
+    const auto it = f.stage_ns.find(stage);
+    os << " " << stage << " ";
+    if (it == f.stage_ns.end())
+      os << "never";
+    else
+      os << toSec(it->second) << " s";
+    if (first_silent.empty() && (it == f.stage_ns.end() || it->second < t_ns))
+      first_silent = "/" + f.name + "/" + node;
+  }
+  if (!first_silent.empty())
+    os << " -> " << first_silent << " did not answer";
+  return os.str();
+}
+
+bool WorldRos::waitForCommands(std::int64_t t_ns)
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(params_.lockstep_timeout_s);
+  for (;;)
+  {
+    bool all = true;
+    for (const FollowerLink& f : followers_)
+      all = all && f.last_cmd_ns >= t_ns;
+    if (all)
+      return true;
+    if (!ros::ok())
+      return false;
+    if (std::chrono::steady_clock::now() >= deadline)
+      break;
+    answered_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+  std::string why;
+  for (const FollowerLink& f : followers_)
+    if (f.last_cmd_ns < t_ns)
+      why += (why.empty() ? "" : "; ") + whoIsLate(f, t_ns);
+  lock.unlock();
+  fail("lock-step: " + why);
+  return false;
+}
+
+void WorldRos::fail(const std::string& why)
+{
+  ROS_FATAL_STREAM("world: " << why);
+  if (!params_.error_file.empty())
+  {
+    std::ofstream out(params_.error_file);
+    out << why << "\n";
+  }
+}
+
+int WorldRos::run()
 {
   publishStatic();
-  waitForSubscribers();
-  const double step = params_.step_s;
-  const long cmd_every = std::max(1L, std::lround(1.0 / (params_.leader_cmd_rate_hz * step)));
-  const long history = std::lround(2.0 / step);  // 2 s of reference poses for the feedback
-  bool done = false;
-  auto wall_start = std::chrono::steady_clock::now();
-  long k_anchor = 0;
-  for (long k = 0; ros::ok(); ++k)
-  {
-    const double t = k * step;
-    // pace: step k is due at wall_start + (k - k_anchor) * step / rate
-    const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                      std::chrono::duration<double>((k - k_anchor) * step / params_.rate_factor));
-    const auto now = std::chrono::steady_clock::now();
-    if (due > now)
-      std::this_thread::sleep_until(due);
-    else if (now - due > std::chrono::milliseconds(200))
-    {
-      ROS_WARN_THROTTLE(5.0, "world: %.0f ms behind the rate factor %.2f; not catching up (the machine is too slow)",
-                        std::chrono::duration<double, std::milli>(now - due).count(), params_.rate_factor);
-      wall_start = now;
-      k_anchor = k;
-    }
-    rosgraph_msgs::ClockPtr clock(new rosgraph_msgs::Clock);
-    clock->clock = ros::Time(t);
-    clock_pub_.publish(clock);
+  if (!waitForNodes())
+    return ros::ok() ? 1 : 0;
 
-    if (reference_)
+  const double frame_period_ns = 1e9 / scenario_.camera.rate_hz;
+  const double state_period_ns = 1e9 / params_.state_rate_hz;
+  const double cmd_period_ns = 1e9 / params_.leader_cmd_rate_hz;
+  const auto ref_step_ns = static_cast<std::int64_t>(std::llround(params_.reference_step_s * 1e9));
+  const auto end_ns = static_cast<std::int64_t>(std::llround(scenario_.duration_s * 1e9));
+  std::int64_t frame_k = 0, state_k = 0, cmd_k = 0;
+  std::int64_t ref_ns = 0;
+  bool done = false;
+
+  auto wall_start = std::chrono::steady_clock::now();
+  std::int64_t t_anchor_ns = 0;
+  std::int64_t t_ns = 0;
+  while (ros::ok())
+  {
+    const std::int64_t frame_ns = std::llround(static_cast<double>(frame_k) * frame_period_ns);
+    const std::int64_t state_ns = std::llround(static_cast<double>(state_k) * state_period_ns);
+    const std::int64_t cmd_ns = reference_ ? std::llround(static_cast<double>(cmd_k) * cmd_period_ns)
+                                           : std::numeric_limits<std::int64_t>::max();
+    t_ns = std::min({ frame_ns, state_ns, cmd_ns });
+
+    // pace: never ahead of rate_factor x wall time (lock-step: a cap; free-running: the pace itself)
+    if (!std::isinf(rate_))
     {
-      if (k > 0)
-        reference_->step(step);
-      ref_history_.emplace_back(t, reference_->pose());
-      if (static_cast<long>(ref_history_.size()) > history)
-        ref_history_.pop_front();
-      if (k % cmd_every == 0)
-        driveLeader(t);
+      const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(toSec(t_ns - t_anchor_ns) / rate_));
+      const auto now = std::chrono::steady_clock::now();
+      if (due > now)
+        std::this_thread::sleep_until(due);
+      else if (now - due > std::chrono::milliseconds(200))
+      {
+        if (!lockstep_)
+          ROS_WARN_THROTTLE(5.0, "world: %.0f ms behind the rate factor %.2f; not catching up (the machine is too slow)",
+                            std::chrono::duration<double, std::milli>(now - due).count(), rate_);
+        wall_start = now;
+        t_anchor_ns = t_ns;
+      }
     }
-    if (!done && t >= scenario_.duration_s)
+
+    // the leader reference in its fixed steps, then every vehicle to t
+    if (reference_)
+      while (ref_ns + ref_step_ns <= t_ns)
+      {
+        reference_->step(params_.reference_step_s);
+        ref_ns += ref_step_ns;
+      }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      now_s_ = toSec(t_ns);
+      for (VehiclePlant& p : plants_)
+        p.advanceTo(now_s_);
+      if (t_ns == cmd_ns)
+        driveLeader(now_s_);
+    }
+    if (t_ns == cmd_ns)
+      ++cmd_k;
+
+    const bool frame = t_ns == frame_ns;
+    if (frame && lockstep_)
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      awaited_ns_ = t_ns;
+    }
+    if (frame || t_ns == state_ns)
+      publishState(t_ns, frame, static_cast<std::uint64_t>(frame_k));
+    if (t_ns == state_ns)
+      ++state_k;
+    if (frame)
+    {
+      ++frame_k;
+      if (lockstep_ && !waitForCommands(t_ns))
+        return ros::ok() ? 1 : 0;
+    }
+
+    if (!done && t_ns >= end_ns)
     {
       done = true;
       std_msgs::BoolPtr msg(new std_msgs::Bool);
       msg->data = true;
       done_pub_.publish(msg);
-      ROS_INFO_STREAM("world: scenario '" << scenario_.name << "' done at sim time " << t << " s");
+      std::uint64_t late = 0;
+      for (const FollowerLink& f : followers_)
+        late += f.late;
+      ROS_INFO_STREAM("world: scenario '" << scenario_.name << "' done at sim time " << toSec(t_ns) << " s"
+                                          << (late ? " (" + std::to_string(late) + " commands arrived after their "
+                                                                                   "apply time)"
+                                                   : std::string()));
     }
   }
+  return 0;
 }
 
 }  // namespace convoy_sim

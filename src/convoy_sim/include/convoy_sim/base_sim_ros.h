@@ -43,6 +43,10 @@ struct BaseSimParams
   void validate() const;
 };
 
+/// Reads the drive's parameters (axle_track_m, wheel_diameter_m, limits, watchdog, encoder errors;
+/// config/base_*.yaml) from nh into d, keeping d's values for absent ones.
+void readDiffDriveParams(const ros::NodeHandle& nh, DiffDriveParams& d);
+
 /// Reads BaseSimParams from the private node handle (and the scenario file if given). Throws.
 BaseSimParams loadBaseSimParams(const ros::NodeHandle& pnh);
 

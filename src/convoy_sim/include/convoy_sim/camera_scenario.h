@@ -8,7 +8,9 @@
 #include <convoy_sim/renderer.h>
 #include <convoy_sim/scenario.h>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace convoy_sim
 {
@@ -27,6 +29,12 @@ struct CameraSetup
 /// Throws ScenarioError when `follower` is not one of the scenario's followers (an empty name
 /// means the first follower).
 CameraSetup cameraSetupFromScenario(const Scenario& scenario, const std::string& follower);
+
+/// The frame the camera of `setup` sees from a vehicle at `self` (true pose) at time t_s: the tracked
+/// plate on `target` (nullptr: no plate), the plates of `others` (vehicles in view but not tracked),
+/// with their bodies when `bodies`; the scenario's lighting and jitter at t_s; noise of frame `index`.
+FrameInput frameInput(const CameraSetup& setup, const PlanarPose& self, const PlanarPose* target,
+                      const std::vector<PlanarPose>& others, double t_s, std::uint64_t index, bool bodies);
 
 /// Room walls: the bounding box of the leader's path, the vehicles' starts and the obstacles,
 /// grown by `margin_m` on every side.

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,6 +116,34 @@ struct FollowerRowMetrics
   std::optional<double> clearance;       ///< least footprint clearance to any obstacle, m
 };
 
+/// Median and 99th percentile (nearest rank) of a sample; nullopt when empty.
+struct Percentiles
+{
+  std::optional<double> median;
+  std::optional<double> p99;
+  std::size_t n = 0;
+};
+Percentiles percentiles(std::vector<double> values);
+
+/// The cost of each camera frame in one follower's pipeline, from the stages' reports
+/// (convoy_msgs/StageTiming): CPU time per stage, and the latency from the tracker starting on a
+/// frame to the controller publishing the command that answers it (CLOCK_MONOTONIC, so wall time
+/// on the host, whatever the rate factor).
+class PipelineTiming
+{
+public:
+  /// stage: "camera" | "tracker" | "interface" | "planner" | "controller"; frame_ns: the image stamp.
+  void add(const std::string& stage, std::int64_t frame_ns, double cpu_ms, double start_mono_s, double end_mono_s);
+  /// tracker start -> first controller end of each frame that has both, ms.
+  Percentiles latencyMs() const;
+  /// CPU ms of each stage that reported.
+  std::map<std::string, Percentiles> stageCpuMs() const;
+
+private:
+  std::map<std::int64_t, double> tracker_start_, controller_end_;
+  std::map<std::string, std::vector<double>> cpu_;
+};
+
 /// One follower's entry of metrics.json.
 struct FollowerSummary
 {
@@ -129,6 +159,10 @@ struct FollowerSummary
   std::optional<unsigned> breadcrumbs_accepted;
   std::optional<double> settle_time_s;         ///< sim time the desired error first fell below the threshold (extension)
   std::optional<double> final_gap_error_m;     ///< gap error at the last row (extension)
+  /// Host timing, not the simulation's (differs run to run): image in -> command out per frame, and
+  /// CPU per stage, ms
+  Percentiles pipeline_ms;
+  std::map<std::string, Percentiles> stage_cpu_ms;
 };
 
 /// Accumulates one follower's metrics over the rows of a run.

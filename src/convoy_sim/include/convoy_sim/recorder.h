@@ -2,6 +2,16 @@
 // into trace.csv, accumulates the metrics (convoy_sim/metrics.h) and writes metrics.json when the
 // scenario's duration of sim time has passed (docs/metrics.md has the column schema).
 //
+// Every value is looked up by its stamp, never by when it arrived: the row at t takes, from each
+// topic, the newest message stamped at or before t, and is written only once the world's state is
+// `lag_s` of sim time past t, so everything stamped up to t has arrived (messages on different
+// connections arrive in no fixed order). Ground truth and odometry come from /world/state, all
+// vehicles at one instant. The same run therefore gives the same trace.
+//
+// Start-up: ~start_gate (never published) is subscribed only once every input topic has a
+// publisher connected; the world waits for that subscriber before it starts the clock, so no row
+// misses a topic that exists.
+//
 // Threading: every callback runs in the single ros::spin() thread of the recorder node, so the
 // state below needs no mutex.
 #pragma once
@@ -14,15 +24,16 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/ControllerState.h>
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/SnakeState.h>
-#include <geometry_msgs/Twist.h>
-#include <nav_msgs/Odometry.h>
-#include <rosgraph_msgs/Clock.h>
+#include <convoy_msgs/StageTiming.h>
+#include <convoy_sim/WorldState.h>
+#include <topic_tools/shape_shifter.h>
 
 #include "convoy_sim/metrics.h"
 #include "convoy_sim/recorder_params.h"
@@ -30,6 +41,39 @@
 
 namespace convoy_sim
 {
+/// Values of one topic ordered by their stamps (s); lookups by time, not by arrival.
+template <typename T>
+class StampedSeries
+{
+public:
+  void add(double t, T value)
+  {
+    auto it = items_.end();
+    while (it != items_.begin() && std::prev(it)->first > t)
+      --it;
+    items_.insert(it, std::make_pair(t, std::move(value)));
+  }
+  /// The newest value stamped at or before t; nullptr if none.
+  const T* at(double t) const
+  {
+    for (auto it = items_.rbegin(); it != items_.rend(); ++it)
+      if (it->first <= t + 1e-9)
+        return &it->second;
+    return nullptr;
+  }
+  /// Drops what no lookup at or after t can return (keeps the newest item at or before t).
+  void prune(double t)
+  {
+    while (items_.size() > 1 && items_[1].first <= t + 1e-9)
+      items_.pop_front();
+  }
+  const std::deque<std::pair<double, T>>& items() const { return items_; }
+  bool empty() const { return items_.empty(); }
+
+private:
+  std::deque<std::pair<double, T>> items_;
+};
+
 class Recorder
 {
 public:
@@ -38,61 +82,45 @@ public:
   Recorder(ros::NodeHandle nh, ros::NodeHandle pnh);
   ~Recorder();
 
-  bool ok() const
-  {
-    return ok_;
-  }
+  bool ok() const { return ok_; }
   /// True once metrics.json has been written (the node then exits 0).
-  bool finished() const
-  {
-    return finished_;
-  }
+  bool finished() const { return finished_; }
 
   /// The trace.csv header (column names in order).
   static std::vector<std::string> columns(const std::vector<std::string>& follower_names);
 
 private:
   using Pose = TimedPose;
-  /// Rows compare values from topics published at different instants: each pose is brought to the
-  /// row time by its own twist (alignToTime), by at most kMaxAlignS either way.
+  /// A row compares values stamped at different instants: each pose is brought to the row time by
+  /// its own twist (alignToTime), by at most this either way, s.
   static constexpr double kMaxAlignS = 0.1;
-  static Pose at(const Pose& p, double t)
+  struct Command
   {
-    return alignToTime(p, t, kMaxAlignS);
-  }
-  static Pose fromOdometry(const nav_msgs::Odometry& msg);
-  struct StampedPose
-  {
-    double t;
-    Pose pose;
+    double v = 0.0, omega = 0.0;
   };
   struct FollowerState
   {
     std::string name;
-    std::optional<Pose> truth;
-    std::optional<Pose> odom;
-    double odom_v = NAN, odom_omega = NAN;
-    std::deque<StampedPose> odom_history;
-    convoy_msgs::DesiredStateConstPtr desired;
-    convoy_msgs::SnakeStateConstPtr snake;
-    convoy_msgs::BreadcrumbConstPtr crumb;
-    double crumb_odom_x = NAN, crumb_odom_y = NAN;
-    bool crumb_new = false;
-    geometry_msgs::TwistConstPtr cmd;
-    convoy_msgs::ControllerStateConstPtr ctrl;
+    std::size_t vehicle = 0;  // index in WorldState.vehicles (looked up on the first state)
+    StampedSeries<convoy_msgs::DesiredStateConstPtr> desired;
+    StampedSeries<convoy_msgs::SnakeStateConstPtr> snake;
+    StampedSeries<convoy_msgs::BreadcrumbConstPtr> crumbs;
+    StampedSeries<Command> cmd;
+    StampedSeries<convoy_msgs::ControllerStateConstPtr> ctrl;
     std::unique_ptr<FollowerMetrics> metrics;
+    PipelineTiming timing;
     LeaderPath path;                        // its own ground-truth path (for a follower behind it)
     const LeaderPath* reference = nullptr;  // the path of the vehicle it follows (the leader's, or one ahead)
     std::vector<ros::Subscriber> subs;
   };
 
-  void clockCallback(const rosgraph_msgs::ClockConstPtr& msg);
-  void leaderCallback(const nav_msgs::OdometryConstPtr& msg);
-  void truthCallback(FollowerState* f, const nav_msgs::OdometryConstPtr& msg);
-  void odomCallback(FollowerState* f, const nav_msgs::OdometryConstPtr& msg);
-  void crumbCallback(FollowerState* f, const convoy_msgs::BreadcrumbConstPtr& msg);
+  void stateCallback(const convoy_sim::WorldStateConstPtr& msg);
+  void cmdCallback(FollowerState* f, const topic_tools::ShapeShifter::ConstPtr& msg);
+  void gateTimer(const ros::WallTimerEvent&);
 
-  void writeRow(double t);
+  /// The pose of vehicle `index` at t from the world states (aligned by its twist), truth or odometry.
+  std::optional<Pose> vehicleAt(std::size_t index, double t, bool odom) const;
+  void writeRow(double t, double previous_t);
   void writeProgress(double t, bool force);
   void finish(double t);
 
@@ -102,15 +130,18 @@ private:
   bool ok_ = false;
   bool finished_ = false;
 
-  ros::Subscriber clock_sub_, leader_sub_, gate_sub_;
-  std::optional<Pose> leader_;
-  double leader_v_ = NAN;
+  ros::NodeHandle nh_, pnh_;
+  ros::Subscriber state_sub_, gate_sub_;
+  ros::WallTimer gate_timer_;
+  StampedSeries<convoy_sim::WorldStateConstPtr> states_;
+  std::size_t leader_index_ = 0;
+  bool indexed_ = false;
   LeaderPath leader_path_;
   std::vector<std::unique_ptr<FollowerState>> followers_;
 
   std::FILE* trace_ = nullptr;
-  std::optional<double> start_t_;        // first clock time, s
-  std::optional<double> last_clock_t_;   // latest clock time, s
+  std::optional<double> start_t_;        // first state time, s
+  std::optional<double> last_state_t_;   // latest state time, s
   long next_row_ = 0;                    // index of the next row on the grid k / rate_hz
   int progress_percent_ = -1;
   std::chrono::steady_clock::time_point wall_start_;

@@ -129,11 +129,19 @@ struct Background
   int distractors = 6;      ///< coloured patches on the walls, some in the target's hue family
 };
 
+/// Default of Scenario::pipeline_latency_s: the median image stamp -> command at the base measured
+/// in the free-running simulation on the 2-core reference machine (docs/simulation.md "Lock-step").
+constexpr double kDefaultPipelineLatencyS = 0.05;
+
 struct Scenario
 {
   std::string name;
   double duration_s = 60.0;
-  double rate_factor = 1.0;   ///< sim time / wall time
+  /// sim time / wall time: in lock-step a cap, free-running the pace; +infinity = "max" (lock-step only)
+  double rate_factor = 1.0;
+  bool lockstep = true;       ///< sim time waits for every follower's command of each camera frame
+  /// image stamp -> command at the wheels in lock-step, s (docs/simulation.md: measured free-running)
+  double pipeline_latency_s = kDefaultPipelineLatencyS;
   int seed = 1;
   Leader leader;
   std::vector<Follower> followers;

@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>convoy_common</name>
+  <version>0.1.0</version>
+  <description>ROS-free helpers shared by the convoy packages (header-only, std only): the stage
+    clock that times one pipeline stage's work on a camera frame.</description>
+  <maintainer email="convoy@example.com">convoy developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+</package>

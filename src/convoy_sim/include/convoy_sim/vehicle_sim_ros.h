@@ -1,0 +1,58 @@
+// ROS wrapper of one simulated follower's on-board devices (docs/simulation.md, docs/camera.md):
+// what a real robot's base driver and camera driver would publish, computed from the world's state.
+//
+//   sub  /world/state (convoy_sim/WorldState)      every vehicle at one instant (param state_topic)
+//   pub  odom (nav_msgs/Odometry)                  frame <vehicle>/odom, child <vehicle>/base_link (param odom_topic)
+//   pub  base_pose_ground_truth (nav_msgs/Odometry) frame world
+//   tf   <vehicle>/odom -> <vehicle>/base_link; (static) base_link -> camera_link -> camera_optical_frame
+//   pub  camera/camera_info, camera/image_raw (rgba8, a new message per frame), camera/target_truth
+//   pub  pipeline_timing (convoy_msgs/StageTiming, stage "camera")  render time of each frame
+//
+// For every state, in this order: tf, odometry, ground truth; when the state is a camera frame,
+// camera_info then the image. Loaded into the follower's nodelet manager, every one of these
+// reaches the pipeline's nodelets in that order (intra-process publish queues each message before
+// returning, and each nodelet's queue runs in order), so the tracker, planner and controller see
+// the odometry and tf of a frame's instant before the frame itself: runs are repeatable.
+#pragma once
+
+#include <convoy_sim/WorldState.h>
+#include <convoy_sim/renderer.h>
+#include <convoy_sim/vehicle_sim_params.h>
+
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <memory>
+#include <string>
+
+namespace convoy_sim
+{
+/// Reads VehicleSimParams from the private node handle (scenario_file + vehicle, then overrides).
+/// Throws ScenarioError / std::invalid_argument with a message naming the parameter.
+VehicleSimParams loadVehicleSimParams(const ros::NodeHandle& pnh);
+
+class VehicleSimRos
+{
+public:
+  /// nh: the vehicle's namespace (topics); pnh: private parameters. Throws on bad parameters.
+  VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  // runs on the nodelet's single-threaded queue (states in order)
+  void stateCallback(const convoy_sim::WorldState::ConstPtr& msg);
+  void publishOdometry(const convoy_sim::WorldState& s, const convoy_sim::VehicleState& self);
+  void renderFrame(const convoy_sim::WorldState& s, std::size_t self);
+  void publishStaticTf();
+
+  VehicleSimParams params_;
+  std::unique_ptr<Renderer> renderer_;
+  ros::Subscriber state_sub_;
+  ros::Publisher odom_pub_, truth_pub_, image_pub_, info_pub_, target_pub_, timing_pub_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Time last_stamp_;
+  bool warned_missing_ = false;
+};
+
+}  // namespace convoy_sim

@@ -1,0 +1,71 @@
+#include <convoy_sim/vehicle_sim_params.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace convoy_sim
+{
+namespace
+{
+void require(bool ok, const std::string& name, double value, const char* range)
+{
+  if (!ok)
+  {
+    std::ostringstream os;
+    os << "vehicle_sim parameter " << name << ": must be " << range << ", got " << value;
+    throw std::invalid_argument(os.str());
+  }
+}
+void requireName(const std::string& value, const std::string& name)
+{
+  if (value.empty())
+    throw std::invalid_argument("vehicle_sim parameter " + name + ": must not be empty");
+  if (value[0] == '/' && name.find("frame") != std::string::npos)
+    throw std::invalid_argument("vehicle_sim parameter " + name + ": frame ids must not start with '/', got '" + value +
+                                "'");
+}
+}  // namespace
+
+void VehicleSimParams::validate() const
+{
+  requireName(vehicle, "vehicle");
+  requireName(target, "target");
+  if (target == vehicle)
+    throw std::invalid_argument("vehicle_sim parameter target: must be another vehicle than '" + vehicle + "'");
+  requireName(state_topic, "state_topic");
+  requireName(odom_topic, "odom_topic");
+  for (const auto& f : { std::make_pair("odom_frame", odom_frame), std::make_pair("base_frame", base_frame),
+                         std::make_pair("camera_frame", camera_frame), std::make_pair("optical_frame", optical_frame),
+                         std::make_pair("world_frame", world_frame) })
+    requireName(f.second, f.first);
+  require(std::isfinite(setup.noise_std) && setup.noise_std >= 0.0 && setup.noise_std <= 100.0, "noise_std",
+          setup.noise_std, "in [0, 100] grey levels");
+  require(std::isfinite(setup.mount.x) && std::isfinite(setup.mount.y), "mount_x/mount_y", setup.mount.x, "finite m");
+  require(std::isfinite(setup.mount.z) && setup.mount.z > 0.0, "mount_z", setup.mount.z, "> 0 m");
+  require(std::isfinite(setup.jitter.period_s) && setup.jitter.period_s > 0.0, "jitter period_s", setup.jitter.period_s,
+          "> 0 s");
+  setup.camera.validate();
+  setup.scene.validate();
+}
+
+std::string VehicleSimParams::describe() const
+{
+  std::ostringstream os;
+  os << "vehicle_sim '" << vehicle << "' (scenario " << (scenario_file.empty() ? "<built-in defaults>" : scenario_file)
+     << "): state from " << state_topic << "; odometry on " << odom_topic << " (" << odom_frame << " -> "
+     << base_frame << ")";
+  if (!camera)
+    return os.str() + "; no camera";
+  os << "\n  camera " << setup.camera.describe() << ", a frame whenever the world says so (" << setup.rate_hz
+     << " Hz), noise_std " << setup.noise_std << " grey levels, tracking the plate of '" << target << "'"
+     << "\n  mount x " << setup.mount.x << " m, y " << setup.mount.y << " m, z " << setup.mount.z << " m; frames "
+     << base_frame << " -> " << camera_frame << " -> " << optical_frame << "\n  plate " << setup.scene.plate.width_m
+     << " x " << setup.scene.plate.height_m << " m, border " << setup.scene.plate.border_m << " m; "
+     << setup.scene.obstacles.size() << " obstacles; " << setup.scene.backdrop.patches.size()
+     << " distractors; room x [" << setup.scene.backdrop.min_x << ", " << setup.scene.backdrop.max_x << "] y ["
+     << setup.scene.backdrop.min_y << ", " << setup.scene.backdrop.max_y << "] m";
+  return os.str();
+}
+
+}  // namespace convoy_sim

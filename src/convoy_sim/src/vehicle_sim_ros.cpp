@@ -1,0 +1,304 @@
+#include <convoy_sim/vehicle_sim_ros.h>
+
+#include <convoy_common/stage_clock.h>
+#include <convoy_msgs/StageTiming.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include <cmath>
+#include <vector>
+
+namespace convoy_sim
+{
+namespace
+{
+geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& T, const std::string& parent,
+                                            const std::string& child, const ros::Time& stamp)
+{
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = T.translation().x();
+  t.transform.translation.y = T.translation().y();
+  t.transform.translation.z = T.translation().z();
+  const Eigen::Quaterniond q(T.linear());
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  return t;
+}
+
+geometry_msgs::Quaternion yawQuaternion(double yaw)
+{
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+PlanarPose planar(const geometry_msgs::Pose2D& p)
+{
+  return PlanarPose{ p.x, p.y, p.theta };
+}
+
+bool finite(const geometry_msgs::Pose2D& p)
+{
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+}
+
+/// Index of `name` in the state's vehicles, or -1.
+int find(const convoy_sim::WorldState& s, const std::string& name)
+{
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i)
+    if (s.vehicles[i].name == name)
+      return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+VehicleSimParams loadVehicleSimParams(const ros::NodeHandle& pnh)
+{
+  VehicleSimParams p;
+  pnh.param("scenario_file", p.scenario_file, p.scenario_file);
+  pnh.param("vehicle", p.vehicle, p.vehicle);
+  Scenario scenario;
+  if (!p.scenario_file.empty())
+    scenario = loadScenario(p.scenario_file);
+  else
+  {
+    Follower f;
+    f.name = p.vehicle;
+    scenario.followers.push_back(f);
+  }
+  p.setup = cameraSetupFromScenario(scenario, p.vehicle);  // throws when the vehicle is not a follower
+  for (const Follower& f : scenario.followers)
+    if (f.name == p.vehicle)
+      p.target = f.follows;
+  pnh.param("target", p.target, p.target);
+  pnh.param("state_topic", p.state_topic, p.state_topic);
+  pnh.param("camera", p.camera, p.camera);
+  pnh.param("odom_topic", p.odom_topic, p.odom_topic);
+  p.odom_frame = p.vehicle + "/odom";
+  p.base_frame = p.vehicle + "/base_link";
+  p.camera_frame = p.vehicle + "/camera_link";
+  p.optical_frame = p.vehicle + "/camera_optical_frame";
+  pnh.param("odom_frame", p.odom_frame, p.odom_frame);
+  pnh.param("base_frame", p.base_frame, p.base_frame);
+  pnh.param("camera_frame", p.camera_frame, p.camera_frame);
+  pnh.param("optical_frame", p.optical_frame, p.optical_frame);
+  pnh.param("world_frame", p.world_frame, p.world_frame);
+  pnh.param("publish_tf", p.publish_tf, p.publish_tf);
+  pnh.param("render_leader_body", p.render_leader_body, p.render_leader_body);
+  // plain overrides of the scenario's camera
+  CameraSetup& s = p.setup;
+  pnh.param("width", s.camera.width, s.camera.width);
+  pnh.param("height", s.camera.height, s.camera.height);
+  pnh.param("fx", s.camera.fx, s.camera.fx);
+  pnh.param("fy", s.camera.fy, s.camera.fy);
+  s.camera.cx = 0.5 * s.camera.width;  // re-derived from an overridden width unless given
+  s.camera.cy = 0.5 * s.camera.height;
+  if (scenario.camera.cx >= 0.0)
+    s.camera.cx = scenario.camera.cx;
+  if (scenario.camera.cy >= 0.0)
+    s.camera.cy = scenario.camera.cy;
+  pnh.param("cx", s.camera.cx, s.camera.cx);
+  pnh.param("cy", s.camera.cy, s.camera.cy);
+  pnh.param("noise_std", s.noise_std, s.noise_std);
+  pnh.param("mount_x", s.mount.x, s.mount.x);
+  pnh.param("mount_y", s.mount.y, s.mount.y);
+  pnh.param("mount_z", s.mount.z, s.mount.z);
+  pnh.param("background_texture", s.scene.backdrop.textured, s.scene.backdrop.textured);
+  p.validate();
+  return p;
+}
+
+VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadVehicleSimParams(pnh))
+{
+  if (params_.camera)
+    renderer_ = std::make_unique<Renderer>(params_.setup.camera, params_.setup.scene);
+  ROS_INFO_STREAM(params_.describe());
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>(params_.odom_topic, 10);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
+  if (params_.camera)
+  {
+    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2);
+    image_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
+    target_pub_ = nh.advertise<geometry_msgs::PoseStamped>("camera/target_truth", 2);
+    timing_pub_ = nh.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
+    if (params_.publish_tf)
+      publishStaticTf();
+  }
+  // every state in order, none dropped (the pipeline behind depends on seeing each frame)
+  state_sub_ = nh.subscribe(params_.state_topic, 1000, &VehicleSimRos::stateCallback, this,
+                            ros::TransportHints().tcpNoDelay());
+}
+
+void VehicleSimRos::publishStaticTf()
+{
+  Eigen::Isometry3d link_to_optical = Eigen::Isometry3d::Identity();
+  link_to_optical.linear() = cameraLinkToOptical();
+  static_tf_.sendTransform(
+      { toTransform(baseToCameraLink(params_.setup.mount), params_.base_frame, params_.camera_frame, ros::Time(0)),
+        toTransform(link_to_optical, params_.camera_frame, params_.optical_frame, ros::Time(0)) });
+}
+
+void VehicleSimRos::stateCallback(const convoy_sim::WorldState::ConstPtr& msg)
+{
+  const ros::Time stamp = msg->header.stamp;
+  if (!last_stamp_.isZero() && stamp <= last_stamp_)
+  {
+    if (stamp == last_stamp_)
+      return;  // a repeated state
+    ROS_WARN_STREAM("vehicle_sim [" << params_.vehicle << "]: world state time went backwards (" << last_stamp_ << " -> "
+                                    << stamp << " s): the world restarted; following it");
+  }
+  const int self = find(*msg, params_.vehicle);
+  if (self < 0 || !finite(msg->vehicles[static_cast<std::size_t>(self)].truth) ||
+      !finite(msg->vehicles[static_cast<std::size_t>(self)].odom))
+  {
+    ROS_WARN_STREAM_THROTTLE(5.0, "vehicle_sim [" << params_.vehicle << "]: " << params_.state_topic
+                                                  << " has no finite state of this vehicle: ignored");
+    return;
+  }
+  last_stamp_ = stamp;
+  publishOdometry(*msg, msg->vehicles[static_cast<std::size_t>(self)]);
+  if (msg->frame && params_.camera)
+    renderFrame(*msg, static_cast<std::size_t>(self));
+}
+
+void VehicleSimRos::publishOdometry(const convoy_sim::WorldState& s, const convoy_sim::VehicleState& v)
+{
+  nav_msgs::OdometryPtr odom = boost::make_shared<nav_msgs::Odometry>();
+  odom->header.stamp = s.header.stamp;
+  odom->header.frame_id = params_.odom_frame;
+  odom->child_frame_id = params_.base_frame;
+  odom->pose.pose.position.x = v.odom.x;
+  odom->pose.pose.position.y = v.odom.y;
+  odom->pose.pose.orientation = yawQuaternion(v.odom.theta);
+  odom->twist.twist.linear.x = v.odom_v;
+  odom->twist.twist.angular.z = v.odom_omega;
+  // planar robot: x, y, yaw known; z, roll, pitch fixed (large variance = "not estimated")
+  for (int i : { 0, 7 })
+    odom->pose.covariance[i] = 1e-4;
+  for (int i : { 14, 21, 28 })
+    odom->pose.covariance[i] = 1e6;
+  odom->pose.covariance[35] = 1e-3;
+  odom->twist.covariance = odom->pose.covariance;
+
+  nav_msgs::OdometryPtr truth = boost::make_shared<nav_msgs::Odometry>();
+  truth->header.stamp = s.header.stamp;
+  truth->header.frame_id = params_.world_frame;
+  truth->child_frame_id = params_.base_frame;
+  truth->pose.pose.position.x = v.truth.x;
+  truth->pose.pose.position.y = v.truth.y;
+  truth->pose.pose.orientation = yawQuaternion(v.truth.theta);
+  truth->twist.twist.linear.x = v.truth_v;
+  truth->twist.twist.angular.z = v.truth_omega;
+
+  if (params_.publish_tf)
+  {
+    geometry_msgs::TransformStamped t;
+    t.header = odom->header;
+    t.child_frame_id = odom->child_frame_id;
+    t.transform.translation.x = v.odom.x;
+    t.transform.translation.y = v.odom.y;
+    t.transform.rotation = odom->pose.pose.orientation;
+    tf_.sendTransform(t);
+  }
+  odom_pub_.publish(odom);
+  truth_pub_.publish(truth);
+}
+
+void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t self)
+{
+  const convoy_common::StageClock clock;
+  const ros::Time stamp = s.header.stamp;
+  const int target = find(s, params_.target);
+  PlanarPose target_pose;
+  const bool have_target = target >= 0 && finite(s.vehicles[static_cast<std::size_t>(target)].truth);
+  if (have_target)
+    target_pose = planar(s.vehicles[static_cast<std::size_t>(target)].truth);
+  else if (!warned_missing_)
+  {
+    ROS_WARN_STREAM("vehicle_sim [" << params_.vehicle << "]: no vehicle '" << params_.target << "' in "
+                                    << params_.state_topic << ": rendering without its plate");
+    warned_missing_ = true;
+  }
+  std::vector<PlanarPose> others;
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i)
+    if (i != self && static_cast<int>(i) != target && finite(s.vehicles[i].truth))
+      others.push_back(planar(s.vehicles[i].truth));
+
+  const CameraSetup& cs = params_.setup;
+  const FrameInput in = frameInput(cs, planar(s.vehicles[self].truth), have_target ? &target_pose : nullptr, others,
+                                   stamp.toSec(), s.frame_index, params_.render_leader_body);
+  const int w = cs.camera.width, h = cs.camera.height;
+  sensor_msgs::ImagePtr img = boost::make_shared<sensor_msgs::Image>();
+  img->header.stamp = stamp;
+  img->header.frame_id = params_.optical_frame;
+  img->width = w;
+  img->height = h;
+  img->encoding = sensor_msgs::image_encodings::RGBA8;
+  img->is_bigendian = 0;
+  img->step = 4 * w;
+  img->data.resize(static_cast<std::size_t>(img->step) * h);
+  PlateGroundTruth gt;
+  try
+  {
+    gt = renderer_->render(in, img->data.data(), w, h, img->step);
+  }
+  catch (const std::exception& e)
+  {
+    // the renderer refuses only a malformed setup, which validate() already excludes: a bug, said loudly
+    ROS_ERROR_THROTTLE(2.0, "vehicle_sim [%s]: frame at %.3f s not rendered: %s", params_.vehicle.c_str(),
+                       stamp.toSec(), e.what());
+    return;
+  }
+
+  sensor_msgs::CameraInfoPtr info = boost::make_shared<sensor_msgs::CameraInfo>();
+  info->header = img->header;
+  info->width = w;
+  info->height = h;
+  info->distortion_model = "plumb_bob";
+  info->D.assign(5, 0.0);
+  info->K = { cs.camera.fx, 0.0, cs.camera.cx, 0.0, cs.camera.fy, cs.camera.cy, 0.0, 0.0, 1.0 };
+  info->R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+  info->P = { cs.camera.fx, 0.0, cs.camera.cx, 0.0, 0.0, cs.camera.fy, cs.camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0 };
+
+  // camera_info before the image: the interface has the intrinsics before the frame's snake state
+  info_pub_.publish(info);
+  image_pub_.publish(img);
+  if (gt.present)
+  {
+    geometry_msgs::PoseStampedPtr truth = boost::make_shared<geometry_msgs::PoseStamped>();
+    truth->header = img->header;
+    const Eigen::Vector3d t = gt.T_camera_plate.translation();
+    const Eigen::Quaterniond q(gt.T_camera_plate.linear());
+    truth->pose.position.x = t.x();
+    truth->pose.position.y = t.y();
+    truth->pose.position.z = t.z();
+    truth->pose.orientation.x = q.x();
+    truth->pose.orientation.y = q.y();
+    truth->pose.orientation.z = q.z();
+    truth->pose.orientation.w = q.w();
+    target_pub_.publish(truth);
+  }
+  if (timing_pub_.getNumSubscribers() > 0)
+  {
+    convoy_msgs::StageTimingPtr timing = boost::make_shared<convoy_msgs::StageTiming>();
+    timing->header.stamp = stamp;
+    timing->stage = "camera";
+    timing->cpu_ms = clock.cpuMs();
+    timing->start_mono_s = clock.startMonoS();
+    timing->end_mono_s = convoy_common::StageClock::monoS();
+    timing_pub_.publish(timing);
+  }
+}
+
+}  // namespace convoy_sim
