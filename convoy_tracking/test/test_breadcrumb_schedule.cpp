@@ -1,6 +1,7 @@
 // BreadcrumbSchedule: the first state at or after each grid point k / rate becomes a breadcrumb.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -77,11 +78,11 @@ TEST(BreadcrumbSchedule, ChangingTheRateKeepsGoingFromTheLastStamp)
 
 TEST(BreadcrumbSchedule, InvalidRatesAreRefused)
 {
-  EXPECT_THROW(BreadcrumbSchedule(0.0), std::invalid_argument);
-  EXPECT_THROW(BreadcrumbSchedule(-1.0), std::invalid_argument);
-  EXPECT_THROW(BreadcrumbSchedule(NAN), std::invalid_argument);
+  EXPECT_THROW(BreadcrumbSchedule{ 0.0 }, std::invalid_argument);
+  EXPECT_THROW(BreadcrumbSchedule{ -1.0 }, std::invalid_argument);
+  EXPECT_THROW(BreadcrumbSchedule{ std::nan("") }, std::invalid_argument);
   BreadcrumbSchedule s(1.0);
-  EXPECT_THROW(s.setRate(INFINITY), std::invalid_argument);
+  EXPECT_THROW(s.setRate(HUGE_VAL), std::invalid_argument);
   EXPECT_EQ(s.periodNs(), kS) << "a refused rate leaves the schedule as it was";
 }
 
@@ -90,4 +91,10 @@ TEST(BreadcrumbSchedule, NegativeStampsAreNeverCrumbs)
   BreadcrumbSchedule s(1.0);
   EXPECT_FALSE(s.due(-5));
   EXPECT_TRUE(s.due(kS));
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
 }

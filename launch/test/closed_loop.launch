@@ -5,20 +5,23 @@
 <launch>
   <arg name="scenario"/>
   <arg name="out_dir"/>
-  <arg name="rate_factor" default="2.0"/>
+  <arg name="rate_factor" default="max" doc="lock-step: as fast as the machine allows"/>
+  <arg name="lockstep" default="true"/>
   <arg name="law" default="path_frame_smc"/>
   <arg name="name" default="follower0"/>
 
   <include file="$(find convoy_sim)/launch/world.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="rate_factor" value="$(arg rate_factor)"/>
-    <arg name="wait_for" value="[/leader/cmd_vel, /$(arg name)/cmd_vel, /recorder/start_gate]"/>
+    <arg name="lockstep" value="$(eval 1 if lockstep else 0)"/>
+    <arg name="wait_for" value="[/recorder/start_gate]"/>
   </include>
   <include file="$(find convoy_sim)/launch/sim_follower.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="name" value="$(arg name)"/>
     <arg name="pipeline" value="true"/>
     <arg name="law" value="$(arg law)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
   <node pkg="convoy_sim" type="recorder" name="recorder" output="screen">
     <param name="scenario_file" value="$(arg scenario)"/>

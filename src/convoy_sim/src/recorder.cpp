@@ -229,7 +229,13 @@ void Recorder::gateTimer(const ros::WallTimerEvent&)
           missing += " " + s.getTopic();
   if (!missing.empty())
   {
-    ROS_INFO_THROTTLE(5.0, "recorder: waiting for publishers on%s", missing.c_str());
+    // wall-time throttle: sim time stands still until the gate opens
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_gate_log_ > std::chrono::seconds(5))
+    {
+      ROS_INFO("recorder: waiting for publishers on%s", missing.c_str());
+      last_gate_log_ = now;
+    }
     return;
   }
   gate_timer_.stop();
@@ -269,35 +275,39 @@ void Recorder::cmdCallback(FollowerState* f, const topic_tools::ShapeShifter::Co
 
 std::optional<Recorder::Pose> Recorder::vehicleAt(std::size_t index, double t, bool odom) const
 {
-  const convoy_sim::WorldStateConstPtr* s = states_.at(t);
-  if (!s || index >= (*s)->vehicles.size())
-    return std::nullopt;
-  const convoy_sim::VehicleState& v = (*s)->vehicles[index];
-  Pose p;
-  p.t = (*s)->header.stamp.toSec();
-  if (odom)
+  // the newest state at or before t with a finite pose of this vehicle, no older than kMaxAlignS
+  const auto& items = states_.items();
+  for (auto it = items.rbegin(); it != items.rend(); ++it)
   {
-    p.x = v.odom.x;
-    p.y = v.odom.y;
-    p.yaw = v.odom.theta;
-    p.v = v.odom_v;
-    p.omega = v.odom_omega;
+    if (it->first > t + 1e-9)
+      continue;
+    if (it->first < t - kMaxAlignS - 1e-9)
+      break;
+    const convoy_sim::WorldState& s = *it->second;
+    if (index >= s.vehicles.size())
+      return std::nullopt;
+    const convoy_sim::VehicleState& v = s.vehicles[index];
+    Pose p;
+    p.t = it->first;
+    const geometry_msgs::Pose2D& q = odom ? v.odom : v.truth;
+    p.x = q.x;
+    p.y = q.y;
+    p.yaw = q.theta;
+    p.v = odom ? v.odom_v : v.truth_v;
+    p.omega = odom ? v.odom_omega : v.truth_omega;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
+    {
+      ROS_WARN_THROTTLE(5.0, "recorder: /world/state at %.3f s: non-finite pose of %s ignored", it->first,
+                        v.name.c_str());
+      continue;
+    }
+    if (!std::isfinite(p.v))
+      p.v = 0.0;
+    if (!std::isfinite(p.omega))
+      p.omega = 0.0;
+    return alignToTime(p, t, kMaxAlignS);
   }
-  else
-  {
-    p.x = v.truth.x;
-    p.y = v.truth.y;
-    p.yaw = v.truth.theta;
-    p.v = v.truth_v;
-    p.omega = v.truth_omega;
-  }
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
-    return std::nullopt;
-  if (!std::isfinite(p.v))
-    p.v = 0.0;
-  if (!std::isfinite(p.omega))
-    p.omega = 0.0;
-  return alignToTime(p, t, kMaxAlignS);
+  return std::nullopt;
 }
 
 void Recorder::stateCallback(const convoy_sim::WorldStateConstPtr& msg)
@@ -315,6 +325,9 @@ void Recorder::stateCallback(const convoy_sim::WorldStateConstPtr& msg)
   }
   if (!indexed_)
   {
+    leader_index_ = kNoVehicle;
+    for (auto& f : followers_)
+      f->vehicle = kNoVehicle;
     for (std::size_t i = 0; i < msg->vehicles.size(); ++i)
     {
       if (msg->vehicles[i].name == params_.leader_ns)

@@ -400,9 +400,6 @@ bool WorldRos::waitForNodes()
   // The clock does not start before everything that must see t = 0 listens: the topics the
   // launch file names (the recorder's gate), one /world/state subscriber per follower (its vehicle
   // nodelet) and, in lock-step, every follower's whole chain and its command connection.
-  std::vector<ros::Publisher> probes;
-  for (const std::string& topic : params_.wait_for_subscribers)
-    probes.push_back(nh_.advertise<geometry_msgs::Twist>(topic, 1));
   const std::size_t state_subs =
       params_.state_subscribers >= 0 ? static_cast<std::size_t>(params_.state_subscribers) : followers_.size();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.startup_timeout_s);
@@ -410,13 +407,13 @@ bool WorldRos::waitForNodes()
   while (ros::ok())
   {
     missing.clear();
-    for (std::size_t i = 0; i < probes.size(); ++i)
-      if (probes[i].getNumSubscribers() == 0)
-        missing += " " + params_.wait_for_subscribers[i];
+    auto subs = subscribersByTopic();
+    for (const std::string& topic : params_.wait_for_subscribers)
+      if (subs[ros::names::resolve(topic)].empty())
+        missing += " " + topic;
     if (state_pub_.getNumSubscribers() < state_subs)
       missing += " /world/state (" + std::to_string(state_pub_.getNumSubscribers()) + " of " +
                  std::to_string(state_subs) + " subscribers)";
-    auto subs = subscribersByTopic();
     if (lockstep_)
       for (const FollowerLink& f : followers_)
       {
@@ -428,7 +425,7 @@ bool WorldRos::waitForNodes()
       }
     if (missing.empty())
     {
-      // ... and every node behind the probed topics listens to /clock, connected, so it sees t = 0 on
+      // ... and every node behind those topics listens to /clock, connected, so it sees t = 0 on
       const auto& clock_nodes = subs["/clock"];
       for (const std::string& topic : params_.wait_for_subscribers)
         for (const std::string& node : subs[ros::names::resolve(topic)])

@@ -1,6 +1,6 @@
 // Scenario -> camera setup (what the camera_sim nodelet and render_frame render) and the params' validate().
 #include <convoy_sim/camera_scenario.h>
-#include <convoy_sim/camera_sim_params.h>
+#include <convoy_sim/vehicle_sim_params.h>
 
 #include <gtest/gtest.h>
 
@@ -75,14 +75,16 @@ TEST(CameraScenario, UnknownFollowerIsAClearError)
   }
 }
 
-TEST(CameraSimParams, ValidateNamesTheParameter)
+TEST(VehicleSimParams, ValidateNamesTheParameter)
 {
-  CameraSimParams p;
+  VehicleSimParams p;
+  p.target = "leader";
+  p.odom_frame = "follower0/odom";
   p.base_frame = "follower0/base_link";
   p.camera_frame = "follower0/camera_link";
   p.optical_frame = "follower0/camera_optical_frame";
   EXPECT_NO_THROW(p.validate());
-  auto expectError = [](CameraSimParams q, const std::string& needle) {
+  auto expectError = [](VehicleSimParams q, const std::string& needle) {
     try
     {
       q.validate();
@@ -93,10 +95,7 @@ TEST(CameraSimParams, ValidateNamesTheParameter)
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  CameraSimParams q = p;
-  q.setup.rate_hz = 0.0;
-  expectError(q, "rate_hz");
-  q = p;
+  VehicleSimParams q = p;
   q.setup.noise_std = -1.0;
   expectError(q, "noise_std");
   q = p;
@@ -106,8 +105,36 @@ TEST(CameraSimParams, ValidateNamesTheParameter)
   q.setup.camera.fx = std::nan("");
   expectError(q, "camera.fx");
   q = p;
-  q.max_extrapolation_s = -0.1;
-  expectError(q, "max_extrapolation_s");
+  q.target = "";
+  expectError(q, "target");
+  q = p;
+  q.target = q.vehicle;
+  expectError(q, "target");
+  q = p;
+  q.odom_topic = "";
+  expectError(q, "odom_topic");
+}
+
+TEST(FrameInput, TheTrackedPlateOthersAndTheirBodies)
+{
+  Scenario s;
+  Follower f;
+  f.name = "follower0";
+  s.followers.push_back(f);
+  const CameraSetup setup = cameraSetupFromScenario(s, "follower0");
+  const PlanarPose self{ 0.0, 0.0, 0.0 }, target{ 1.5, 0.0, 0.0 };
+  const std::vector<PlanarPose> others{ { 3.0, 0.5, 0.0 }, { 4.0, -0.5, 0.0 } };
+  const FrameInput in = frameInput(setup, self, &target, others, 2.0, 60, true);
+  EXPECT_TRUE(in.plate_present);
+  EXPECT_NEAR(in.T_world_plate.translation().x(), 1.5, 1e-12);
+  EXPECT_NEAR(in.T_world_plate.translation().z(), setup.mount.z, 1e-12);
+  EXPECT_EQ(in.other_plates_in_world.size(), 2u);
+  EXPECT_EQ(in.vehicle_boxes.size(), 3 * leaderBody(target, 0.2, 0.3).size()) << "a body for each vehicle in view";
+  EXPECT_EQ(in.frame_index, 60u);
+  EXPECT_NEAR(in.T_world_camera.translation().x(), setup.mount.x, 1e-12);
+  const FrameInput none = frameInput(setup, self, nullptr, {}, 2.0, 60, false);
+  EXPECT_FALSE(none.plate_present);
+  EXPECT_TRUE(none.vehicle_boxes.empty());
 }
 
 int main(int argc, char** argv)

@@ -1,7 +1,10 @@
-// rostest of the camera_sim contract. With ~fake_world (default) it publishes its own /clock (sim
-// time) and fake ground-truth Odometry for the follower and the leader; without, the simulated world
-// (world + bases) runs and ~plate_depth_m says how far ahead of the camera the plate stands. It checks image + camera_info at 30 Hz with the right
-// encoding, size, step, frame ids and equal stamps, the plate's true pose, and the static tf.
+// rostest of the vehicle_sim contract (odometry + camera). With ~fake_world (default) it publishes its
+// own /clock and /world/state (the follower at rest, the leader driving away, another vehicle in view):
+// a camera frame at every 1/30 s and an odometry-only state between frames; without, the simulated
+// world runs and ~plate_depth_m says how far ahead of the camera the plate stands. It checks image +
+// camera_info on every frame state (and none between) with the right encoding, size, step, frame ids
+// and equal stamps, the plate's true pose at the state's instant, odometry on every state, and the static tf.
+#include <convoy_sim/WorldState.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -39,9 +42,8 @@ protected:
     pnh.param("plate_depth_m", plate_depth_m_, 1.4);
     nh_ = ros::NodeHandle(ns_);
     clock_pub_ = root_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    follower_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
-    leader_pub_ = root_.advertise<nav_msgs::Odometry>("/leader/base_pose_ground_truth", 10);
-    other_pub_ = root_.advertise<nav_msgs::Odometry>("/other/base_pose_ground_truth", 10);
+    state_pub_ = root_.advertise<convoy_sim::WorldState>("/world/state", 100);
+    odom_sub_ = nh_.subscribe("odom", 1000, &CameraSimTest::onOdom, this);
     image_sub_ = nh_.subscribe("camera/image_raw", 100, &CameraSimTest::onImage, this);
     info_sub_ = nh_.subscribe("camera/camera_info", 100, &CameraSimTest::onInfo, this);
     truth_sub_ = nh_.subscribe("camera/target_truth", 100, &CameraSimTest::onTruth, this);
@@ -57,42 +59,57 @@ protected:
     spinner_.stop();
   }
 
-  // Wall-clock loop: advances sim time in 1 ms steps at real time, publishes both vehicles at 50 Hz.
+  static convoy_sim::VehicleState vehicle(const std::string& name, double x, double y, double v)
+  {
+    convoy_sim::VehicleState s;
+    s.name = name;
+    s.truth.x = x;
+    s.truth.y = y;
+    s.truth_v = v;
+    s.odom.x = x;  // the follower starts at the world origin, so its odometry equals its truth
+    s.odom.y = y;
+    s.odom_v = v;
+    return s;
+  }
+
+  // Wall-clock loop at real time: a camera frame state every 1/30 s of sim time, an odometry-only
+  // state half-way between frames. The follower stands at the origin, the leader drives along x.
   void runClock()
   {
     static long k = 0;  // sim time keeps going across the tests of this process
     while (!stop_ && ros::ok())
     {
-      const double t = kT0 + 0.001 * k;
-      rosgraph_msgs::Clock c;
-      c.clock = ros::Time(t);
-      clock_pub_.publish(c);
-      if (k % 20 == 0)
+      for (int half = 0; half < 2; ++half)
       {
-        nav_msgs::Odometry f, l;
-        f.header.stamp = l.header.stamp = ros::Time(t);
-        f.header.frame_id = l.header.frame_id = "world";
-        f.child_frame_id = ns_ + "/base_link";
-        l.child_frame_id = "leader/base_link";
-        f.pose.pose.orientation.w = 1.0;
-        l.pose.pose.orientation.w = 1.0;
-        l.pose.pose.position.x = kLeaderX0 + kLeaderSpeed * (t - kT0);
-        l.twist.twist.linear.x = kLeaderSpeed;
-        follower_pub_.publish(f);
-        leader_pub_.publish(l);
+        const double t = kT0 + (k + 0.5 * half) / kRateHz;
+        rosgraph_msgs::Clock c;
+        c.clock = ros::Time(t);
+        clock_pub_.publish(c);
+        convoy_sim::WorldStatePtr st(new convoy_sim::WorldState);
+        st->header.stamp = ros::Time(t);
+        st->header.frame_id = "world";
+        st->frame = half == 0;
+        st->frame_index = static_cast<std::uint64_t>(k);
+        st->vehicles.push_back(vehicle("leader", kLeaderX0 + kLeaderSpeed * (t - kT0), 0.0, kLeaderSpeed));
+        st->vehicles.push_back(vehicle(ns_, 0.0, 0.0, 0.0));
         // another vehicle in view, off to the left, beyond the leader (drawn, not tracked)
-        nav_msgs::Odometry o = l;
-        o.child_frame_id = "other/base_link";
-        o.pose.pose.position.x = 4.0;
-        o.pose.pose.position.y = 0.6;
-        o.twist.twist.linear.x = 0.0;
-        other_pub_.publish(o);
+        st->vehicles.push_back(vehicle("other", 4.0, 0.6, 0.0));
+        state_pub_.publish(st);
+        {
+          std::lock_guard<std::mutex> l(mutex_);
+          ++(half == 0 ? frames_sent_ : odom_only_sent_);
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(0.5e6 / kRateHz)));
       }
       ++k;
-      std::this_thread::sleep_for(std::chrono::microseconds(1000));
     }
   }
 
+  void onOdom(const nav_msgs::Odometry::ConstPtr& m)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    odoms_.push_back(m);
+  }
   void onImage(const sensor_msgs::Image::ConstPtr& m)
   {
     std::lock_guard<std::mutex> l(mutex_);
@@ -128,8 +145,10 @@ protected:
   bool fake_world_ = true;
   double plate_depth_m_ = 1.4;
   ros::NodeHandle root_, nh_;
-  ros::Publisher clock_pub_, follower_pub_, leader_pub_, other_pub_;
-  ros::Subscriber image_sub_, info_sub_, truth_sub_;
+  ros::Publisher clock_pub_, state_pub_;
+  ros::Subscriber odom_sub_, image_sub_, info_sub_, truth_sub_;
+  long frames_sent_ = 0, odom_only_sent_ = 0;
+  std::vector<nav_msgs::Odometry::ConstPtr> odoms_;
   ros::AsyncSpinner spinner_{ 2 };
   std::thread clock_thread_;
   std::atomic<bool> stop_{ false };
@@ -154,22 +173,28 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
     truths = truths_;
   }
   const std::string optical = ns_ + "/camera_optical_frame";
-  // rate on sim time: stamps on the 1/30 s grid, few frames skipped
+  // one frame per frame state, none between: stamps exactly on the 1/30 s grid
   const double span = (images.back()->header.stamp - images.front()->header.stamp).toSec();
-  const double expected = span * kRateHz + 1.0;
-  // tolerances leave room for a loaded machine (a late frame is stamped off the grid, a very late one skipped)
-  EXPECT_GE(images.size(), 0.85 * expected) << "images over " << span << " s of sim time";
-  EXPECT_LE(images.size(), expected + 0.5);
-  EXPECT_NEAR(images.size() / (span + 1.0 / kRateHz), kRateHz, 0.15 * kRateHz);
-  int on_grid = 0;
+  if (fake_world_)
+  {
+    EXPECT_NEAR(images.size(), std::llround(span * kRateHz) + 1, 0.5) << "an image for every frame state in "
+                                                                       << span << " s";
+  }
+  else
+  {
+    EXPECT_GE(images.size(), 0.9 * (span * kRateHz + 1.0)) << "images over " << span << " s of sim time";
+  }
   for (std::size_t i = 1; i < images.size(); ++i)
   {
     const double dt = (images[i]->header.stamp - images[i - 1]->header.stamp).toSec();
     EXPECT_GT(dt, 0.0) << "stamps must increase";
-    on_grid += std::fabs(dt - 1.0 / kRateHz) < 1e-3;
+    const double k = images[i]->header.stamp.toSec() * kRateHz;
+    EXPECT_NEAR(k, std::round(k), 1e-5) << "image " << i << " stamped off the frame grid";
+    if (fake_world_)
+    {
+      EXPECT_NEAR(dt, 1.0 / kRateHz, 1e-6) << "a frame state gave no image";
+    }
   }
-  EXPECT_GE(on_grid, 0.8 * (images.size() - 1)) << "successive stamps 1/30 s apart";
-
   std::size_t matched = 0;
   for (const auto& im : images)
   {
@@ -196,7 +221,7 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
   }
   EXPECT_GE(matched, images.size() - 1) << "every image has a camera_info with the same stamp";
 
-  // the plate: its true pose follows the moving leader, extrapolated to the exact image stamp
+  // the plate: its true pose follows the moving leader, at the state's instant
   ASSERT_GE(truths.size(), 50u);
   for (const auto& tr : truths)
   {
@@ -222,6 +247,34 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
   EXPECT_NEAR(c[1], 40, 12);
   EXPECT_NEAR(c[2], 140, 12);
   EXPECT_EQ(c[3], 255);
+}
+
+TEST_F(CameraSimTest, OdometryOnEveryStateInTheVehiclesFrames)
+{
+  ASSERT_TRUE(waitImages(30, 30.0));
+  ros::WallDuration(0.3).sleep();
+  std::vector<nav_msgs::Odometry::ConstPtr> odoms;
+  std::size_t images = 0;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    odoms = odoms_;
+    images = images_.size();
+  }
+  if (fake_world_)
+  {
+    EXPECT_GE(odoms.size(), 2 * images - 2) << "odometry for frame states and for the states between them";
+  }
+  ASSERT_FALSE(odoms.empty());
+  for (std::size_t i = 1; i < odoms.size(); ++i)
+    EXPECT_GT(odoms[i]->header.stamp, odoms[i - 1]->header.stamp) << "odometry stamps must increase";
+  const auto& o = *odoms.back();
+  EXPECT_EQ(o.header.frame_id, ns_ + "/odom");
+  EXPECT_EQ(o.child_frame_id, ns_ + "/base_link");
+  if (fake_world_)
+  {
+    EXPECT_DOUBLE_EQ(o.pose.pose.position.x, 0.0);
+    EXPECT_DOUBLE_EQ(o.pose.pose.orientation.w, 1.0);
+  }
 }
 
 TEST_F(CameraSimTest, StaticTfFromTheMount)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""rostest of the recorder (docs/metrics.md): fake publishers for the leader and follower0
-(follower1 publishes nothing), /clock driven by this test, then trace.csv columns and rows and
-metrics.json fields (null where no planner ran) are checked. Bad input too: a non-finite pose and
-/clock going backwards are ignored."""
+"""rostest of the recorder (docs/metrics.md): a fake /world/state with the leader and follower0
+(follower1 is in no state and publishes nothing), sim time driven by this test, then trace.csv columns
+and rows and metrics.json fields (null where no planner ran) are checked. Bad input too: a
+non-finite pose and a state going backwards are ignored."""
 import csv
 import json
 import math
@@ -16,7 +16,7 @@ import unittest
 import rospy
 import rostest
 from convoy_msgs.msg import Breadcrumb
-from nav_msgs.msg import Odometry
+from convoy_sim.msg import VehicleState, WorldState
 from rosgraph_msgs.msg import Clock
 
 FOLLOWER_COLUMNS = [
@@ -33,16 +33,27 @@ SPEED = 0.5  # m/s, leader and follower0
 TOL = 0.02   # m: sample-and-hold of 10 ms clock steps
 
 
-def odom(frame, child, t, x, y, v):
-    m = Odometry()
-    m.header.stamp = rospy.Time.from_sec(t)
-    m.header.frame_id = frame
-    m.child_frame_id = child
-    m.pose.pose.position.x = x
-    m.pose.pose.position.y = y
-    m.pose.pose.orientation.w = 1.0
-    m.twist.twist.linear.x = v
+def vehicle(name, x, y, v):
+    m = VehicleState()
+    m.name = name
+    m.truth.x, m.truth.y, m.truth_v = x, y, v
+    m.odom.x, m.odom.y, m.odom_v = x, y, v  # starts at the world origin: odometry = truth
     return m
+
+
+def state(t, vehicles):
+    m = WorldState()
+    m.header.stamp = rospy.Time.from_sec(t)
+    m.header.frame_id = "world"
+    m.vehicles = vehicles
+    return m
+
+
+def subscribed_topics():
+    """Topics with a subscriber, from the master."""
+    import rosgraph
+    state = rosgraph.Master("/test_scenario_recorder").getSystemState()
+    return [t for t, _ in state[1]]
 
 
 def wait_for(cond, timeout, what):
@@ -60,25 +71,28 @@ class RecorderTest(unittest.TestCase):
         rospy.init_node("test_scenario_recorder")
         cls.out = tempfile.mkdtemp(prefix="convoy_recorder_test_")
         scenario = rospy.get_param("~scenario_file")
+        # no pipeline here: the gate waits for /world/state only (a list cannot be a command-line parameter)
+        rospy.set_param("/recorder_under_test/gate_topics", [])
         cls.proc = subprocess.Popen(["rosrun", "convoy_sim", "recorder", "_scenario_file:=" + scenario,
                                      "_out_dir:=" + cls.out, "_rate_hz:=20", "__name:=recorder_under_test"])
         clock = rospy.Publisher("/clock", Clock, queue_size=100)
-        leader = rospy.Publisher("/leader/base_pose_ground_truth", Odometry, queue_size=100)
-        truth = rospy.Publisher("/follower0/base_pose_ground_truth", Odometry, queue_size=100)
-        od = rospy.Publisher("/follower0/odom", Odometry, queue_size=100)
+        world = rospy.Publisher("/world/state", WorldState, queue_size=100)
         crumb = rospy.Publisher("/follower0/breadcrumb", Breadcrumb, queue_size=10)
-        for p in (clock, leader, truth, od, crumb):
+        for p in (world, crumb):
             wait_for(lambda p=p: p.get_num_connections() > 0, 20.0, "the recorder to subscribe to " + p.name)
+        # the recorder opens its gate once its inputs are connected (the world would wait for this)
+        wait_for(lambda: "/recorder_under_test/start_gate" in subscribed_topics(), 20.0, "the recorder's start gate")
         t = 0.0
         step = 0.01
         sent_crumb = sent_nan = sent_backwards = False
-        while t <= DURATION + 0.5 and cls.proc.poll() is None:
-            leader.publish(odom("world", "leader/base_link", t, 1.5 + SPEED * t, 0.0, SPEED))
-            truth.publish(odom("world", "follower0/base_link", t, SPEED * t, 0.0, SPEED))
-            od.publish(odom("follower0/odom", "follower0/base_link", t, SPEED * t, 0.0, SPEED))
+        # past the end by the recorder's lag (0.5 s), so it writes every row and the metrics
+        while t <= DURATION + 1.0 and cls.proc.poll() is None:
+            clock.publish(Clock(clock=rospy.Time.from_sec(t)))
+            follower = vehicle("follower0", SPEED * t, 0.0, SPEED)
             if t >= 1.0 and not sent_nan:
-                sent_nan = True   # bad input: must be ignored, not recorded
-                truth.publish(odom("world", "follower0/base_link", t, float("nan"), 0.0, SPEED))
+                sent_nan = True   # bad input: a non-finite pose must be ignored, not recorded
+                follower = vehicle("follower0", float("nan"), 0.0, SPEED)
+            world.publish(state(t, [vehicle("leader", 1.5 + SPEED * t, 0.0, SPEED), follower]))
             if t >= 1.5 and not sent_crumb:
                 sent_crumb = True
                 b = Breadcrumb()
@@ -87,12 +101,10 @@ class RecorderTest(unittest.TestCase):
                 b.valid = True
                 b.position.x, b.position.y = 1.5, 0.2
                 crumb.publish(b)
-            time.sleep(0.003)
-            clock.publish(Clock(clock=rospy.Time.from_sec(t)))
             if t >= 2.0 and not sent_backwards:
-                sent_backwards = True  # bad input: /clock going backwards is ignored
-                clock.publish(Clock(clock=rospy.Time.from_sec(0.5)))
-            time.sleep(0.003)
+                sent_backwards = True  # bad input: a state going backwards is ignored
+                world.publish(state(0.5, [vehicle("leader", 99.0, 0.0, 0.0), vehicle("follower0", 99.0, 0.0, 0.0)]))
+            time.sleep(0.004)
             t = round(t + step, 6)
         try:
             cls.rc = cls.proc.wait(timeout=20.0)

@@ -104,3 +104,9 @@ TEST(VehiclePlant, SameInputsGiveTheSamePathBitForBit)
   EXPECT_EQ(a.y, b.y);
   EXPECT_EQ(a.yaw, b.yaw);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

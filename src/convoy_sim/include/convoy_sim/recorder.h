@@ -94,6 +94,7 @@ private:
   /// A row compares values stamped at different instants: each pose is brought to the row time by
   /// its own twist (alignToTime), by at most this either way, s.
   static constexpr double kMaxAlignS = 0.1;
+  static constexpr std::size_t kNoVehicle = static_cast<std::size_t>(-1);  ///< a vehicle not in the states
   struct Command
   {
     double v = 0.0, omega = 0.0;
@@ -133,6 +134,7 @@ private:
   ros::NodeHandle nh_, pnh_;
   ros::Subscriber state_sub_, gate_sub_;
   ros::WallTimer gate_timer_;
+  std::chrono::steady_clock::time_point last_gate_log_;
   StampedSeries<convoy_sim::WorldStateConstPtr> states_;
   std::size_t leader_index_ = 0;
   bool indexed_ = false;
