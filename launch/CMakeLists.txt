@@ -23,4 +23,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/replay.test)
   # a convoy of three: the second follower tracks the first
   add_rostest(test/convoy.test)
+  # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
+  add_rostest(test/lockstep.test)
 endif()

@@ -117,10 +117,15 @@ def write_launch(opts, scenario_file, info, out_dir):
     world_args = {"scenario": scenario_file,
                   # the clock starts once the recorder has every topic (and, in lock-step, every chain is up)
                   "wait_for": "[/recorder/start_gate]",
+                  # lock-step: the recorder acknowledges every frame, so it never falls behind
+                  "observers": "[/recorder/frame_ack]",
                   "lockstep": 1 if lockstep else 0,
-                  "error_file": os.path.join(out_dir, "world_error.txt")}
+                  "error_file": os.path.join(out_dir, "world_error.txt"),
+                  "latency_file": os.path.join(out_dir, "command_latency.json")}
     if opts.rate_factor is not None:
         world_args["rate_factor"] = opts.rate_factor
+    if opts.lockstep_timeout is not None:
+        world_args["lockstep_timeout"] = opts.lockstep_timeout
     lines += include("$(find convoy_sim)/launch/world.launch", world_args, launch_args(world))
     declared = launch_args(follower)
     for f in info["followers"]:
@@ -253,6 +258,8 @@ def main():
     ap.add_argument("--lockstep", choices=["on", "off"], default=None,
                     help="override the scenario's lockstep (off: free-running against the wall clock)")
     ap.add_argument("--seed", type=int, default=None, help="override the scenario's seed (a copy goes into DIR)")
+    ap.add_argument("--lockstep-timeout", type=float, default=None,
+                    help="wall seconds a follower may take to answer one frame before the world fails the run (default 20)")
     ap.add_argument("--rate-hz", type=float, default=20.0, help="trace rows per second of sim time (default 20)")
     ap.add_argument("--timeout", type=float, default=None,
                     help="wall seconds before giving up (default 3 x duration / rate factor + 60)")
@@ -283,7 +290,7 @@ def main():
     if opts.rviz and not os.environ.get("DISPLAY"):
         die("--rviz needs a DISPLAY (e.g. run under xvfb-run)")
 
-    for stale in ("metrics.json", "progress", "trace.csv", "world_error.txt"):
+    for stale in ("metrics.json", "progress", "trace.csv", "world_error.txt", "command_latency.json"):
         try:
             os.remove(os.path.join(out_dir, stale))
         except OSError:
@@ -301,6 +308,8 @@ def main():
     env = dict(os.environ, ROS_HOME=ros_home, ROS_LOG_DIR=os.path.join(ros_home, "log"),
                ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
     env["PATH"] = "/usr/bin:/bin:" + env.get("PATH", "")
+    with open(os.path.join(out_dir, "ros_master_uri"), "w") as f:  # to look at a running scenario by hand
+        f.write(env["ROS_MASTER_URI"] + "\n")
     log("%s: %d follower(s) %s, %.0f s of sim time, %s at rate factor %s, pipeline %s -> %s" % (
         info["name"], len(info["followers"]), ",".join(f["name"] for f in info["followers"]), duration,
         "lock-step" if lockstep_of(opts, info) else "free-running", "max" if rate == float("inf") else "%g" % rate,

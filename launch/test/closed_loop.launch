@@ -15,6 +15,7 @@
     <arg name="rate_factor" value="$(arg rate_factor)"/>
     <arg name="lockstep" value="$(eval 1 if lockstep else 0)"/>
     <arg name="wait_for" value="[/recorder/start_gate]"/>
+    <arg name="observers" value="[/recorder/frame_ack]"/>
   </include>
   <include file="$(find convoy_sim)/launch/sim_follower.launch">
     <arg name="scenario" value="$(arg scenario)"/>

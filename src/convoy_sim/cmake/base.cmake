@@ -26,7 +26,7 @@ target_link_libraries(base_sim ${catkin_LIBRARIES})
 
 # the world: /clock, every vehicle's base, leader driver, /world/state, lock-step, static tf, markers
 add_executable(world src/world_ros.cpp src/world_node.cpp)
-target_link_libraries(world convoy_sim_base convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
+target_link_libraries(world convoy_sim_base convoy_sim_kinematics convoy_sim_metrics convoy_sim_scenario ${catkin_LIBRARIES})
 add_dependencies(world ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS convoy_sim_kinematics convoy_sim_base base_sim world

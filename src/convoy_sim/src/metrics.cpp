@@ -406,19 +406,21 @@ TimedPose alignToTime(const TimedPose& p, double t, double max_dt)
   return q;
 }
 
+std::optional<double> quantile(std::vector<double> values, double q)
+{
+  if (values.empty() || !(q >= 0.0 && q <= 1.0))
+    return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
 Percentiles percentiles(std::vector<double> values)
 {
   Percentiles p;
   p.n = values.size();
-  if (values.empty())
-    return p;
-  std::sort(values.begin(), values.end());
-  const auto rank = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-    return values[std::min(values.size() - 1, k == 0 ? 0 : k - 1)];
-  };
-  p.median = rank(0.5);
-  p.p99 = rank(0.99);
+  p.median = quantile(values, 0.5);
+  p.p99 = quantile(std::move(values), 0.99);
   return p;
 }
 

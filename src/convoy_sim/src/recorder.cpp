@@ -2,6 +2,7 @@
 #include "convoy_sim/recorder.h"
 
 #include <geometry_msgs/Twist.h>
+#include <std_msgs/Header.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <tf2/utils.h>
 
@@ -166,7 +167,8 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   // absolute topic names: the recorder may be started in any namespace; queues long enough that
   // nothing is dropped while the rows wait lag_s for the slowest topic
   constexpr uint32_t kQueue = 1000;
-  state_sub_ = nh.subscribe("/world/state", kQueue, &Recorder::stateCallback, this);
+  state_sub_ = nh.subscribe("/world/state", kQueue, &Recorder::stateCallback, this, ros::TransportHints().tcpNoDelay());
+  ack_pub_ = pnh.advertise<std_msgs::Header>("frame_ack", 100);
   for (const Follower& fs : scenario_.followers)
   {
     auto f = std::make_unique<FollowerState>();
@@ -181,20 +183,27 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
     const std::string ns = "/" + fs.name + "/";
     f->subs.push_back(nh.subscribe<convoy_msgs::DesiredState>(
         ns + "desired_state", kQueue,
-        [fp](const convoy_msgs::DesiredStateConstPtr& m) { fp->desired.add(m->header.stamp.toSec(), m); }));
+        [fp](const convoy_msgs::DesiredStateConstPtr& m) { fp->desired.add(m->header.stamp.toSec(), m); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<convoy_msgs::Breadcrumb>(
         ns + "breadcrumb", kQueue,
-        [fp](const convoy_msgs::BreadcrumbConstPtr& m) { fp->crumbs.add(m->header.stamp.toSec(), m); }));
+        [fp](const convoy_msgs::BreadcrumbConstPtr& m) { fp->crumbs.add(m->header.stamp.toSec(), m); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<convoy_msgs::SnakeState>(
         ns + "snake_state", kQueue,
-        [fp](const convoy_msgs::SnakeStateConstPtr& m) { fp->snake.add(m->header.stamp.toSec(), m); }));
+        [fp](const convoy_msgs::SnakeStateConstPtr& m) { fp->snake.add(m->header.stamp.toSec(), m); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<convoy_msgs::ControllerState>(
-        ns + "controller_state", kQueue,
-        [fp](const convoy_msgs::ControllerStateConstPtr& m) { fp->ctrl.add(m->header.stamp.toSec(), m); }));
+        ns + "controller_state", kQueue, [this, fp](const convoy_msgs::ControllerStateConstPtr& m) {
+          fp->ctrl.add(m->header.stamp.toSec(), m);
+          fp->last_ctrl = std::max(fp->last_ctrl, m->header.stamp);
+          ackFrames();
+        }, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<topic_tools::ShapeShifter>(
         ns + "cmd_vel", kQueue,
         boost::function<void(const topic_tools::ShapeShifter::ConstPtr&)>(
-            [this, fp](const topic_tools::ShapeShifter::ConstPtr& m) { cmdCallback(fp, m); })));
+            [this, fp](const topic_tools::ShapeShifter::ConstPtr& m) { cmdCallback(fp, m); }),
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<convoy_msgs::StageTiming>(
         ns + "pipeline_timing", kQueue, [fp](const convoy_msgs::StageTimingConstPtr& m) {
           fp->timing.add(m->stage, static_cast<std::int64_t>(m->header.stamp.toNSec()), m->cpu_ms, m->start_mono_s,
@@ -242,6 +251,21 @@ void Recorder::gateTimer(const ros::WallTimerEvent&)
   gate_sub_ = pnh_.subscribe<geometry_msgs::Twist>(
       "start_gate", 1, boost::function<void(const geometry_msgs::TwistConstPtr&)>([](const geometry_msgs::TwistConstPtr&) {}));
   ROS_INFO("recorder: every input connected: ~start_gate open");
+}
+
+void Recorder::ackFrames()
+{
+  while (!pending_frames_.empty())
+  {
+    const ros::Time frame = pending_frames_.front();
+    for (const auto& f : followers_)
+      if (f->last_ctrl < frame)
+        return;  // a follower's frame still on its way
+    std_msgs::HeaderPtr ack(new std_msgs::Header);
+    ack->stamp = frame;
+    ack_pub_.publish(ack);
+    pending_frames_.pop_front();
+  }
 }
 
 void Recorder::cmdCallback(FollowerState* f, const topic_tools::ShapeShifter::ConstPtr& msg)
@@ -340,6 +364,11 @@ void Recorder::stateCallback(const convoy_sim::WorldStateConstPtr& msg)
   }
   last_state_t_ = t;
   states_.add(t, msg);
+  if (msg->lockstep && msg->frame)
+  {
+    pending_frames_.push_back(msg->header.stamp);
+    ackFrames();
+  }
   if (!start_t_)
   {
     start_t_ = t;

@@ -17,10 +17,12 @@
 #include <ros/master.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Header.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "convoy_sim/base_sim_ros.h"
+#include "convoy_sim/metrics.h"
 
 namespace convoy_sim
 {
@@ -147,7 +149,9 @@ WorldParams loadWorldParams(const ros::NodeHandle& pnh)
   pnh.param("wait_for_subscribers", p.wait_for_subscribers, p.wait_for_subscribers);
   pnh.param("state_subscribers", p.state_subscribers, p.state_subscribers);
   pnh.param("chain_topics", p.chain_topics, p.chain_topics);
+  pnh.param("lockstep_observers", p.lockstep_observers, p.lockstep_observers);
   pnh.param("error_file", p.error_file, p.error_file);
+  pnh.param("latency_file", p.latency_file, p.latency_file);
   p.validate();
   return p;
 }
@@ -205,6 +209,22 @@ WorldRos::WorldRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadWorldP
               [this, i](const convoy_msgs::StageTiming::ConstPtr& m) { timingCallback(i, m); }));
   }
 
+  if (lockstep_)
+  {
+    observers_.resize(params_.lockstep_observers.size());
+    for (std::size_t i = 0; i < observers_.size(); ++i)
+    {
+      observers_[i].topic = params_.lockstep_observers[i];
+      observers_[i].sub = nh_.subscribe<std_msgs::Header>(
+          observers_[i].topic, 100,
+          boost::function<void(const std_msgs::Header::ConstPtr&)>([this, i](const std_msgs::Header::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            observers_[i].acked_ns = std::max(observers_[i].acked_ns, static_cast<std::int64_t>(m->stamp.toNSec()));
+            answered_.notify_all();
+          }),
+          ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    }
+  }
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   state_pub_ = nh_.advertise<convoy_sim::WorldState>("/world/state", 100);
   leader_odom_pub_ = nh_.advertise<nav_msgs::Odometry>(leader + "/odom", 10);
@@ -265,6 +285,12 @@ void WorldRos::cmdCallback(std::size_t index, const topic_tools::ShapeShifter::C
                       f.name.c_str());
   if (apply < now_s_ - 1e-9)
     ++f.late;
+  if (!lockstep_ && stamped && stamp_ns > 0)
+  {
+    // sim time of the arrival: the world's time plus the wall time since it got there, at the rate
+    const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - now_wall_).count();
+    f.latency_s.push_back(now_s_ + std::min(since * rate_, 0.1) - toSec(stamp_ns));
+  }
   if (!plants_[f.plant].command(apply, v, w))
   {
     ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel non-finite (%g, %g): ignored", f.name.c_str(), v, w);
@@ -415,6 +441,10 @@ bool WorldRos::waitForNodes()
       missing += " /world/state (" + std::to_string(state_pub_.getNumSubscribers()) + " of " +
                  std::to_string(state_subs) + " subscribers)";
     if (lockstep_)
+      for (const Observer& o : observers_)
+        if (o.sub.getNumPublishers() == 0)
+          missing += " " + o.topic + " (an observer of the frames)";
+    if (lockstep_)
       for (const FollowerLink& f : followers_)
       {
         if (f.cmd_sub.getNumPublishers() == 0)
@@ -554,6 +584,8 @@ bool WorldRos::waitForCommands(std::int64_t t_ns)
     bool all = true;
     for (const FollowerLink& f : followers_)
       all = all && f.last_cmd_ns >= t_ns;
+    for (const Observer& o : observers_)
+      all = all && o.acked_ns >= t_ns;
     if (all)
       return true;
     if (!ros::ok())
@@ -566,9 +598,33 @@ bool WorldRos::waitForCommands(std::int64_t t_ns)
   for (const FollowerLink& f : followers_)
     if (f.last_cmd_ns < t_ns)
       why += (why.empty() ? "" : "; ") + whoIsLate(f, t_ns);
+  for (const Observer& o : observers_)
+    if (o.acked_ns < t_ns)
+      why += (why.empty() ? "" : "; ") + std::string("the frame at ") + std::to_string(toSec(t_ns)) +
+             " s was not acknowledged on " + o.topic + " within " + std::to_string(params_.lockstep_timeout_s) +
+             " s (wall)";
   lock.unlock();
   fail("lock-step: " + why);
   return false;
+}
+
+void WorldRos::writeLatency() const
+{
+  if (params_.latency_file.empty())
+    return;
+  std::ofstream out(params_.latency_file);
+  out << "{\"lockstep\": " << (lockstep_ ? "true" : "false") << ", \"rate_factor\": " << rate_
+      << ", \"followers\": {";
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t i = 0; i < followers_.size(); ++i)
+  {
+    const auto& v = followers_[i].latency_s;
+    const auto json = [](const std::optional<double>& x) { return x ? std::to_string(*x) : std::string("null"); };
+    out << (i ? ", " : "") << "\"" << followers_[i].name << "\": {\"median_s\": " << json(quantile(v, 0.5))
+        << ", \"p10_s\": " << json(quantile(v, 0.1)) << ", \"p90_s\": " << json(quantile(v, 0.9))
+        << ", \"n\": " << v.size() << "}";
+  }
+  out << "}}\n";
 }
 
 void WorldRos::fail(const std::string& why)
@@ -635,6 +691,7 @@ int WorldRos::run()
     {
       std::lock_guard<std::mutex> lock(mutex_);
       now_s_ = toSec(t_ns);
+      now_wall_ = std::chrono::steady_clock::now();
       for (VehiclePlant& p : plants_)
         p.advanceTo(now_s_);
       if (t_ns == cmd_ns)
@@ -669,6 +726,7 @@ int WorldRos::run()
       std::uint64_t late = 0;
       for (const FollowerLink& f : followers_)
         late += f.late;
+      writeLatency();
       ROS_INFO_STREAM("world: scenario '" << scenario_.name << "' done at sim time " << toSec(t_ns) << " s"
                                           << (late ? " (" + std::to_string(late) + " commands arrived after their "
                                                                                    "apply time)"

@@ -124,6 +124,8 @@ struct Percentiles
   std::size_t n = 0;
 };
 Percentiles percentiles(std::vector<double> values);
+/// The q-quantile (nearest rank, q in [0, 1]) of a sample; nullopt when empty.
+std::optional<double> quantile(std::vector<double> values, double q);
 
 /// The cost of each camera frame in one follower's pipeline, from the stages' reports
 /// (convoy_msgs/StageTiming): CPU time per stage, and the latency from the tracker starting on a

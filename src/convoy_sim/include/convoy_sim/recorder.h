@@ -12,6 +12,11 @@
 // publisher connected; the world waits for that subscriber before it starts the clock, so no row
 // misses a topic that exists.
 //
+// Lock-step: ~frame_ack (std_msgs/Header) acknowledges each camera frame once its world state and
+// every follower's controller_state of that frame are in; the world waits for it (its
+// lockstep_observers), so the recorder never falls behind, drops a message or sees one late,
+// however loaded the host: the trace is the same on every run.
+//
 // Threading: every callback runs in the single ros::spin() thread of the recorder node, so the
 // state below needs no mutex.
 #pragma once
@@ -108,6 +113,7 @@ private:
     StampedSeries<convoy_msgs::BreadcrumbConstPtr> crumbs;
     StampedSeries<Command> cmd;
     StampedSeries<convoy_msgs::ControllerStateConstPtr> ctrl;
+    ros::Time last_ctrl;  // newest controller_state stamp (frame acknowledgements)
     std::unique_ptr<FollowerMetrics> metrics;
     PipelineTiming timing;
     LeaderPath path;                        // its own ground-truth path (for a follower behind it)
@@ -118,6 +124,8 @@ private:
   void stateCallback(const convoy_sim::WorldStateConstPtr& msg);
   void cmdCallback(FollowerState* f, const topic_tools::ShapeShifter::ConstPtr& msg);
   void gateTimer(const ros::WallTimerEvent&);
+  /// Acknowledges the oldest pending frames whose inputs are all in (lock-step).
+  void ackFrames();
 
   /// The pose of vehicle `index` at t from the world states (aligned by its twist), truth or odometry.
   std::optional<Pose> vehicleAt(std::size_t index, double t, bool odom) const;
@@ -133,6 +141,8 @@ private:
 
   ros::NodeHandle nh_, pnh_;
   ros::Subscriber state_sub_, gate_sub_;
+  ros::Publisher ack_pub_;
+  std::deque<ros::Time> pending_frames_;  // frame stamps not yet acknowledged
   ros::WallTimer gate_timer_;
   std::chrono::steady_clock::time_point last_gate_log_;
   StampedSeries<convoy_sim::WorldStateConstPtr> states_;

@@ -20,6 +20,7 @@
 // and commands apply when they arrive.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
@@ -64,7 +65,13 @@ struct WorldParams
   /// lock-step: per follower, topics (relative to its namespace) that must have a subscriber
   /// before the clock starts: the chain camera -> tracker -> interface -> planner -> controller
   std::vector<std::string> chain_topics{ "camera/image_raw", "snake_state", "leader_position", "desired_state" };
+  /// lock-step: topics (std_msgs/Header) on which observers (the recorder) acknowledge each frame by
+  /// its stamp; the world also waits for these, so they see every frame whatever the host's load
+  std::vector<std::string> lockstep_observers;
   std::string error_file;          ///< optional: the reason of a failed run is written here too
+  /// optional: free-running, the image stamp -> command-at-the-base latency of each follower is
+  /// written here as JSON when the scenario is done (how pipeline_latency_s was measured)
+  std::string latency_file;
   void validate() const;
 };
 
@@ -90,6 +97,7 @@ private:
     std::int64_t last_cmd_ns = -1;    // stamp of the newest stamped command (guarded by mutex_)
     std::map<std::string, std::int64_t> stage_ns;  // newest frame stamp each stage reported
     std::uint64_t commands = 0, late = 0;
+    std::vector<double> latency_s;    // free-running: arrival (sim time) - stamp of each stamped command
   };
 
   void cmdCallback(std::size_t follower, const topic_tools::ShapeShifter::ConstPtr& msg);  // spinner thread
@@ -102,6 +110,7 @@ private:
   bool waitForCommands(std::int64_t t_ns);
   std::string whoIsLate(const FollowerLink& f, std::int64_t t_ns) const;
   void fail(const std::string& why);
+  void writeLatency() const;
 
   WorldParams params_;
   Scenario scenario_;
@@ -118,7 +127,15 @@ private:
   std::condition_variable answered_; // a stamped command arrived
   std::vector<VehiclePlant> plants_; // leader first, then the followers in scenario order
   std::vector<FollowerLink> followers_;
+  struct Observer
+  {
+    std::string topic;
+    ros::Subscriber sub;
+    std::int64_t acked_ns = -1;  // guarded by mutex_
+  };
+  std::vector<Observer> observers_;
   double now_s_ = 0.0;               // the world's current time (free-running commands apply here)
+  std::chrono::steady_clock::time_point now_wall_;  // when the world got to now_s_
   std::int64_t awaited_ns_ = -1;     // lock-step: the frame whose commands the world waits for
 };
 
