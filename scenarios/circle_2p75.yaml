@@ -4,7 +4,7 @@
 # follower can initialise its breadcrumbs, then drives a quarter of the circle (86 s), then stops.
 name: circle_2p75
 duration_s: 100             # s of sim time
-rate_factor: 1.0            # sim time / wall time
+rate_factor: max            # lock-step, as fast as the machine allows (the run is the same at any rate; --rviz watches at 1)
 seed: 1
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad

@@ -3,7 +3,7 @@
 # No hand-held jitter: the plate is fixed on the leader.
 name: circle_fast
 duration_s: 48              # s of sim time
-rate_factor: 1.0            # sim time / wall time
+rate_factor: max            # lock-step, as fast as the machine allows (the run is the same at any rate; --rviz watches at 1)
 seed: 3
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad

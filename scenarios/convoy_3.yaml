@@ -3,7 +3,7 @@
 # path retraced down the convoy is the leader's. Thesis Ch. 7 ("more vehicles") in simulation.
 name: convoy_3
 duration_s: 60              # s of sim time
-rate_factor: 1.0            # two rendered cameras: real time on 2 cores
+rate_factor: max            # lock-step, as fast as the machine allows (the run is the same at any rate; --rviz watches at 1)
 seed: 7
 leader:
   start: {x: 3.0, y: 0.0, yaw: 0.0}           # world; m, m, rad

@@ -3,7 +3,7 @@
 # (clearance <= 0, a collision in metrics.json). The light dims to 60 % and recovers.
 name: corner_obstacle
 duration_s: 45              # s of sim time
-rate_factor: 1.0            # sim time / wall time
+rate_factor: max            # lock-step, as fast as the machine allows (the run is the same at any rate; --rviz watches at 1)
 seed: 4
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad

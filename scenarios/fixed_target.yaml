@@ -3,7 +3,7 @@
 # still again; the follower follows and comes to rest at the follow distance.
 name: fixed_target
 duration_s: 75              # s of sim time (the last ~30 s: the target held still again)
-rate_factor: 1.0            # sim time / wall time
+rate_factor: max            # lock-step, as fast as the machine allows (the run is the same at any rate; --rviz watches at 1)
 seed: 2
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad

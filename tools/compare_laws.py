@@ -82,7 +82,7 @@ def plot_gap(runs, png):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--rate-factor", type=float, default=1.5)  # as the rostests; above ~1.5 the camera starves 2 cores
+    ap.add_argument("--rate-factor", default="max", help="max (lock-step, as fast as the machine allows) or a number")
     ap.add_argument("--scenarios", default=",".join(DEFAULT_SCENARIOS))
     ap.add_argument("--laws", default=",".join(DEFAULT_LAWS))
     ap.add_argument("--out", default=os.path.join(ROOT, ".runs", "compare"))
@@ -148,7 +148,7 @@ def main():
         s = open(doc).read()
         b, e = "<!-- %s:begin -->" % opts.markers, "<!-- %s:end -->" % opts.markers
         if b in s and e in s:
-            stamp = "Measured by `./convoy bench %s` (rate factor %g%s), %s.\n\n" % (
+            stamp = "Measured by `./convoy bench %s` (lock-step, rate factor %s%s), %s.\n\n" % (
                 opts.bench_name, opts.rate_factor,
                 ", leader_position %s" % opts.leader_position if opts.leader_position else "", time.strftime("%Y-%m-%d"))
             s = s[:s.index(b) + len(b)] + "\n" + stamp + text + s[s.index(e):]

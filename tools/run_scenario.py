@@ -258,6 +258,7 @@ def main():
     ap.add_argument("--lockstep", choices=["on", "off"], default=None,
                     help="override the scenario's lockstep (off: free-running against the wall clock)")
     ap.add_argument("--seed", type=int, default=None, help="override the scenario's seed (a copy goes into DIR)")
+    ap.add_argument("--port", type=int, default=None, help="the run's ROS master port (default: a free one)")
     ap.add_argument("--lockstep-timeout", type=float, default=None,
                     help="wall seconds a follower may take to answer one frame before the world fails the run (default 20)")
     ap.add_argument("--rate-hz", type=float, default=20.0, help="trace rows per second of sim time (default 20)")
@@ -289,6 +290,9 @@ def main():
         die("--rate-hz must be in (0, 1000], got %g" % opts.rate_hz)
     if opts.rviz and not os.environ.get("DISPLAY"):
         die("--rviz needs a DISPLAY (e.g. run under xvfb-run)")
+    if opts.rviz and opts.rate_factor is None and info["rate_factor"] == "max":
+        opts.rate_factor = 1.0
+        log("--rviz: capping the rate factor at 1 (real time) to watch; --rate-factor max to override")
 
     for stale in ("metrics.json", "progress", "trace.csv", "world_error.txt", "command_latency.json"):
         try:
@@ -304,7 +308,7 @@ def main():
     timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / paced + 60.0
     ros_home = os.path.join(out_dir, "ros_home")
     os.makedirs(os.path.join(ros_home, "log"), exist_ok=True)
-    port = free_port()
+    port = opts.port if opts.port else free_port()
     env = dict(os.environ, ROS_HOME=ros_home, ROS_LOG_DIR=os.path.join(ros_home, "log"),
                ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
     env["PATH"] = "/usr/bin:/bin:" + env.get("PATH", "")

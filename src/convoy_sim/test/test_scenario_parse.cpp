@@ -110,6 +110,19 @@ TEST(ScenarioParse, MinimalFileTakesTheDefaults)
   EXPECT_TRUE(s.background.texture);
 }
 
+TEST(ScenarioParse, LockStepKeys)
+{
+  const Scenario d = convoy_sim::parseScenario(kMinimal);
+  EXPECT_TRUE(d.lockstep) << "lock-step is the default";
+  EXPECT_NEAR(d.pipeline_latency_s, convoy_sim::kDefaultPipelineLatencyS, kTol);
+  const Scenario m = convoy_sim::parseScenario(std::string(kMinimal) + "rate_factor: max\npipeline_latency_s: 0.1\n");
+  EXPECT_TRUE(std::isinf(m.rate_factor)) << "max is an unlimited rate";
+  EXPECT_NEAR(m.pipeline_latency_s, 0.1, kTol);
+  const Scenario f = convoy_sim::parseScenario(std::string(kMinimal) + "lockstep: false\nrate_factor: 2\n");
+  EXPECT_FALSE(f.lockstep);
+  EXPECT_NEAR(f.rate_factor, 2.0, kTol);
+}
+
 TEST(ScenarioParse, ExtensionsParse)
 {
   const Scenario s = convoy_sim::parseScenario(R"(
@@ -271,6 +284,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{ "nan", kLeader + kFollowers + "duration_s: .nan\n", "duration_s: must be a finite number" },
         BadCase{ "zero_duration", kLeader + kFollowers + "duration_s: 0\n", "duration_s: must be > 0" },
         BadCase{ "bad_rate_factor", kLeader + kFollowers + "rate_factor: -2\n", "rate_factor: must be in (0, 1000]" },
+        BadCase{ "rate_factor_word", kLeader + kFollowers + "rate_factor: fast\n", "rate_factor: must be a number" },
+        BadCase{ "max_free_running", kLeader + kFollowers + "rate_factor: max\nlockstep: false\n",
+                 "rate_factor: max needs lockstep: true" },
+        BadCase{ "lockstep_not_bool", kLeader + kFollowers + "lockstep: sometimes\n", "lockstep:" },
+        BadCase{ "latency_negative", kLeader + kFollowers + "pipeline_latency_s: -0.01\n",
+                 "pipeline_latency_s: must be in [0, 1]" },
         BadCase{ "lighting_not_increasing", kLeader + kFollowers + "lighting: [{t: 0, gain: 1}, {t: 10, gain: 1}, {t: 10, gain: 2}]\n",
                  "lighting[2].t: times must increase strictly" },
         BadCase{ "lighting_missing_gain", kLeader + kFollowers + "lighting: [{t: 0}]\n", "lighting[0].gain: missing" },
