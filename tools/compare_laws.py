@@ -31,6 +31,7 @@ COLUMNS = [("max_moving_error_m", "max err, leader moving [cm]", 100.0),
            ("rms_gap_error_m", "RMS gap err [cm]", 100.0),
            ("final_gap_error_m", "final gap err [cm]", 100.0),
            ("min_gap_error_m", "min gap err [cm]", 100.0),
+           ("omega_ripple_radps", "turn-rate ripple [mrad/s]", 1000.0),
            ("settle_time_s", "settle [s]", 1.0),
            ("target_lost_s", "target lost [s]", 1.0),
            ("breadcrumbs_accepted", "crumbs", 1.0)]
@@ -118,7 +119,8 @@ def main():
         trace = trace_metrics.load(os.path.join(out_dir, "trace.csv"))
         mx, rms = trace_metrics.moving_desired_error(trace, m["name"])
         m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms,
-                  "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"])})
+                  "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"]),
+                  "omega_ripple_radps": trace_metrics.omega_ripple(trace, m["name"])})
         rows.append(m)
     keys = ["scenario", "law", "crumb_hz"] + [c[0] for c in COLUMNS]
     with open(os.path.join(opts.out, "compare.csv"), "w", newline="") as f:

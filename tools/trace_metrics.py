@@ -8,6 +8,10 @@ what this measures. Used by launch/test/check_closed_loop.py and tools/compare_l
 
 min_gap_error(): the closest the follower came to the leader, as gap error (negative: closer than the
 follow distance) — what a stop costs.
+
+omega_ripple(): how much the commanded turn rate oscillates about its own 1 s running mean while the
+leader moves, after settling (RMS, rad/s): a heading loop that limit-cycles shows up here even when
+the position error stays small (thesis Table 6.1's heading gains on the Pioneer's turn acceleration).
 """
 import csv
 import math
@@ -49,3 +53,27 @@ def min_gap_error(rows, name):
     ground truth, every row); None if there is none."""
     gaps = [g for g in (num(r, name + "_gap_error") for r in rows) if math.isfinite(g)]
     return min(gaps) if gaps else None
+
+
+def omega_ripple(rows, name, window_s=1.0):
+    """RMS in rad/s of cmd_omega minus its centred running mean over window_s, while the leader moves after
+    settling; None if there is nothing to measure."""
+    t = [num(r, "t") for r in rows]
+    w = [num(r, name + "_cmd_omega") for r in rows]
+    e = [num(r, name + "_desired_error") for r in rows]
+    v = [abs(num(r, "leader_v")) for r in rows]
+    settled = False
+    keep = []
+    for i in range(len(rows)):
+        settled = settled or (math.isfinite(e[i]) and e[i] < SETTLE_M)
+        keep.append(settled and v[i] > MOVING_MPS and math.isfinite(w[i]))
+    dt = (t[-1] - t[0]) / max(1, len(t) - 1) if len(t) > 1 else 0.05
+    half = max(1, int(round(0.5 * window_s / dt)))
+    sq = []
+    for i, k in enumerate(keep):
+        if not k or i < half or i + half >= len(rows):
+            continue
+        win = [x for x in w[i - half:i + half + 1] if math.isfinite(x)]
+        if win:
+            sq.append((w[i] - sum(win) / len(win)) ** 2)
+    return math.sqrt(sum(sq) / len(sq)) if sq else None
