@@ -9,7 +9,7 @@ find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure diagnostic_updater tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 generate_dynamic_reconfigure_options(cfg/SnakeTracker.cfg cfg/Interface.cfg)
 

@@ -1,7 +1,9 @@
 #include "convoy_tracking/snake_tracker_ros.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <sstream>
 
 #include <convoy_msgs/SnakeState.h>
@@ -9,6 +11,17 @@
 
 namespace convoy_tracking
 {
+namespace
+{
+/// CPU time consumed by the calling thread, ns (what the callback costs, whatever else runs).
+std::uint64_t threadCpuNs()
+{
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1000000000ull + static_cast<std::uint64_t>(t.tv_nsec);
+}
+}  // namespace
+
 std::string TrackerOptions::validate() const
 {
   std::ostringstream o;
@@ -74,6 +87,7 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("target_hsv_std", o.target_hsv_std, o.target_hsv_std);
   pnh_.param("publish_view_address", o.publish_view_address, o.publish_view_address);
   pnh_.param("force_copy", o.force_copy, o.force_copy);
+  pnh_.param("publish_timing", o.publish_timing, o.publish_timing);
   const std::string oerr = o.validate();
   if (!oerr.empty())
     throw std::invalid_argument(oerr);
@@ -101,6 +115,8 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   overlay_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image_overlay", 1);
   if (o.publish_view_address)
     address_pub_ = pnh_.advertise<std_msgs::UInt64MultiArray>("view_address", 100);
+  if (o.publish_timing)
+    timing_pub_ = pnh_.advertise<std_msgs::UInt64MultiArray>("callback_cpu", 100);
   diagnostics_.setHardwareID("snake_tracker");
   diagnostics_.add("snake", this, &SnakeTrackerRos::diagnose);
   reconfigure_server_.reset(new dynamic_reconfigure::Server<SnakeTrackerConfig>(reconfigure_mutex_, pnh_));
@@ -141,6 +157,7 @@ void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
 
 void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
 {
+  const std::uint64_t cpu0 = threadCpuNs();
   std::lock_guard<std::mutex> lock(snake_mutex_);
   ++frames_;
   const std::uint8_t* data = msg->data.empty() ? nullptr : msg->data.data();
@@ -208,6 +225,18 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
   if (overlay_pub_.getNumSubscribers() > 0 && view_.image().getWidth() > 0)
     publishOverlay(*msg, r);
   diagnostics_.update();
+  const std::uint64_t cpu_ns = threadCpuNs() - cpu0;
+  if (callback_cpu_ms_.size() < kTimingWindow)
+    callback_cpu_ms_.push_back(cpu_ns * 1e-6);
+  else
+    callback_cpu_ms_[callback_cpu_next_] = cpu_ns * 1e-6;
+  callback_cpu_next_ = (callback_cpu_next_ + 1) % kTimingWindow;
+  if (options_.publish_timing)
+  {
+    std_msgs::UInt64MultiArrayPtr t(new std_msgs::UInt64MultiArray);
+    t->data = { msg->header.stamp.toNSec(), cpu_ns };
+    timing_pub_.publish(t);
+  }
 }
 
 void SnakeTrackerRos::publishOverlay(const sensor_msgs::Image& in, const SnakeResult& r)
@@ -265,6 +294,12 @@ void SnakeTrackerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("lost frames", lost_frames_);
   stat.add("zero copy", last_zero_copy_);
   stat.add("last time ms", last_.time_ms);
+  if (!callback_cpu_ms_.empty())
+  {
+    std::vector<double> v = callback_cpu_ms_;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    stat.add("callback cpu ms (median of the last frames)", v[v.size() / 2]);
+  }
   stat.add("iterations", last_.iterations);
   stat.add("last image error", last_error_);
 }

@@ -1,10 +1,23 @@
-// convoy_tracking/TestImagePublisherNodelet (test helper): publishes rgba8 images of an upright
-// target plate (pink 0.09 x 0.06 m with a 0.015 m green border, on grey) at ~depth_m / ~lateral_m in
-// front of an 835.235 px pinhole camera, `camera/camera_info`, and `~published_address`
-// (std_msgs/UInt64MultiArray [stamp ns, address of the message's pixel buffer]) for the zero-copy test.
-// Each image is published as a shared pointer (intra-process subscribers get this very buffer).
+// convoy_tracking/TestImagePublisherNodelet (test and benchmark helper): publishes images of an
+// upright target plate (pink 0.09 x 0.06 m with a 0.015 m green border, on grey) at ~depth_m /
+// ~lateral_m in front of an 835.235 px pinhole camera, 640x480, `camera/camera_info`, and
+// `~published_address` (std_msgs/UInt64MultiArray [stamp ns, address of the message's pixel buffer])
+// for the zero-copy test.
+//
+// Parameters: ~rate_hz (30), ~depth_m (1.0), ~lateral_m (0.0), ~sway_m (0: still; else the plate
+// moves laterally by +-sway_m, one cycle every ~cycle_frames frames), ~noise_std (grey levels, 0;
+// a fixed-seed pseudo-random pattern), ~encoding (rgba8, bgra8, rgb8, bgr8, mono8, yuv422 (UYVY),
+// yuv422_yuy2 (YUYV); rgba8_padded = rgba8 with 64 padding bytes per row; anything else is sent
+// with the rgba8 bytes under that name: bad input), ~row_padding_bytes (extra bytes per row, 0),
+// ~camera_info: calibrated (K of the 835.235 px camera) | placeholder (what Debian's
+// image_publisher sends without a camera_info_url: fx = fy = 1, principal point at the image centre)
+// | nan | none (no CameraInfo published). (~nan_camera_info: true is the old spelling of nan.)
+//
+// The frames are rendered once at start-up (the cycle); each tick copies one into a new message and
+// publishes it as a shared pointer (intra-process subscribers get this very buffer).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -17,127 +30,212 @@
 
 namespace convoy_tracking
 {
+namespace
+{
+constexpr int kWidth = 640, kHeight = 480;
+constexpr double kFocal = 835.235, kCx = 320.0, kCy = 240.0;
+
+double overlap(double a0, double a1, double b0, double b1)
+{
+  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
+
+std::uint8_t clamp8(double v)
+{
+  return static_cast<std::uint8_t>(std::lround(std::min(255.0, std::max(0.0, v))));
+}
+
+/// ITU-R BT.601 video range (the inverse of what OpenCV's COLOR_YUV2RGB_UYVY / cv_bridge apply).
+void rgbToYuv(double r, double g, double b, double* y, double* u, double* v)
+{
+  *y = 16.0 + 0.257 * r + 0.504 * g + 0.098 * b;
+  *u = 128.0 - 0.148 * r - 0.291 * g + 0.439 * b;
+  *v = 128.0 + 0.439 * r - 0.368 * g - 0.071 * b;
+}
+}  // namespace
+
 class TestImagePublisherNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    double rate = 30.0;
+    double rate = 30.0, sway = 0.0, noise = 0.0;
+    int cycle = 60, padding = 0;
+    bool nan_info = false;
     pnh.param("rate_hz", rate, rate);
     pnh.param("depth_m", depth_, depth_);
     pnh.param("lateral_m", lateral_, lateral_);
-    pnh.param("nan_camera_info", nan_info_, nan_info_);
-    // rgba8 (default), bgr8, mono8, rgba8_padded (step 4 w + 64), or anything else (sent as is: bad input)
+    pnh.param("sway_m", sway, sway);
+    pnh.param("cycle_frames", cycle, cycle);
+    pnh.param("noise_std", noise, noise);
     pnh.param("encoding", encoding_, encoding_);
+    pnh.param("row_padding_bytes", padding, padding);
+    pnh.param("camera_info", camera_info_, camera_info_);
+    pnh.param("nan_camera_info", nan_info, nan_info);
+    if (nan_info)
+      camera_info_ = "nan";
+    if (encoding_ == "rgba8_padded")
+    {
+      encoding_ = "rgba8";
+      padding = 64;
+    }
+    if (!(depth_ > 0.1) || padding < 0 || cycle < 1 ||
+        (camera_info_ != "calibrated" && camera_info_ != "placeholder" && camera_info_ != "nan" && camera_info_ != "none"))
+      throw std::invalid_argument("TestImagePublisherNodelet: need depth_m > 0.1, row_padding_bytes >= 0, "
+                                  "cycle_frames >= 1, camera_info calibrated|placeholder|nan|none");
     std::string ns = nh.getNamespace();
     while (!ns.empty() && ns.front() == '/')
       ns.erase(0, 1);
     pnh.param("frame_id", frame_id_, (ns.empty() ? std::string() : ns + "/") + "camera_optical_frame");
+    const int n = sway == 0.0 ? 1 : cycle;
+    for (int k = 0; k < n; ++k)
+      frames_.push_back(encode(render(lateral_ + sway * std::sin(2 * M_PI * k / n), noise, k), padding));
     image_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
-    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2);
+    if (camera_info_ != "none")
+      info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2);
     address_pub_ = pnh.advertise<std_msgs::UInt64MultiArray>("published_address", 100);
     timer_ = nh.createTimer(ros::Duration(1.0 / std::max(1.0, rate)), &TestImagePublisherNodelet::tick, this);
   }
 
-  static double overlap(double a0, double a1, double b0, double b1)
+  /// rgba8 frame of the plate centred at lateral offset `lateral` (m), exact pixel coverage.
+  std::vector<std::uint8_t> render(double lateral, double noise, int frame) const
   {
-    return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+    std::vector<std::uint8_t> rgba(static_cast<size_t>(kWidth) * kHeight * 4);
+    const double u0 = kCx + kFocal * lateral / depth_;
+    const double pw = kFocal * 0.09 / depth_, ph = kFocal * 0.06 / depth_, bw = kFocal * 0.015 / depth_;
+    std::uint32_t state = 2463534242u + static_cast<std::uint32_t>(frame) * 2654435761u;
+    auto rnd = [&]() {  // xorshift32, uniform in [-1, 1): a fixed pattern per frame
+      state ^= state << 13;
+      state ^= state >> 17;
+      state ^= state << 5;
+      return static_cast<double>(state) / 2147483648.0 - 1.0;
+    };
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x)
+      {
+        const double in = overlap(x - 0.5, x + 0.5, u0 - pw / 2, u0 + pw / 2) *
+                          overlap(y - 0.5, y + 0.5, kCy - ph / 2, kCy + ph / 2);
+        const double out = overlap(x - 0.5, x + 0.5, u0 - pw / 2 - bw, u0 + pw / 2 + bw) *
+                           overlap(y - 0.5, y + 0.5, kCy - ph / 2 - bw, kCy + ph / 2 + bw);
+        const double grey = 1.0 - out, green = out - in;
+        std::uint8_t* p = &rgba[(static_cast<size_t>(y) * kWidth + x) * 4];
+        // uniform noise of std `noise` (uniform on [-a, a] has std a / sqrt(3))
+        const double a = noise * std::sqrt(3.0);
+        p[0] = clamp8(grey * 110 + green * 30 + in * 230 + (noise > 0 ? a * rnd() : 0.0));
+        p[1] = clamp8(grey * 110 + green * 170 + in * 40 + (noise > 0 ? a * rnd() : 0.0));
+        p[2] = clamp8(grey * 110 + green * 60 + in * 140 + (noise > 0 ? a * rnd() : 0.0));
+        p[3] = 255;
+      }
+    return rgba;
+  }
+
+  struct Frame
+  {
+    std::vector<std::uint8_t> data;
+    std::uint32_t step = 0;
+  };
+
+  /// The rgba8 frame in ~encoding, rows of step = width * bytes per pixel + padding.
+  Frame encode(const std::vector<std::uint8_t>& rgba, int padding) const
+  {
+    const std::string& e = encoding_;
+    const unsigned bpp = e == "rgb8" || e == "bgr8" ? 3 : e == "mono8" ? 1 : e == "yuv422" || e == "yuv422_yuy2" ? 2 : 4;
+    Frame f;
+    f.step = kWidth * bpp + padding;
+    f.data.assign(static_cast<size_t>(f.step) * kHeight, 0);
+    for (int y = 0; y < kHeight; ++y)
+    {
+      const std::uint8_t* s = &rgba[static_cast<size_t>(y) * kWidth * 4];
+      std::uint8_t* d = &f.data[static_cast<size_t>(y) * f.step];
+      for (int x = 0; x < kWidth; ++x, s += 4)
+      {
+        if (e == "bgra8")
+        {
+          d[4 * x] = s[2];
+          d[4 * x + 1] = s[1];
+          d[4 * x + 2] = s[0];
+          d[4 * x + 3] = s[3];
+        }
+        else if (e == "rgb8" || e == "bgr8")
+        {
+          const bool bgr = e == "bgr8";
+          d[3 * x] = s[bgr ? 2 : 0];
+          d[3 * x + 1] = s[1];
+          d[3 * x + 2] = s[bgr ? 0 : 2];
+        }
+        else if (e == "mono8")
+          d[x] = static_cast<std::uint8_t>((s[0] + s[1] + s[2]) / 3);
+        else if (e == "yuv422" || e == "yuv422_yuy2")
+        {
+          double yy, u, v;
+          rgbToYuv(s[0], s[1], s[2], &yy, &u, &v);
+          const bool uyvy = e == "yuv422";
+          d[2 * x + (uyvy ? 1 : 0)] = clamp8(yy);
+          if (x % 2 == 0)
+          {
+            // chroma of the pixel pair: the mean of the two pixels' chroma
+            double y2, u2, v2;
+            const std::uint8_t* t = x + 1 < kWidth ? s + 4 : s;
+            rgbToYuv(t[0], t[1], t[2], &y2, &u2, &v2);
+            d[2 * x + (uyvy ? 0 : 1)] = clamp8(0.5 * (u + u2));
+            d[2 * x + (uyvy ? 2 : 3)] = clamp8(0.5 * (v + v2));
+          }
+        }
+        else  // rgba8, or an encoding the tracker must reject (the rgba8 bytes under that name)
+          std::memcpy(d + 4 * x, s, 4);
+      }
+    }
+    return f;
   }
 
   void tick(const ros::TimerEvent&)
   {
-    const int w = 640, h = 480;
-    const double f = 835.235, cx = 320.0, cy = 240.0;
+    const Frame& f = frames_[next_++ % frames_.size()];
     sensor_msgs::ImagePtr img(new sensor_msgs::Image);
     img->header.stamp = ros::Time::now();
     img->header.frame_id = frame_id_;
-    img->width = w;
-    img->height = h;
-    img->encoding = "rgba8";
-    img->step = w * 4;
-    img->data.resize(static_cast<size_t>(w) * h * 4);
-    const double u0 = cx + f * lateral_ / depth_;
-    const double pw = f * 0.09 / depth_, ph = f * 0.06 / depth_, bw = f * 0.015 / depth_;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-      {
-        // exact coverage of the axis-aligned inner plate and the outer border rectangle
-        const double in = overlap(x - 0.5, x + 0.5, u0 - pw / 2, u0 + pw / 2) *
-                          overlap(y - 0.5, y + 0.5, cy - ph / 2, cy + ph / 2);
-        const double out = overlap(x - 0.5, x + 0.5, u0 - pw / 2 - bw, u0 + pw / 2 + bw) *
-                           overlap(y - 0.5, y + 0.5, cy - ph / 2 - bw, cy + ph / 2 + bw);
-        const double grey = 1.0 - out, green = out - in;
-        std::uint8_t* p = &img->data[(static_cast<size_t>(y) * w + x) * 4];
-        p[0] = static_cast<std::uint8_t>(std::lround(grey * 110 + green * 30 + in * 230));
-        p[1] = static_cast<std::uint8_t>(std::lround(grey * 110 + green * 170 + in * 40));
-        p[2] = static_cast<std::uint8_t>(std::lround(grey * 110 + green * 60 + in * 140));
-        p[3] = 255;
-      }
-    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
-    info->header = img->header;
-    info->width = w;
-    info->height = h;
-    info->distortion_model = "plumb_bob";
-    info->D.assign(5, 0.0);
-    const double fk = nan_info_ ? std::numeric_limits<double>::quiet_NaN() : f;
-    info->K = { fk, 0, cx, 0, fk, cy, 0, 0, 1 };
-    info->R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-    info->P = { fk, 0, cx, 0, 0, fk, cy, 0, 0, 0, 1, 0 };
-    convert(*img);
+    img->width = kWidth;
+    img->height = kHeight;
+    img->encoding = encoding_;
+    img->step = f.step;
+    img->data = f.data;
     std_msgs::UInt64MultiArrayPtr a(new std_msgs::UInt64MultiArray);
     a->data = { img->header.stamp.toNSec(), reinterpret_cast<std::uint64_t>(img->data.data()) };
     image_pub_.publish(img);  // by shared pointer: no copy for subscribers in this manager
-    info_pub_.publish(info);
     address_pub_.publish(a);
-  }
-
-  /// Re-encodes the rgba8 image in place as ~encoding.
-  void convert(sensor_msgs::Image& img) const
-  {
-    if (encoding_ == "rgba8")
+    if (camera_info_ == "none")
       return;
-    const int w = img.width, h = img.height;
-    std::vector<std::uint8_t> src;
-    src.swap(img.data);
-    if (encoding_ == "bgr8" || encoding_ == "mono8")
+    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
+    info->header = img->header;
+    info->width = kWidth;
+    info->height = kHeight;
+    info->distortion_model = "plumb_bob";
+    info->D.assign(5, 0.0);
+    double f_px = kFocal, cx = kCx, cy = kCy;
+    if (camera_info_ == "nan")
+      f_px = std::numeric_limits<double>::quiet_NaN();
+    else if (camera_info_ == "placeholder")
     {
-      const int c = encoding_ == "bgr8" ? 3 : 1;
-      img.step = w * c;
-      img.data.resize(static_cast<size_t>(img.step) * h);
-      for (int i = 0; i < w * h; ++i)
-      {
-        const std::uint8_t* p = &src[4 * i];
-        if (c == 3)
-        {
-          img.data[3 * i] = p[2];
-          img.data[3 * i + 1] = p[1];
-          img.data[3 * i + 2] = p[0];
-        }
-        else
-          img.data[i] = static_cast<std::uint8_t>((p[0] + p[1] + p[2]) / 3);
-      }
-      img.encoding = encoding_;
-      return;
+      // image_publisher (image_pipeline 1.17) without camera_info_url: K = [1 0 w/2; 0 1 h/2; 0 0 1]
+      f_px = 1.0;
+      cx = kWidth / 2;
+      cy = kHeight / 2;
     }
-    if (encoding_ == "rgba8_padded")
-    {
-      img.step = w * 4 + 64;
-      img.data.assign(static_cast<size_t>(img.step) * h, 0);
-      for (int y = 0; y < h; ++y)
-        std::copy(src.begin() + y * w * 4, src.begin() + (y + 1) * w * 4, img.data.begin() + y * img.step);
-      return;
-    }
-    img.data.swap(src);
-    img.encoding = encoding_;  // unknown to the tracker: must be rejected, not crash it
+    info->K = { f_px, 0, cx, 0, f_px, cy, 0, 0, 1 };
+    info->R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    info->P = { f_px, 0, cx, 0, 0, f_px, cy, 0, 0, 0, 1, 0 };
+    info_pub_.publish(info);
   }
 
   ros::Publisher image_pub_, info_pub_, address_pub_;
   ros::Timer timer_;
   double depth_ = 1.0, lateral_ = 0.0;
-  bool nan_info_ = false;
+  std::string camera_info_ = "calibrated";
   std::string frame_id_;
   std::string encoding_ = "rgba8";
+  std::vector<Frame> frames_;
+  size_t next_ = 0;
 };
 }  // namespace convoy_tracking
 PLUGINLIB_EXPORT_CLASS(convoy_tracking::TestImagePublisherNodelet, nodelet::Nodelet)

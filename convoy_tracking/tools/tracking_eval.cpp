@@ -9,6 +9,9 @@
 //       accuracy vs ground truth and robustness; one row per metric with its goal and pass/fail.
 //   tracking_eval snapshot [--out FILE.png]
 //       the snake's contour drawn on a yawed plate and on a 30 % occluded plate (docs/images/tracking_overlay.png).
+//   tracking_eval video --out FILE.avi [--frames N] [--plate-px P] [--fps F]
+//       a 640x480 MJPG video of the plate (P px wide, default 100) moving and yawing over the
+//       distractor room with noise, for Debian's image_publisher (the nodelet benchmark's bgr8 source).
 //   tracking_eval depth-study [--out FILE.csv] [--step DEG]
 //       Fig 3.6-3.9: depth error of the major, minor and switching strategies vs yaw, for discrete
 //       roll and pitch angles, from rendered images through the snake (and from analytic moments).
@@ -26,6 +29,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <visp3/blob/vpDot2.h>
 #include <visp3/core/vpImageConvert.h>
 
@@ -243,6 +247,40 @@ int bench(int argc, char** argv)
     std::ofstream(out_path) << csv.str();
     std::printf("wrote %s\n", out_path.c_str());
   }
+  return 0;
+}
+
+int video(int argc, char** argv)
+{
+  const std::string out_path = argValue(argc, argv, "--out", "");
+  const int n = std::stoi(argValue(argc, argv, "--frames", "300"));
+  const double plate_px = std::stod(argValue(argc, argv, "--plate-px", "100"));
+  const double fps = std::stod(argValue(argc, argv, "--fps", "30"));
+  if (out_path.empty() || n < 1 || !(plate_px > 5) || !(fps > 0))
+    throw std::invalid_argument("video: need --out FILE.avi, --frames >= 1, --plate-px > 5, --fps > 0");
+  convoy_sim::PlateShot shot;
+  shot.camera = camera(640, 480);
+  shot.background = convoy_sim::PlateShot::Background::Distractors;
+  shot.noise_std = 2.0;
+  shot.seed = 5;
+  const double depth = shot.camera.fx * shot.plate.width_m / plate_px;  // the plate's width in the image
+  cv::VideoWriter writer(out_path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(640, 480), true);
+  if (!writer.isOpened())
+    throw std::runtime_error("video: cannot open " + out_path + " for MJPG writing");
+  for (int k = 0; k < n; ++k)
+  {
+    const double t = k / (4.0 * fps);  // one cycle every 4 s
+    shot.T_camera_plate = convoy_sim::plateFacingCamera(depth * (1.0 + 0.1 * std::sin(2 * M_PI * t)),
+                                                        0.4 * std::sin(2 * M_PI * t), 0.0, 0.0,
+                                                        0.08 * std::sin(2 * M_PI * t), 0.0);
+    shot.frame_index = k;
+    const convoy_sim::RgbaImage img = renderPlateShot(shot);
+    cv::Mat rgba(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.data.data()), img.step), bgr;
+    cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+    writer.write(bgr);
+  }
+  std::printf("wrote %s: %d frames 640x480 MJPG at %.0f fps, plate %.0f px wide (depth %.2f m)\n", out_path.c_str(), n,
+              fps, plate_px, depth);
   return 0;
 }
 
@@ -688,12 +726,14 @@ int main(int argc, char** argv)
       return depthStudy(argc, argv);
     if (cmd == "snapshot")
       return snapshot(argc, argv);
+    if (cmd == "video")
+      return video(argc, argv);
   }
   catch (const std::exception& e)
   {
     std::cerr << "tracking_eval: " << e.what() << "\n";
     return 2;
   }
-  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot [--out FILE.csv] [--frames N] [--step DEG]\n";
+  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot|video [--out FILE.csv] [--frames N] [--step DEG]\n";
   return 2;
 }

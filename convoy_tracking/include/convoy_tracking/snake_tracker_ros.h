@@ -2,7 +2,9 @@
 //
 // Topics (relative to the vehicle namespace): sub `camera/image_raw`; pub `snake_state`,
 // `camera/image_overlay` (drawn only while someone subscribes), `~view_address` (std_msgs/UInt64MultiArray
-// [image stamp ns, address of the pixel buffer the snake read]: a zero-copy check; only with ~publish_view_address).
+// [image stamp ns, address of the pixel buffer the snake read]: a zero-copy check; only with ~publish_view_address),
+// `~callback_cpu` (std_msgs/UInt64MultiArray [image stamp ns, CPU time of the image callback on its thread, ns]:
+// everything the callback does for that frame except publishing this number; only with ~publish_timing).
 // Threads: the image callback and the dynamic_reconfigure callback run on the nodelet manager's
 // worker threads; `snake_mutex_` guards the snake and its parameters.
 #pragma once
@@ -10,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <boost/thread/recursive_mutex.hpp>
@@ -31,6 +34,7 @@ struct TrackerOptions
   std::vector<double> target_hsv_std{ 3.0, 0.05, 0.05 };  ///< its spread: hue deg, S, V
   bool publish_view_address = false; ///< test hook: publish ~view_address
   bool force_copy = false;           ///< test hook (negative control): copy every image before wrapping it
+  bool publish_timing = false;       ///< benchmark hook: publish ~callback_cpu
   std::string validate() const;
 };
 
@@ -47,7 +51,7 @@ private:
 
   ros::NodeHandle nh_, pnh_;
   ros::Subscriber image_sub_;
-  ros::Publisher state_pub_, overlay_pub_, address_pub_;
+  ros::Publisher state_pub_, overlay_pub_, address_pub_, timing_pub_;
   std::unique_ptr<dynamic_reconfigure::Server<SnakeTrackerConfig>> reconfigure_server_;
   boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server lock
   diagnostic_updater::Updater diagnostics_;
@@ -62,6 +66,9 @@ private:
   bool last_zero_copy_ = false;
   unsigned long frames_ = 0, lost_frames_ = 0;
   std::string last_error_;
+  std::vector<double> callback_cpu_ms_;  // ring of the last kTimingWindow callbacks' thread CPU time, ms
+  size_t callback_cpu_next_ = 0;
+  static constexpr size_t kTimingWindow = 100;
 };
 
 }  // namespace convoy_tracking
