@@ -3,6 +3,14 @@ project(convoy_tracking)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
+# A workspace built with plain `catkin_make` has no CMAKE_BUILD_TYPE, i.e. no optimisation: the
+# Eigen-heavy snake then costs ~50x more (0.22 -> 11 ms per 640x480 frame through the nodelet,
+# docs/tracking.md). This package is optimised unless the workspace chose a build type (the
+# variable is directory-scoped: other packages are not changed).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+  message(STATUS "convoy_tracking: no CMAKE_BUILD_TYPE given: building this package as Release")
+endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry
@@ -39,6 +47,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_snake convoy_tracking_core)
   catkin_add_gtest(test_colour_image test/test_colour_image.cpp test/synthetic.cpp)
   target_link_libraries(test_colour_image convoy_tracking_core)
+  catkin_add_gtest(test_image_view test/test_image_view.cpp test/synthetic.cpp)
+  target_link_libraries(test_image_view convoy_tracking_core ${OpenCV_LIBRARIES})
   catkin_add_gtest(test_relative_position test/test_relative_position.cpp)
   target_link_libraries(test_relative_position convoy_tracking_core)
 endif()

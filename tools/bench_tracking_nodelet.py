@@ -7,7 +7,7 @@ SnakeTrackerNodelet (default parameters, ~publish_timing on) on a private ROS ma
   pub_<encoding>       convoy_tracking/TestImagePublisherNodelet: a plate ~100 px wide (0.75 m) swaying
                        +-0.1 m, noise 2, published by shared pointer in that encoding (rgba8, bgra8, rgb8,
                        bgr8, mono8, yuv422, yuv422_yuy2; bgr8_pad64 = bgr8 rows padded by 64 bytes);
-                       mono8 runs in mode `value` with an ROI on the first frame
+                       mono8 runs in mode `value`, auto-acquiring the plate's grey level
   image_publisher_bgr8 Debian's image_publisher nodelet playing a 640x480 MJPG video (tracking_eval
                        video: the plate 100 px wide over the distractor room) as bgr8 (what the issue ran)
   image_publisher_bgr8_overlay  the same while another process subscribes to camera/image_overlay
@@ -73,8 +73,9 @@ def launch_xml(case, video):
               '    <node pkg="nodelet" type="nodelet" name="snake_tracker" args="load convoy_tracking/SnakeTrackerNodelet manager">',
               '      <param name="publish_timing" value="true"/>']
     if case == "pub_mono8":
-        # grey: value only, the model learned from inside the plate on the first frame (centred)
-        lines += ['      <param name="mode" value="value"/>', '      <rosparam param="roi">[290, 222, 60, 36]</rosparam>']
+        # grey: value only, auto-acquired from the plate's grey level ((230 + 40 + 140) / 3)
+        lines += ['      <param name="mode" value="value"/>', '      <rosparam param="target_rgb">[137, 137, 137]</rosparam>',
+                  '      <rosparam param="target_hsv_std">[3.0, 0.05, 0.03]</rosparam>']  # +-23 grey levels: not the 110 background
     lines += ['    </node>']
     lines += ['  </group>', '</launch>']
     return "\n".join(lines) + "\n"

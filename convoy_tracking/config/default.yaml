@@ -30,6 +30,7 @@ snake_tracker:
   max_colour_mismatch: 0.5  # lost when over this fraction of the interior samples do not match
   partial_area_drop: 0.15   # flag partial when the area falls this fraction below its recent mean
   partial_rectangularity: 0.88  # flag partial when A / (4 l h) is below this
+  overlay_rate_hz: 10.0     # camera/image_overlay (debug, only while subscribed) at most this often, Hz of image time
   search_step_px: 6         # grid step of the coarse colour search (re-acquisition), px
   min_search_cells: 4       # smallest colour blob (grid cells) the search accepts
 

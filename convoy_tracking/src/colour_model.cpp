@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "convoy_tracking/pixel_access.h"
+
 namespace convoy_tracking
 {
 Hsv rgbToHsv(double r, double g, double b)
@@ -108,67 +110,23 @@ ColourModel makeColourModel(const Hsv& mean, const Hsv& sigma, ColourMode mode, 
   return m;
 }
 
+
+bool learnColourModel(const ImageView& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
+                      const SigmaFloor& floor, ColourModel* model, std::string* error)
+{
+  if (!image.valid())
+  {
+    if (error)
+      *error = "empty image";
+    return false;
+  }
+  return pixels::visit(image, [&](const auto& px) { return learnColourModelFrom(px, roi, mode, gains, floor, model, error); });
+}
+
 bool learnColourModel(const vpImage<vpRGBa>& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
                       const SigmaFloor& floor, ColourModel* model, std::string* error)
 {
-  std::ostringstream err;
-  if (image.getWidth() == 0 || image.getHeight() == 0)
-    err << "empty image";
-  else if (roi.w <= 0 || roi.h <= 0)
-    err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] has zero area";
-  else if (roi.x < 0 || roi.y < 0 || roi.x + roi.w > static_cast<int>(image.getWidth()) ||
-           roi.y + roi.h > static_cast<int>(image.getHeight()))
-    err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] is not inside the "
-        << image.getWidth() << "x" << image.getHeight() << " image";
-  if (!err.str().empty())
-  {
-    if (error)
-      *error = err.str();
-    return false;
-  }
-  double sx = 0, sy = 0, ss = 0, ss2 = 0, sv = 0, sv2 = 0;
-  long n = 0, nh = 0;
-  double hx_all = 0, hy_all = 0;
-  for (int y = roi.y; y < roi.y + roi.h; ++y)
-    for (int x = roi.x; x < roi.x + roi.w; ++x)
-    {
-      const vpRGBa& c = image[y][x];
-      const Hsv p = rgbToHsv(c.R, c.G, c.B);
-      const double a = p.h * M_PI / 180.0;
-      hx_all += std::cos(a);
-      hy_all += std::sin(a);
-      if (p.s >= model->min_saturation)
-      {
-        sx += std::cos(a);
-        sy += std::sin(a);
-        ++nh;
-      }
-      ss += p.s;
-      ss2 += p.s * p.s;
-      sv += p.v;
-      sv2 += p.v * p.v;
-      ++n;
-    }
-  if (nh == 0)
-  {
-    sx = hx_all;
-    sy = hy_all;
-    nh = n;
-  }
-  Hsv mean, sigma;
-  mean.h = std::atan2(sy, sx) * 180.0 / M_PI;
-  if (mean.h < 0)
-    mean.h += 360.0;
-  const double r = std::min(1.0, std::hypot(sx, sy) / static_cast<double>(nh));
-  sigma.h = r > 1e-12 ? std::sqrt(std::max(0.0, -2.0 * std::log(r))) * 180.0 / M_PI : 180.0;
-  mean.s = ss / n;
-  mean.v = sv / n;
-  sigma.s = std::sqrt(std::max(0.0, ss2 / n - mean.s * mean.s));
-  sigma.v = std::sqrt(std::max(0.0, sv2 / n - mean.v * mean.v));
-  const double min_sat = model->min_saturation;
-  *model = makeColourModel(mean, sigma, mode, gains, floor);
-  model->min_saturation = min_sat;
-  return model->valid;
+  return learnColourModelFrom(pixels::VispRgba<false>{ &image }, roi, mode, gains, floor, model, error);
 }
 
 }  // namespace convoy_tracking

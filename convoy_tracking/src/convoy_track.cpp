@@ -122,13 +122,13 @@ int main(int argc, char** argv)
     if (ok && k == 0)
     {
       std::string err;
-      if (!snake.initFromRoi(view.image(), roi, &err))
+      if (!snake.initFromRoi(view, roi, &err))
       {
         std::cerr << "convoy_track: --roi on '" << files[0] << "': " << err << "\n";
         return 2;
       }
     }
-    r = ok ? snake.track(view.image()) : snake.reportBadImage();
+    r = ok ? snake.track(view) : snake.reportBadImage();
     if (!ok)
       ++failures;
     const bool tracking = r.status == SnakeStatus::Tracking;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <deque>
 
+#include "convoy_tracking/pixel_access.h"
+
 namespace convoy_tracking
 {
 const char* statusName(SnakeStatus s)
@@ -45,24 +47,26 @@ const char* reasonName(LostReason r)
 
 namespace
 {
-/// Bilinear RGB sample at (x, y) (pixel centres at integers), clamped to the image.
-inline void sampleRgb(const vpImage<vpRGBa>& img, double x, double y, double* rgb)
+/// Bilinear RGB sample at (x, y) (pixel centres at integers), clamped to the image; reads the four
+/// neighbouring pixels through the layout's reader.
+template <class Px>
+inline void sampleRgb(const Px& img, double x, double y, double* rgb)
 {
-  const int w = static_cast<int>(img.getWidth()), h = static_cast<int>(img.getHeight());
+  const int w = img.width(), h = img.height();
   x = std::min(std::max(x, 0.0), w - 1.0);
   y = std::min(std::max(y, 0.0), h - 1.0);
   const int x0 = std::min(static_cast<int>(x), w - 2 < 0 ? 0 : w - 2);
   const int y0 = std::min(static_cast<int>(y), h - 2 < 0 ? 0 : h - 2);
   const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
   const double fx = x - x0, fy = y - y0;
-  const vpRGBa& a = img[y0][x0];
-  const vpRGBa& b = img[y0][x1];
-  const vpRGBa& c = img[y1][x0];
-  const vpRGBa& d = img[y1][x1];
+  double a[3], b[3], c[3], d[3];
+  img.rgb(x0, y0, a);
+  img.rgb(x1, y0, b);
+  img.rgb(x0, y1, c);
+  img.rgb(x1, y1, d);
   const double wa = (1 - fx) * (1 - fy), wb = fx * (1 - fy), wc = (1 - fx) * fy, wd = fx * fy;
-  rgb[0] = wa * a.R + wb * b.R + wc * c.R + wd * d.R;
-  rgb[1] = wa * a.G + wb * b.G + wc * c.G + wd * d.G;
-  rgb[2] = wa * a.B + wb * b.B + wc * c.B + wd * d.B;
+  for (int k = 0; k < 3; ++k)
+    rgb[k] = wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
 }
 
 bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d)
@@ -103,7 +107,24 @@ void Snake::setColourModel(const ColourModel& model)
   contour_.clear();
 }
 
+bool Snake::initFromRoi(const ImageView& image, const Roi& roi, std::string* error)
+{
+  if (!image.valid())
+  {
+    if (error)
+      *error = image.error().empty() ? "empty image" : image.error();
+    return false;
+  }
+  return pixels::visit(image, [&](const auto& px) { return initFromRoiPixels(px, roi, error); });
+}
+
 bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::string* error)
+{
+  return initFromRoiPixels(pixels::VispRgba<false>{ &image }, roi, error);
+}
+
+template <class Px>
+bool Snake::initFromRoiPixels(const Px& image, const Roi& roi, std::string* error)
 {
   ColourModel m;
   m.min_saturation = params_.min_saturation;
@@ -114,9 +135,9 @@ bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::strin
   inner.y += sy;
   inner.w -= 2 * sx;
   inner.h -= 2 * sy;
-  if (!learnColourModel(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
+  if (!learnColourModelFrom(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
     return false;
-  learnColourModel(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
+  learnColourModelFrom(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
   model_ = m;
   Roi start = roi;
   const int shrink = std::min(2, std::min(roi.w, roi.h) / 4);
@@ -152,7 +173,8 @@ void Snake::startContour(const Roi& box)
   last_sign_.assign(contour_.size(), 0);
 }
 
-double Snake::sampleEps(const vpImage<vpRGBa>& image, double x, double y) const
+template <class Px>
+double Snake::sampleEps(const Px& image, double x, double y) const
 {
   double rgb[3];
   sampleRgb(image, x, y, rgb);
@@ -214,9 +236,10 @@ void Snake::respace()
   last_sign_.swap(signs);
 }
 
-int Snake::iterate(const vpImage<vpRGBa>& image, int max_iterations)
+template <class Px>
+int Snake::iterate(const Px& image, int max_iterations)
 {
-  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  const double w = image.width() - 1.0, h = image.height() - 1.0;
   int it = 0;
   for (; it < max_iterations; ++it)
   {
@@ -275,7 +298,8 @@ int Snake::iterate(const vpImage<vpRGBa>& image, int max_iterations)
   return it;
 }
 
-double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv* matched_mean) const
+template <class Px>
+double Snake::interiorMatch(const Px& image, double* mean_eps, Hsv* matched_mean) const
 {
   double ms = 0.0, mv = 0.0;
   const size_t n = contour_.size();
@@ -325,7 +349,8 @@ double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv*
   return static_cast<double>(matched) / total;
 }
 
-std::vector<Eigen::Vector2d> Snake::refinedContour(const vpImage<vpRGBa>& image) const
+template <class Px>
+std::vector<Eigen::Vector2d> Snake::refinedContour(const Px& image) const
 {
   const size_t n = contour_.size();
   std::vector<Eigen::Vector2d> out(contour_);
@@ -387,17 +412,30 @@ bool Snake::selfIntersects() const
   return false;
 }
 
+bool Snake::coarseSearch(const ImageView& image, const Roi& area, Roi* found) const
+{
+  if (!image.valid())
+    return false;
+  return pixels::visit(image, [&](const auto& px) { return coarseSearchPixels(px, area, found); });
+}
+
 bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* found) const
 {
-  if (!model_.valid || image.getWidth() == 0 || image.getHeight() == 0)
+  return coarseSearchPixels(pixels::VispRgba<false>{ &image }, area, found);
+}
+
+template <class Px>
+bool Snake::coarseSearchPixels(const Px& image, const Roi& area, Roi* found) const
+{
+  if (!model_.valid || image.width() == 0 || image.height() == 0)
     return false;
   Roi a = area;
   if (a.w <= 0 || a.h <= 0)
-    a = Roi{ 0, 0, static_cast<int>(image.getWidth()), static_cast<int>(image.getHeight()) };
+    a = Roi{ 0, 0, image.width(), image.height() };
   a.x = std::max(0, a.x);
   a.y = std::max(0, a.y);
-  a.w = std::min(a.w, static_cast<int>(image.getWidth()) - a.x);
-  a.h = std::min(a.h, static_cast<int>(image.getHeight()) - a.y);
+  a.w = std::min(a.w, image.width() - a.x);
+  a.h = std::min(a.h, image.height() - a.y);
   if (a.w <= 0 || a.h <= 0)
     return false;
   const int step = params_.search_step_px;
@@ -408,8 +446,9 @@ bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* fou
     for (int gx = 0; gx < gw; ++gx)
     {
       const int x = std::min(a.x + gx * step + off, a.x + a.w - 1), y = std::min(a.y + gy * step + off, a.y + a.h - 1);
-      const vpRGBa& c = image[y][x];
-      match[gy * gw + gx] = model_.eps(c.R, c.G, c.B) < 1.0 ? 1 : 0;
+      double c[3];
+      image.rgb(x, y, c);
+      match[gy * gw + gx] = model_.eps(c[0], c[1], c[2]) < 1.0 ? 1 : 0;
     }
   // largest 4-connected blob
   std::vector<int> label(match.size(), 0);
@@ -464,7 +503,8 @@ bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* fou
   return true;
 }
 
-bool Snake::reacquire(const vpImage<vpRGBa>& image)
+template <class Px>
+bool Snake::reacquire(const Px& image)
 {
   Roi box;
   bool ok = false;
@@ -475,10 +515,10 @@ bool Snake::reacquire(const vpImage<vpRGBa>& image)
     near.y -= near.h / 2;
     near.w *= 2;
     near.h *= 2;
-    ok = coarseSearch(image, near, &box);
+    ok = coarseSearchPixels(image, near, &box);
   }
   if (!ok)
-    ok = coarseSearch(image, Roi(), &box);
+    ok = coarseSearchPixels(image, Roi(), &box);
   if (!ok)
     return false;
   startContour(box);
@@ -502,7 +542,20 @@ SnakeResult Snake::reportBadImage()
   return lostResult(LostReason::BadImage);
 }
 
+SnakeResult Snake::track(const ImageView& image)
+{
+  if (!image.valid())
+    return reportBadImage();
+  return pixels::visit(image, [&](const auto& px) { return trackPixels(px); });
+}
+
 SnakeResult Snake::track(const vpImage<vpRGBa>& image)
+{
+  return trackPixels(pixels::VispRgba<false>{ &image });
+}
+
+template <class Px>
+SnakeResult Snake::trackPixels(const Px& image)
 {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](SnakeResult r) {
@@ -516,7 +569,7 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
     r.reason = LostReason::NoModel;
     return finish(r);
   }
-  if (image.getWidth() < 2 || image.getHeight() < 2)
+  if (image.width() < 2 || image.height() < 2)
     return finish(reportBadImage());
 
   const double match_needed = 1.0 - params_.max_colour_mismatch;
@@ -532,7 +585,7 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
     Eigen::Vector2d v = velocity_;
     if (v.norm() > params_.max_prediction_px)
       v *= params_.max_prediction_px / v.norm();
-    const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+    const double w = image.width() - 1.0, h = image.height() - 1.0;
     for (auto& p : contour_)
     {
       p += v;
@@ -548,7 +601,7 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
   LostReason reason = LostReason::None;
   size_t on_border = 0;
   Hsv interior = model_.mean;
-  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  const double w = image.width() - 1.0, h = image.height() - 1.0;
   // iterate, measure and check; returns the reason the contour is no good (None if it is)
   auto attempt = [&](int max_iterations) {
     iterations += iterate(image, max_iterations);
@@ -582,8 +635,8 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
     if (!reacquire(image))
     {
       const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
-                                                last_good_box_.x + last_good_box_.w >= static_cast<int>(image.getWidth()) - 2 ||
-                                                last_good_box_.y + last_good_box_.h >= static_cast<int>(image.getHeight()) - 2);
+                                                last_good_box_.x + last_good_box_.w >= image.width() - 2 ||
+                                                last_good_box_.y + last_good_box_.h >= image.height() - 2);
       if (reason == LostReason::None)
         reason = was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch;
       tracking_ = false;

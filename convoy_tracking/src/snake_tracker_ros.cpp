@@ -9,6 +9,8 @@
 #include <convoy_msgs/SnakeState.h>
 #include <std_msgs/UInt64MultiArray.h>
 
+#include "convoy_tracking/pixel_access.h"
+
 namespace convoy_tracking
 {
 namespace
@@ -29,6 +31,8 @@ std::string TrackerOptions::validate() const
     o << "parameter 'roi' must be [x, y, w, h] with x, y >= 0 and w, h > 0 (px)";
   else if (target_rgb.size() != 3)
     o << "parameter 'target_rgb' must have 3 values (sRGB 0..255)";
+  else if (!(overlay_rate_hz > 0 && overlay_rate_hz <= 1000))
+    o << "parameter 'overlay_rate_hz' = " << overlay_rate_hz << " is outside (0, 1000] Hz";
   else if (target_hsv_std.size() != 3)
     o << "parameter 'target_hsv_std' must have 3 values (hue deg, S, V)";
   else
@@ -88,6 +92,7 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("publish_view_address", o.publish_view_address, o.publish_view_address);
   pnh_.param("force_copy", o.force_copy, o.force_copy);
   pnh_.param("publish_timing", o.publish_timing, o.publish_timing);
+  pnh_.param("overlay_rate_hz", o.overlay_rate_hz, o.overlay_rate_hz);
   const std::string oerr = o.validate();
   if (!oerr.empty())
     throw std::invalid_argument(oerr);
@@ -177,16 +182,23 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
   else
   {
     last_zero_copy_ = view_.zeroCopy();
+    if (msg->encoding != last_encoding_ || msg->step != last_step_)
+    {
+      // (re)describe only when the layout changes: a string built per frame would be waste
+      last_access_ = view_.describe();
+      last_encoding_ = msg->encoding;
+      last_step_ = msg->step;
+    }
     if (roi_pending_)
     {
       const Roi roi{ options_.roi[0], options_.roi[1], options_.roi[2], options_.roi[3] };
       std::string err;
-      if (snake_.initFromRoi(view_.image(), roi, &err))
+      if (snake_.initFromRoi(view_, roi, &err))
         roi_pending_ = false;
       else
         ROS_WARN_STREAM_THROTTLE(2.0, "snake tracker: parameter 'roi': " << err);
     }
-    r = snake_.track(view_.image());
+    r = snake_.track(view_);
     if (options_.publish_view_address)
     {
       // [image stamp in ns, address of the pixels the snake read]
@@ -222,8 +234,14 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
   s->iterations = static_cast<std::uint32_t>(r.iterations);
   s->processing_time_ms = static_cast<float>(r.time_ms);
   state_pub_.publish(s);
-  if (overlay_pub_.getNumSubscribers() > 0 && view_.image().getWidth() > 0)
+  // the debug overlay: only watched, at most overlay_rate_hz (by image time, so a replay draws the same frames)
+  if (overlay_pub_.getNumSubscribers() > 0 && view_.valid() &&
+      (last_overlay_stamp_.isZero() || msg->header.stamp < last_overlay_stamp_ ||
+       (msg->header.stamp - last_overlay_stamp_).toSec() >= 1.0 / options_.overlay_rate_hz - 1e-4))
+  {
+    last_overlay_stamp_ = msg->header.stamp;
     publishOverlay(*msg, r);
+  }
   diagnostics_.update();
   const std::uint64_t cpu_ns = threadCpuNs() - cpu0;
   if (callback_cpu_ms_.size() < kTimingWindow)
@@ -241,26 +259,23 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
 
 void SnakeTrackerRos::publishOverlay(const sensor_msgs::Image& in, const SnakeResult& r)
 {
-  // allocate the outgoing message first and draw straight into its buffer
+  // the input frame in its own encoding and step (one copy: a received message is never written
+  // into), the contour drawn into the outgoing message's buffer; allocated first, sent by pointer
   sensor_msgs::ImagePtr out(new sensor_msgs::Image);
   out->header = in.header;
   out->width = in.width;
   out->height = in.height;
-  out->encoding = "rgba8";
-  out->step = in.width * 4;
-  out->data.resize(static_cast<size_t>(out->step) * out->height);
-  const vpImage<vpRGBa>& img = view_.image();
-  std::memcpy(out->data.data(), img.bitmap, out->data.size());
+  out->encoding = in.encoding;
+  out->is_bigendian = in.is_bigendian;
+  out->step = in.step;
+  out->data.assign(view_.data(), view_.data() + static_cast<size_t>(in.step) * in.height);
   const int w = static_cast<int>(in.width), h = static_cast<int>(in.height);
-  const std::uint8_t colour[3] = { static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 255),
-                                   static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 0), 0 };
+  // yellow while tracking, red while lost
+  const std::uint8_t colour[3] = { 255, static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 0), 0 };
+  const PixelFormat format = view_.format();
   auto plot = [&](int x, int y) {
-    if (x < 0 || y < 0 || x >= w || y >= h)
-      return;
-    std::uint8_t* p = &out->data[(static_cast<size_t>(y) * w + x) * 4];
-    p[0] = colour[0];
-    p[1] = colour[1];
-    p[2] = colour[2];
+    if (x >= 0 && y >= 0 && x < w && y < h)
+      pixels::putRgb(out->data.data(), out->step, format, x, y, colour);
   };
   const size_t n = r.contour.size();
   for (size_t i = 0; i < n; ++i)
@@ -293,6 +308,7 @@ void SnakeTrackerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("frames", frames_);
   stat.add("lost frames", lost_frames_);
   stat.add("zero copy", last_zero_copy_);
+  stat.add("pixel access", last_access_);
   stat.add("last time ms", last_.time_ms);
   if (!callback_cpu_ms_.empty())
   {

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,5 +35,11 @@ const Colour kGrey{ { 110, 110, 110 } };
 /// The thesis target: pink plate with a green border on a grey background.
 vpImage<vpRGBa> targetImage(unsigned w, unsigned h, const Eigen::Vector2d& c, double pw, double ph, double angle,
                             double border, double gain = 1.0, double noise = 0.0, unsigned seed = 1);
+
+/// The image's pixels in a sensor_msgs encoding (rgba8, bgra8, rgb8, bgr8, mono8 = (R+G+B)/3,
+/// yuv422 = UYVY, yuv422_yuy2 = YUYV: BT.601 video range, a pixel pair's chroma the mean of the two),
+/// rows of width * bytes per pixel + `padding` bytes; *step receives the row step.
+std::vector<std::uint8_t> encodeAs(const vpImage<vpRGBa>& img, const std::string& encoding, std::size_t padding,
+                                   std::size_t* step);
 
 }  // namespace convoy_tracking_test

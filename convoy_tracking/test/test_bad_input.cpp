@@ -101,12 +101,12 @@ TEST_F(BadInput, EveryFollowerGivesADefinedResult)
   EXPECT_EQ(f_["follower2"].valid_crumbs, 0);
   EXPECT_FALSE(f_["follower2"].crumb.valid);
   EXPECT_TRUE(std::isnan(f_["follower2"].crumb.position.x));
-  // bgr8 through the node executables (one conversion), and the overlay while subscribed
+  // bgr8 through the node executables (read in place), and the overlay while subscribed
   EXPECT_EQ(f_["follower3"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
   EXPECT_TRUE(f_["follower3"].crumb.valid);
   EXPECT_NEAR(f_["follower3"].crumb.depth_m, 1.0, 0.02);
   EXPECT_GT(f_["follower3"].overlays, 0);
-  // padded rows: copied row by row, tracked
+  // padded rows: read in place through the step, tracked
   EXPECT_EQ(f_["follower4"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
   EXPECT_NEAR(f_["follower4"].crumb.depth_m, 1.0, 0.02);
 }

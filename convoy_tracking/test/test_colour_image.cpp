@@ -1,11 +1,10 @@
-// HSV colour model (circular hue statistics, sigma floor, modes) and the zero-copy image view.
+// HSV colour model: conversion, circular hue statistics, sigma floor, modes.
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "convoy_tracking/colour_model.h"
-#include "convoy_tracking/image_view.h"
 #include "synthetic.h"
 
 using namespace convoy_tracking;
@@ -66,64 +65,6 @@ TEST(ColourModel, SigmaFloorOnUniformPatchAndModes)
   m.mode = ColourMode::ValueOnly;
   const Hsv same_value_other_hue = rgbToHsv(40, 230, 140);
   EXPECT_LT(m.eps(same_value_other_hue), 1.0);
-}
-
-TEST(ImageView, Rgba8IsZeroCopy)
-{
-  std::vector<std::uint8_t> buf(4 * 6 * 4);
-  for (size_t i = 0; i < buf.size(); ++i)
-    buf[i] = static_cast<std::uint8_t>(i);
-  ImageView v;
-  ASSERT_TRUE(v.set(buf.data(), buf.size(), 6, 4, 24, "rgba8")) << v.error();
-  EXPECT_TRUE(v.zeroCopy());
-  EXPECT_EQ(v.pixelAddress(), static_cast<const void*>(buf.data()));
-  EXPECT_EQ(v.image()[1][2].R, buf[(1 * 6 + 2) * 4]);
-  EXPECT_EQ(v.image()[3][5].A, buf[(3 * 6 + 5) * 4 + 3]);
-}
-
-TEST(ImageView, PaddedStepIsCopiedRowByRow)
-{
-  const unsigned w = 5, h = 3, step = 5 * 4 + 12;
-  std::vector<std::uint8_t> buf(step * h, 0);
-  for (unsigned y = 0; y < h; ++y)
-    for (unsigned x = 0; x < w; ++x)
-      buf[y * step + 4 * x] = static_cast<std::uint8_t>(10 * y + x);
-  ImageView v;
-  ASSERT_TRUE(v.set(buf.data(), buf.size(), w, h, step, "rgba8")) << v.error();
-  EXPECT_FALSE(v.zeroCopy());
-  EXPECT_NE(v.pixelAddress(), static_cast<const void*>(buf.data()));
-  EXPECT_EQ(v.image()[2][4].R, 24);
-}
-
-TEST(ImageView, ConvertsRgbBgrMono)
-{
-  const std::vector<std::uint8_t> rgb{ 10, 20, 30, 40, 50, 60 };
-  ImageView v;
-  ASSERT_TRUE(v.set(rgb.data(), rgb.size(), 2, 1, 6, "rgb8"));
-  EXPECT_EQ(v.image()[0][1].R, 40);
-  EXPECT_EQ(v.image()[0][1].B, 60);
-  ASSERT_TRUE(v.set(rgb.data(), rgb.size(), 2, 1, 6, "bgr8"));
-  EXPECT_EQ(v.image()[0][1].R, 60);
-  EXPECT_EQ(v.image()[0][1].B, 40);
-  const std::vector<std::uint8_t> mono{ 7, 9, 0, 0, 11, 13, 0, 0 };  // step 4 for width 2
-  ASSERT_TRUE(v.set(mono.data(), mono.size(), 2, 2, 4, "mono8"));
-  EXPECT_EQ(v.image()[1][1].G, 13);
-  EXPECT_FALSE(v.zeroCopy());
-}
-
-TEST(ImageView, RejectsBadImages)
-{
-  std::vector<std::uint8_t> buf(64, 0);
-  ImageView v;
-  EXPECT_FALSE(v.set(buf.data(), buf.size(), 0, 0, 0, "rgba8"));
-  EXPECT_NE(v.error().find("empty"), std::string::npos) << v.error();
-  EXPECT_FALSE(v.set(buf.data(), buf.size(), 2, 2, 8, "yuv422"));
-  EXPECT_NE(v.error().find("unknown encoding"), std::string::npos) << v.error();
-  EXPECT_FALSE(v.set(buf.data(), buf.size(), 4, 2, 8, "rgba8"));
-  EXPECT_NE(v.error().find("step"), std::string::npos) << v.error();
-  EXPECT_FALSE(v.set(buf.data(), buf.size(), 4, 8, 16, "rgba8"));
-  EXPECT_NE(v.error().find("shorter"), std::string::npos) << v.error();
-  EXPECT_EQ(v.image().getWidth(), 0u);
 }
 
 int main(int argc, char** argv)

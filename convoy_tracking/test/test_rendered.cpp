@@ -33,7 +33,7 @@ TEST(Rendered, AccurateOnAYawedRolledPlateOverDistractors)
     const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
     ASSERT_TRUE(view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8"));
     ASSERT_TRUE(view.zeroCopy());
-    const SnakeResult r = snake.track(view.image());
+    const SnakeResult r = snake.track(view);
     ASSERT_EQ(r.status, SnakeStatus::Tracking) << "frame " << f << ": " << reasonName(r.reason);
     if (f < 2)
       continue;

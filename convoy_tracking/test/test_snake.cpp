@@ -1,7 +1,12 @@
 // The statistical pressure snake on synthetic images (anti-aliased filled polygons).
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "convoy_tracking/snake.h"
 #include "synthetic.h"
@@ -14,6 +19,33 @@ namespace
 const double kCentroidTolPx = 0.5;
 const double kAreaTol = 0.03;  // relative (the corners are rounded by a finite number of points)
 const double kAngleTolRad = 0.5 * M_PI / 180.0;
+
+/// Centroid difference allowed between yuv422 and rgba8 tracking of the same scene: the pair-shared
+/// chroma moves a vertical edge by at most half a pair (1 px) on one side, so the centroid by 0.5 px.
+const double kYuvCentroidTolPx = 0.5;
+/// Vertically yuv422 has full resolution: only the YUV quantisation (measured: 0.03 px).
+const double kYuvCentroidYTolPx = 0.1;
+
+/// A plate moving right and down, rotating, with noise: the frames every layout test tracks.
+std::vector<vpImage<vpRGBa>> movingPlate(int n)
+{
+  std::vector<vpImage<vpRGBa>> frames;
+  for (int f = 0; f < n; ++f)
+    frames.push_back(targetImage(640, 480, Eigen::Vector2d(300 + 1.3 * f, 220 + 0.6 * f), 100, 67, 0.01 * f, 16.0,
+                                 1.0, 2.0, 300 + f));
+  return frames;
+}
+
+ColourModel pinkModel(const SnakeParams& p)
+{
+  Hsv sigma;
+  sigma.h = 3.0;
+  sigma.s = 0.05;
+  sigma.v = 0.05;
+  ColourModel m = makeColourModel(rgbToHsv(kPink[0], kPink[1], kPink[2]), sigma, p.mode, p.gains, p.sigma_floor);
+  m.min_saturation = p.min_saturation;
+  return m;
+}
 
 Roi roiAround(const Eigen::Vector2d& c, double w, double h, double shrink)
 {
@@ -228,6 +260,131 @@ TEST(Snake, BadInput)
   EXPECT_EQ(r.status, SnakeStatus::Lost);
   EXPECT_EQ(r.reason, LostReason::BadImage);
   EXPECT_EQ(snake.track(img).status, SnakeStatus::Tracking) << "recovers on the next good image";
+}
+
+TEST(SnakeEncodings, EveryRgbLayoutAndStepGivesTheSameContourAsTheViSPImage)
+{
+  const std::vector<vpImage<vpRGBa>> frames = movingPlate(12);
+  SnakeParams p;
+  Snake reference(p);
+  reference.setColourModel(pinkModel(p));
+  std::vector<SnakeResult> expected;
+  for (const auto& f : frames)
+    expected.push_back(reference.track(f));
+  ASSERT_EQ(expected.back().status, SnakeStatus::Tracking);
+  for (const std::string e : { "rgba8", "bgra8", "rgb8", "bgr8" })
+    for (const std::size_t padding : { 0u, 12u })
+    {
+      Snake snake(p);
+      snake.setColourModel(pinkModel(p));
+      for (size_t k = 0; k < frames.size(); ++k)
+      {
+        std::size_t step = 0;
+        const std::vector<std::uint8_t> buf = encodeAs(frames[k], e, padding, &step);
+        ImageView v;
+        ASSERT_TRUE(v.set(buf.data(), buf.size(), 640, 480, step, e)) << v.error();
+        const SnakeResult r = snake.track(v);
+        // the same pixel values through another reader: the same arithmetic, the same contour
+        ASSERT_EQ(r.status, expected[k].status) << e << " padding " << padding << " frame " << k;
+        ASSERT_EQ(r.contour.size(), expected[k].contour.size()) << e << " padding " << padding << " frame " << k;
+        EXPECT_NEAR(r.moments.xc, expected[k].moments.xc, 1e-9) << e << " padding " << padding << " frame " << k;
+        EXPECT_NEAR(r.moments.yc, expected[k].moments.yc, 1e-9) << e << " padding " << padding << " frame " << k;
+        EXPECT_NEAR(r.moments.m00, expected[k].moments.m00, 1e-6) << e << " padding " << padding << " frame " << k;
+        EXPECT_EQ(r.iterations, expected[k].iterations) << e << " padding " << padding << " frame " << k;
+      }
+    }
+}
+
+TEST(SnakeEncodings, Yuv422TracksTheSamePlate)
+{
+  const std::vector<vpImage<vpRGBa>> frames = movingPlate(12);
+  SnakeParams p;
+  for (const std::string e : { "yuv422", "yuv422_yuy2" })
+  {
+    Snake reference(p), snake(p);
+    reference.setColourModel(pinkModel(p));
+    snake.setColourModel(pinkModel(p));
+    for (size_t k = 0; k < frames.size(); ++k)
+    {
+      std::size_t step = 0;
+      const std::vector<std::uint8_t> buf = encodeAs(frames[k], e, 4, &step);
+      ImageView v;
+      ASSERT_TRUE(v.set(buf.data(), buf.size(), 640, 480, step, e)) << v.error();
+      const SnakeResult want = reference.track(frames[k]), r = snake.track(v);
+      ASSERT_EQ(r.status, SnakeStatus::Tracking) << e << " frame " << k << ": " << reasonName(r.reason);
+      EXPECT_NEAR(r.moments.xc, want.moments.xc, kYuvCentroidTolPx) << e << " frame " << k;
+      EXPECT_NEAR(r.moments.yc, want.moments.yc, kYuvCentroidYTolPx) << e << " frame " << k;
+      EXPECT_NEAR(r.moments.h, want.moments.h, 0.02 * want.moments.h) << e << " frame " << k;
+      EXPECT_NEAR(r.moments.l, want.moments.l, 0.02 * want.moments.l) << e << " frame " << k;
+    }
+  }
+}
+
+TEST(SnakeEncodings, Mono8InValueModeFromAnRoi)
+{
+  const std::vector<vpImage<vpRGBa>> frames = movingPlate(12);
+  SnakeParams p;
+  p.mode = ColourMode::ValueOnly;
+  Snake snake(p);
+  for (size_t k = 0; k < frames.size(); ++k)
+  {
+    std::size_t step = 0;
+    const std::vector<std::uint8_t> buf = encodeAs(frames[k], "mono8", 0, &step);
+    ImageView v;
+    ASSERT_TRUE(v.set(buf.data(), buf.size(), 640, 480, step, "mono8")) << v.error();
+    ASSERT_NE(v.monoImage(), nullptr) << "mono8 rows without padding are a vpImage<unsigned char>";
+    std::string err;
+    if (k == 0)
+    {
+      ASSERT_TRUE(snake.initFromRoi(v, roiAround(Eigen::Vector2d(300, 220), 100, 67, 15), &err)) << err;
+    }
+    const SnakeResult r = snake.track(v);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking) << "frame " << k << ": " << reasonName(r.reason);
+    if (k + 1 == frames.size())
+    {
+      EXPECT_NEAR(r.moments.xc, 300 + 1.3 * k, kCentroidTolPx);
+      EXPECT_NEAR(r.moments.yc, 220 + 0.6 * k, kCentroidTolPx);
+    }
+  }
+}
+
+// The snake reads only pixels near its contour: with every row of a bgr8 frame on its own page and
+// every page farther than 60 px from the plate made unreadable (PROT_NONE), a tracking frame still
+// runs (a read of any other row would kill the test with SIGSEGV). The acquisition frame (the coarse
+// search reads a grid over the whole image) runs before the pages are protected.
+TEST(SnakeEncodings, ATrackingFrameReadsOnlyRowsNearTheContour)
+{
+  const long page = sysconf(_SC_PAGESIZE);
+  ASSERT_GE(page, 640 * 3) << "needs a page of at least one bgr8 row";
+  const std::size_t step = static_cast<std::size_t>(page);
+  const std::size_t bytes = step * 480;
+  void* mem = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(mem, MAP_FAILED);
+  std::uint8_t* buf = static_cast<std::uint8_t*>(mem);
+  const Eigen::Vector2d c(320, 240);
+  const double w = 100, h = 67;
+  const auto frame = targetImage(640, 480, c, w, h, 0.0, 16.0, 1.0, 2.0, 9);
+  std::size_t packed_step = 0;
+  const std::vector<std::uint8_t> bgr = encodeAs(frame, "bgr8", 0, &packed_step);
+  for (int y = 0; y < 480; ++y)
+    std::memcpy(buf + y * step, bgr.data() + y * packed_step, packed_step);
+  SnakeParams p;
+  Snake snake(p);
+  snake.setColourModel(pinkModel(p));
+  ImageView v;
+  ASSERT_TRUE(v.set(buf, bytes, 640, 480, step, "bgr8")) << v.error();
+  ASSERT_EQ(snake.track(v).status, SnakeStatus::Tracking) << "acquisition";
+  ASSERT_EQ(snake.track(v).status, SnakeStatus::Tracking);
+  const int margin = 60, y0 = static_cast<int>(c.y() - h / 2 - 16 - margin), y1 = static_cast<int>(c.y() + h / 2 + 16 + margin);
+  ASSERT_EQ(mprotect(buf, y0 * step, PROT_NONE), 0);
+  ASSERT_EQ(mprotect(buf + (y1 + 1) * step, (479 - y1) * step, PROT_NONE), 0);
+  SnakeResult r;
+  for (int k = 0; k < 5; ++k)
+    r = snake.track(v);
+  EXPECT_EQ(r.status, SnakeStatus::Tracking);
+  EXPECT_NEAR(r.moments.yc, c.y(), kCentroidTolPx);
+  mprotect(buf, bytes, PROT_READ | PROT_WRITE);
+  munmap(mem, bytes);
 }
 
 TEST(Snake, ParamsValidateNamesTheParameter)

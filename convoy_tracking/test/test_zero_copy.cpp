@@ -1,5 +1,6 @@
-// rostest: the snake tracker nodelet reads the very buffer the publisher nodelet published (zero copy),
-// the copying negative control is told apart, and the interface turns the states into breadcrumbs.
+// rostest: the snake tracker nodelet reads the very buffer the publisher nodelet published (zero copy)
+// in every encoding it supports, the copying negative control is told apart in each, and the interface
+// turns the states into breadcrumbs.
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -15,6 +16,20 @@
 
 namespace
 {
+const double kCentroidTolPx = 0.5;
+/// yuv422 shares a pixel pair's chroma: a vertical edge may move by up to a pixel on one side.
+const double kYuvExtraTolPx = 0.5;
+const double kHalfSideAt1mPx = 0.5 * 835.235 * 0.06;  // h of the upright plate at 1.0 m
+const int kFramesCompared = 5;
+
+/// The published / read addresses and the last state of one enc_<name> namespace.
+struct EncodingRecord
+{
+  std::map<std::uint64_t, std::uint64_t> published, viewed, copied;
+  convoy_msgs::SnakeState state;
+  int states = 0;
+};
+
 struct Recorder
 {
   std::mutex mutex;  // protects the maps and messages below (written by the spinner thread)
@@ -22,6 +37,7 @@ struct Recorder
   convoy_msgs::SnakeState last_state;
   convoy_msgs::Breadcrumb last_crumb;
   int states = 0, crumbs = 0, valid_crumbs = 0;
+  std::map<std::string, EncodingRecord> encodings;
 };
 
 void store(Recorder& r, std::map<std::uint64_t, std::uint64_t>& m, const std_msgs::UInt64MultiArrayConstPtr& a)
@@ -93,6 +109,27 @@ protected:
                                                              ++rec_.crumbs;
                                                              rec_.valid_crumbs += b->valid ? 1 : 0;
                                                            }));
+    ros::param::get("~encodings", encodings_);
+    for (const std::string& name : encodings_)
+    {
+      const std::string ns = "/enc_" + name;
+      EncodingRecord* e = &rec_.encodings[name];  // std::map: stable addresses
+      subs_.push_back(nh_.subscribe<std_msgs::UInt64MultiArray>(
+          ns + "/pub/published_address", 100,
+          [this, e](const std_msgs::UInt64MultiArrayConstPtr& a) { store(rec_, e->published, a); }));
+      subs_.push_back(nh_.subscribe<std_msgs::UInt64MultiArray>(
+          ns + "/snake_tracker/view_address", 100,
+          [this, e](const std_msgs::UInt64MultiArrayConstPtr& a) { store(rec_, e->viewed, a); }));
+      subs_.push_back(nh_.subscribe<std_msgs::UInt64MultiArray>(
+          ns + "/snake_tracker_copy/view_address", 100,
+          [this, e](const std_msgs::UInt64MultiArrayConstPtr& a) { store(rec_, e->copied, a); }));
+      subs_.push_back(nh_.subscribe<convoy_msgs::SnakeState>(ns + "/snake_state", 10,
+                                                             [this, e](const convoy_msgs::SnakeStateConstPtr& s) {
+                                                               std::lock_guard<std::mutex> lock(rec_.mutex);
+                                                               e->state = *s;
+                                                               ++e->states;
+                                                             }));
+    }
   }
   // the spinner's threads write into rec_: stop them and drop the subscriptions before rec_ goes
   // (members are destroyed in reverse order, so rec_ is declared first and dies last)
@@ -102,6 +139,7 @@ protected:
     subs_.clear();
   }
   Recorder rec_;
+  std::vector<std::string> encodings_;
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{ 2 };
   std::vector<ros::Subscriber> subs_;
@@ -119,6 +157,41 @@ TEST_F(ZeroCopy, TrackerWrapsThePublishedBufferAndTheCopyIsDetected)
   const int same_copy = matches(rec_.published, rec_.copied, &compared_copy);
   EXPECT_GT(compared_copy, 0);
   EXPECT_EQ(same_copy, 0) << "the negative control (force_copy) must read its own buffer";
+}
+
+TEST_F(ZeroCopy, EveryEncodingIsReadInPlaceAndTheCopiesAreDetected)
+{
+  ASSERT_EQ(encodings_.size(), 8u) << "~encodings lists the enc_* namespaces of zero_copy.test";
+  auto ready = [&] {
+    for (const std::string& n : encodings_)
+    {
+      const EncodingRecord& e = rec_.encodings[n];
+      int compared = 0, compared_copy = 0;
+      matches(e.published, e.viewed, &compared);
+      matches(e.published, e.copied, &compared_copy);
+      if (compared < kFramesCompared || compared_copy < kFramesCompared || e.states < kFramesCompared)
+        return false;
+    }
+    return true;
+  };
+  const bool all = waitFor(rec_, ready, 45.0);
+  std::lock_guard<std::mutex> lock(rec_.mutex);
+  for (const std::string& n : encodings_)
+  {
+    const EncodingRecord& e = rec_.encodings[n];
+    int compared = 0, compared_copy = 0;
+    const int same = matches(e.published, e.viewed, &compared);
+    const int same_copy = matches(e.published, e.copied, &compared_copy);
+    EXPECT_GE(compared, kFramesCompared) << n << ": too few view addresses to compare" << (all ? "" : " (timed out)");
+    EXPECT_EQ(same, compared) << n << ": the tracker read a different buffer than the one published (a copy)";
+    EXPECT_GE(compared_copy, kFramesCompared) << n << ": too few addresses from the negative control";
+    EXPECT_EQ(same_copy, 0) << n << ": the negative control (force_copy) must read its own buffer";
+    EXPECT_EQ(e.state.status, convoy_msgs::SnakeState::STATUS_TRACKING) << n << ": reason " << int(e.state.reason);
+    const double tol = kCentroidTolPx + (n.compare(0, 6, "yuv422") == 0 ? kYuvExtraTolPx : 0.0);
+    EXPECT_NEAR(e.state.xc_px, 320.0, tol) << n;
+    EXPECT_NEAR(e.state.yc_px, 240.0, kCentroidTolPx) << n;
+    EXPECT_NEAR(e.state.h_px, kHalfSideAt1mPx, kCentroidTolPx) << n;
+  }
 }
 
 TEST_F(ZeroCopy, SnakeStatesAndBreadcrumbsOfAPlateAtOneMetre)

@@ -77,7 +77,7 @@ bool DepthStudy::measure(const convoy_sim::PlateShot& shot_in, ContourMoments* s
   snake.setColourModel(targetColourModel(p));  // acquired from scratch by the coarse colour search
   SnakeResult r;
   for (int i = 0; i < 4; ++i)
-    r = snake.track(view.image());
+    r = snake.track(view);
   if (r.status != SnakeStatus::Tracking)
     return false;
   *snake_m = r.moments;

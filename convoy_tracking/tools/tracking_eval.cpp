@@ -125,7 +125,7 @@ int bench(int argc, char** argv)
         const Frame& f = frames[k];
         view.set(f.img.data.data(), f.img.data.size(), f.img.width, f.img.height, f.img.step, "rgba8");
         const auto t0 = Clock::now();
-        const SnakeResult r = snake.track(view.image());
+        const SnakeResult r = snake.track(view);
         const auto t1 = Clock::now();
         if (k == 0)
           continue;  // the first frame is the acquisition (coarse search), not tracking
@@ -334,7 +334,7 @@ int accuracy(int argc, char** argv)
       convoy_sim::PlateGroundTruth gt;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (r.status != SnakeStatus::Tracking)
       {
         ++lost;
@@ -373,7 +373,7 @@ int accuracy(int argc, char** argv)
       shot.frame_index = f;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (f == 0 || r.status != SnakeStatus::Tracking)
         continue;
       const RelativePosition rp =
@@ -417,7 +417,7 @@ int accuracy(int argc, char** argv)
       shot.frame_index = f;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (r.status != SnakeStatus::Tracking)
       {
         ++lost;
@@ -461,7 +461,7 @@ int accuracy(int argc, char** argv)
       convoy_sim::PlateGroundTruth gt;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (r.status != SnakeStatus::Tracking)
         ++lost;
       else
@@ -491,7 +491,7 @@ int accuracy(int argc, char** argv)
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
       for (int rep = 0; rep < 2; ++rep)  // 30 Hz: two frames per rendered gain step
-        lost += snake.track(view.image()).status != SnakeStatus::Tracking ? 1 : 0;
+        lost += snake.track(view).status != SnakeStatus::Tracking ? 1 : 0;
     }
     add("hsv (adaptive S/V), brightness 100 -> 60 -> 100 % over 14 s: lost frames", lost, 0, true, "frames");
   }
@@ -526,7 +526,7 @@ int accuracy(int argc, char** argv)
       shot.frame_index = f;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (f < 8)
         continue;  // let it settle on the occluded shape
       ++n;
@@ -559,7 +559,7 @@ int accuracy(int argc, char** argv)
       convoy_sim::PlateGroundTruth gt;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       double minu = 1e9;
       for (const auto& c : gt.inner_corners_px)
         minu = std::min(minu, c.x());
@@ -655,7 +655,7 @@ int snapshot(int argc, char** argv)
       shot.frame_index = f;
       img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      r = snake.track(view.image());
+      r = snake.track(view);
     }
     cv::Mat full = overlay(img, r);
     const cv::Rect crop(static_cast<int>(r.moments.xc) - 80, static_cast<int>(r.moments.yc) - 60, 160, 120);

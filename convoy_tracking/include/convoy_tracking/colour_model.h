@@ -2,11 +2,16 @@
 // ROS-free (ViSP image types + std only).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpRGBa.h>
+
+#include "convoy_tracking/image_view.h"
 
 namespace convoy_tracking
 {
@@ -72,11 +77,82 @@ struct SigmaFloor
 /// Learns the model from the pixels of `roi` (must be inside the image and non-empty; returns false
 /// and sets *error otherwise). Hue: circular mean atan2(mean sin, mean cos) and circular std
 /// sqrt(-2 ln R) over pixels with S >= min_saturation (all pixels if none); S, V: mean / std.
+/// The same through a pixel reader of pixel_access.h (what the snake uses; defined below).
+template <class Px>
+bool learnColourModelFrom(const Px& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
+                          const SigmaFloor& floor, ColourModel* model, std::string* error);
+/// The image in any layout ImageView reads (read in place); `image` must be valid.
+bool learnColourModel(const ImageView& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
+                      const SigmaFloor& floor, ColourModel* model, std::string* error);
 bool learnColourModel(const vpImage<vpRGBa>& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
                       const SigmaFloor& floor, ColourModel* model, std::string* error);
 
 /// A model from given statistics (e.g. parameters: the scenario's target colour).
 ColourModel makeColourModel(const Hsv& mean, const Hsv& sigma, ColourMode mode, const std::array<double, 3>& gains,
                             const SigmaFloor& floor);
+
+template <class Px>
+bool learnColourModelFrom(const Px& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
+                          const SigmaFloor& floor, ColourModel* model, std::string* error)
+{
+  std::ostringstream err;
+  if (image.width() == 0 || image.height() == 0)
+    err << "empty image";
+  else if (roi.w <= 0 || roi.h <= 0)
+    err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] has zero area";
+  else if (roi.x < 0 || roi.y < 0 || roi.x + roi.w > image.width() || roi.y + roi.h > image.height())
+    err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] is not inside the " << image.width()
+        << "x" << image.height() << " image";
+  if (!err.str().empty())
+  {
+    if (error)
+      *error = err.str();
+    return false;
+  }
+  double sx = 0, sy = 0, ss = 0, ss2 = 0, sv = 0, sv2 = 0;
+  long n = 0, nh = 0;
+  double hx_all = 0, hy_all = 0;
+  for (int y = roi.y; y < roi.y + roi.h; ++y)
+    for (int x = roi.x; x < roi.x + roi.w; ++x)
+    {
+      double c[3];
+      image.rgb(x, y, c);
+      const Hsv p = rgbToHsv(c[0], c[1], c[2]);
+      const double a = p.h * M_PI / 180.0;
+      hx_all += std::cos(a);
+      hy_all += std::sin(a);
+      if (p.s >= model->min_saturation)
+      {
+        sx += std::cos(a);
+        sy += std::sin(a);
+        ++nh;
+      }
+      ss += p.s;
+      ss2 += p.s * p.s;
+      sv += p.v;
+      sv2 += p.v * p.v;
+      ++n;
+    }
+  if (nh == 0)
+  {
+    sx = hx_all;
+    sy = hy_all;
+    nh = n;
+  }
+  Hsv mean, sigma;
+  mean.h = std::atan2(sy, sx) * 180.0 / M_PI;
+  if (mean.h < 0)
+    mean.h += 360.0;
+  const double r = std::min(1.0, std::hypot(sx, sy) / static_cast<double>(nh));
+  sigma.h = r > 1e-12 ? std::sqrt(std::max(0.0, -2.0 * std::log(r))) * 180.0 / M_PI : 180.0;
+  mean.s = ss / n;
+  mean.v = sv / n;
+  sigma.s = std::sqrt(std::max(0.0, ss2 / n - mean.s * mean.s));
+  sigma.v = std::sqrt(std::max(0.0, sv2 / n - mean.v * mean.v));
+  const double min_sat = model->min_saturation;
+  *model = makeColourModel(mean, sigma, mode, gains, floor);
+  model->min_saturation = min_sat;
+  return model->valid;
+}
 
 }  // namespace convoy_tracking

@@ -3,7 +3,8 @@
 // that keeps a constant third derivative (Perrin & Smith, thesis Ref 15). ROS-free.
 //
 // Only the pixels the contour needs are read (bilinear local averages at the control points,
-// converted to HSV one sample at a time): the frame is never converted as a whole.
+// converted to HSV one sample at a time), in the layout the frame arrived in (ImageView + the
+// per-layout readers of pixel_access.h): the frame is never converted or copied as a whole.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <visp3/core/vpRGBa.h>
 
 #include "convoy_tracking/colour_model.h"
+#include "convoy_tracking/image_view.h"
 #include "convoy_tracking/moments.h"
 #include "convoy_tracking/snake_params.h"
 
@@ -72,7 +74,9 @@ public:
   const SnakeParams& params() const { return params_; }
 
   /// Learns the colour model from `roi` of `image` and starts the contour on the ROI's border
-  /// (shrunk by 2 px). Returns false with *error on an empty / out-of-image / zero-area ROI.
+  /// (shrunk by 2 px). Returns false with *error on an invalid image or an empty / out-of-image /
+  /// zero-area ROI.
+  bool initFromRoi(const ImageView& image, const Roi& roi, std::string* error);
   bool initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::string* error);
   /// Uses a given colour model; the target is found by the coarse colour search on the next frame.
   void setColourModel(const ColourModel& model);
@@ -80,10 +84,13 @@ public:
   bool hasModel() const { return model_.valid; }
 
   /// One frame: iterate the contour (bounded), decide the status, re-acquire when lost.
+  /// The image in any layout ImageView reads, read in place (an invalid view: Lost / BadImage).
+  SnakeResult track(const ImageView& image);
   SnakeResult track(const vpImage<vpRGBa>& image);
 
   /// Coarse colour search on a grid of search_step_px over the whole image (or `area` if non-empty):
   /// the bounding box of the largest 4-connected blob of matching grid cells. False if none.
+  bool coarseSearch(const ImageView& image, const Roi& area, Roi* found) const;
   bool coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* found) const;
 
   /// Reports the image as unusable (e.g. a bad encoding) and returns the Lost / BadImage result.
@@ -93,18 +100,31 @@ public:
   bool tracking() const { return tracking_; }
 
 private:
+  // The per-frame work is a template on the pixel reader Px (pixel_access.h); instantiated in
+  // snake.cpp for every layout.
+  template <class Px>
+  SnakeResult trackPixels(const Px& px);
+  template <class Px>
+  bool initFromRoiPixels(const Px& px, const Roi& roi, std::string* error);
+  template <class Px>
+  bool coarseSearchPixels(const Px& px, const Roi& area, Roi* found) const;
   void startContour(const Roi& box);
-  int iterate(const vpImage<vpRGBa>& image, int max_iterations);
+  template <class Px>
+  int iterate(const Px& px, int max_iterations);
   void respace();
-  double sampleEps(const vpImage<vpRGBa>& image, double x, double y) const;
+  template <class Px>
+  double sampleEps(const Px& px, double x, double y) const;
   /// Fraction of interior samples that match the colour; *mean_eps gets their mean eps.
-  double interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv* matched_mean = nullptr) const;
+  template <class Px>
+  double interiorMatch(const Px& px, double* mean_eps, Hsv* matched_mean = nullptr) const;
   bool selfIntersects() const;
   /// The contour moved, along each control point's normal, onto the 50 % transition between the
   /// colour inside and outside (sub-pixel; the snake's own state is left as it is).
-  std::vector<Eigen::Vector2d> refinedContour(const vpImage<vpRGBa>& image) const;
+  template <class Px>
+  std::vector<Eigen::Vector2d> refinedContour(const Px& px) const;
   SnakeResult lostResult(LostReason reason) const;
-  bool reacquire(const vpImage<vpRGBa>& image);
+  template <class Px>
+  bool reacquire(const Px& px);
 
   SnakeParams params_;
   ColourModel model_;

@@ -1,7 +1,8 @@
 // ROS wrapper of the snake (Image -> convoy_msgs/SnakeState), shared by the nodelet and the node.
 //
 // Topics (relative to the vehicle namespace): sub `camera/image_raw`; pub `snake_state`,
-// `camera/image_overlay` (drawn only while someone subscribes), `~view_address` (std_msgs/UInt64MultiArray
+// `camera/image_overlay` (the input in its own encoding with the contour drawn in; only while someone
+// subscribes, at most ~overlay_rate_hz), `~view_address` (std_msgs/UInt64MultiArray
 // [image stamp ns, address of the pixel buffer the snake read]: a zero-copy check; only with ~publish_view_address),
 // `~callback_cpu` (std_msgs/UInt64MultiArray [image stamp ns, CPU time of the image callback on its thread, ns]:
 // everything the callback does for that frame except publishing this number; only with ~publish_timing).
@@ -35,6 +36,7 @@ struct TrackerOptions
   bool publish_view_address = false; ///< test hook: publish ~view_address
   bool force_copy = false;           ///< test hook (negative control): copy every image before wrapping it
   bool publish_timing = false;       ///< benchmark hook: publish ~callback_cpu
+  double overlay_rate_hz = 10.0;     ///< most overlay images per second of image time (a debug view; each costs a frame copy)
   std::string validate() const;
 };
 
@@ -64,6 +66,9 @@ private:
   bool roi_pending_ = false;
   SnakeResult last_;
   bool last_zero_copy_ = false;
+  std::string last_access_ = "no image yet", last_encoding_;  // ImageView::describe() of the current layout
+  std::uint32_t last_step_ = 0;
+  ros::Time last_overlay_stamp_;
   unsigned long frames_ = 0, lost_frames_ = 0;
   std::string last_error_;
   std::vector<double> callback_cpu_ms_;  // ring of the last kTimingWindow callbacks' thread CPU time, ms
