@@ -14,7 +14,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry
-  dynamic_reconfigure diagnostic_updater tf2_ros)
+  dynamic_reconfigure diagnostic_updater tf2_ros camera_info_manager roslib)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
@@ -24,7 +24,7 @@ generate_dynamic_reconfigure_options(cfg/SnakeTracker.cfg cfg/Interface.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES convoy_tracking_core convoy_tracking_ros
-  CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry dynamic_reconfigure diagnostic_updater tf2_ros
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs std_msgs convoy_msgs image_geometry dynamic_reconfigure diagnostic_updater tf2_ros camera_info_manager roslib
   DEPENDS EIGEN3 VISP)
 
 include_directories(include)

@@ -18,10 +18,17 @@
   <depend>dynamic_reconfigure</depend>
   <depend>diagnostic_updater</depend>
   <depend>tf2_ros</depend>
+  <depend>camera_info_manager</depend>
+  <depend>roslib</depend>
   <depend>visp</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <test_depend>rostest</test_depend>
+  <!-- placeholder_camera_info.test: Debian's image_publisher and the rest of the follower chain -->
+  <test_depend>image_publisher</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>convoy_planner</test_depend>
+  <test_depend>convoy_control</test_depend>
   <test_depend>rosunit</test_depend>
   <!-- only for the evaluation tools and rendered-image tests (convoy_sim_render), built when present -->
   <build_depend>convoy_sim</build_depend>

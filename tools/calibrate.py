@@ -6,8 +6,12 @@
 With the tracker and interface running (ROS_MASTER_URI of that system) and the target held still at
 depth D (m, along the optical axis) and lateral offset X (m, camera x: right of the optical axis is
 positive), calls <ns>/calibrate (convoy_msgs/Calibrate): the interface averages N tracked frames,
-computes gamma = D b (Eq 3.15) and, if X != 0, f = x_c / tan(theta) (Eq 3.10), writes the YAML (default:
-the interface's calibration_file, which the launch files load) and uses the values at once.
+computes gamma = D b (Eq 3.15) and, if X != 0, f = x_c / tan(theta) (Eq 3.10), writes the YAML and uses
+the values at once. Default output: the interface's ~user_calibration_file, ${ROS_HOME}/convoy/<ns>/calibration.yaml
+(ROS_HOME of the running system, default ~/.ros), which the interface loads at its next start; a path
+inside the convoy_tracking package is refused. A relative --out is taken under ROS_HOME. The camera's own
+intrinsics (fx, principal point) come from its CameraInfo: calibrate them with Debian's camera_calibration
+(`cameracalibrator.py`) and give the driver that camera_info_url; this tool calibrates the depth gain.
 """
 import argparse
 import sys
@@ -19,7 +23,8 @@ def main():
     ap.add_argument("--lateral", type=float, default=0.0, help="known lateral offset X (camera x, right +), m")
     ap.add_argument("--frames", type=int, default=30, help="frames to average")
     ap.add_argument("--ns", default="follower0", help="the follower's namespace")
-    ap.add_argument("--out", default="", help="YAML to write (default: the interface's calibration_file)")
+    ap.add_argument("--out", default="", help="YAML to write (default: the interface's user_calibration_file, "
+                                              "under ROS_HOME)")
     ap.add_argument("--timeout", type=float, default=10.0, help="wait this long for the service, s")
     a = ap.parse_args()
     if not a.depth > 0 or a.frames <= 0:

@@ -45,3 +45,15 @@ interface:
   camera_y: 0.0
   camera_z: 0.3
   calibration_timeout_s: 30.0  # the calibrate service gives up after this, s (wall time)
+  # --- intrinsics you can trust (docs/tracking.md) ---
+  # A CameraInfo is refused (breadcrumbs invalid, diagnostic ERROR) when it is a placeholder (fx = fy = 1),
+  # zero or non-finite, has its principal point outside the image, or an fx more than this fraction away
+  # from focal_length_px (the f the depth gain was calibrated with: gamma = L f).
+  focal_tolerance: 0.2
+  # Intrinsics from a calibration file instead of camera/camera_info (camera_info_manager URL: file://,
+  # package://, ${ROS_HOME}; e.g. the ost.yaml of Debian's camera_calibration). Empty: the topic.
+  camera_info_url: ""
+  # The calibrate service writes user_calibration_file (default ${ROS_HOME}/convoy/<namespace>/calibration.yaml,
+  # ROS_HOME defaulting to ~/.ros), never into the package; when the file exists it overrides
+  # depth_gain / focal_length_px at start-up (load_user_calibration: false to ignore it).
+  load_user_calibration: true

@@ -1,6 +1,8 @@
 <!-- Snake tracker + interface nodelets of one follower, loaded into an existing nodelet manager
      (the one the camera runs in, so the image passes by pointer).
-     Topics inside the namespace: camera/image_raw, camera/camera_info -> snake_state -> breadcrumb. -->
+     Topics inside the namespace: camera/image_raw, camera/camera_info -> snake_state -> breadcrumb.
+     calibration_file: the depth gain and focal length loaded here (read only: the calibrate service
+     writes the user's copy under ROS_HOME, interface/user_calibration_file, which then overrides these). -->
 <launch>
   <arg name="manager" default="manager" doc="nodelet manager to load into (resolved in the follower namespace, e.g. manager -> /follower0/manager)"/>
   <arg name="name" default="follower0" doc="the follower's namespace"/>

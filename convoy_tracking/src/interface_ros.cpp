@@ -1,15 +1,58 @@
 #include "convoy_tracking/interface_ros.h"
 
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
+#include <sys/stat.h>
+
 #include <Eigen/Geometry>
+#include <camera_info_manager/camera_info_manager.h>
 #include <convoy_msgs/Breadcrumb.h>
 #include <image_geometry/pinhole_camera_model.h>
+#include <ros/package.h>
 
 namespace convoy_tracking
 {
+namespace
+{
+/// ROS_HOME, or ~/.ros as roslaunch and camera_info_manager take it.
+std::string rosHome()
+{
+  const char* home = std::getenv("ROS_HOME");
+  if (home && *home)
+    return home;
+  const char* user = std::getenv("HOME");
+  return std::string(user ? user : "") + "/.ros";
+}
+
+bool fileExists(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/// The canonical form of `path`'s longest existing ancestor (or of path itself) plus the rest.
+std::string canonical(const std::string& path)
+{
+  std::string head = path, tail;
+  while (!head.empty())
+  {
+    char buf[PATH_MAX];
+    if (::realpath(head.c_str(), buf))
+      return std::string(buf) + tail;
+    const size_t slash = head.find_last_of('/');
+    if (slash == std::string::npos)
+      break;
+    tail = head.substr(slash) + tail;
+    head = head.substr(0, slash);
+  }
+  return path;
+}
+}  // namespace
+
 InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh)
 {
   InterfaceParams& p = params_;
@@ -25,10 +68,26 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   pnh_.param("camera_z", p.camera_in_body.z(), p.camera_in_body.z());
   pnh_.param("use_tf", use_tf_, use_tf_);
   pnh_.param("max_state_age_s", max_state_age_s_, max_state_age_s_);
+  pnh_.param("focal_tolerance", p.focal_tolerance, p.focal_tolerance);
   pnh_.param("calibration_file", calibration_file_, std::string());
+  pnh_.param("camera_info_url", camera_info_url_, std::string());
   std::string ns = nh_.getNamespace();
   while (!ns.empty() && ns.front() == '/')
     ns.erase(0, 1);
+  // the user's calibration (what the calibrate service wrote) overrides the launch file's values
+  pnh_.param("user_calibration_file", user_calibration_file_,
+             rosHome() + "/convoy/" + (ns.empty() ? std::string("default") : ns) + "/calibration.yaml");
+  bool load_user = true;
+  pnh_.param("load_user_calibration", load_user, load_user);
+  std::string calibration_source = calibration_file_.empty() ? "parameters" : calibration_file_;
+  if (load_user && fileExists(user_calibration_file_))
+  {
+    std::string yerr;
+    if (!readCalibrationYaml(user_calibration_file_, &p.focal_length_px, &p.depth_gain, &yerr))
+      throw std::invalid_argument("parameter 'user_calibration_file': " + yerr +
+                                  " (fix or remove it, or set load_user_calibration: false)");
+    calibration_source = user_calibration_file_;
+  }
   pnh_.param("base_frame", base_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
   std::string err = p.validate();
   if (err.empty() && !(max_state_age_s_ > 0 && std::isfinite(max_state_age_s_)))
@@ -38,7 +97,9 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   if (!err.empty())
     throw std::invalid_argument(err);
   ROS_INFO_STREAM("interface: depth gain " << p.depth_gain << " m px, focal length " << p.focal_length_px
-                                           << " px (used without CameraInfo), depth axis " << p.depth_axis
+                                           << " px (from " << calibration_source << "; a CameraInfo fx more than "
+                                           << 100 * p.focal_tolerance << " % off it is refused), depth axis "
+                                           << p.depth_axis
                                            << ", switch at " << switch_deg << " deg, breadcrumbs at "
                                            << p.breadcrumb_rate_hz << " Hz in " << base_frame_);
 
@@ -49,7 +110,18 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
   position_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("leader_position", 10);
   state_sub_ = nh_.subscribe("snake_state", 5, &InterfaceRos::stateCallback, this);
-  info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
+  if (camera_info_url_.empty())
+    info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
+  else
+  {
+    // the intrinsics from a calibration file (e.g. camera_calibration's ost.yaml); the topic is not used.
+    // camera_info_manager also offers ~camera_info/set_camera_info, which stores into that URL.
+    info_manager_.reset(new camera_info_manager::CameraInfoManager(ros::NodeHandle(pnh_, "camera_info"), "camera"));
+    if (!info_manager_->validateURL(camera_info_url_) || !info_manager_->loadCameraInfo(camera_info_url_))
+      ROS_ERROR_STREAM("interface: parameter 'camera_info_url' = '" << camera_info_url_ << "' cannot be loaded");
+    url_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &InterfaceRos::urlTimerCallback, this);
+    urlTimerCallback(ros::WallTimerEvent());
+  }
   timer_ = nh_.createTimer(ros::Duration(1.0 / p.breadcrumb_rate_hz), &InterfaceRos::timerCallback, this);
 
   reconfigure_server_.reset(new dynamic_reconfigure::Server<InterfaceConfig>(reconfigure_mutex_, pnh_));
@@ -124,36 +196,95 @@ void InterfaceRos::stateCallback(const convoy_msgs::SnakeStateConstPtr& msg)
 
 void InterfaceRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
 {
-  image_geometry::PinholeCameraModel model;
+  applyCameraInfo(*msg, "camera/camera_info");
+}
+
+void InterfaceRos::urlTimerCallback(const ros::WallTimerEvent&)
+{
+  const std::string source = "camera_info_url " + camera_info_url_;
+  if (info_manager_->isCalibrated())
+  {
+    applyCameraInfo(info_manager_->getCameraInfo(), source);
+    return;
+  }
+  sensor_msgs::CameraInfo none;  // K = 0: refused as "not positive (an uncalibrated camera)"
+  applyCameraInfo(none, source + " (no calibration there: a missing or unreadable file)");
+}
+
+void InterfaceRos::applyCameraInfo(const sensor_msgs::CameraInfo& msg, const std::string& source)
+{
+  // runs on a worker thread (topic) or the wall timer (camera_info_url)
   Intrinsics k;
   std::string err;
+  k.fx = msg.K[0];
+  k.fy = msg.K[4];
+  k.cx = msg.K[2];
+  k.cy = msg.K[5];
   try
   {
-    model.fromCameraInfo(msg);
-    k.fx = model.fx();
-    k.fy = model.fy();
-    k.cx = model.cx();
-    k.cy = model.cy();
-    err = k.validate();
+    image_geometry::PinholeCameraModel model;
+    if (model.fromCameraInfo(msg))
+    {
+      k.fx = model.fx();
+      k.fy = model.fy();
+      k.cx = model.cx();
+      k.cy = model.cy();
+    }
   }
   catch (const std::exception& e)
   {
     err = e.what();
   }
-  std::lock_guard<std::mutex> lock(state_mutex_);
-  if (!err.empty())
+  bool changed = false, refused = false;
   {
-    ROS_WARN_STREAM_THROTTLE(5.0, "interface: camera/camera_info rejected (" << err
-                                      << "); using the calibrated focal length " << params_.focal_length_px << " px");
-    have_info_ = false;
-    return;
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    last_info_k_ = k;
+    last_info_w_ = msg.width > 0 ? msg.width : (latest_ ? latest_->image_width : 0);
+    last_info_h_ = msg.height > 0 ? msg.height : (latest_ ? latest_->image_height : 0);
+    have_last_info_ = true;
+    const bool was_refused = info_refused_, had_info = have_info_;
+    const std::string old_error = info_error_;
+    info_source_ = source;
+    if (err.empty())
+      recheckIntrinsics();
+    else
+    {
+      info_refused_ = true;
+      have_info_ = false;
+      info_error_ = err;
+    }
+    refused = info_refused_;
+    err = info_error_;
+    changed = was_refused != info_refused_ || had_info != have_info_ || old_error != info_error_;
   }
-  info_intrinsics_ = k;
-  have_info_ = true;
+  if (refused)
+    ROS_ERROR_STREAM_THROTTLE(5.0, "interface: " << source << " refused: " << err
+                                                 << "; no breadcrumbs until a plausible CameraInfo arrives");
+  else if (changed)
+    ROS_INFO_STREAM("interface: intrinsics from " << source << ": fx " << k.fx << ", fy " << k.fy << ", principal point ("
+                                                  << k.cx << ", " << k.cy << ") px");
+  if (changed)
+    diagnostics_.force_update();  // an ERROR (or its end) is seen at once, not at the next breadcrumb
 }
 
-Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s) const
+void InterfaceRos::recheckIntrinsics()
 {
+  if (!have_last_info_)
+    return;
+  const std::string why = checkIntrinsics(last_info_k_, last_info_w_, last_info_h_, params_);
+  info_refused_ = !why.empty();
+  have_info_ = why.empty();
+  info_error_ = why;
+  if (have_info_)
+    info_intrinsics_ = last_info_k_;
+}
+
+Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s, std::string* refused) const
+{
+  if (refused)
+    *refused = info_refused_ ? "camera intrinsics refused (" + info_source_ + "): " + info_error_ : std::string();
+  if (info_refused_)
+    return last_info_k_;
   if (have_info_)
     return info_intrinsics_;
   Intrinsics k;
@@ -184,8 +315,15 @@ void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Brea
   if (valid)
   {
     SnakeMeasurement m{ s.xc_px, s.yc_px, s.l_px, s.h_px, s.phi_rad };
-    const RelativePosition rp = computeRelativePosition(m, currentIntrinsics(s), params_);
-    if (!rp.valid)
+    std::string refused;
+    const Intrinsics k = currentIntrinsics(s, &refused);
+    const RelativePosition rp = refused.empty() ? computeRelativePosition(m, k, params_) : RelativePosition();
+    if (!refused.empty())
+    {
+      ROS_ERROR_STREAM_THROTTLE(5.0, "interface: invalid breadcrumb: " << refused);
+      valid = false;
+    }
+    else if (!rp.valid)
     {
       ROS_WARN_STREAM_THROTTLE(5.0, "interface: snake_state unusable: " << rp.error);
       valid = false;
@@ -267,7 +405,10 @@ void InterfaceRos::timerCallback(const ros::TimerEvent&)
 void InterfaceRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  if (!latest_)
+  if (info_refused_)
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "camera intrinsics refused (%s): %s; no breadcrumbs",
+                  info_source_.c_str(), info_error_.c_str());
+  else if (!latest_)
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no snake_state yet");
   else if (was_lost_)
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "target lost: breadcrumbs invalid");
@@ -276,8 +417,16 @@ void InterfaceRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("breadcrumbs", crumbs_);
   stat.add("valid breadcrumbs", valid_crumbs_);
   stat.add("last depth m", last_depth_m_);
-  stat.add("intrinsics", have_info_ ? "camera_info" : "calibrated focal length");
+  stat.add("intrinsics", have_info_ ? info_source_ : info_refused_ ? "refused" : "calibrated focal length");
+  if (have_info_ || info_refused_)
+  {
+    const Intrinsics& k = info_refused_ ? last_info_k_ : info_intrinsics_;
+    stat.addf("camera fx fy cx cy px", "%g %g %g %g", k.fx, k.fy, k.cx, k.cy);
+  }
+  stat.add("camera_info refused", info_refused_ ? info_error_ : std::string("no"));
   stat.add("depth gain m px", params_.depth_gain);
+  stat.add("focal length px", params_.focal_length_px);
+  stat.add("user calibration file", user_calibration_file_);
 }
 
 bool InterfaceRos::calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res)
@@ -291,7 +440,22 @@ bool InterfaceRos::calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::
   }
   double timeout_s = 30.0;
   pnh_.param("calibration_timeout_s", timeout_s, timeout_s);
+  std::string why;
+  const std::string file = outputPath(req.output_file, &why);
+  if (!why.empty())
+  {
+    res.success = false;
+    res.message = why;
+    return true;
+  }
   std::unique_lock<std::mutex> lock(state_mutex_);
+  if (info_refused_)
+  {
+    res.success = false;
+    res.message = "camera intrinsics refused (" + info_source_ + "): " + info_error_ +
+                  "; fix the camera's CameraInfo before calibrating the depth gain";
+    return true;
+  }
   std::unique_ptr<Calibrator> cal;
   unsigned long seen = state_count_;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
@@ -323,22 +487,36 @@ bool InterfaceRos::calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::
                   " frames; " + r.message;
   if (!res.success)
     return true;
-  const std::string file = req.output_file.empty() ? calibration_file_ : req.output_file;
-  if (!file.empty())
+  std::string err;
+  if (!writeCalibrationYaml(file, r.focal_length_px, r.depth_gain, &err))
   {
-    std::string err;
-    if (!writeCalibrationYaml(file, r.focal_length_px, r.depth_gain, &err))
-    {
-      res.success = false;
-      res.message = err;
-      return true;
-    }
-    res.message += ", written to " + file;
+    res.success = false;
+    res.message = err;
+    return true;
   }
+  res.message += ", written to " + file;
   params_.focal_length_px = r.focal_length_px;
   params_.depth_gain = r.depth_gain;
+  recheckIntrinsics();  // the CameraInfo is judged against the new calibration
   ROS_INFO_STREAM("interface: calibrated: " << res.message);
   return true;
+}
+
+std::string InterfaceRos::outputPath(const std::string& requested, std::string* why) const
+{
+  std::string path = requested.empty() ? user_calibration_file_ : requested;
+  if (!path.empty() && path.front() != '/')
+    path = rosHome() + "/" + path;  // relative: under ROS_HOME, as camera_info_manager does
+  why->clear();
+  const std::string pkg = ros::package::getPath("convoy_tracking");
+  if (!pkg.empty())
+  {
+    const std::string dir = canonical(pkg) + "/", target = canonical(path);
+    if (target.compare(0, dir.size(), dir) == 0)
+      *why = "refusing to write the calibration into the package (" + path +
+             "): give a user path (default: ~user_calibration_file under ROS_HOME)";
+  }
+  return path;
 }
 
 }  // namespace convoy_tracking

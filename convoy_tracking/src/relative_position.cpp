@@ -1,9 +1,14 @@
 #include "convoy_tracking/relative_position.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+
+#include <sys/stat.h>
 
 namespace convoy_tracking
 {
@@ -42,6 +47,34 @@ std::string InterfaceParams::validate() const
     o << "parameter 'camera_in_body' has a non-finite element";
   else if (bad(breadcrumb_rate_hz, 0.0, 1000.0))
     o << "parameter 'breadcrumb_rate_hz' = " << breadcrumb_rate_hz << " is outside (0, 1000] Hz";
+  else if (bad(focal_tolerance, 0.0, 1.0))
+    o << "parameter 'focal_tolerance' = " << focal_tolerance << " is outside (0, 1] (a fraction of focal_length_px)";
+  return o.str();
+}
+
+std::string checkIntrinsics(const Intrinsics& k, unsigned width, unsigned height, const InterfaceParams& p)
+{
+  std::ostringstream o;
+  o << std::setprecision(6);
+  if (!std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
+    o << "non-finite intrinsics (fx = " << k.fx << ", fy = " << k.fy << ", cx = " << k.cx << ", cy = " << k.cy << ")";
+  else if (!(k.fx > 0) || !(k.fy > 0))
+    o << "focal length fx = " << k.fx << ", fy = " << k.fy
+      << " px is not positive (an uncalibrated camera: K is all zero)";
+  else if (std::fabs(k.fx - 1.0) < 1e-9 && std::fabs(k.fy - 1.0) < 1e-9)
+    o << "placeholder K (fx = fy = 1 px, what image_publisher or a driver without a camera_info_url sends): "
+         "calibrate the camera (camera_calibration) and give its driver the camera_info_url";
+  else if (width > 0 && height > 0 && (k.cx < 0 || k.cx > width || k.cy < 0 || k.cy > height))
+    o << "principal point (" << k.cx << ", " << k.cy << ") px is outside the " << width << "x" << height << " image";
+  else if (std::fabs(k.fx / p.focal_length_px - 1.0) > p.focal_tolerance)
+    o << "fx = " << k.fx << " px is inconsistent with the calibrated depth gain: gamma = " << p.depth_gain
+      << " m px was calibrated with f = " << p.focal_length_px << " px (target side L = gamma / f = "
+      << p.depth_gain / p.focal_length_px << " m), fx is " << std::setprecision(3)
+      << 100.0 * std::fabs(k.fx / p.focal_length_px - 1.0) << " % off (tolerance " << 100.0 * p.focal_tolerance
+      << " %): recalibrate (./convoy calibrate) or fix the camera's camera_info";
+  else if (std::fabs(k.fy / k.fx - 1.0) > p.focal_tolerance)
+    o << "fy = " << k.fy << " px differs from fx = " << k.fx << " px by more than " << std::setprecision(3)
+      << 100.0 * p.focal_tolerance << " % (not a plausible pixel aspect)";
   return o.str();
 }
 
@@ -138,13 +171,34 @@ Calibrator::Result Calibrator::result(double min_lateral_m) const
   return r;
 }
 
+namespace
+{
+/// mkdir -p of the directory part of `path`; false + *error when a component cannot be made.
+bool makeParents(const std::string& path, std::string* error)
+{
+  for (size_t pos = path.find('/', 1); pos != std::string::npos; pos = path.find('/', pos + 1))
+  {
+    const std::string dir = path.substr(0, pos);
+    if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
+    {
+      if (error)
+        *error = "cannot create directory " + dir + ": " + std::strerror(errno);
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 bool writeCalibrationYaml(const std::string& path, double f, double gamma, std::string* error)
 {
+  if (!makeParents(path, error))
+    return false;
   std::ofstream out(path);
   if (!out)
   {
     if (error)
-      *error = "cannot write " + path;
+      *error = "cannot write " + path + ": " + std::strerror(errno);
     return false;
   }
   out << std::setprecision(9);
@@ -159,6 +213,53 @@ bool writeCalibrationYaml(const std::string& path, double f, double gamma, std::
       *error = "error writing " + path;
     return false;
   }
+  return true;
+}
+
+bool readCalibrationYaml(const std::string& path, double* focal_length_px, double* depth_gain, std::string* error)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    if (error)
+      *error = "cannot read " + path;
+    return false;
+  }
+  double f = NAN, gamma = NAN;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos)
+      line.erase(hash);
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos)
+      continue;
+    std::string key = line.substr(0, colon);
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    const std::string value = line.substr(colon + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    const bool number = end != value.c_str() && value.find_first_not_of(" \t\r", end - value.c_str()) == std::string::npos;
+    if (key == "focal_length_px")
+      f = number ? v : NAN;
+    else if (key == "depth_gain")
+      gamma = number ? v : NAN;
+  }
+  std::ostringstream o;
+  if (!(std::isfinite(f) && f > 0))
+    o << path << ": focal_length_px missing or not a finite number > 0";
+  else if (!(std::isfinite(gamma) && gamma > 0))
+    o << path << ": depth_gain missing or not a finite number > 0";
+  if (!o.str().empty())
+  {
+    if (error)
+      *error = o.str();
+    return false;
+  }
+  *focal_length_px = f;
+  *depth_gain = gamma;
   return true;
 }
 

@@ -1,11 +1,14 @@
 // rostest (bad_input.test): NaN CameraInfo, an unknown encoding, bgr8 through the node executables,
-// a padded rgba8 step; plus the lazy overlay image.
+// a padded rgba8 step, no CameraInfo, ~camera_info_url over a placeholder topic, a missing
+// camera_info_url; plus the lazy overlay image.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/SnakeState.h>
@@ -15,6 +18,9 @@
 
 namespace
 {
+const std::vector<std::string> kFollowers{ "follower1", "follower2", "follower3", "follower4",
+                                           "follower6", "follower7", "follower8" };
+
 struct Follower
 {
   convoy_msgs::SnakeState state;
@@ -28,7 +34,7 @@ protected:
   void SetUp() override
   {
     spinner_.start();
-    for (const std::string ns : { "follower1", "follower2", "follower3", "follower4" })
+    for (const std::string& ns : kFollowers)
     {
       subs_.push_back(nh_.subscribe<convoy_msgs::SnakeState>("/" + ns + "/snake_state", 10,
                                                              [this, ns](const convoy_msgs::SnakeStateConstPtr& s) {
@@ -60,7 +66,7 @@ protected:
       {
         std::lock_guard<std::mutex> lock(mutex_);
         bool all = f_["follower3"].overlays > 0;
-        for (const std::string ns : { "follower1", "follower2", "follower3", "follower4" })
+        for (const std::string& ns : kFollowers)
           all = all && f_[ns].crumbs >= crumbs && f_[ns].states >= 3;
         if (all)
           return true;
@@ -89,12 +95,23 @@ TEST_F(BadInput, EveryFollowerGivesADefinedResult)
 {
   ASSERT_TRUE(waitForCrumbs(3, 40.0)) << "not every follower published states, breadcrumbs (and an overlay)";
   std::lock_guard<std::mutex> lock(mutex_);
-  // NaN CameraInfo: rejected, the calibrated focal length (835.235) is used -> still 1.0 m
+  // NaN CameraInfo: refused (not replaced by a guess): no valid breadcrumb while the plate is tracked
   EXPECT_EQ(f_["follower1"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
-  EXPECT_TRUE(f_["follower1"].crumb.valid);
-  EXPECT_NEAR(f_["follower1"].crumb.depth_m, 1.0, 0.02);
-  EXPECT_NEAR(f_["follower1"].crumb.position.y, 0.0, 0.01);
-  EXPECT_NEAR(f_["follower1"].crumb.position.x, 1.1, 0.02) << "no tf: depth + the camera_x parameter";
+  EXPECT_EQ(f_["follower1"].valid_crumbs, 0);
+  EXPECT_FALSE(f_["follower1"].crumb.valid);
+  // no CameraInfo at all: the calibrated focal length (835.235) and the image centre -> 1.0 m
+  EXPECT_TRUE(f_["follower6"].crumb.valid);
+  EXPECT_NEAR(f_["follower6"].crumb.depth_m, 1.0, 0.02);
+  EXPECT_NEAR(f_["follower6"].crumb.position.y, 0.0, 0.01);
+  EXPECT_NEAR(f_["follower6"].crumb.position.x, 1.1, 0.02) << "no tf: depth + the camera_x parameter";
+  // ~camera_info_url wins over a placeholder on the topic
+  EXPECT_EQ(f_["follower7"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
+  EXPECT_TRUE(f_["follower7"].crumb.valid);
+  EXPECT_NEAR(f_["follower7"].crumb.depth_m, 1.0, 0.02);
+  EXPECT_NEAR(f_["follower7"].crumb.position.y, 0.0, 0.01);
+  // a camera_info_url that cannot be read: refused
+  EXPECT_EQ(f_["follower8"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
+  EXPECT_EQ(f_["follower8"].valid_crumbs, 0);
   // unknown encoding: lost with the bad-image reason, invalid (NaN) breadcrumbs, the nodelet alive
   EXPECT_EQ(f_["follower2"].state.status, convoy_msgs::SnakeState::STATUS_LOST);
   EXPECT_EQ(f_["follower2"].state.reason, convoy_msgs::SnakeState::REASON_BAD_IMAGE);

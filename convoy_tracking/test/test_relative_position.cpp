@@ -1,7 +1,12 @@
 // Interface maths (Eq 3.10, 3.15-3.17) and calibration, against analytic pinhole answers.
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "convoy_tracking/relative_position.h"
 
@@ -103,6 +108,9 @@ TEST(RelativePosition, ParamsValidate)
   p = InterfaceParams();
   p.depth_axis = "diagonal";
   EXPECT_NE(p.validate().find("depth_axis"), std::string::npos);
+  p = InterfaceParams();
+  p.focal_tolerance = 0.0;
+  EXPECT_NE(p.validate().find("focal_tolerance"), std::string::npos);
 }
 
 TEST(Calibration, RecoversFocalLengthAndDepthGain)
@@ -133,6 +141,135 @@ TEST(Calibration, RecoversFocalLengthAndDepthGain)
   EXPECT_FALSE(bad.result().success);
   Calibrator none(1.0, 0.0, guess, p);
   EXPECT_FALSE(none.result().success);
+}
+
+namespace
+{
+/// The intrinsics of the calibrated 640x480 camera (Table 6.1's f, the image centre).
+Intrinsics calibrated()
+{
+  Intrinsics k;
+  k.fx = k.fy = kF;
+  k.cx = 319.5;
+  k.cy = 239.5;
+  return k;
+}
+
+bool contains(const std::string& s, const std::string& part)
+{
+  return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST(CheckIntrinsics, TheCalibratedCameraIsAccepted)
+{
+  const InterfaceParams p;
+  EXPECT_EQ(checkIntrinsics(calibrated(), 640, 480, p), "");
+  Intrinsics k = calibrated();
+  k.fx = k.fy = kF * (1.0 + 0.9 * p.focal_tolerance);  // within the tolerance
+  k.cx = 330;
+  EXPECT_EQ(checkIntrinsics(k, 640, 480, p), "");
+  EXPECT_EQ(checkIntrinsics(calibrated(), 0, 0, p), "") << "unknown image size: no principal-point check";
+}
+
+TEST(CheckIntrinsics, ThePlaceholderOfImagePublisherIsRefused)
+{
+  // image_publisher without camera_info_url: K = [1 0 w/2; 0 1 h/2; 0 0 1]
+  Intrinsics k;
+  k.fx = k.fy = 1.0;
+  k.cx = 320;
+  k.cy = 240;
+  const std::string why = checkIntrinsics(k, 640, 480, InterfaceParams());
+  EXPECT_TRUE(contains(why, "placeholder")) << why;
+  EXPECT_TRUE(contains(why, "camera_info_url")) << why;
+}
+
+TEST(CheckIntrinsics, FxInconsistentWithTheDepthGainIsRefused)
+{
+  const InterfaceParams p;
+  for (const double factor : { 1.0 + 1.1 * p.focal_tolerance, 1.0 - 1.1 * p.focal_tolerance, 0.5, 2.0 })
+  {
+    Intrinsics k = calibrated();
+    k.fx = k.fy = kF * factor;
+    const std::string why = checkIntrinsics(k, 640, 480, p);
+    EXPECT_TRUE(contains(why, "inconsistent with the calibrated depth gain")) << factor << ": " << why;
+    EXPECT_TRUE(contains(why, "835.235")) << "names the calibrated f: " << why;
+  }
+  // the same fx is fine once gamma and f are calibrated for that camera
+  InterfaceParams q;
+  q.focal_length_px = 600.0;
+  q.depth_gain = kL * 600.0;
+  Intrinsics k = calibrated();
+  k.fx = k.fy = 600.0;
+  EXPECT_EQ(checkIntrinsics(k, 640, 480, q), "");
+  // non-square pixels beyond the tolerance
+  k.fy = 600.0 * (1.0 + 1.1 * q.focal_tolerance);
+  EXPECT_TRUE(contains(checkIntrinsics(k, 640, 480, q), "pixel aspect")) << checkIntrinsics(k, 640, 480, q);
+}
+
+TEST(CheckIntrinsics, PrincipalPointOutsideTheImageIsRefused)
+{
+  const InterfaceParams p;
+  for (const auto& c : { std::make_pair(-1.0, 240.0), std::make_pair(641.0, 240.0), std::make_pair(320.0, -0.5),
+                         std::make_pair(320.0, 481.0) })
+  {
+    Intrinsics k = calibrated();
+    k.cx = c.first;
+    k.cy = c.second;
+    const std::string why = checkIntrinsics(k, 640, 480, p);
+    EXPECT_TRUE(contains(why, "principal point")) << c.first << "," << c.second << ": " << why;
+    EXPECT_TRUE(contains(why, "640x480")) << why;
+  }
+  // a principal point on the border is still inside
+  Intrinsics k = calibrated();
+  k.cx = 640;
+  EXPECT_EQ(checkIntrinsics(k, 640, 480, p), "");
+}
+
+TEST(CheckIntrinsics, NonFiniteAndZeroAreRefused)
+{
+  const InterfaceParams p;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (int field = 0; field < 4; ++field)
+    for (const double bad : { nan, inf })
+    {
+      Intrinsics k = calibrated();
+      (field == 0 ? k.fx : field == 1 ? k.fy : field == 2 ? k.cx : k.cy) = bad;
+      EXPECT_TRUE(contains(checkIntrinsics(k, 640, 480, p), "non-finite")) << field << " " << bad;
+    }
+  Intrinsics zero;  // an uncalibrated camera_info_manager: K all zero
+  zero.fx = zero.fy = zero.cx = zero.cy = 0.0;
+  EXPECT_TRUE(contains(checkIntrinsics(zero, 640, 480, p), "not positive")) << checkIntrinsics(zero, 640, 480, p);
+  Intrinsics negative = calibrated();
+  negative.fy = -kF;
+  EXPECT_TRUE(contains(checkIntrinsics(negative, 640, 480, p), "not positive"));
+}
+
+TEST(CalibrationYaml, WritesIntoNewDirectoriesAndReadsBack)
+{
+  char tmpl[] = "/tmp/convoy_calib_test.XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string path = std::string(tmpl) + "/convoy/follower0/calibration.yaml";
+  std::string err;
+  ASSERT_TRUE(writeCalibrationYaml(path, 701.25, 42.0625, &err)) << err;
+  double f = 0, gamma = 0;
+  ASSERT_TRUE(readCalibrationYaml(path, &f, &gamma, &err)) << err;
+  EXPECT_DOUBLE_EQ(f, 701.25);
+  EXPECT_DOUBLE_EQ(gamma, 42.0625);
+  // missing key, bad value, missing file
+  std::ofstream(path) << "# comment\nfocal_length_px: 835.2  # px\n";
+  EXPECT_FALSE(readCalibrationYaml(path, &f, &gamma, &err));
+  EXPECT_TRUE(contains(err, "depth_gain")) << err;
+  std::ofstream(path) << "focal_length_px: 835.2\ndepth_gain: nan\n";
+  EXPECT_FALSE(readCalibrationYaml(path, &f, &gamma, &err));
+  std::ofstream(path) << "focal_length_px: 835x\ndepth_gain: 50\n";
+  EXPECT_FALSE(readCalibrationYaml(path, &f, &gamma, &err));
+  EXPECT_TRUE(contains(err, "focal_length_px")) << err;
+  EXPECT_FALSE(readCalibrationYaml(std::string(tmpl) + "/none.yaml", &f, &gamma, &err));
+  EXPECT_DOUBLE_EQ(f, 701.25) << "outputs untouched on failure";
+  std::remove(path.c_str());
+  for (const std::string d : { "/convoy/follower0", "/convoy", "" })
+    ::rmdir((std::string(tmpl) + d).c_str());
 }
 
 int main(int argc, char** argv)

@@ -3,6 +3,7 @@
 // turns the states into breadcrumbs.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -232,6 +233,46 @@ TEST_F(ZeroCopy, CalibrateServiceWritesTheYaml)
   srv.request.depth_m = -1.0;
   ASSERT_TRUE(c.call(srv));
   EXPECT_FALSE(srv.response.success);
+}
+
+TEST_F(ZeroCopy, CalibrateWritesUnderRosHomeNeverIntoThePackage)
+{
+  ros::ServiceClient c = nh_.serviceClient<convoy_msgs::Calibrate>("/follower0/calibrate");
+  ASSERT_TRUE(c.waitForExistence(ros::Duration(20.0)));
+  std::string package_file;
+  ASSERT_TRUE(ros::param::get("~package_calibration", package_file));
+  convoy_msgs::Calibrate srv;
+  srv.request.depth_m = 1.0;
+  srv.request.lateral_m = 0.0;
+  srv.request.num_frames = 3;
+  srv.request.output_file = "";  // the default: ~user_calibration_file = ROS_HOME/convoy/<namespace>/calibration.yaml
+  ASSERT_TRUE(c.call(srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  // the manager runs with ROS_HOME=/tmp/convoy_zero_copy_<anon> (zero_copy.test)
+  const std::string marker = "written to ", home_prefix = "/tmp/convoy_zero_copy_",
+                    suffix = "/convoy/follower0/calibration.yaml";
+  const size_t at = srv.response.message.find(marker);
+  ASSERT_NE(at, std::string::npos) << srv.response.message;
+  const std::string written = srv.response.message.substr(at + marker.size());
+  EXPECT_EQ(written.compare(0, home_prefix.size(), home_prefix), 0) << written << ": not under the manager's ROS_HOME";
+  ASSERT_GT(written.size(), suffix.size());
+  EXPECT_EQ(written.compare(written.size() - suffix.size(), suffix.size(), suffix), 0) << written;
+  FILE* f = std::fopen(written.c_str(), "r");
+  EXPECT_NE(f, nullptr) << written;
+  if (f)
+    std::fclose(f);
+  // the launch file's own calibration (in the package) is never a target
+  srv.request.output_file = package_file;
+  ASSERT_TRUE(c.call(srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("refusing to write the calibration into the package"), std::string::npos)
+      << srv.response.message;
+  // remove this run's ROS_HOME (the calibration and rospack's cache of the package lookup)
+  const std::string home = written.substr(0, written.size() - suffix.size());
+  if (home.compare(0, home_prefix.size(), home_prefix) == 0 && home.find("..") == std::string::npos)
+  {
+    EXPECT_EQ(std::system(("rm -rf '" + home + "'").c_str()), 0);
+  }
 }
 
 int main(int argc, char** argv)

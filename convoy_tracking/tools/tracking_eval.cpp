@@ -9,9 +9,10 @@
 //       accuracy vs ground truth and robustness; one row per metric with its goal and pass/fail.
 //   tracking_eval snapshot [--out FILE.png]
 //       the snake's contour drawn on a yawed plate and on a 30 % occluded plate (docs/images/tracking_overlay.png).
-//   tracking_eval video --out FILE.avi [--frames N] [--plate-px P] [--fps F]
+//   tracking_eval video --out FILE.avi|FILE.png [--frames N] [--plate-px P] [--fps F] [--noise STD]
 //       a 640x480 MJPG video of the plate (P px wide, default 100) moving and yawing over the
-//       distractor room with noise, for Debian's image_publisher (the nodelet benchmark's bgr8 source).
+//       distractor room with noise, for Debian's image_publisher (the nodelet benchmark's bgr8 source);
+//       FILE.png: the first frame only (the still plate, facing the camera, centred).
 //   tracking_eval depth-study [--out FILE.csv] [--step DEG]
 //       Fig 3.6-3.9: depth error of the major, minor and switching strategies vs yaw, for discrete
 //       roll and pitch angles, from rendered images through the snake (and from analytic moments).
@@ -256,16 +257,20 @@ int video(int argc, char** argv)
   const int n = std::stoi(argValue(argc, argv, "--frames", "300"));
   const double plate_px = std::stod(argValue(argc, argv, "--plate-px", "100"));
   const double fps = std::stod(argValue(argc, argv, "--fps", "30"));
-  if (out_path.empty() || n < 1 || !(plate_px > 5) || !(fps > 0))
-    throw std::invalid_argument("video: need --out FILE.avi, --frames >= 1, --plate-px > 5, --fps > 0");
+  const double noise = std::stod(argValue(argc, argv, "--noise", "2"));
+  if (out_path.empty() || n < 1 || !(plate_px > 5) || !(fps > 0) || !(noise >= 0))
+    throw std::invalid_argument("video: need --out FILE.avi, --frames >= 1, --plate-px > 5, --fps > 0, --noise >= 0");
   convoy_sim::PlateShot shot;
   shot.camera = camera(640, 480);
   shot.background = convoy_sim::PlateShot::Background::Distractors;
-  shot.noise_std = 2.0;
+  shot.noise_std = noise;
   shot.seed = 5;
   const double depth = shot.camera.fx * shot.plate.width_m / plate_px;  // the plate's width in the image
-  cv::VideoWriter writer(out_path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(640, 480), true);
-  if (!writer.isOpened())
+  const bool png = out_path.size() > 4 && out_path.compare(out_path.size() - 4, 4, ".png") == 0;
+  cv::VideoWriter writer;
+  if (!png)
+    writer.open(out_path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(640, 480), true);
+  if (!png && !writer.isOpened())
     throw std::runtime_error("video: cannot open " + out_path + " for MJPG writing");
   for (int k = 0; k < n; ++k)
   {
@@ -277,6 +282,13 @@ int video(int argc, char** argv)
     const convoy_sim::RgbaImage img = renderPlateShot(shot);
     cv::Mat rgba(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.data.data()), img.step), bgr;
     cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+    if (png)
+    {
+      if (!cv::imwrite(out_path, bgr))
+        throw std::runtime_error("video: cannot write " + out_path);
+      std::printf("wrote %s: 640x480, plate %.1f px wide (depth %.3f m)\n", out_path.c_str(), plate_px, depth);
+      return 0;
+    }
     writer.write(bgr);
   }
   std::printf("wrote %s: %d frames 640x480 MJPG at %.0f fps, plate %.0f px wide (depth %.2f m)\n", out_path.c_str(), n,

@@ -3,6 +3,15 @@
 // Topics (relative to the vehicle namespace): sub `snake_state`, `camera/camera_info`; pub `breadcrumb`
 // at ~breadcrumb_rate_hz (Table 6.1: 1 Hz), stamped with the image time of the snake state it used;
 // service `calibrate` (convoy_msgs/Calibrate).
+// Intrinsics: from ~camera_info_url when set (camera_info_manager: file://, package://, ${ROS_HOME};
+// e.g. the ost.yaml Debian's camera_calibration writes), else from camera/camera_info, else (no
+// CameraInfo ever) the calibrated focal length and the image centre. Every CameraInfo goes through
+// checkIntrinsics: an implausible one (placeholder K, fx inconsistent with the depth gain, principal
+// point outside the image, non-finite, zero) is refused: breadcrumbs and leader positions are invalid
+// while it stands and the diagnostic is ERROR naming the reason.
+// Calibration: the calibrate service writes ~user_calibration_file (default
+// ${ROS_HOME}/convoy/<namespace>/calibration.yaml), never into the package; that file, when it exists,
+// overrides depth_gain / focal_length_px at start-up (~load_user_calibration).
 // Threads: subscriptions, timer and dynamic_reconfigure run on the manager's worker threads; the
 // calibrate service has its own callback queue and spinner thread (it waits for snake states).
 // `state_mutex_` guards the latest state, intrinsics and parameters; `calibration_cv_` signals new states.
@@ -22,6 +31,11 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
+
+namespace camera_info_manager
+{
+class CameraInfoManager;
+}
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -39,6 +53,14 @@ public:
 private:
   void stateCallback(const convoy_msgs::SnakeStateConstPtr& msg);
   void infoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
+  /// Checks a CameraInfo (from `source`) and accepts or refuses it; logs and forces a diagnostic on a change.
+  void applyCameraInfo(const sensor_msgs::CameraInfo& msg, const std::string& source);
+  /// Re-runs checkIntrinsics on the last CameraInfo (after the calibration changed); caller holds state_mutex_.
+  void recheckIntrinsics();
+  /// ~camera_info_url: re-reads the camera_info_manager (picks up a set_camera_info), wall timer 1 Hz.
+  void urlTimerCallback(const ros::WallTimerEvent&);
+  /// The user calibration file or a refusal if it lies in the package directory (`why` non-empty).
+  std::string outputPath(const std::string& requested, std::string* why) const;
   void timerCallback(const ros::TimerEvent&);
   /// The relative position of snake state s as a breadcrumb (valid or not) in base_frame_; the caller
   /// holds state_mutex_. camera_frame / camera_point: for the tf mount correction (toBase).
@@ -47,7 +69,9 @@ private:
   void toBase(convoy_msgs::Breadcrumb* crumb, const std::string& camera_frame, const Eigen::Vector3d& camera_point);
   bool calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res);
   void reconfigure(InterfaceConfig& config, uint32_t level);
-  Intrinsics currentIntrinsics(const convoy_msgs::SnakeState& s) const;
+  /// The intrinsics in use for state s; `refused` (if given) gets the reason the CameraInfo is refused
+  /// (empty when the intrinsics can be used). Caller holds state_mutex_.
+  Intrinsics currentIntrinsics(const convoy_msgs::SnakeState& s, std::string* refused = nullptr) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
@@ -63,18 +87,25 @@ private:
   diagnostic_updater::Updater diagnostics_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<camera_info_manager::CameraInfoManager> info_manager_;  // only with ~camera_info_url
+  ros::WallTimer url_timer_;
 
   mutable std::mutex state_mutex_;  // protects everything below
   std::condition_variable calibration_cv_;
   InterfaceParams params_;
-  std::string base_frame_, calibration_file_;
+  std::string base_frame_, calibration_file_, user_calibration_file_, camera_info_url_;
   bool use_tf_ = true;
   double max_state_age_s_ = 0.5;
   convoy_msgs::SnakeStateConstPtr latest_;
   ros::Time last_crumb_stamp_;
   bool was_lost_ = false;
-  bool have_info_ = false;
-  Intrinsics info_intrinsics_;
+  bool have_info_ = false;     // a CameraInfo was accepted and is in use
+  bool info_refused_ = false;  // the latest CameraInfo was refused: no valid breadcrumbs
+  std::string info_error_;     // why (checkIntrinsics), with its source
+  std::string info_source_;    // "camera/camera_info" or "camera_info_url <url>"
+  Intrinsics info_intrinsics_, last_info_k_;  // accepted / latest received
+  unsigned last_info_w_ = 0, last_info_h_ = 0;
+  bool have_last_info_ = false;
   unsigned long state_count_ = 0;
   unsigned long crumbs_ = 0, valid_crumbs_ = 0;
   double last_depth_m_ = 0.0;

@@ -30,8 +30,20 @@ struct InterfaceParams
   std::string depth_axis = "switch"; ///< "switch" (Eq 3.17), "minor" or "major" (for the Fig 3.6/3.7 study)
   Eigen::Vector3d camera_in_body{ 0.1, 0.0, 0.3 };  ///< optical centre in base_link, m
   double breadcrumb_rate_hz = 1.0;   ///< Table 6.1, (0, 1000]
+  /// A CameraInfo fx more than this fraction away from focal_length_px (the f the depth gain was
+  /// calibrated with, gamma = L f) is refused (checkIntrinsics), (0, 1]
+  double focal_tolerance = 0.2;
   std::string validate() const;
 };
+
+/// Whether intrinsics from a camera (its CameraInfo) can be trusted with calibration `p`, for an image
+/// of width x height px (0 x 0: unknown, no principal-point check). Empty if plausible, otherwise one
+/// sentence saying why not. Refused, in this order: a non-finite entry; fx or fy <= 0 (an uncalibrated
+/// camera_info_manager sends K = 0); the placeholder fx = fy = 1 (image_publisher and other drivers
+/// without a camera_info_url); the principal point outside [0, width] x [0, height]; fx more than
+/// p.focal_tolerance from p.focal_length_px (the depth gain gamma = L f was calibrated with that f: with
+/// another fx the depth and the bearing disagree); fy / fx off 1 by more than p.focal_tolerance.
+std::string checkIntrinsics(const Intrinsics& k, unsigned width, unsigned height, const InterfaceParams& p);
 
 enum class DepthAxis
 {
@@ -93,7 +105,13 @@ private:
   double sum_xc_ = 0, sum_b_ = 0;
 };
 
-/// Writes "focal_length_px: ...\ndepth_gain: ..." (commented) to `path`. False + *error on failure.
+/// Writes "focal_length_px: ...\ndepth_gain: ..." (commented) to `path`, creating missing parent
+/// directories. False + *error on failure.
 bool writeCalibrationYaml(const std::string& path, double focal_length_px, double depth_gain, std::string* error);
+
+/// Reads the two keys of a file writeCalibrationYaml wrote (or config/calibration.yaml): "key: value"
+/// lines, '#' comments. False + *error when the file cannot be read, a key is missing or a value is not
+/// a finite number > 0.
+bool readCalibrationYaml(const std::string& path, double* focal_length_px, double* depth_gain, std::string* error);
 
 }  // namespace convoy_tracking
