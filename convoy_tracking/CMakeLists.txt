@@ -32,7 +32,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${VISP_
 
 # --- ROS-free core: snake, colour model, moments, image view, interface maths ---
 add_library(convoy_tracking_core
-  src/colour_model.cpp src/moments.cpp src/image_view.cpp src/snake_params.cpp src/snake.cpp
+  src/colour_model.cpp src/moments.cpp src/image_view.cpp src/image_encode.cpp src/snake_params.cpp src/snake.cpp
   src/relative_position.cpp)
 target_link_libraries(convoy_tracking_core ${VISP_LIBRARIES})
 

@@ -33,8 +33,10 @@ BENCHES = {
     "camera": ("simulated camera: render time per 640x480 frame, moving and still follower (convoy_sim)",
                ["devel:convoy_sim/render_frame", "--scenario", os.path.join(ROOT, "scenarios", "corner_obstacle.yaml"),
                 "--bench", "200"]),
-    "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080 "
-                 "-> docs/tracking_bench.csv, docs/images/tracking_bench.png (convoy_tracking)",
+    "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080, the snake "
+                 "in every encoding, and the tracker's CPU per frame through the nodelet (each encoding, image_publisher) "
+                 "-> docs/tracking_bench.csv, docs/tracking_bench_nodelet.csv, docs/images/tracking_bench.png "
+                 "(convoy_tracking; ~5 minutes)",
                  ["tool:bench_tracking.py"]),
     "tracking-accuracy": ("snake accuracy and robustness on rendered sequences vs ground truth "
                           "-> docs/tracking_accuracy.csv (convoy_tracking)", ["tool:bench_tracking_accuracy.py"]),

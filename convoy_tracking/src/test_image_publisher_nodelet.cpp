@@ -28,6 +28,9 @@
 #include <sensor_msgs/Image.h>
 #include <std_msgs/UInt64MultiArray.h>
 
+#include "convoy_tracking/image_encode.h"
+#include "convoy_tracking/image_view.h"
+
 namespace convoy_tracking
 {
 namespace
@@ -45,13 +48,6 @@ std::uint8_t clamp8(double v)
   return static_cast<std::uint8_t>(std::lround(std::min(255.0, std::max(0.0, v))));
 }
 
-/// ITU-R BT.601 video range (the inverse of what OpenCV's COLOR_YUV2RGB_UYVY / cv_bridge apply).
-void rgbToYuv(double r, double g, double b, double* y, double* u, double* v)
-{
-  *y = 16.0 + 0.257 * r + 0.504 * g + 0.098 * b;
-  *u = 128.0 - 0.148 * r - 0.291 * g + 0.439 * b;
-  *v = 128.0 + 0.439 * r - 0.368 * g - 0.071 * b;
-}
 }  // namespace
 
 class TestImagePublisherNodelet : public nodelet::Nodelet
@@ -136,56 +132,19 @@ class TestImagePublisherNodelet : public nodelet::Nodelet
     std::uint32_t step = 0;
   };
 
-  /// The rgba8 frame in ~encoding, rows of step = width * bytes per pixel + padding.
+  /// The rgba8 frame in ~encoding (encodeRgba8), rows padded by `padding` bytes; an encoding the
+  /// tracker does not read gets the rgba8 bytes under that name (bad input for the tests).
   Frame encode(const std::vector<std::uint8_t>& rgba, int padding) const
   {
-    const std::string& e = encoding_;
-    const unsigned bpp = e == "rgb8" || e == "bgr8" ? 3 : e == "mono8" ? 1 : e == "yuv422" || e == "yuv422_yuy2" ? 2 : 4;
     Frame f;
-    f.step = kWidth * bpp + padding;
-    f.data.assign(static_cast<size_t>(f.step) * kHeight, 0);
-    for (int y = 0; y < kHeight; ++y)
-    {
-      const std::uint8_t* s = &rgba[static_cast<size_t>(y) * kWidth * 4];
-      std::uint8_t* d = &f.data[static_cast<size_t>(y) * f.step];
-      for (int x = 0; x < kWidth; ++x, s += 4)
-      {
-        if (e == "bgra8")
-        {
-          d[4 * x] = s[2];
-          d[4 * x + 1] = s[1];
-          d[4 * x + 2] = s[0];
-          d[4 * x + 3] = s[3];
-        }
-        else if (e == "rgb8" || e == "bgr8")
-        {
-          const bool bgr = e == "bgr8";
-          d[3 * x] = s[bgr ? 2 : 0];
-          d[3 * x + 1] = s[1];
-          d[3 * x + 2] = s[bgr ? 0 : 2];
-        }
-        else if (e == "mono8")
-          d[x] = static_cast<std::uint8_t>((s[0] + s[1] + s[2]) / 3);
-        else if (e == "yuv422" || e == "yuv422_yuy2")
-        {
-          double yy, u, v;
-          rgbToYuv(s[0], s[1], s[2], &yy, &u, &v);
-          const bool uyvy = e == "yuv422";
-          d[2 * x + (uyvy ? 1 : 0)] = clamp8(yy);
-          if (x % 2 == 0)
-          {
-            // chroma of the pixel pair: the mean of the two pixels' chroma
-            double y2, u2, v2;
-            const std::uint8_t* t = x + 1 < kWidth ? s + 4 : s;
-            rgbToYuv(t[0], t[1], t[2], &y2, &u2, &v2);
-            d[2 * x + (uyvy ? 0 : 1)] = clamp8(0.5 * (u + u2));
-            d[2 * x + (uyvy ? 2 : 3)] = clamp8(0.5 * (v + v2));
-          }
-        }
-        else  // rgba8, or an encoding the tracker must reject (the rgba8 bytes under that name)
-          std::memcpy(d + 4 * x, s, 4);
-      }
-    }
+    std::size_t step = 0;
+    if (ImageView::bytesPerPixel(encoding_) > 0)
+      f.data = encodeRgba8(rgba.data(), kWidth, kHeight, kWidth * 4, encoding_, padding, &step);
+    else
+      f.data = encodeRgba8(rgba.data(), kWidth, kHeight, kWidth * 4, "rgba8", padding, &step);
+    if (f.data.empty())
+      throw std::invalid_argument("TestImagePublisherNodelet: cannot encode the frame as '" + encoding_ + "'");
+    f.step = static_cast<std::uint32_t>(step);
     return f;
   }
 

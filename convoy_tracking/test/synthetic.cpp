@@ -1,5 +1,7 @@
 #include "synthetic.h"
 
+#include "convoy_tracking/image_encode.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -145,55 +147,8 @@ vpImage<vpRGBa> targetImage(unsigned w, unsigned h, const Eigen::Vector2d& c, do
 std::vector<std::uint8_t> encodeAs(const vpImage<vpRGBa>& img, const std::string& e, std::size_t padding,
                                    std::size_t* step)
 {
-  const unsigned w = img.getWidth(), h = img.getHeight();
-  const std::size_t bpp = e == "rgb8" || e == "bgr8" ? 3 : e == "mono8" ? 1 : e == "yuv422" || e == "yuv422_yuy2" ? 2 : 4;
-  *step = w * bpp + padding;
-  std::vector<std::uint8_t> out(*step * h, 0);
-  auto c8 = [](double v) { return static_cast<std::uint8_t>(std::lround(std::min(255.0, std::max(0.0, v)))); };
-  auto yuv = [](const vpRGBa& p, double* y, double* u, double* v) {
-    *y = 16.0 + 0.257 * p.R + 0.504 * p.G + 0.098 * p.B;
-    *u = 128.0 - 0.148 * p.R - 0.291 * p.G + 0.439 * p.B;
-    *v = 128.0 + 0.439 * p.R - 0.368 * p.G - 0.071 * p.B;
-  };
-  for (unsigned y = 0; y < h; ++y)
-  {
-    std::uint8_t* d = out.data() + y * *step;
-    for (unsigned x = 0; x < w; ++x)
-    {
-      const vpRGBa& p = img[y][x];
-      if (e == "rgba8" || e == "bgra8")
-      {
-        const bool bgr = e == "bgra8";
-        d[4 * x] = bgr ? p.B : p.R;
-        d[4 * x + 1] = p.G;
-        d[4 * x + 2] = bgr ? p.R : p.B;
-        d[4 * x + 3] = p.A;
-      }
-      else if (e == "rgb8" || e == "bgr8")
-      {
-        const bool bgr = e == "bgr8";
-        d[3 * x] = bgr ? p.B : p.R;
-        d[3 * x + 1] = p.G;
-        d[3 * x + 2] = bgr ? p.R : p.B;
-      }
-      else if (e == "mono8")
-        d[x] = static_cast<std::uint8_t>((p.R + p.G + p.B) / 3);
-      else  // yuv422 / yuv422_yuy2
-      {
-        const bool uyvy = e == "yuv422";
-        double yy, u, v, y2, u2, v2;
-        yuv(p, &yy, &u, &v);
-        d[2 * x + (uyvy ? 1 : 0)] = c8(yy);
-        if (x % 2 == 0)
-        {
-          yuv(img[y][std::min(x + 1, w - 1)], &y2, &u2, &v2);
-          d[2 * x + (uyvy ? 0 : 1)] = c8(0.5 * (u + u2));
-          d[2 * x + (uyvy ? 2 : 3)] = c8(0.5 * (v + v2));
-        }
-      }
-    }
-  }
-  return out;
+  return convoy_tracking::encodeRgba8(reinterpret_cast<const std::uint8_t*>(img.bitmap), img.getWidth(),
+                                      img.getHeight(), img.getWidth() * 4, e, padding, step);
 }
 
 }  // namespace convoy_tracking_test

@@ -36,9 +36,8 @@ const Colour kGrey{ { 110, 110, 110 } };
 vpImage<vpRGBa> targetImage(unsigned w, unsigned h, const Eigen::Vector2d& c, double pw, double ph, double angle,
                             double border, double gain = 1.0, double noise = 0.0, unsigned seed = 1);
 
-/// The image's pixels in a sensor_msgs encoding (rgba8, bgra8, rgb8, bgr8, mono8 = (R+G+B)/3,
-/// yuv422 = UYVY, yuv422_yuy2 = YUYV: BT.601 video range, a pixel pair's chroma the mean of the two),
-/// rows of width * bytes per pixel + `padding` bytes; *step receives the row step.
+/// The image's pixels in a sensor_msgs encoding (convoy_tracking::encodeRgba8), rows of
+/// width * bytes per pixel + `padding` bytes; *step receives the row step.
 std::vector<std::uint8_t> encodeAs(const vpImage<vpRGBa>& img, const std::string& encoding, std::size_t padding,
                                    std::size_t* step);
 

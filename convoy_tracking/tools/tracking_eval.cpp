@@ -4,7 +4,10 @@
 //   tracking_eval bench [--frames N] [--out FILE.csv]
 //       snake vs OpenCV (cvtColor HSV + inRange + findContours + moments) vs hue mask (ViSP
 //       RGBa->HSV + threshold) + vpDot2, on the same pre-rendered frames at 320x240, 640x480,
-//       1280x960, 1920x1080 (f = 835.235 px at every size: the target keeps its image size).
+//       1280x960, 1920x1080 (f = 835.235 px at every size: the target keeps its image size); then the
+//       snake at 640x480 on the same frames in every encoding it reads (read in place; mono8 in mode
+//       value, learned from an ROI inside the plate on the first frame: in grey the room has the plate's
+//       brightness everywhere, so no colour search), with rows padded by 64 bytes for bgr8_pad64.
 //   tracking_eval accuracy [--out FILE.csv]
 //       accuracy vs ground truth and robustness; one row per metric with its goal and pass/fail.
 //   tracking_eval snapshot [--out FILE.png]
@@ -34,6 +37,7 @@
 #include <visp3/blob/vpDot2.h>
 #include <visp3/core/vpImageConvert.h>
 
+#include "convoy_tracking/image_encode.h"
 #include "eval_common.h"
 
 using namespace convoy_tracking;
@@ -106,7 +110,7 @@ int bench(int argc, char** argv)
   const std::string out_path = argValue(argc, argv, "--out", "");
   const std::vector<std::pair<int, int>> sizes{ { 320, 240 }, { 640, 480 }, { 1280, 960 }, { 1920, 1080 } };
   std::ostringstream csv;
-  csv << "method,width,height,frames,median_ms,mean_ms,p95_ms,tracked_frames,mean_centroid_err_px\n";
+  csv << "method,encoding,width,height,frames,median_ms,mean_ms,p95_ms,tracked_frames,mean_centroid_err_px\n";
   std::printf("%-22s %10s %10s %10s %10s %8s %10s\n", "method", "size", "median ms", "mean ms", "p95 ms", "tracked",
               "err px");
   const Hsv target = rgbToHsv(230, 40, 140);
@@ -236,11 +240,75 @@ int bench(int argc, char** argv)
     {
       const auto& t = times[m];
       char line[256];
-      std::snprintf(line, sizeof(line), "%s,%d,%d,%zu,%.4f,%.4f,%.4f,%d,%.4f\n", m.c_str(), sz.first, sz.second,
-                    t.size(), percentile(t, 0.5), mean(t), percentile(t, 0.95), tracked[m], mean(errs[m]));
+      std::snprintf(line, sizeof(line), "%s,%s,%d,%d,%zu,%.4f,%.4f,%.4f,%d,%.4f\n", m.c_str(),
+                    m == "snake" ? "rgba8" : "rgba8 (converted by the method)", sz.first, sz.second, t.size(),
+                    percentile(t, 0.5), mean(t), percentile(t, 0.95), tracked[m], mean(errs[m]));
       csv << line;
       std::printf("%-22s %4dx%-5d %10.4f %10.4f %10.4f %8d %10.3f\n", m.c_str(), sz.first, sz.second,
                   percentile(t, 0.5), mean(t), percentile(t, 0.95), tracked[m], mean(errs[m]));
+    }
+  }
+  // --- the snake at 640x480 in every encoding it reads, in place (the same frames, re-encoded once) ---
+  {
+    const std::vector<Frame> frames = benchFrames(640, 480, n);
+    for (const std::string enc : { "rgba8", "bgra8", "rgb8", "bgr8", "mono8", "yuv422", "yuv422_yuy2", "bgr8_pad64" })
+    {
+      const bool padded = enc == "bgr8_pad64";
+      const std::string layout = padded ? "bgr8" : enc;
+      const bool grey = layout == "mono8";
+      SnakeParams p;
+      if (grey)
+        p.mode = ColourMode::ValueOnly;
+      Snake snake(p);
+      if (!grey)
+        snake.setColourModel(targetColourModel(p));
+      std::vector<double> times, errs;
+      int tracked = 0;
+      for (size_t k = 0; k < frames.size(); ++k)
+      {
+        const Frame& f = frames[k];
+        std::size_t step = 0;
+        const std::vector<std::uint8_t> buf = encodeRgba8(f.img.data.data(), f.img.width, f.img.height, f.img.step,
+                                                          layout, padded ? 64 : 0, &step);
+        ImageView view;
+        if (!view.set(buf.data(), buf.size(), f.img.width, f.img.height, step, layout))
+          throw std::runtime_error("bench: " + enc + ": " + view.error());
+        if (grey && k == 0)
+        {
+          // the middle 60 % of the plate's bounding box (ground truth) on the first frame
+          double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+          for (const auto& c : f.gt.inner_corners_px)
+          {
+            x0 = std::min(x0, c.x());
+            y0 = std::min(y0, c.y());
+            x1 = std::max(x1, c.x());
+            y1 = std::max(y1, c.y());
+          }
+          const Roi roi{ static_cast<int>(x0 + 0.2 * (x1 - x0)), static_cast<int>(y0 + 0.2 * (y1 - y0)),
+                         static_cast<int>(0.6 * (x1 - x0)), static_cast<int>(0.6 * (y1 - y0)) };
+          std::string err;
+          if (!snake.initFromRoi(view, roi, &err))
+            throw std::runtime_error("bench: mono8 ROI: " + err);
+        }
+        const auto t0 = Clock::now();
+        const SnakeResult r = snake.track(view);
+        const auto t1 = Clock::now();
+        if (k == 0)
+          continue;  // the acquisition
+        times.push_back(ms(t0, t1));
+        if (r.status == SnakeStatus::Tracking)
+        {
+          ++tracked;
+          errs.push_back((Eigen::Vector2d(r.moments.xc, r.moments.yc) - f.gt.inner_centroid_px).norm());
+        }
+      }
+      char line[256];
+      std::snprintf(line, sizeof(line), "snake_encoding,%s,640,480,%zu,%.4f,%.4f,%.4f,%d,%.4f\n",
+                    grey ? "mono8 (mode value; ROI)" : enc.c_str(), times.size(),
+                    percentile(times, 0.5), mean(times), percentile(times, 0.95), tracked, mean(errs));
+      csv << line;
+      std::printf("%-22s %-9s %10.4f %10.4f %10.4f %8d %10.3f\n", "snake 640x480", enc.c_str(), percentile(times, 0.5),
+                  mean(times), percentile(times, 0.95), tracked, mean(errs));
     }
   }
   if (!out_path.empty())
