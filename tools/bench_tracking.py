@@ -12,6 +12,7 @@
 Writes docs/tracking_bench.csv, docs/images/tracking_bench.png (and the contour snapshot
 docs/images/tracking_overlay.png). Timings are this machine's, now.
 """
+import argparse
 import csv
 import os
 import subprocess
@@ -26,12 +27,14 @@ PNG = os.path.join(ROOT, "docs", "images", "tracking_bench.png")
 
 
 def main(argv):
-    import argparse
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--frames", default="60", help="frames per size / encoding for the core bench")
     ap.add_argument("--nodelet-frames", default="300", help="frames per case through the nodelet")
     ap.add_argument("--no-nodelet", action="store_true", help="only the core bench")
+    ap.add_argument("--plot-only", action="store_true", help="only redraw the plot from docs/tracking_bench.csv")
     a = ap.parse_args(argv)
+    if a.plot_only:
+        return plot()
     if not os.access(EXE, os.X_OK):
         sys.exit("bench_tracking: %s was not built (needs convoy_sim in the build)" % EXE)
     os.makedirs(os.path.dirname(PNG), exist_ok=True)
@@ -50,6 +53,10 @@ def main(argv):
                     r["callback_cpu_mean_ms"], r["callback_cpu_p95_ms"], r["tracked_frames"]))
     overlay = os.path.join(ROOT, "docs", "images", "tracking_overlay.png")
     subprocess.call([EXE, "snapshot", "--out", overlay])
+    return plot()
+
+
+def plot():
     rows = list(csv.DictReader(open(CSV)))
     import matplotlib
     matplotlib.use("Agg")
@@ -89,7 +96,7 @@ def main(argv):
     labels_b = [c.replace("pub_", "").replace("image_publisher_", "image_publisher ") for c in cases]
     import numpy as np
     xs = np.arange(len(cases))
-    bx.bar(xs - 0.2, [core_of(c) for c in cases], 0.4, label="snake core (tracking_eval)")
+    bx.bar(xs - 0.2, [core_of(c) for c in cases], 0.4, label="snake core alone (tracking_eval frames, wall time)")
     bx.bar(xs + 0.2, [node[c] for c in cases], 0.4, label="image callback through the nodelet (thread CPU)")
     bx.axhline(0.5, color="grey", ls="--", lw=0.8, label="goal 0.5 ms CPU per frame")
     bx.set_xticks(xs)
