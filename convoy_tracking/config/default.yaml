@@ -53,6 +53,9 @@ interface:
   # Intrinsics from a calibration file instead of camera/camera_info (camera_info_manager URL: file://,
   # package://, ${ROS_HOME}; e.g. the ost.yaml of Debian's camera_calibration). Empty: the topic.
   camera_info_url: ""
+  # No CameraInfo yet: no breadcrumbs for this long (image time) after the first snake state, then the
+  # calibrated focal length and the image centre (a camera that publishes none), s.
+  camera_info_wait_s: 1.0
   # The calibrate service writes user_calibration_file (default ${ROS_HOME}/convoy/<namespace>/calibration.yaml,
   # ROS_HOME defaulting to ~/.ros), never into the package; when the file exists it overrides
   # depth_gain / focal_length_px at start-up (load_user_calibration: false to ignore it).

@@ -71,6 +71,7 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   pnh_.param("focal_tolerance", p.focal_tolerance, p.focal_tolerance);
   pnh_.param("calibration_file", calibration_file_, std::string());
   pnh_.param("camera_info_url", camera_info_url_, std::string());
+  pnh_.param("camera_info_wait_s", camera_info_wait_s_, camera_info_wait_s_);
   std::string ns = nh_.getNamespace();
   while (!ns.empty() && ns.front() == '/')
     ns.erase(0, 1);
@@ -90,6 +91,8 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   }
   pnh_.param("base_frame", base_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
   std::string err = p.validate();
+  if (err.empty() && !(camera_info_wait_s_ >= 0 && std::isfinite(camera_info_wait_s_)))
+    err = "parameter 'camera_info_wait_s' = " + std::to_string(camera_info_wait_s_) + " must be >= 0 s";
   if (err.empty() && !(max_state_age_s_ > 0 && std::isfinite(max_state_age_s_)))
     err = "parameter 'max_state_age_s' = " + std::to_string(max_state_age_s_) + " must be > 0 s";
   if (err.empty() && (base_frame_.empty() || base_frame_.front() == '/'))
@@ -287,6 +290,12 @@ Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s, std
     return last_info_k_;
   if (have_info_)
     return info_intrinsics_;
+  // no CameraInfo yet: the camera's may still be on its way (it and the image travel separately)
+  if (first_state_stamp_.isZero() || s.header.stamp < first_state_stamp_)
+    first_state_stamp_ = s.header.stamp;
+  if (refused && (s.header.stamp - first_state_stamp_).toSec() < camera_info_wait_s_)
+    *refused = "no camera_info yet (the calibrated focal length is used if none arrives within camera_info_wait_s = " +
+               std::to_string(camera_info_wait_s_) + " s)";
   Intrinsics k;
   k.fx = k.fy = params_.focal_length_px;
   k.cx = (s.image_width > 0 ? s.image_width - 1.0 : 639.0) / 2.0;
@@ -320,7 +329,10 @@ void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Brea
     const RelativePosition rp = refused.empty() ? computeRelativePosition(m, k, params_) : RelativePosition();
     if (!refused.empty())
     {
-      ROS_ERROR_STREAM_THROTTLE(5.0, "interface: invalid breadcrumb: " << refused);
+      if (info_refused_)
+        ROS_ERROR_STREAM_THROTTLE(5.0, "interface: invalid breadcrumb: " << refused);
+      else
+        ROS_WARN_STREAM_THROTTLE(5.0, "interface: invalid breadcrumb: " << refused);
       valid = false;
     }
     else if (!rp.valid)

@@ -65,7 +65,8 @@ protected:
     {
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        bool all = f_["follower3"].overlays > 0;
+        // (follower6 has no CameraInfo: its crumbs turn valid after camera_info_wait_s; follower7 valid at once)
+        bool all = f_["follower3"].overlays > 0 && f_["follower6"].valid_crumbs >= 2 && f_["follower7"].valid_crumbs >= 2;
         for (const std::string& ns : kFollowers)
           all = all && f_[ns].crumbs >= crumbs && f_[ns].states >= 3;
         if (all)
@@ -93,8 +94,10 @@ protected:
 
 TEST_F(BadInput, EveryFollowerGivesADefinedResult)
 {
-  ASSERT_TRUE(waitForCrumbs(3, 40.0)) << "not every follower published states, breadcrumbs (and an overlay)";
+  const bool ready = waitForCrumbs(3, 40.0);
   std::lock_guard<std::mutex> lock(mutex_);
+  ASSERT_TRUE(ready) << "not every follower published states, breadcrumbs (and an overlay); valid crumbs of follower6 "
+                     << f_["follower6"].valid_crumbs << ", follower7 " << f_["follower7"].valid_crumbs;
   // NaN CameraInfo: refused (not replaced by a guess): no valid breadcrumb while the plate is tracked
   EXPECT_EQ(f_["follower1"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
   EXPECT_EQ(f_["follower1"].valid_crumbs, 0);

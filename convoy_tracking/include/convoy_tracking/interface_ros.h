@@ -8,7 +8,9 @@
 // CameraInfo ever) the calibrated focal length and the image centre. Every CameraInfo goes through
 // checkIntrinsics: an implausible one (placeholder K, fx inconsistent with the depth gain, principal
 // point outside the image, non-finite, zero) is refused: breadcrumbs and leader positions are invalid
-// while it stands and the diagnostic is ERROR naming the reason.
+// while it stands and the diagnostic is ERROR naming the reason. Before any CameraInfo arrived the
+// intrinsics count as unknown for ~camera_info_wait_s of image time (no guess while the camera's own
+// CameraInfo may still be on its way), then the calibrated focal length is used.
 // Calibration: the calibrate service writes ~user_calibration_file (default
 // ${ROS_HOME}/convoy/<namespace>/calibration.yaml), never into the package; that file, when it exists,
 // overrides depth_gain / focal_length_px at start-up (~load_user_calibration).
@@ -106,6 +108,8 @@ private:
   Intrinsics info_intrinsics_, last_info_k_;  // accepted / latest received
   unsigned last_info_w_ = 0, last_info_h_ = 0;
   bool have_last_info_ = false;
+  double camera_info_wait_s_ = 1.0;    // no CameraInfo yet: wait this long (image time) before guessing
+  mutable ros::Time first_state_stamp_;  // of the first snake state asking for intrinsics
   unsigned long state_count_ = 0;
   unsigned long crumbs_ = 0, valid_crumbs_ = 0;
   double last_depth_m_ = 0.0;
