@@ -3,15 +3,30 @@
 #include <convoy_common/stage_clock.h>
 #include <convoy_msgs/StageTiming.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <sstream>
 
 #include <convoy_msgs/SnakeState.h>
 #include <std_msgs/UInt64MultiArray.h>
 
+#include "convoy_tracking/pixel_access.h"
+
 namespace convoy_tracking
 {
+namespace
+{
+/// CPU time consumed by the calling thread, ns (what the callback costs, whatever else runs).
+std::uint64_t threadCpuNs()
+{
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1000000000ull + static_cast<std::uint64_t>(t.tv_nsec);
+}
+}  // namespace
+
 std::string TrackerOptions::validate() const
 {
   std::ostringstream o;
@@ -19,6 +34,8 @@ std::string TrackerOptions::validate() const
     o << "parameter 'roi' must be [x, y, w, h] with x, y >= 0 and w, h > 0 (px)";
   else if (target_rgb.size() != 3)
     o << "parameter 'target_rgb' must have 3 values (sRGB 0..255)";
+  else if (!(overlay_rate_hz > 0 && overlay_rate_hz <= 1000))
+    o << "parameter 'overlay_rate_hz' = " << overlay_rate_hz << " is outside (0, 1000] Hz";
   else if (target_hsv_std.size() != 3)
     o << "parameter 'target_hsv_std' must have 3 values (hue deg, S, V)";
   else
@@ -77,6 +94,8 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("target_hsv_std", o.target_hsv_std, o.target_hsv_std);
   pnh_.param("publish_view_address", o.publish_view_address, o.publish_view_address);
   pnh_.param("force_copy", o.force_copy, o.force_copy);
+  pnh_.param("publish_timing", o.publish_timing, o.publish_timing);
+  pnh_.param("overlay_rate_hz", o.overlay_rate_hz, o.overlay_rate_hz);
   const std::string oerr = o.validate();
   if (!oerr.empty())
     throw std::invalid_argument(oerr);
@@ -104,6 +123,8 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   overlay_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image_overlay", 1);
   if (o.publish_view_address)
     address_pub_ = pnh_.advertise<std_msgs::UInt64MultiArray>("view_address", 100);
+  if (o.publish_timing)
+    timing_pub_ = pnh_.advertise<std_msgs::UInt64MultiArray>("callback_cpu", 100);
   diagnostics_.setHardwareID("snake_tracker");
   diagnostics_.add("snake", this, &SnakeTrackerRos::diagnose);
   reconfigure_server_.reset(new dynamic_reconfigure::Server<SnakeTrackerConfig>(reconfigure_mutex_, pnh_));
@@ -146,6 +167,7 @@ void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
 void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
 {
   const convoy_common::StageClock clock;
+  const std::uint64_t cpu0 = threadCpuNs();
   std::lock_guard<std::mutex> lock(snake_mutex_);
   ++frames_;
   const std::uint8_t* data = msg->data.empty() ? nullptr : msg->data.data();
@@ -165,16 +187,23 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
   else
   {
     last_zero_copy_ = view_.zeroCopy();
+    if (msg->encoding != last_encoding_ || msg->step != last_step_)
+    {
+      // (re)describe only when the layout changes: a string built per frame would be waste
+      last_access_ = view_.describe();
+      last_encoding_ = msg->encoding;
+      last_step_ = msg->step;
+    }
     if (roi_pending_)
     {
       const Roi roi{ options_.roi[0], options_.roi[1], options_.roi[2], options_.roi[3] };
       std::string err;
-      if (snake_.initFromRoi(view_.image(), roi, &err))
+      if (snake_.initFromRoi(view_, roi, &err))
         roi_pending_ = false;
       else
         ROS_WARN_STREAM_THROTTLE(2.0, "snake tracker: parameter 'roi': " << err);
     }
-    r = snake_.track(view_.image());
+    r = snake_.track(view_);
     if (options_.publish_view_address)
     {
       // [image stamp in ns, address of the pixels the snake read]
@@ -220,33 +249,48 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
     timing->end_mono_s = convoy_common::StageClock::monoS();
     timing_pub_.publish(timing);
   }
-  if (overlay_pub_.getNumSubscribers() > 0 && view_.image().getWidth() > 0)
+  // the debug overlay: only watched, at most overlay_rate_hz (by image time, so a replay draws the same frames)
+  if (overlay_pub_.getNumSubscribers() > 0 && view_.valid() &&
+      (last_overlay_stamp_.isZero() || msg->header.stamp < last_overlay_stamp_ ||
+       (msg->header.stamp - last_overlay_stamp_).toSec() >= 1.0 / options_.overlay_rate_hz - 1e-4))
+  {
+    last_overlay_stamp_ = msg->header.stamp;
     publishOverlay(*msg, r);
+  }
   diagnostics_.update();
+  const std::uint64_t cpu_ns = threadCpuNs() - cpu0;
+  if (callback_cpu_ms_.size() < kTimingWindow)
+    callback_cpu_ms_.push_back(cpu_ns * 1e-6);
+  else
+    callback_cpu_ms_[callback_cpu_next_] = cpu_ns * 1e-6;
+  callback_cpu_next_ = (callback_cpu_next_ + 1) % kTimingWindow;
+  if (options_.publish_timing)
+  {
+    std_msgs::UInt64MultiArrayPtr t(new std_msgs::UInt64MultiArray);
+    t->data = { msg->header.stamp.toNSec(), cpu_ns };
+    timing_pub_.publish(t);
+  }
 }
 
 void SnakeTrackerRos::publishOverlay(const sensor_msgs::Image& in, const SnakeResult& r)
 {
-  // allocate the outgoing message first and draw straight into its buffer
+  // the input frame in its own encoding and step (one copy: a received message is never written
+  // into), the contour drawn into the outgoing message's buffer; allocated first, sent by pointer
   sensor_msgs::ImagePtr out(new sensor_msgs::Image);
   out->header = in.header;
   out->width = in.width;
   out->height = in.height;
-  out->encoding = "rgba8";
-  out->step = in.width * 4;
-  out->data.resize(static_cast<size_t>(out->step) * out->height);
-  const vpImage<vpRGBa>& img = view_.image();
-  std::memcpy(out->data.data(), img.bitmap, out->data.size());
+  out->encoding = in.encoding;
+  out->is_bigendian = in.is_bigendian;
+  out->step = in.step;
+  out->data.assign(view_.data(), view_.data() + static_cast<size_t>(in.step) * in.height);
   const int w = static_cast<int>(in.width), h = static_cast<int>(in.height);
-  const std::uint8_t colour[3] = { static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 255),
-                                   static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 0), 0 };
+  // yellow while tracking, red while lost
+  const std::uint8_t colour[3] = { 255, static_cast<std::uint8_t>(r.status == SnakeStatus::Tracking ? 255 : 0), 0 };
+  const PixelFormat format = view_.format();
   auto plot = [&](int x, int y) {
-    if (x < 0 || y < 0 || x >= w || y >= h)
-      return;
-    std::uint8_t* p = &out->data[(static_cast<size_t>(y) * w + x) * 4];
-    p[0] = colour[0];
-    p[1] = colour[1];
-    p[2] = colour[2];
+    if (x >= 0 && y >= 0 && x < w && y < h)
+      pixels::putRgb(out->data.data(), out->step, format, x, y, colour);
   };
   const size_t n = r.contour.size();
   for (size_t i = 0; i < n; ++i)
@@ -279,7 +323,14 @@ void SnakeTrackerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("frames", frames_);
   stat.add("lost frames", lost_frames_);
   stat.add("zero copy", last_zero_copy_);
+  stat.add("pixel access", last_access_);
   stat.add("last time ms", last_.time_ms);
+  if (!callback_cpu_ms_.empty())
+  {
+    std::vector<double> v = callback_cpu_ms_;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    stat.add("callback cpu ms (median of the last frames)", v[v.size() / 2]);
+  }
   stat.add("iterations", last_.iterations);
   stat.add("last image error", last_error_);
 }

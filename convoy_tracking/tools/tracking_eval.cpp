@@ -4,11 +4,18 @@
 //   tracking_eval bench [--frames N] [--out FILE.csv]
 //       snake vs OpenCV (cvtColor HSV + inRange + findContours + moments) vs hue mask (ViSP
 //       RGBa->HSV + threshold) + vpDot2, on the same pre-rendered frames at 320x240, 640x480,
-//       1280x960, 1920x1080 (f = 835.235 px at every size: the target keeps its image size).
+//       1280x960, 1920x1080 (f = 835.235 px at every size: the target keeps its image size); then the
+//       snake at 640x480 on the same frames in every encoding it reads (read in place; mono8 in mode
+//       value, learned from an ROI inside the plate on the first frame: in grey the room has the plate's
+//       brightness everywhere, so no colour search), with rows padded by 64 bytes for bgr8_pad64.
 //   tracking_eval accuracy [--out FILE.csv]
 //       accuracy vs ground truth and robustness; one row per metric with its goal and pass/fail.
 //   tracking_eval snapshot [--out FILE.png]
 //       the snake's contour drawn on a yawed plate and on a 30 % occluded plate (docs/images/tracking_overlay.png).
+//   tracking_eval video --out FILE.avi|FILE.png [--frames N] [--plate-px P] [--fps F] [--noise STD]
+//       a 640x480 MJPG video of the plate (P px wide, default 100) moving and yawing over the
+//       distractor room with noise, for Debian's image_publisher (the nodelet benchmark's bgr8 source);
+//       FILE.png: the first frame only (the still plate, facing the camera, centred).
 //   tracking_eval depth-study [--out FILE.csv] [--step DEG]
 //       Fig 3.6-3.9: depth error of the major, minor and switching strategies vs yaw, for discrete
 //       roll and pitch angles, from rendered images through the snake (and from analytic moments).
@@ -26,9 +33,11 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <visp3/blob/vpDot2.h>
 #include <visp3/core/vpImageConvert.h>
 
+#include "convoy_tracking/image_encode.h"
 #include "eval_common.h"
 
 using namespace convoy_tracking;
@@ -101,7 +110,7 @@ int bench(int argc, char** argv)
   const std::string out_path = argValue(argc, argv, "--out", "");
   const std::vector<std::pair<int, int>> sizes{ { 320, 240 }, { 640, 480 }, { 1280, 960 }, { 1920, 1080 } };
   std::ostringstream csv;
-  csv << "method,width,height,frames,median_ms,mean_ms,p95_ms,tracked_frames,mean_centroid_err_px\n";
+  csv << "method,encoding,width,height,frames,median_ms,mean_ms,p95_ms,tracked_frames,mean_centroid_err_px\n";
   std::printf("%-22s %10s %10s %10s %10s %8s %10s\n", "method", "size", "median ms", "mean ms", "p95 ms", "tracked",
               "err px");
   const Hsv target = rgbToHsv(230, 40, 140);
@@ -121,7 +130,7 @@ int bench(int argc, char** argv)
         const Frame& f = frames[k];
         view.set(f.img.data.data(), f.img.data.size(), f.img.width, f.img.height, f.img.step, "rgba8");
         const auto t0 = Clock::now();
-        const SnakeResult r = snake.track(view.image());
+        const SnakeResult r = snake.track(view);
         const auto t1 = Clock::now();
         if (k == 0)
           continue;  // the first frame is the acquisition (coarse search), not tracking
@@ -231,11 +240,75 @@ int bench(int argc, char** argv)
     {
       const auto& t = times[m];
       char line[256];
-      std::snprintf(line, sizeof(line), "%s,%d,%d,%zu,%.4f,%.4f,%.4f,%d,%.4f\n", m.c_str(), sz.first, sz.second,
-                    t.size(), percentile(t, 0.5), mean(t), percentile(t, 0.95), tracked[m], mean(errs[m]));
+      std::snprintf(line, sizeof(line), "%s,%s,%d,%d,%zu,%.4f,%.4f,%.4f,%d,%.4f\n", m.c_str(),
+                    m == "snake" ? "rgba8" : "rgba8 (converted by the method)", sz.first, sz.second, t.size(),
+                    percentile(t, 0.5), mean(t), percentile(t, 0.95), tracked[m], mean(errs[m]));
       csv << line;
       std::printf("%-22s %4dx%-5d %10.4f %10.4f %10.4f %8d %10.3f\n", m.c_str(), sz.first, sz.second,
                   percentile(t, 0.5), mean(t), percentile(t, 0.95), tracked[m], mean(errs[m]));
+    }
+  }
+  // --- the snake at 640x480 in every encoding it reads, in place (the same frames, re-encoded once) ---
+  {
+    const std::vector<Frame> frames = benchFrames(640, 480, n);
+    for (const std::string enc : { "rgba8", "bgra8", "rgb8", "bgr8", "mono8", "yuv422", "yuv422_yuy2", "bgr8_pad64" })
+    {
+      const bool padded = enc == "bgr8_pad64";
+      const std::string layout = padded ? "bgr8" : enc;
+      const bool grey = layout == "mono8";
+      SnakeParams p;
+      if (grey)
+        p.mode = ColourMode::ValueOnly;
+      Snake snake(p);
+      if (!grey)
+        snake.setColourModel(targetColourModel(p));
+      std::vector<double> times, errs;
+      int tracked = 0;
+      for (size_t k = 0; k < frames.size(); ++k)
+      {
+        const Frame& f = frames[k];
+        std::size_t step = 0;
+        const std::vector<std::uint8_t> buf = encodeRgba8(f.img.data.data(), f.img.width, f.img.height, f.img.step,
+                                                          layout, padded ? 64 : 0, &step);
+        ImageView view;
+        if (!view.set(buf.data(), buf.size(), f.img.width, f.img.height, step, layout))
+          throw std::runtime_error("bench: " + enc + ": " + view.error());
+        if (grey && k == 0)
+        {
+          // the middle 60 % of the plate's bounding box (ground truth) on the first frame
+          double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+          for (const auto& c : f.gt.inner_corners_px)
+          {
+            x0 = std::min(x0, c.x());
+            y0 = std::min(y0, c.y());
+            x1 = std::max(x1, c.x());
+            y1 = std::max(y1, c.y());
+          }
+          const Roi roi{ static_cast<int>(x0 + 0.2 * (x1 - x0)), static_cast<int>(y0 + 0.2 * (y1 - y0)),
+                         static_cast<int>(0.6 * (x1 - x0)), static_cast<int>(0.6 * (y1 - y0)) };
+          std::string err;
+          if (!snake.initFromRoi(view, roi, &err))
+            throw std::runtime_error("bench: mono8 ROI: " + err);
+        }
+        const auto t0 = Clock::now();
+        const SnakeResult r = snake.track(view);
+        const auto t1 = Clock::now();
+        if (k == 0)
+          continue;  // the acquisition
+        times.push_back(ms(t0, t1));
+        if (r.status == SnakeStatus::Tracking)
+        {
+          ++tracked;
+          errs.push_back((Eigen::Vector2d(r.moments.xc, r.moments.yc) - f.gt.inner_centroid_px).norm());
+        }
+      }
+      char line[256];
+      std::snprintf(line, sizeof(line), "snake_encoding,%s,640,480,%zu,%.4f,%.4f,%.4f,%d,%.4f\n",
+                    grey ? "mono8 (mode value; ROI)" : enc.c_str(), times.size(),
+                    percentile(times, 0.5), mean(times), percentile(times, 0.95), tracked, mean(errs));
+      csv << line;
+      std::printf("%-22s %-9s %10.4f %10.4f %10.4f %8d %10.3f\n", "snake 640x480", enc.c_str(), percentile(times, 0.5),
+                  mean(times), percentile(times, 0.95), tracked, mean(errs));
     }
   }
   if (!out_path.empty())
@@ -243,6 +316,51 @@ int bench(int argc, char** argv)
     std::ofstream(out_path) << csv.str();
     std::printf("wrote %s\n", out_path.c_str());
   }
+  return 0;
+}
+
+int video(int argc, char** argv)
+{
+  const std::string out_path = argValue(argc, argv, "--out", "");
+  const int n = std::stoi(argValue(argc, argv, "--frames", "300"));
+  const double plate_px = std::stod(argValue(argc, argv, "--plate-px", "100"));
+  const double fps = std::stod(argValue(argc, argv, "--fps", "30"));
+  const double noise = std::stod(argValue(argc, argv, "--noise", "2"));
+  if (out_path.empty() || n < 1 || !(plate_px > 5) || !(fps > 0) || !(noise >= 0))
+    throw std::invalid_argument("video: need --out FILE.avi, --frames >= 1, --plate-px > 5, --fps > 0, --noise >= 0");
+  convoy_sim::PlateShot shot;
+  shot.camera = camera(640, 480);
+  shot.background = convoy_sim::PlateShot::Background::Distractors;
+  shot.noise_std = noise;
+  shot.seed = 5;
+  const double depth = shot.camera.fx * shot.plate.width_m / plate_px;  // the plate's width in the image
+  const bool png = out_path.size() > 4 && out_path.compare(out_path.size() - 4, 4, ".png") == 0;
+  cv::VideoWriter writer;
+  if (!png)
+    writer.open(out_path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(640, 480), true);
+  if (!png && !writer.isOpened())
+    throw std::runtime_error("video: cannot open " + out_path + " for MJPG writing");
+  for (int k = 0; k < n; ++k)
+  {
+    const double t = k / (4.0 * fps);  // one cycle every 4 s
+    shot.T_camera_plate = convoy_sim::plateFacingCamera(depth * (1.0 + 0.1 * std::sin(2 * M_PI * t)),
+                                                        0.4 * std::sin(2 * M_PI * t), 0.0, 0.0,
+                                                        0.08 * std::sin(2 * M_PI * t), 0.0);
+    shot.frame_index = k;
+    const convoy_sim::RgbaImage img = renderPlateShot(shot);
+    cv::Mat rgba(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.data.data()), img.step), bgr;
+    cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+    if (png)
+    {
+      if (!cv::imwrite(out_path, bgr))
+        throw std::runtime_error("video: cannot write " + out_path);
+      std::printf("wrote %s: 640x480, plate %.1f px wide (depth %.3f m)\n", out_path.c_str(), plate_px, depth);
+      return 0;
+    }
+    writer.write(bgr);
+  }
+  std::printf("wrote %s: %d frames 640x480 MJPG at %.0f fps, plate %.0f px wide (depth %.2f m)\n", out_path.c_str(), n,
+              fps, plate_px, depth);
   return 0;
 }
 
@@ -296,7 +414,7 @@ int accuracy(int argc, char** argv)
       convoy_sim::PlateGroundTruth gt;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (r.status != SnakeStatus::Tracking)
       {
         ++lost;
@@ -335,7 +453,7 @@ int accuracy(int argc, char** argv)
       shot.frame_index = f;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (f == 0 || r.status != SnakeStatus::Tracking)
         continue;
       const RelativePosition rp =
@@ -379,7 +497,7 @@ int accuracy(int argc, char** argv)
       shot.frame_index = f;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (r.status != SnakeStatus::Tracking)
       {
         ++lost;
@@ -423,7 +541,7 @@ int accuracy(int argc, char** argv)
       convoy_sim::PlateGroundTruth gt;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (r.status != SnakeStatus::Tracking)
         ++lost;
       else
@@ -453,7 +571,7 @@ int accuracy(int argc, char** argv)
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
       for (int rep = 0; rep < 2; ++rep)  // 30 Hz: two frames per rendered gain step
-        lost += snake.track(view.image()).status != SnakeStatus::Tracking ? 1 : 0;
+        lost += snake.track(view).status != SnakeStatus::Tracking ? 1 : 0;
     }
     add("hsv (adaptive S/V), brightness 100 -> 60 -> 100 % over 14 s: lost frames", lost, 0, true, "frames");
   }
@@ -488,7 +606,7 @@ int accuracy(int argc, char** argv)
       shot.frame_index = f;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       if (f < 8)
         continue;  // let it settle on the occluded shape
       ++n;
@@ -521,7 +639,7 @@ int accuracy(int argc, char** argv)
       convoy_sim::PlateGroundTruth gt;
       const convoy_sim::RgbaImage img = convoy_sim::renderPlateShot(shot, &gt);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      const SnakeResult r = snake.track(view.image());
+      const SnakeResult r = snake.track(view);
       double minu = 1e9;
       for (const auto& c : gt.inner_corners_px)
         minu = std::min(minu, c.x());
@@ -617,7 +735,7 @@ int snapshot(int argc, char** argv)
       shot.frame_index = f;
       img = convoy_sim::renderPlateShot(shot);
       view.set(img.data.data(), img.data.size(), img.width, img.height, img.step, "rgba8");
-      r = snake.track(view.image());
+      r = snake.track(view);
     }
     cv::Mat full = overlay(img, r);
     const cv::Rect crop(static_cast<int>(r.moments.xc) - 80, static_cast<int>(r.moments.yc) - 60, 160, 120);
@@ -688,12 +806,14 @@ int main(int argc, char** argv)
       return depthStudy(argc, argv);
     if (cmd == "snapshot")
       return snapshot(argc, argv);
+    if (cmd == "video")
+      return video(argc, argv);
   }
   catch (const std::exception& e)
   {
     std::cerr << "tracking_eval: " << e.what() << "\n";
     return 2;
   }
-  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot [--out FILE.csv] [--frames N] [--step DEG]\n";
+  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot|video [--out FILE.csv] [--frames N] [--step DEG]\n";
   return 2;
 }
