@@ -1,5 +1,6 @@
 # Camera part of convoy_sim (owner: sim_camera), included by the package CMakeLists.txt.
-#   convoy_sim_render         ROS-free renderer core (Eigen): pinhole camera, scene, renderer, camera geometry
+#   convoy_sim_render         ROS-free renderer core (Eigen): pinhole camera, scene, renderer (and the reference
+#                             renderer it is checked against), camera geometry
 #   convoy_sim_camera         camera_sim wrapper (scenario -> scene, params, ROS wrapper)
 #   convoy_sim_camera_nodelet nodelet convoy_sim/CameraSimNodelet;  camera_sim node (loads the nodelet)
 #   render_frame              CLI: one frame of a scenario to PNG, and the render benchmark (--bench N)
@@ -7,7 +8,17 @@
 add_library(convoy_sim_render
   src/render_camera.cpp
   src/render_scene.cpp
+  src/frame_arguments.cpp
+  src/plate_ground_truth.cpp
+  src/pixel_coverage.cpp
+  src/counter_noise.cpp
+  src/room_rasterizer.cpp
+  src/box_rasterizer.cpp
+  src/plate_rasterizer.cpp
+  src/sensor_output.cpp
   src/renderer.cpp
+  src/reference_renderer.cpp
+  src/plate_shot.cpp
   src/camera_model.cpp)
 target_compile_options(convoy_sim_render PRIVATE -O3)
 

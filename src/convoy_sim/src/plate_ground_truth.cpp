@@ -1,0 +1,44 @@
+#include <convoy_sim/pixel_coverage.h>
+#include <convoy_sim/render_types.h>
+
+#include "convex_polygon.h"
+
+#include <cmath>
+
+namespace convoy_sim
+{
+PlateGroundTruth plateGroundTruth(const PinholeCamera& camera, const PlateSpec& ps, const FrameInput& in)
+{
+  PlateGroundTruth gt;
+  gt.present = in.plate_present;
+  if (!in.plate_present)
+    return gt;
+  gt.T_camera_plate = in.T_world_camera.inverse(Eigen::Isometry) * in.T_world_plate;
+  const auto inner = detail::plateCorners(gt.T_camera_plate, 0.5 * ps.width_m, 0.5 * ps.height_m);
+  const auto outer =
+      detail::plateCorners(gt.T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m);
+  const Eigen::Vector3d p0 = gt.T_camera_plate.translation();
+  const Eigen::Vector3d n = gt.T_camera_plate.linear().col(0);
+  gt.front_facing = n.dot(p0) > 0.0;
+  gt.in_front = true;
+  for (const auto& c : outer)
+    gt.in_front = gt.in_front && c.z() > detail::kNear;
+  if (!gt.in_front)
+    return gt;
+  std::vector<Eigen::Vector2d> quad;
+  gt.inside_image = true;
+  for (int i = 0; i < 4; ++i)
+  {
+    gt.inner_corners_px[i] = camera.project(inner[i]);
+    gt.outer_corners_px[i] = camera.project(outer[i]);
+    quad.push_back(gt.inner_corners_px[i]);
+    const Eigen::Vector2d& o = gt.outer_corners_px[i];
+    gt.inside_image = gt.inside_image && o.x() >= -0.5 && o.x() <= camera.width - 0.5 && o.y() >= -0.5 &&
+                      o.y() <= camera.height - 0.5;
+  }
+  gt.inner_area_px = std::fabs(polygonArea(quad, &gt.inner_centroid_px));
+  gt.centre_px = camera.project(p0);
+  return gt;
+}
+
+}  // namespace convoy_sim

@@ -1,0 +1,53 @@
+// The room as the camera sees it (private to convoy_sim_render): for every pixel, the surface its
+// centre ray hits first (floor, wall, ceiling) with its colour and depth.
+//
+// Two paths give the same values as the reference renderer's per-pixel ray caster:
+// - level camera (optical x horizontal, optical y vertical, which every camera on a vehicle on
+//   the ground is): the ray's horizontal direction depends only on the column and its vertical
+//   component only on the row, so the wall hit (which wall, how far) is computed once per column
+//   and the floor and ceiling distances once per row; a pixel costs no division besides its
+//   texture footprint;
+// - any other pose: the same computations per pixel.
+#pragma once
+
+#include <convoy_sim/render_camera.h>
+#include <convoy_sim/render_scene.h>
+
+#include "radiance_layer.h"
+#include "room_texture.h"
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace convoy_sim
+{
+namespace detail
+{
+class RoomRasterizer
+{
+public:
+  RoomRasterizer(const PinholeCamera& camera, const Backdrop& room);
+
+  /// Overwrites every pixel of `out` (sized for the camera) with the room seen from T_world_camera.
+  void render(const Eigen::Isometry3d& T_world_camera, RadianceLayer* out);
+
+  /// True when the fast separable path applies to this pose.
+  static bool isLevel(const Eigen::Matrix3d& R_world_camera);
+
+private:
+  void renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out);
+  void renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* out);
+
+  PinholeCamera camera_;
+  Backdrop room_;
+  RoomTexture texture_;
+  std::vector<double> xs_, ys_;  ///< (u - cx) / fx per column, (v - cy) / fy per row
+  // level path, per column: ray direction (x, y), dx^2 + dy^2, the wall hit and its data
+  std::vector<double> col_dx_, col_dy_, col_dxy2_, col_tw_, col_wall_den_;
+  std::vector<int> col_wall_;
+  std::vector<RoomTexture::WallColumn> col_line_;
+  std::vector<int> patch_ids_;
+};
+
+}  // namespace detail
+}  // namespace convoy_sim
