@@ -201,8 +201,13 @@ void BoxRasterizer::draw(const BoxObstacle& box, const Eigen::Isometry3d& T, con
     }
     const int v0 = std::max(clip.v0, static_cast<int>(std::floor(std::max(vmin, -1.0))));
     const int v1 = std::min(clip.v1, static_cast<int>(std::ceil(std::min(vmax, camera_.height + 1.0))));
-    const int a = f / 2;
+    // this face's constants: the axis it is normal to, the other two, its colours (see shadeHit)
+    const int a = f / 2, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
     const double plane = (f % 2 == 0 ? bv.half[a] : -bv.half[a]) - bv.o[a];
+    const double o1 = bv.o[b1], o2 = bv.o[b2], h1 = bv.half[b1], h2 = bv.half[b2];
+    const float k_plain = kFaceShade[f] * 1.f * tint, k_edge = kFaceShade[f] * 0.72f * tint;
+    const Rgb plain{ box.colour.r * k_plain, box.colour.g * k_plain, box.colour.b * k_plain };
+    const Rgb banded{ box.colour.r * k_edge, box.colour.g * k_edge, box.colour.b * k_edge };
     for (int v = v0; v <= v1; ++v)
     {
       double lo_c, hi_c, lo_i, hi_i;
@@ -216,19 +221,24 @@ void BoxRasterizer::draw(const BoxObstacle& box, const Eigen::Isometry3d& T, con
       for (int u = u0; u <= u1; ++u)
       {
         const Eigen::Vector3d d = bv.Rcb * Eigen::Vector3d(xs_[u], ys_[v], 1.0);
+        const std::size_t i = row + u;
         if (u > lo_i && u < hi_i)
         {
           // inside this face: its plane is where the ray enters (the reference's t of this face)
           const double t = plane / d[a];
-          if (t > kNear)
-            shadeHit(box, bv, tint, d, t, f, row + u, layer);
+          if (!(t > kNear) || t >= layer->z[i])
+            continue;
+          // darker 2 cm bands along the box's edges (shadeHit for this face)
+          const bool edge = h1 - std::fabs(o1 + t * d[b1]) < 0.02 || h2 - std::fabs(o2 + t * d[b2]) < 0.02;
+          const Rgb& col = edge ? banded : plain;
+          layer->set(i, col.r, col.g, col.b, static_cast<float>(t));
         }
         else
         {
           double t;
           int face;
           if (slabHit(bv, d, &t, &face))
-            shadeHit(box, bv, tint, d, t, face, row + u, layer);
+            shadeHit(box, bv, tint, d, t, face, i, layer);
         }
       }
     }

@@ -1,5 +1,6 @@
 #include "room_rasterizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,6 +48,11 @@ RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room
     ys_[v] = (v - camera_.cy) / camera_.fy;
   const std::size_t w = static_cast<std::size_t>(camera_.width);
   col_dx_.resize(w); col_dy_.resize(w); col_dxy2_.resize(w); col_tw_.resize(w); col_wall_den_.resize(w);
+  col_fp_lo_.resize(w); col_fp_hi_.resize(w);
+  col_floor_row_.resize(w); col_wall_row_.resize(w); col_top_.resize(w); col_first_segment_.resize(w);
+  segments_.reserve(8 * w);
+  const std::size_t h = static_cast<std::size_t>(camera_.height);
+  row_dz_.resize(h); row_tg_.resize(h); row_tc_.resize(h);
   col_wall_.resize(w);
   col_line_.resize(w);
   patch_ids_.reserve(w * 4);
@@ -69,7 +75,7 @@ void RoomRasterizer::render(const Eigen::Isometry3d& T, RadianceLayer* out)
     std::fill(out->z.begin(), out->z.end(), kInfDepth);
     return;
   }
-  if (isLevel(T.linear()))
+  if (isLevel(T.linear()) && T.linear()(2, 1) < 0.0)  // level and upright
     renderLevel(T, out);
   else
     renderGeneral(T, out);
@@ -86,6 +92,20 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
                            c.z() > 0.0 && c.z() < b.wall_height;
   const Store store{ out };
 
+  // Per row: the ray's vertical component (R(2,0) = 0), so the floor and ceiling distances. With
+  // R(2,1) < 0 it decreases down the image: everything below that depends on it is monotone in v.
+  double dz2_lo = kInf, dz2_hi = 0.0;
+  for (int v = 0; v < H; ++v)
+  {
+    const double dz = R(2, 2) + R(2, 1) * ys_[v];
+    row_dz_[v] = dz;
+    row_tg_[v] = dz < -1e-12 ? -c.z() / dz : kInf;
+    row_tc_[v] = dz > 1e-12 ? (b.wall_height - c.z()) / dz : kInf;
+    dz2_lo = std::min(dz2_lo, dz * dz);
+    dz2_hi = std::max(dz2_hi, dz * dz);
+  }
+  // Footprint bounds: fp = t * dn2 * fpx / den grows with dn2 = dxy2 + dz2 (each rounded operation is
+  // monotone), so the extremes of dxy2 over the columns and of dz2 over the rows bound every pixel's fp.
   // Per column: the ray's horizontal direction is that of every row (R(0,1) = R(1,1) = 0).
   const Eigen::Vector3d row0 = R.col(2) + R.col(1) * ys_[0];
   patch_ids_.clear();
@@ -101,62 +121,122 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
     if (inside_room)
       nearestWall(b, c, dx, dy, &col_tw_[u], &col_wall_[u]);
     const int wall = col_wall_[u];
+    const double tw = col_tw_[u];
     if (wall >= 0)
     {
       col_wall_den_[u] = std::max(std::fabs(wall % 2 == 0 ? dx : dy), kMinSlope);
-      const double s = (wall % 2 == 0) ? c.y() + col_tw_[u] * dy : c.x() + col_tw_[u] * dx;
+      const double s = (wall % 2 == 0) ? c.y() + tw * dy : c.x() + tw * dx;
       texture_.wallColumn(wall, s, &patch_ids_, &col_line_[u]);
+      const double den = col_wall_den_[u];
+      col_fp_lo_[u] = tw * (col_dxy2_[u] + dz2_lo) * fpx / den;
+      col_fp_hi_[u] = tw * (col_dxy2_[u] + dz2_hi) * fpx / den;
     }
+    // The column from the top: ceiling (or nothing), wall, floor. Each test of the reference's
+    // per-pixel order is monotone in v, so its first true row splits the column exactly.
+    auto firstRow = [H](auto&& test) {
+      int lo = 0, hi = H;  // first v in [0, H) with test(v), H if none
+      while (lo < hi)
+      {
+        const int mid = lo + (hi - lo) / 2;
+        if (test(mid))
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      return lo;
+    };
+    const int v_inside = firstRow([&](int v) {
+      if (!(row_dz_[v] < -1e-12) || !inside_room)
+        return false;
+      const double gx = c.x() + row_tg_[v] * dx, gy = c.y() + row_tg_[v] * dy;
+      return gx > b.min_x && gx < b.max_x && gy > b.min_y && gy < b.max_y;
+    });
+    const int v_nearer = firstRow([&](int v) { return row_tg_[v] <= tw && std::isfinite(row_tg_[v]); });
+    col_floor_row_[u] = std::min(v_inside, v_nearer);
+    col_wall_row_[u] = wall < 0 ? H : firstRow([&](int v) { return c.z() + tw * row_dz_[v] <= b.wall_height; });
   }
   const int* ids = patch_ids_.data();
+  const auto [dxy2_lo, dxy2_hi] = std::minmax_element(col_dxy2_.begin(), col_dxy2_.end());
 
-  CellMemo tile, speckle;
+  // Walls, a column at a time: runs of rows with one colour (z decreases down the column), kept as
+  // segments (last row, colour) per column; the pixels are written row by row below.
+  LineMemo rail;
+  segments_.clear();
+  for (int u = 0; u < W; ++u)
+  {
+    col_first_segment_[u] = static_cast<int>(segments_.size());
+    const int floor_row = col_floor_row_[u];
+    col_top_[u] = col_wall_[u] >= 0 ? std::min(col_wall_row_[u], floor_row) : floor_row;
+    if (col_top_[u] >= floor_row)
+      continue;
+    const double tw = col_tw_[u], den = col_wall_den_[u], lo = col_fp_lo_[u], hi = col_fp_hi_[u];
+    const RoomTexture::WallColumn& line = col_line_[u];
+    auto colourAt = [&](int v) {
+      const double dz = row_dz_[v], dn2 = col_dxy2_[u] + dz * dz;
+      return texture_.wall(line, ids, c.z() + tw * dz, Footprint(lo, hi, [&] { return tw * dn2 * fpx / den; }), rail);
+    };
+    forEachRun(
+        col_top_[u], floor_row - 1, [&](int v) { return texture_.wallKey(line, ids, c.z() + tw * row_dz_[v], lo, hi); },
+        [](int v, const RunKey&) { return v; }, [&](int first, int last) { segments_.push_back({ last, colourAt(first) }); },
+        [&](int v) { segments_.push_back({ v, colourAt(v) }); });
+  }
+  col_segment_ = col_first_segment_;
+
+  // Row by row: ceiling or nothing above the wall, the wall's segments, runs of floor columns.
+  FloorMemos memo;
   for (int v = 0; v < H; ++v)
   {
-    // Per row: the ray's vertical component (R(2,0) = 0), so the floor and ceiling distances.
-    const double dz = R(2, 2) + R(2, 1) * ys_[v];
-    const double dz2 = dz * dz;
-    const bool down = dz < -1e-12, up = dz > 1e-12;
-    const double tg = down ? -c.z() / dz : kInf;
-    const double floor_den = std::max(std::fabs(dz), kMinSlope);
-    const double tc = up ? (b.wall_height - c.z()) / dz : kInf;
-    const double ceil_den = std::max(dz, kMinSlope);
+    const double dz = row_dz_[v], dz2 = dz * dz, tg = row_tg_[v], tc = row_tc_[v];
+    const double floor_den = std::max(std::fabs(dz), kMinSlope), ceil_den = std::max(dz, kMinSlope);
+    const double floor_lo = tg * (*dxy2_lo + dz2) * fpx / floor_den, floor_hi = tg * (*dxy2_hi + dz2) * fpx / floor_den;
+    // the floor point moves by about (sx, sy) per column
+    const double sx = tg * R(0, 0) / camera_.fx, sy = tg * R(1, 0) / camera_.fx;
     const std::size_t row = static_cast<std::size_t>(v) * W;
-    for (int u = 0; u < W; ++u)
-    {
-      const std::size_t i = row + u;
-      const double dx = col_dx_[u], dy = col_dy_[u];
+    auto gx = [&](int u) { return c.x() + tg * col_dx_[u]; };
+    auto gy = [&](int u) { return c.y() + tg * col_dy_[u]; };
+    auto floorAt = [&](int u) {
       const double dn2 = col_dxy2_[u] + dz2;
-      if (down)
+      const Footprint fp(floor_lo, floor_hi, [&] { return tg * dn2 * fpx / floor_den; });
+      return scale(texture_.floor(gx(u), gy(u), fp, memo), RoomTexture::kFloorShade);
+    };
+    auto floorKeyAt = [&](int u) { return texture_.floorKey(gx(u), gy(u), floor_lo, floor_hi); };
+    for (int u = 0; u < W;)
+    {
+      if (v >= col_floor_row_[u])
       {
-        // a floor point inside the room is nearer than every wall (the room is convex)
-        const double gx = c.x() + tg * dx, gy = c.y() + tg * dy;
-        if (inside_room && gx > b.min_x && gx < b.max_x && gy > b.min_y && gy < b.max_y)
-        {
-          const double fp = tg * dn2 * fpx / floor_den;
-          store(i, scale(texture_.floor(gx, gy, fp, tile, speckle), RoomTexture::kFloorShade), tg);
-          continue;
-        }
+        int e = u;
+        while (e + 1 < W && v >= col_floor_row_[e + 1])
+          ++e;
+        forEachRun(
+            u, e, floorKeyAt,
+            [&](int k, const RunKey& key) {
+              const double n = texture_.floorRunLength(key, gx(k), gy(k), sx, sy, floor_hi);
+              return n < W ? k + static_cast<int>(n) : W;
+            },
+            [&](int first, int last) {
+              const Rgb col = floorAt(first);
+              for (int k = first; k <= last; ++k)
+                store(row + k, col, tg);
+            },
+            [&](int k) { store(row + k, floorAt(k), tg); });
+        u = e + 1;
+        continue;
       }
-      const double tw = col_tw_[u];
-      const int wall = col_wall_[u];
-      if (tg <= tw && std::isfinite(tg))
+      if (v >= col_top_[u])
       {
-        const double fp = tg * dn2 * fpx / floor_den;
-        store(i, scale(texture_.floor(c.x() + tg * dx, c.y() + tg * dy, fp, tile, speckle), RoomTexture::kFloorShade), tg);
+        int& k = col_segment_[u];
+        while (segments_[k].last_row < v)
+          ++k;
+        store(row + u, segments_[k].colour, col_tw_[u]);
       }
-      else if (wall >= 0)
+      else if (col_wall_[u] >= 0 && dz > 1e-12)
       {
-        const double zw = c.z() + tw * dz;
-        if (zw <= b.wall_height)
-          store(i, texture_.wall(col_line_[u], ids, zw, tw * dn2 * fpx / col_wall_den_[u]), tw);
-        else if (up)
-          store(i, RoomTexture::ceiling(c.x() + tc * dx, c.y() + tc * dy, tc * dn2 * fpx / ceil_den), tc);
-        else
-          store(i, b.plain_colour, kInf);
+        const double dn2 = col_dxy2_[u] + dz2;
+        store(row + u, RoomTexture::ceiling(c.x() + tc * col_dx_[u], c.y() + tc * col_dy_[u], tc * dn2 * fpx / ceil_den), tc);
       }
       else
-        store(i, b.plain_colour, kInf);
+        store(row + u, b.plain_colour, kInf);
+      ++u;
     }
   }
 }
@@ -171,7 +251,8 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
   const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y &&
                            c.z() > 0.0 && c.z() < b.wall_height;
   const Store store{ out };
-  CellMemo tile, speckle;
+  FloorMemos memo;
+  LineMemo rail;
   RoomTexture::WallColumn line;
   for (int v = 0; v < H; ++v)
   {
@@ -189,7 +270,7 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
         if (inside_room && gx > b.min_x && gx < b.max_x && gy > b.min_y && gy < b.max_y)
         {
           const double fp = tg * dn2 * fpx / std::max(-d.z(), kMinSlope);
-          store(i, scale(texture_.floor(gx, gy, fp, tile, speckle), RoomTexture::kFloorShade), tg);
+          store(i, scale(texture_.floor(gx, gy, exactFootprint(fp), memo), RoomTexture::kFloorShade), tg);
           continue;
         }
       }
@@ -200,7 +281,9 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
       if (tg <= tw && std::isfinite(tg))
       {
         const double fp = tg * dn2 * fpx / std::max(std::fabs(d.z()), kMinSlope);
-        store(i, scale(texture_.floor(c.x() + tg * d.x(), c.y() + tg * d.y(), fp, tile, speckle), RoomTexture::kFloorShade), tg);
+        store(i, scale(texture_.floor(c.x() + tg * d.x(), c.y() + tg * d.y(), exactFootprint(fp), memo),
+                       RoomTexture::kFloorShade),
+              tg);
       }
       else if (wall >= 0)
       {
@@ -211,7 +294,7 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
           patch_ids_.clear();
           texture_.wallColumn(wall, s, &patch_ids_, &line);
           const double fp = tw * dn2 * fpx / std::max(std::fabs(wall % 2 == 0 ? d.x() : d.y()), kMinSlope);
-          store(i, texture_.wall(line, patch_ids_.data(), zw, fp), tw);
+          store(i, texture_.wall(line, patch_ids_.data(), zw, exactFootprint(fp), rail), tw);
         }
         else if (d.z() > 1e-12)
         {

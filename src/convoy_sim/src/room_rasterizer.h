@@ -44,6 +44,17 @@ private:
   std::vector<double> xs_, ys_;  ///< (u - cx) / fx per column, (v - cy) / fy per row
   // level path, per column: ray direction (x, y), dx^2 + dy^2, the wall hit and its data
   std::vector<double> col_dx_, col_dy_, col_dxy2_, col_tw_, col_wall_den_;
+  std::vector<double> col_fp_lo_, col_fp_hi_;  ///< bounds of the wall footprint over the column's rows
+  std::vector<int> col_floor_row_, col_wall_row_;  ///< first row of floor, of wall (height when none)
+  std::vector<int> col_top_;                       ///< first row below the ceiling (wall or floor)
+  struct Segment                                   ///< rows of one wall colour, down to last_row
+  {
+    int last_row;
+    Rgb colour;
+  };
+  std::vector<Segment> segments_;                  ///< every column's, top to bottom
+  std::vector<int> col_first_segment_, col_segment_;  ///< a column's first, current segment
+  std::vector<double> row_dz_, row_tg_, row_tc_;   ///< per row: ray z, floor and ceiling distance
   std::vector<int> col_wall_;
   std::vector<RoomTexture::WallColumn> col_line_;
   std::vector<int> patch_ids_;

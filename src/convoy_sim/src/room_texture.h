@@ -2,8 +2,9 @@
 // painted walls with skirting, seams, a rail, a door and the distractor patches, a ceiling grid.
 // Inline: Renderer evaluates them per pixel. The formulas are those of the reference renderer
 // (reference_renderer.cpp), arranged so that what does not change along a row or a column of a
-// level camera is computed once (WallColumn) and hashes are not recomputed for the pixels of one
-// floor cell (CellMemo); the values are the same to the bit.
+// level camera is computed once (WallColumn), floor() of a coordinate and the hash of a floor cell
+// are not recomputed while neighbouring pixels stay in the same cell (FloorMemo), and the footprint
+// is computed only where it matters (Footprint); the values are the same to the bit.
 #pragma once
 
 #include <convoy_sim/render_scene.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <vector>
 
@@ -49,13 +51,190 @@ inline float lineDarkness(double m, double p, double w, double fp)
   return m < 0.5 * ww ? static_cast<float>(w / ww) : 0.f;
 }
 
-/// The hash of the last integer cell looked up (neighbouring pixels mostly share their cell).
-struct CellMemo
+/// A pixel's texture footprint fp (m) with bounds lo <= fp <= hi known for a whole row or column;
+/// the exact value is computed (once) only when a threshold lies between the bounds, so that the
+/// decisions below are those of the exact footprint.
+template <class Exact>
+class Footprint
 {
-  std::int64_t i = std::numeric_limits<std::int64_t>::min();
-  std::int64_t j = 0;
-  float value = 0.f;
+public:
+  Footprint(double lo, double hi, Exact exact) : lo_(lo), hi_(hi), exact_(exact) {}
+  double value() const
+  {
+    if (!known_)
+    {
+      value_ = exact_();
+      known_ = true;
+    }
+    return value_;
+  }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+  bool above(double x) const { return lo_ > x ? true : (hi_ <= x ? false : value() > x); }  ///< fp > x
+  bool below(double x) const { return hi_ < x ? true : (lo_ >= x ? false : value() < x); }  ///< fp < x
+  /// lineDarkness(m, p, w, fp)
+  float lines(double m, double p, double w) const
+  {
+    if (hi_ < p)
+    {
+      if (m >= 0.5 * std::max(w, hi_))
+        return 0.f;
+      if (hi_ <= w)
+        return m < 0.5 * w ? 1.f : 0.f;  // max(w, fp) = w: w / w
+    }
+    return lineDarkness(m, p, w, value());
+  }
+
+private:
+  double lo_, hi_;
+  Exact exact_;
+  mutable double value_ = 0.0;
+  mutable bool known_ = false;
 };
+/// A footprint known exactly.
+inline auto exactFootprint(double fp)
+{
+  auto same = [fp] { return fp; };
+  return Footprint<decltype(same)>(fp, fp, same);
+}
+
+/// floor(y) remembered with the interval [k, k + 1) it holds on: neighbouring pixels mostly fall in
+/// the same interval, and two comparisons are cheaper than the conversions of ifloor().
+struct FloorMemo
+{
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  std::int64_t k = 0;
+  /// floor(y); true when it differs from the previous call's
+  bool update(double y)
+  {
+    if (y >= lo && y < hi)
+      return false;
+    k = ifloor(y);
+    lo = static_cast<double>(k);
+    hi = static_cast<double>(k + 1);
+    return true;
+  }
+};
+
+/// Periodic lines along one axis: the distance to the nearest line centre, lineDistance(x, p,
+/// 1 / p), with the nearest centre remembered.
+struct LineMemo
+{
+  FloorMemo centre;
+  double pk = 0.0;  ///< p * k: the centre
+  double distance(double x_over_p, double x, double p)
+  {
+    if (centre.update(x_over_p + 0.5))
+      pk = p * static_cast<double>(centre.k);
+    return std::fabs(x - pk);
+  }
+};
+
+/// What the floor texture remembers along a row (its values do not depend on it).
+struct FloorMemos
+{
+  FloorMemo tile_x, tile_y, speckle_x, speckle_y;
+  LineMemo grout_x, grout_y;
+  float tile_value = 0.f, speckle_value = 0.f;
+};
+
+/// What a texture decides at a pixel, for filling runs of pixels: every component is a monotone
+/// function of the pixel's position along a row (floor) or a column (wall), so two pixels with
+/// equal keys have every pixel between them equal to them, and the same colour. `constant` is
+/// false where the colour depends on more than the key (the exact footprint, stripes).
+struct RunKey
+{
+  std::int64_t k[6] = { 0, 0, 0, 0, 0, 0 };
+  std::uint64_t bits = 0;
+  bool constant = true;
+  bool operator==(const RunKey& o) const
+  {
+    return constant == o.constant && bits == o.bits && k[0] == o.k[0] && k[1] == o.k[1] && k[2] == o.k[2] &&
+           k[3] == o.k[3] && k[4] == o.k[4] && k[5] == o.k[5];
+  }
+  bool operator!=(const RunKey& o) const { return !(*this == o); }
+};
+
+/// The key bits (3) of Footprint::lines(m, p, w) at signed offset d = x - centre from the nearest
+/// line centre (m = |d|); false when its value is not decided by the footprint bounds alone.
+inline bool lineKey(double d, double p, double w, double fp_lo, double fp_hi, std::uint64_t* bits3)
+{
+  *bits3 = 0;
+  if (fp_lo >= p)
+    return true;  // w / p everywhere
+  if (!(fp_hi < p))
+    return false;
+  const double m = std::fabs(d);
+  const bool out = m >= 0.5 * std::max(w, fp_hi);
+  if (!out && !(fp_hi <= w))
+    return false;  // in the band, w / fp: depends on the exact footprint
+  *bits3 = (d >= 0.0 ? 4u : 0u) | (out ? 2u : 0u) | (m < 0.5 * w ? 1u : 0u);
+  return true;
+}
+
+/// Calls emit(first, last) for runs [first, last] covering [a, b] such that key(first) ==
+/// key(last) (so every pixel of the run has that key) and key(first).constant, and single(u) for
+/// the pixels left over. key(i) must be monotone in the sense of RunKey. guess(u) predicts the last
+/// pixel of the run from u and its key (any value: a wrong guess costs probes, not correctness); the search
+/// probes there and one past, then gallops and bisects: 2 keys per run when the guess is right.
+template <class KeyAt, class Guess, class Emit, class Single>
+void forEachRun(int a, int b, KeyAt&& key_at, Guess&& guess, Emit&& emit, Single&& single)
+{
+  int u = a;
+  while (u <= b)
+  {
+    const RunKey key = key_at(u);
+    if (!key.constant)
+    {
+      single(u);
+      ++u;
+      continue;
+    }
+    // invariant: key_at(good) == key, key_at(bad) != key or bad == b + 1
+    int good = u, bad = b + 1;
+    const int g = std::min(b, std::max(u, guess(u, key)));
+    if (g > u)
+    {
+      if (key_at(g) == key)
+        good = g;
+      else
+        bad = g;
+    }
+    for (int step = 1; bad == b + 1 && good < b; step *= 2)
+    {
+      const int probe = std::min(b, good + step);
+      if (key_at(probe) == key)
+        good = probe;
+      else
+        bad = probe;
+    }
+    while (bad - good > 1)
+    {
+      const int mid = good + (bad - good) / 2;
+      if (key_at(mid) == key)
+        good = mid;
+      else
+        bad = mid;
+    }
+    emit(u, good);
+    u = good + 1;
+  }
+}
+
+/// Pixels from position x, moving by `step` per pixel, until it first reaches one of the values
+/// `at` (infinity when it reaches none).
+inline double pixelsUntil(double x, double step, std::initializer_list<double> at)
+{
+  double best = std::numeric_limits<double>::infinity();
+  const double inv = 1.0 / step;
+  for (double b : at)
+  {
+    const double n = (b - x) * inv;
+    if (n > 0.0 && n < best)
+      best = n;
+  }
+  return best;
+}
 
 class RoomTexture
 {
@@ -66,28 +245,70 @@ public:
   explicit RoomTexture(const Backdrop& room) : room_(room), inv_tile_(1.0 / room.tile_m) {}
 
   /// Floor colour at (x, y) for a pixel footprint fp (m).
-  Rgb floor(double x, double y, double fp, CellMemo& tile, CellMemo& speckle) const
+  template <class Exact>
+  Rgb floor(double x, double y, const Footprint<Exact>& fp, FloorMemos& m) const
   {
     const double t = room_.tile_m;
-    const std::int64_t ti = ifloor(x * inv_tile_);
-    const std::int64_t tj = ifloor(y * inv_tile_);
-    if (ti != tile.i || tj != tile.j)
-      tile = { ti, tj, 0.9f + 0.18f * hash01(ti, tj, 17) };
-    float var = tile.value;
-    if (fp > t)
+    const double xt = x * inv_tile_, yt = y * inv_tile_;
+    if (m.tile_x.update(xt) | m.tile_y.update(yt))
+      m.tile_value = 0.9f + 0.18f * hash01(m.tile_x.k, m.tile_y.k, 17);
+    float var = m.tile_value;
+    if (fp.above(t))
       var = 0.99f;
     // speckle inside a tile at a 5 cm scale (only where it is resolved)
-    if (fp < 0.05)
+    if (fp.below(0.05))
     {
-      const std::int64_t si = ifloor(x * kSpeckleCellsPerM), sj = ifloor(y * kSpeckleCellsPerM);
-      if (si != speckle.i || sj != speckle.j)
-        speckle = { si, sj, 0.96f + 0.08f * hash01(si, sj, 99) };
-      var *= speckle.value;
+      if (m.speckle_x.update(x * kSpeckleCellsPerM) | m.speckle_y.update(y * kSpeckleCellsPerM))
+        m.speckle_value = 0.96f + 0.08f * hash01(m.speckle_x.k, m.speckle_y.k, 99);
+      var *= m.speckle_value;
     }
-    const float grout = std::max(lineDarkness(lineDistance(x, t, inv_tile_), t, 0.012, fp),
-                                 lineDarkness(lineDistance(y, t, inv_tile_), t, 0.012, fp));
+    const float grout = std::max(fp.lines(m.grout_x.distance(xt, x, t), t, 0.012), fp.lines(m.grout_y.distance(yt, y, t), t, 0.012));
     const Rgb base{ 163.f, 156.f, 142.f };
     return scale(base, var * (1.f - 0.5f * grout));
+  }
+
+  /// The key of floor() at (x, y) (see RunKey): tile and speckle cells, nearest grout line and the
+  /// side of it, whether the footprint bounds decide the grout, the speckle and the far-tile shade.
+  RunKey floorKey(double x, double y, double fp_lo, double fp_hi) const
+  {
+    RunKey key;
+    const double t = room_.tile_m;
+    const double xt = x * inv_tile_, yt = y * inv_tile_;
+    key.k[0] = ifloor(xt);
+    key.k[1] = ifloor(yt);
+    const bool far_decided = fp_lo > t || fp_hi <= t;
+    const bool speckle_on = fp_hi < 0.05;
+    const bool speckle_decided = speckle_on || fp_lo >= 0.05;
+    if (speckle_on)
+    {
+      key.k[2] = ifloor(x * kSpeckleCellsPerM);
+      key.k[3] = ifloor(y * kSpeckleCellsPerM);
+    }
+    key.k[4] = ifloor(xt + 0.5);
+    key.k[5] = ifloor(yt + 0.5);
+    std::uint64_t gx = 0, gy = 0;
+    key.constant = far_decided && speckle_decided &&
+                   lineKey(x - t * static_cast<double>(key.k[4]), t, 0.012, fp_lo, fp_hi, &gx) &&
+                   lineKey(y - t * static_cast<double>(key.k[5]), t, 0.012, fp_lo, fp_hi, &gy);
+    key.bits = gx | gy << 3;
+    return key;
+  }
+
+  /// Pixels until floorKey() may change at (x, y) moving by (sx, sy) per pixel along a row, from
+  /// the key at (x, y): the nearest cell edge, line centre or band edge ahead (a prediction).
+  double floorRunLength(const RunKey& key, double x, double y, double sx, double sy, double fp_hi) const
+  {
+    const double t = room_.tile_m, out = 0.5 * std::max(0.012, fp_hi), in = 0.006, c = 1.0 / kSpeckleCellsPerM;
+    const bool speckle_on = fp_hi < 0.05;  // as in floorKey
+    auto axis = [&](double p, double s, std::int64_t tile, std::int64_t speckle, std::int64_t line) {
+      if (s == 0.0)
+        return std::numeric_limits<double>::infinity();
+      const double C = t * static_cast<double>(line);
+      const double n = pixelsUntil(p, s, { t * static_cast<double>(tile), t * static_cast<double>(tile + 1), C - 0.5 * t, C + 0.5 * t,
+                                           C - out, C - in, C, C + in, C + out });
+      return speckle_on ? std::min(n, pixelsUntil(p, s, { c * static_cast<double>(speckle), c * static_cast<double>(speckle + 1) })) : n;
+    };
+    return std::min(axis(x, sx, key.k[0], key.k[2], key.k[4]), axis(y, sy, key.k[1], key.k[3], key.k[5]));
   }
 
   /// Ceiling colour at (x, y).
@@ -129,7 +350,8 @@ public:
     col->n_patches = static_cast<int>(ids->size()) - col->first_patch;
   }
   /// Wall colour at height z on the line `col` (ids: the vector given to wallColumn).
-  Rgb wall(const WallColumn& col, const int* ids, double z, double fp) const
+  template <class Exact>
+  Rgb wall(const WallColumn& col, const int* ids, double z, const Footprint<Exact>& fp, LineMemo& rail_memo) const
   {
     static const float shade[4] = { 0.97f, 0.9f, 0.82f, 0.88f };
     const float k_wall = shade[col.wall];
@@ -151,8 +373,9 @@ public:
       const float frame = (col.door_dist > 0.40 || z > 2.0) ? 0.6f : 1.f;
       return scale(Rgb{ 120.f, 86.f, 58.f }, k_wall * frame);
     }
-    const float seam = lineDarkness(col.seam_dist, 1.2, 0.012, fp);
-    const float rail = lineDarkness(lineDistance(z - 1.0, 10.0, 1.0 / 10.0), 10.0, 0.05, fp);
+    const float seam = fp.lines(col.seam_dist, 1.2, 0.012);
+    const double zr = z - 1.0;
+    const float rail = fp.lines(rail_memo.distance(zr * (1.0 / 10.0), zr, 10.0), 10.0, 0.05);
     const Rgb paint{ 212.f, 210.f, 200.f };
     Rgb c = scale(paint, k_wall * (1.f - 0.3f * seam));
     if (rail > 0.f)
@@ -161,6 +384,53 @@ public:
       c = { c.r + rail * (wood.r - c.r), c.g + rail * (wood.g - c.g), c.b + rail * (wood.b - c.b) };
     }
     return c;
+  }
+
+  /// The key of wall() at height z on the line `col` (see RunKey), fp_lo..fp_hi the footprint
+  /// bounds of the line: which patches contain z (both ends of each, so a patch inside a run
+  /// cannot be missed), skirting, door and frame, the rail's side and band.
+  RunKey wallKey(const WallColumn& col, const int* ids, double z, double fp_lo, double fp_hi) const
+  {
+    // bits: patch n at 2n, 2n + 1 (n < 28); skirting 56; door 57, frame 58; rail 59..61
+    // k[0]: the patch that shows (-1: none), k[1]: the nearest rail centre
+    RunKey key;
+    key.k[0] = -1;
+    if (col.n_patches > 28)
+    {
+      key.constant = false;
+      return key;
+    }
+    for (int n = 0; n < col.n_patches; ++n)
+    {
+      const WallPatch& p = room_.patches[ids[col.first_patch + n]];
+      const bool above_bottom = z >= p.z0, below_top = z <= p.z1;
+      key.bits |= (above_bottom ? 2ull : 0ull) << (2 * n) | (below_top ? 1ull : 0ull) << (2 * n);
+      if (key.k[0] < 0 && above_bottom && below_top)
+        key.k[0] = n;
+    }
+    if (key.k[0] >= 0)
+    {
+      key.constant = !room_.patches[ids[col.first_patch + key.k[0]]].stripes;
+      return key;
+    }
+    const bool skirting = z < 0.12;
+    key.bits |= (skirting ? 1ull : 0ull) << 56;
+    if (skirting)
+      return key;
+    if (col.door_dist < 0.45)
+    {
+      const bool door = z < 2.05;
+      key.bits |= (door ? 1ull : 0ull) << 57 | (z > 2.0 ? 1ull : 0ull) << 58;
+      if (door)
+        return key;
+    }
+    std::uint64_t seam = 0, rail = 0;
+    const double zr = z - 1.0;
+    key.k[1] = ifloor(zr * (1.0 / 10.0) + 0.5);
+    key.constant = lineKey(col.seam_dist, 1.2, 0.012, fp_lo, fp_hi, &seam) &&  // the same all down the line
+                   lineKey(zr - 10.0 * static_cast<double>(key.k[1]), 10.0, 0.05, fp_lo, fp_hi, &rail);
+    key.bits |= rail << 59;
+    return key;
   }
 
 private:

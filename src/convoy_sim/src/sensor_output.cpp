@@ -5,50 +5,65 @@
 #include <algorithm>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace convoy_sim
 {
 namespace detail
 {
 namespace
 {
-/// round(clamp(x, 0, 255)) for x >= 0 halves up: the reference's clampRound.
+/// The reference's clampRound: static_cast<uint8_t>(std::min(255.f, std::max(0.f, x)) + 0.5f).
 inline std::uint32_t quantise(float x)
 {
-  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::min(255.f, std::max(0.f, x)) + 0.5f));
+  return static_cast<std::uint32_t>(std::min(255.f, std::max(0.f, x)) + 0.5f);
 }
+inline std::uint32_t rgba(std::uint32_t r, std::uint32_t g, std::uint32_t b) { return r | g << 8 | b << 16 | 0xFF000000u; }
 
-/// Pixels [a, b) of one row: planes at r, g, b (indexed by column), optional noise rows.
+/// Pixels [a, e) of one row: planes r, g, b (indexed by column), noise rows nr, ng, nb or null.
 void writeSpan(const float* r, const float* g, const float* b, const float* nr, const float* ng, const float* nb,
                float gain, int a, int e, std::uint8_t* out)
 {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-  // one 32-bit store per pixel: R, G, B, A in memory order
-  if (nr)
-    for (int u = a; u < e; ++u)
-    {
-      const std::uint32_t px = quantise(r[u] * gain + nr[u]) | quantise(g[u] * gain + ng[u]) << 8 |
-                               quantise(b[u] * gain + nb[u]) << 16 | 0xFF000000u;
-      std::memcpy(out + 4 * u, &px, 4);
-    }
-  else
-    for (int u = a; u < e; ++u)
-    {
-      const std::uint32_t px = quantise(r[u] * gain) | quantise(g[u] * gain) << 8 | quantise(b[u] * gain) << 16 | 0xFF000000u;
-      std::memcpy(out + 4 * u, &px, 4);
-    }
-#else
-  for (int u = a; u < e; ++u)
+  int u = a;
+#if defined(__SSE2__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  // 4 pixels at a time; maxps(x, 0) and minps(y, 255) are std::max(0.f, x) and std::min(255.f, y)
+  // operand for operand (NaN -> 0), cvttps the truncating conversion: the same bytes as below.
+  const __m128 k_gain = _mm_set1_ps(gain), k_zero = _mm_setzero_ps(), k_255 = _mm_set1_ps(255.f), k_half = _mm_set1_ps(0.5f);
+  const __m128i k_alpha = _mm_set1_epi32(static_cast<int>(0xFF000000u));
+  auto q = [&](__m128 x) { return _mm_cvttps_epi32(_mm_add_ps(_mm_min_ps(_mm_max_ps(x, k_zero), k_255), k_half)); };
+  for (; u + 4 <= e; u += 4)
   {
-    out[4 * u] = static_cast<std::uint8_t>(quantise(r[u] * gain + (nr ? nr[u] : 0.f)));
-    out[4 * u + 1] = static_cast<std::uint8_t>(quantise(g[u] * gain + (ng ? ng[u] : 0.f)));
-    out[4 * u + 2] = static_cast<std::uint8_t>(quantise(b[u] * gain + (nb ? nb[u] : 0.f)));
-    out[4 * u + 3] = 255;
+    __m128 vr = _mm_mul_ps(_mm_loadu_ps(r + u), k_gain);
+    __m128 vg = _mm_mul_ps(_mm_loadu_ps(g + u), k_gain);
+    __m128 vb = _mm_mul_ps(_mm_loadu_ps(b + u), k_gain);
+    if (nr)
+    {
+      vr = _mm_add_ps(vr, _mm_loadu_ps(nr + u));
+      vg = _mm_add_ps(vg, _mm_loadu_ps(ng + u));
+      vb = _mm_add_ps(vb, _mm_loadu_ps(nb + u));
+    }
+    const __m128i px = _mm_or_si128(_mm_or_si128(q(vr), _mm_slli_epi32(q(vg), 8)), _mm_or_si128(_mm_slli_epi32(q(vb), 16), k_alpha));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4 * u), px);
   }
 #endif
+  for (; u < e; ++u)
+  {
+    std::uint32_t px;
+    if (nr)
+      px = rgba(quantise(r[u] * gain + nr[u]), quantise(g[u] * gain + ng[u]), quantise(b[u] * gain + nb[u]));
+    else
+      px = rgba(quantise(r[u] * gain), quantise(g[u] * gain), quantise(b[u] * gain));
+    out[4 * u] = static_cast<std::uint8_t>(px);
+    out[4 * u + 1] = static_cast<std::uint8_t>(px >> 8);
+    out[4 * u + 2] = static_cast<std::uint8_t>(px >> 16);
+    out[4 * u + 3] = static_cast<std::uint8_t>(px >> 24);
+  }
 }
 }  // namespace
 
-SensorOutput::SensorOutput(int width) : noise_r_(width), noise_g_(width), noise_b_(width)
+SensorOutput::SensorOutput(int width) : noise_r_(width), noise_g_(width), noise_b_(width), scaled_table_(65536)
 {
   gaussTable();  // build the table now, not in the first frame
 }
@@ -61,7 +76,15 @@ void SensorOutput::expose(const RadianceLayer& back, const RadianceLayer& front,
   const float gain = static_cast<float>(gain_d);
   const float sigma = static_cast<float>(noise_std);
   const bool noisy = sigma > 0.f;
-  const float* table = gaussTable();
+  if (noisy && sigma != table_sigma_)
+  {
+    // sigma * n per table entry: the product the reference forms per pixel
+    const float* table = gaussTable();
+    for (std::size_t i = 0; i < scaled_table_.size(); ++i)
+      scaled_table_[i] = sigma * table[i];
+    table_sigma_ = sigma;
+  }
+  const float* table = scaled_table_.data();
   const std::uint64_t frame_key = noiseFrameKey(seed, frame_index);
   float* nr = noisy ? noise_r_.data() : nullptr;
   float* ng = noisy ? noise_g_.data() : nullptr;
@@ -74,9 +97,9 @@ void SensorOutput::expose(const RadianceLayer& back, const RadianceLayer& front,
       for (int u = 0; u < W; ++u)
       {
         const std::uint64_t bits = noisePixelBits(row_key, u);
-        nr[u] = sigma * table[bits & 0xFFFFu];
-        ng[u] = sigma * table[(bits >> 16) & 0xFFFFu];
-        nb[u] = sigma * table[(bits >> 32) & 0xFFFFu];
+        nr[u] = table[bits & 0xFFFFu];
+        ng[u] = table[(bits >> 16) & 0xFFFFu];
+        nb[u] = table[(bits >> 32) & 0xFFFFu];
       }
     }
     std::uint8_t* out = data + static_cast<std::size_t>(v) * step;

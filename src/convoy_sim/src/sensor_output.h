@@ -28,6 +28,8 @@ public:
 
 private:
   std::vector<float> noise_r_, noise_g_, noise_b_;  ///< sigma * n of the current row
+  std::vector<float> scaled_table_;                 ///< sigma * gaussTable() for sigma = table_sigma_
+  float table_sigma_ = -1.f;
 };
 
 }  // namespace detail
