@@ -6,7 +6,7 @@
 #include "counter_noise.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -16,11 +16,18 @@ namespace
 {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0)
+// CPU time of the calling thread (what a frame costs, whatever else runs on the machine)
+struct Clock
 {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+  using time_point = double;
+  static double now()
+  {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+  }
+};
+double msSince(double t0) { return Clock::now() - t0; }
 
 using detail::EdgePoly;
 using detail::kNear;

@@ -7,7 +7,7 @@
 #include "sensor_output.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <utility>
 #include <vector>
 
@@ -15,11 +15,18 @@ namespace convoy_sim
 {
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0)
+// CPU time of the calling thread (what a frame costs, whatever else runs on the machine)
+struct Clock
 {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+  using time_point = double;
+  static double now()
+  {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+  }
+};
+double msSince(double t0) { return Clock::now() - t0; }
 }  // namespace
 
 struct Renderer::Impl

@@ -49,8 +49,10 @@ RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room
   const std::size_t w = static_cast<std::size_t>(camera_.width);
   col_dx_.resize(w); col_dy_.resize(w); col_dxy2_.resize(w); col_tw_.resize(w); col_wall_den_.resize(w);
   col_fp_lo_.resize(w); col_fp_hi_.resize(w);
-  col_floor_row_.resize(w); col_wall_row_.resize(w); col_top_.resize(w); col_first_segment_.resize(w);
+  col_floor_row_.resize(w); col_wall_row_.resize(w); col_top_.resize(w);
+  wall_r_.resize(w); wall_g_.resize(w); wall_b_.resize(w); wall_depth_.resize(w);
   segments_.reserve(8 * w);
+  row_events_.resize(camera_.height);
   const std::size_t h = static_cast<std::size_t>(camera_.height);
   row_dz_.resize(h); row_tg_.resize(h); row_tc_.resize(h);
   col_wall_.resize(w);
@@ -159,15 +161,20 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
   const auto [dxy2_lo, dxy2_hi] = std::minmax_element(col_dxy2_.begin(), col_dxy2_.end());
 
   // Walls, a column at a time: runs of rows with one colour (z decreases down the column), kept as
-  // segments (last row, colour) per column; the pixels are written row by row below.
+  // segments (first row, colour) per column, and as events "column u changes colour at row v".
   LineMemo rail;
+  const double z_step = R(2, 1) / camera_.fy;  // the change of dz from one row to the next
   segments_.clear();
+  for (auto& e : row_events_)
+    e.clear();
+  int last_top = 0;
   for (int u = 0; u < W; ++u)
   {
-    col_first_segment_[u] = static_cast<int>(segments_.size());
     const int floor_row = col_floor_row_[u];
-    col_top_[u] = col_wall_[u] >= 0 ? std::min(col_wall_row_[u], floor_row) : floor_row;
-    if (col_top_[u] >= floor_row)
+    const int top = col_wall_[u] >= 0 ? std::min(col_wall_row_[u], floor_row) : floor_row;
+    col_top_[u] = top;
+    last_top = std::max(last_top, top);
+    if (top >= floor_row)
       continue;
     const double tw = col_tw_[u], den = col_wall_den_[u], lo = col_fp_lo_[u], hi = col_fp_hi_[u];
     const RoomTexture::WallColumn& line = col_line_[u];
@@ -175,68 +182,145 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
       const double dz = row_dz_[v], dn2 = col_dxy2_[u] + dz * dz;
       return texture_.wall(line, ids, c.z() + tw * dz, Footprint(lo, hi, [&] { return tw * dn2 * fpx / den; }), rail);
     };
+    auto segment = [&](int first, const Rgb& colour) {
+      row_events_[first].push_back(static_cast<int>(segments_.size()));
+      segments_.push_back({ u, colour });
+    };
     forEachRun(
-        col_top_[u], floor_row - 1, [&](int v) { return texture_.wallKey(line, ids, c.z() + tw * row_dz_[v], lo, hi); },
-        [](int v, const RunKey&) { return v; }, [&](int first, int last) { segments_.push_back({ last, colourAt(first) }); },
-        [&](int v) { segments_.push_back({ v, colourAt(v) }); });
+        top, floor_row - 1, [&](int v) { return texture_.wallKey(line, ids, c.z() + tw * row_dz_[v], lo, hi); },
+        [&](int v, const RunKey& key) {
+          const double z = c.z() + tw * row_dz_[v];
+          const double n = texture_.wallRunLength(line, ids, key, z, z_step * tw, hi);
+          return n < H ? v + static_cast<int>(n) : H;
+        },
+        [&](int first, int, const RunKey&) { segment(first, colourAt(first)); },
+        [&](int v) { segment(v, colourAt(v)); });
+    wall_depth_[u] = static_cast<float>(tw);
   }
-  col_segment_ = col_first_segment_;
 
-  // Row by row: ceiling or nothing above the wall, the wall's segments, runs of floor columns.
+  // Row by row: every column's current wall colour, then the ceiling (or nothing) above the wall
+  // and runs of floor columns below it drawn over it.
   FloorMemos memo;
+  const int first_floor_row = *std::min_element(col_floor_row_.begin(), col_floor_row_.end());
   for (int v = 0; v < H; ++v)
   {
-    const double dz = row_dz_[v], dz2 = dz * dz, tg = row_tg_[v], tc = row_tc_[v];
-    const double floor_den = std::max(std::fabs(dz), kMinSlope), ceil_den = std::max(dz, kMinSlope);
+    for (int k : row_events_[v])
+    {
+      const Segment& sg = segments_[k];
+      wall_r_[sg.column] = sg.colour.r; wall_g_[sg.column] = sg.colour.g; wall_b_[sg.column] = sg.colour.b;
+    }
+    const std::size_t row = static_cast<std::size_t>(v) * W;
+    std::copy_n(wall_r_.data(), W, out->r.data() + row);
+    std::copy_n(wall_g_.data(), W, out->g.data() + row);
+    std::copy_n(wall_b_.data(), W, out->b.data() + row);
+    std::copy_n(wall_depth_.data(), W, out->z.data() + row);
+    const double dz = row_dz_[v], dz2 = dz * dz;
+    if (v < last_top)
+    {
+      const double tc = row_tc_[v], ceil_den = std::max(dz, kMinSlope);
+      for (int u = 0; u < W; ++u)
+      {
+        if (v >= col_top_[u])
+          continue;
+        if (col_wall_[u] >= 0 && dz > 1e-12)
+        {
+          const double dn2 = col_dxy2_[u] + dz2;
+          store(row + u, RoomTexture::ceiling(c.x() + tc * col_dx_[u], c.y() + tc * col_dy_[u], tc * dn2 * fpx / ceil_den), tc);
+        }
+        else
+          store(row + u, b.plain_colour, kInf);
+      }
+    }
+    if (v < first_floor_row)
+      continue;
+    const double tg = row_tg_[v];
+    const double floor_den = std::max(std::fabs(dz), kMinSlope);
     const double floor_lo = tg * (*dxy2_lo + dz2) * fpx / floor_den, floor_hi = tg * (*dxy2_hi + dz2) * fpx / floor_den;
     // the floor point moves by about (sx, sy) per column
     const double sx = tg * R(0, 0) / camera_.fx, sy = tg * R(1, 0) / camera_.fx;
-    const std::size_t row = static_cast<std::size_t>(v) * W;
     auto gx = [&](int u) { return c.x() + tg * col_dx_[u]; };
     auto gy = [&](int u) { return c.y() + tg * col_dy_[u]; };
-    auto floorAt = [&](int u) {
+    auto floorPartsAt = [&](int u) {
       const double dn2 = col_dxy2_[u] + dz2;
-      const Footprint fp(floor_lo, floor_hi, [&] { return tg * dn2 * fpx / floor_den; });
-      return scale(texture_.floor(gx(u), gy(u), fp, memo), RoomTexture::kFloorShade);
+      return texture_.floorParts(gx(u), gy(u), Footprint(floor_lo, floor_hi, [&] { return tg * dn2 * fpx / floor_den; }), memo);
     };
-    auto floorKeyAt = [&](int u) { return texture_.floorKey(gx(u), gy(u), floor_lo, floor_hi); };
+    const bool decided = texture_.floorRowDecided(floor_lo, floor_hi);
+    const float tgf = static_cast<float>(tg);
     for (int u = 0; u < W;)
     {
-      if (v >= col_floor_row_[u])
+      if (v < col_floor_row_[u])
       {
-        int e = u;
-        while (e + 1 < W && v >= col_floor_row_[e + 1])
-          ++e;
-        forEachRun(
-            u, e, floorKeyAt,
-            [&](int k, const RunKey& key) {
-              const double n = texture_.floorRunLength(key, gx(k), gy(k), sx, sy, floor_hi);
-              return n < W ? k + static_cast<int>(n) : W;
-            },
-            [&](int first, int last) {
-              const Rgb col = floorAt(first);
-              for (int k = first; k <= last; ++k)
-                store(row + k, col, tg);
-            },
-            [&](int k) { store(row + k, floorAt(k), tg); });
+        ++u;
+        continue;
+      }
+      int e = u;
+      while (e + 1 < W && v >= col_floor_row_[e + 1])
+        ++e;
+      if (!decided)
+      {
+        for (int k = u; k <= e; ++k)
+          store(row + k, scale(RoomTexture::floorColour(floorPartsAt(k)), RoomTexture::kFloorShade), tg);
         u = e + 1;
         continue;
       }
-      if (v >= col_top_[u])
+      // Runs: the x part and the y part of the floor's decisions change independently along the
+      // row; a run ends where either does (found exactly, one axis at a time).
+      using AxisKey = RoomTexture::AxisKey;
+      auto keyX = [&](int k) { return texture_.floorAxisKey(gx(k), floor_lo, floor_hi); };
+      auto keyY = [&](int k) { return texture_.floorAxisKey(gy(k), floor_lo, floor_hi); };
+      auto changeX = [&](int k, const AxisKey& key) {
+        const double n = texture_.floorAxisRunLength(key, gx(k), sx, floor_hi);
+        return nextChange(k, e, key, n < W ? k + static_cast<int>(n) : e, keyX);
+      };
+      auto changeY = [&](int k, const AxisKey& key) {
+        const double n = texture_.floorAxisRunLength(key, gy(k), sy, floor_hi);
+        return nextChange(k, e, key, n < W ? k + static_cast<int>(n) : e, keyY);
+      };
+      AxisKey kx = keyX(u), ky = keyY(u);
+      int ex = changeX(u, kx), ey = changeY(u, ky);
+      while (true)
       {
-        int& k = col_segment_[u];
-        while (segments_[k].last_row < v)
-          ++k;
-        store(row + u, segments_[k].colour, col_tw_[u]);
+        const int end = std::min(ex, ey);  // the run is [u, end)
+        const std::size_t i = row + u, n = static_cast<std::size_t>(end - u);
+        std::fill_n(out->z.data() + i, n, tgf);
+        RoomTexture::FloorParts parts = floorPartsAt(u);
+        if (!kx.varying() && !ky.varying())
+        {
+          const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
+          std::fill_n(out->r.data() + i, n, col.r);
+          std::fill_n(out->g.data() + i, n, col.g);
+          std::fill_n(out->b.data() + i, n, col.b);
+        }
+        else
+        {
+          // an axis's grout depends on each pixel's exact footprint; the rest is the run's
+          const double cx = b.tile_m * static_cast<double>(kx.line), cy = b.tile_m * static_cast<double>(ky.line);
+          for (int k = u; k < end; ++k)
+          {
+            const double fp = tg * (col_dxy2_[k] + dz2) * fpx / floor_den;
+            if (kx.varying())
+              parts.grout_x = texture_.grout(std::fabs(gx(k) - cx), fp);
+            if (ky.varying())
+              parts.grout_y = texture_.grout(std::fabs(gy(k) - cy), fp);
+            const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
+            out->r[row + k] = col.r; out->g[row + k] = col.g; out->b[row + k] = col.b;
+          }
+        }
+        if (end > e)
+          break;
+        u = end;
+        if (ex == end)
+        {
+          kx = keyX(u);
+          ex = changeX(u, kx);
+        }
+        if (ey == end)
+        {
+          ky = keyY(u);
+          ey = changeY(u, ky);
+        }
       }
-      else if (col_wall_[u] >= 0 && dz > 1e-12)
-      {
-        const double dn2 = col_dxy2_[u] + dz2;
-        store(row + u, RoomTexture::ceiling(c.x() + tc * col_dx_[u], c.y() + tc * col_dy_[u], tc * dn2 * fpx / ceil_den), tc);
-      }
-      else
-        store(row + u, b.plain_colour, kInf);
-      ++u;
+      u = e + 1;
     }
   }
 }

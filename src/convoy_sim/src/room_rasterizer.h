@@ -47,13 +47,14 @@ private:
   std::vector<double> col_fp_lo_, col_fp_hi_;  ///< bounds of the wall footprint over the column's rows
   std::vector<int> col_floor_row_, col_wall_row_;  ///< first row of floor, of wall (height when none)
   std::vector<int> col_top_;                       ///< first row below the ceiling (wall or floor)
-  struct Segment                                   ///< rows of one wall colour, down to last_row
+  struct Segment  ///< rows of one wall colour in a column, from the row of its event on
   {
-    int last_row;
+    int column;
     Rgb colour;
   };
-  std::vector<Segment> segments_;                  ///< every column's, top to bottom
-  std::vector<int> col_first_segment_, col_segment_;  ///< a column's first, current segment
+  std::vector<Segment> segments_;
+  std::vector<std::vector<int>> row_events_;        ///< per row: the segments that start there
+  std::vector<float> wall_r_, wall_g_, wall_b_, wall_depth_;  ///< each column's wall at the current row
   std::vector<double> row_dz_, row_tg_, row_tc_;   ///< per row: ray z, floor and ceiling distance
   std::vector<int> col_wall_;
   std::vector<RoomTexture::WallColumn> col_line_;

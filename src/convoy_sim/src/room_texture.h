@@ -155,24 +155,59 @@ struct RunKey
   bool operator!=(const RunKey& o) const { return !(*this == o); }
 };
 
-/// The key bits (3) of Footprint::lines(m, p, w) at signed offset d = x - centre from the nearest
-/// line centre (m = |d|); false when its value is not decided by the footprint bounds alone.
-inline bool lineKey(double d, double p, double w, double fp_lo, double fp_hi, std::uint64_t* bits3)
+/// The key bits (4) of Footprint::lines(m, p, w) at signed offset d = x - centre from the nearest
+/// line centre (m = |d|): the side, surely out of the band, inside the band of width w, and
+/// "varying" where m is in reach of the band and the value needs each pixel's exact footprint.
+/// False when the bounds are too loose to say even that (fp_hi >= p > fp_lo).
+constexpr std::uint64_t kLineVarying = 8;
+inline bool lineKey(double d, double p, double w, double fp_lo, double fp_hi, std::uint64_t* bits4)
 {
-  *bits3 = 0;
+  *bits4 = 0;
   if (fp_lo >= p)
     return true;  // w / p everywhere
   if (!(fp_hi < p))
     return false;
   const double m = std::fabs(d);
   const bool out = m >= 0.5 * std::max(w, fp_hi);
-  if (!out && !(fp_hi <= w))
-    return false;  // in the band, w / fp: depends on the exact footprint
-  *bits3 = (d >= 0.0 ? 4u : 0u) | (out ? 2u : 0u) | (m < 0.5 * w ? 1u : 0u);
+  const bool varying = !out && !(fp_hi <= w);  // in the band, w / fp: depends on the exact footprint
+  *bits4 = (d >= 0.0 ? 4u : 0u) | (out ? 2u : 0u) | (!varying && m < 0.5 * w ? 1u : 0u) | (varying ? kLineVarying : 0u);
   return true;
 }
 
-/// Calls emit(first, last) for runs [first, last] covering [a, b] such that key(first) ==
+/// The first i in (u, b] with key_at(i) != key, or b + 1, for keys monotone in the sense of RunKey
+/// (the pixels with key form an interval from u). guess: a predicted last pixel with key.
+template <class Key, class KeyAt>
+int nextChange(int u, int b, const Key& key, int guess, KeyAt&& key_at)
+{
+  int good = u, bad = b + 1;  // key_at(good) == key; key_at(bad) != key or bad == b + 1
+  const int g = std::min(b, std::max(u, guess));
+  if (g > u)
+  {
+    if (key_at(g) == key)
+      good = g;
+    else
+      bad = g;
+  }
+  for (int step = 1; bad == b + 1 && good < b; step *= 2)
+  {
+    const int probe = std::min(b, good + step);
+    if (key_at(probe) == key)
+      good = probe;
+    else
+      bad = probe;
+  }
+  while (bad - good > 1)
+  {
+    const int mid = good + (bad - good) / 2;
+    if (key_at(mid) == key)
+      good = mid;
+    else
+      bad = mid;
+  }
+  return bad;
+}
+
+/// Calls emit(first, last, key) for runs [first, last] covering [a, b] such that key(first) ==
 /// key(last) (so every pixel of the run has that key) and key(first).constant, and single(u) for
 /// the pixels left over. key(i) must be monotone in the sense of RunKey. guess(u) predicts the last
 /// pixel of the run from u and its key (any value: a wrong guess costs probes, not correctness); the search
@@ -190,33 +225,8 @@ void forEachRun(int a, int b, KeyAt&& key_at, Guess&& guess, Emit&& emit, Single
       ++u;
       continue;
     }
-    // invariant: key_at(good) == key, key_at(bad) != key or bad == b + 1
-    int good = u, bad = b + 1;
-    const int g = std::min(b, std::max(u, guess(u, key)));
-    if (g > u)
-    {
-      if (key_at(g) == key)
-        good = g;
-      else
-        bad = g;
-    }
-    for (int step = 1; bad == b + 1 && good < b; step *= 2)
-    {
-      const int probe = std::min(b, good + step);
-      if (key_at(probe) == key)
-        good = probe;
-      else
-        bad = probe;
-    }
-    while (bad - good > 1)
-    {
-      const int mid = good + (bad - good) / 2;
-      if (key_at(mid) == key)
-        good = mid;
-      else
-        bad = mid;
-    }
-    emit(u, good);
+    const int good = nextChange(u, b, key, guess(u, key), key_at) - 1;
+    emit(u, good, key);
     u = good + 1;
   }
 }
@@ -244,9 +254,27 @@ public:
 
   explicit RoomTexture(const Backdrop& room) : room_(room), inv_tile_(1.0 / room.tile_m) {}
 
+  /// What the floor colour at a point is made of: the tile's shade and the grout of each axis.
+  struct FloorParts
+  {
+    float var, grout_x, grout_y;
+  };
+  static Rgb floorColour(const FloorParts& f)
+  {
+    const Rgb base{ 163.f, 156.f, 142.f };
+    return scale(base, f.var * (1.f - 0.5f * std::max(f.grout_x, f.grout_y)));
+  }
+  /// The grout of one axis at distance m from its nearest line, for the exact footprint fp.
+  float grout(double m, double fp) const { return lineDarkness(m, room_.tile_m, 0.012, fp); }
+
   /// Floor colour at (x, y) for a pixel footprint fp (m).
   template <class Exact>
   Rgb floor(double x, double y, const Footprint<Exact>& fp, FloorMemos& m) const
+  {
+    return floorColour(floorParts(x, y, fp, m));
+  }
+  template <class Exact>
+  FloorParts floorParts(double x, double y, const Footprint<Exact>& fp, FloorMemos& m) const
   {
     const double t = room_.tile_m;
     const double xt = x * inv_tile_, yt = y * inv_tile_;
@@ -262,53 +290,54 @@ public:
         m.speckle_value = 0.96f + 0.08f * hash01(m.speckle_x.k, m.speckle_y.k, 99);
       var *= m.speckle_value;
     }
-    const float grout = std::max(fp.lines(m.grout_x.distance(xt, x, t), t, 0.012), fp.lines(m.grout_y.distance(yt, y, t), t, 0.012));
-    const Rgb base{ 163.f, 156.f, 142.f };
-    return scale(base, var * (1.f - 0.5f * grout));
+    return { var, fp.lines(m.grout_x.distance(xt, x, t), t, 0.012), fp.lines(m.grout_y.distance(yt, y, t), t, 0.012) };
   }
 
-  /// The key of floor() at (x, y) (see RunKey): tile and speckle cells, nearest grout line and the
-  /// side of it, whether the footprint bounds decide the grout, the speckle and the far-tile shade.
-  RunKey floorKey(double x, double y, double fp_lo, double fp_hi) const
+  /// Whether the footprint bounds of a floor row decide what floor() decides with the footprint
+  /// (the far-tile shade, the speckle, how to compute the grout); if not, its pixels are drawn one
+  /// by one.
+  bool floorRowDecided(double fp_lo, double fp_hi) const
   {
-    RunKey key;
     const double t = room_.tile_m;
-    const double xt = x * inv_tile_, yt = y * inv_tile_;
-    key.k[0] = ifloor(xt);
-    key.k[1] = ifloor(yt);
-    const bool far_decided = fp_lo > t || fp_hi <= t;
-    const bool speckle_on = fp_hi < 0.05;
-    const bool speckle_decided = speckle_on || fp_lo >= 0.05;
-    if (speckle_on)
-    {
-      key.k[2] = ifloor(x * kSpeckleCellsPerM);
-      key.k[3] = ifloor(y * kSpeckleCellsPerM);
-    }
-    key.k[4] = ifloor(xt + 0.5);
-    key.k[5] = ifloor(yt + 0.5);
-    std::uint64_t gx = 0, gy = 0;
-    key.constant = far_decided && speckle_decided &&
-                   lineKey(x - t * static_cast<double>(key.k[4]), t, 0.012, fp_lo, fp_hi, &gx) &&
-                   lineKey(y - t * static_cast<double>(key.k[5]), t, 0.012, fp_lo, fp_hi, &gy);
-    key.bits = gx | gy << 3;
+    return (fp_lo > t || fp_hi <= t) && (fp_hi < 0.05 || fp_lo >= 0.05) && (fp_lo >= t || fp_hi < t);
+  }
+
+  /// The part of floor()'s decisions that depends on one coordinate p (x or y) of the point, on a
+  /// row whose bounds decide the rest (floorRowDecided): tile, speckle cell, nearest grout line,
+  /// and the grout's key bits (lineKey). Each is monotone in p, and p in the column along a row,
+  /// so pixels between two with equal keys have that key.
+  struct AxisKey
+  {
+    std::int64_t tile = 0, speckle = 0, line = 0;
+    std::uint64_t bits = 0;
+    bool operator==(const AxisKey& o) const { return tile == o.tile && speckle == o.speckle && line == o.line && bits == o.bits; }
+    bool operator!=(const AxisKey& o) const { return !(*this == o); }
+    /// the grout of this axis depends on each pixel's exact footprint
+    bool varying() const { return (bits & kLineVarying) != 0; }
+  };
+  AxisKey floorAxisKey(double p, double fp_lo, double fp_hi) const
+  {
+    AxisKey key;
+    const double t = room_.tile_m, pt = p * inv_tile_;
+    key.tile = ifloor(pt);
+    if (fp_hi < 0.05)
+      key.speckle = ifloor(p * kSpeckleCellsPerM);
+    key.line = ifloor(pt + 0.5);
+    lineKey(p - t * static_cast<double>(key.line), t, 0.012, fp_lo, fp_hi, &key.bits);
     return key;
   }
-
-  /// Pixels until floorKey() may change at (x, y) moving by (sx, sy) per pixel along a row, from
-  /// the key at (x, y): the nearest cell edge, line centre or band edge ahead (a prediction).
-  double floorRunLength(const RunKey& key, double x, double y, double sx, double sy, double fp_hi) const
+  /// Pixels until floorAxisKey() may change from `key` at p moving by `step` per pixel: the nearest
+  /// cell edge, line centre or band edge ahead (a prediction, for the search).
+  double floorAxisRunLength(const AxisKey& key, double p, double step, double fp_hi) const
   {
-    const double t = room_.tile_m, out = 0.5 * std::max(0.012, fp_hi), in = 0.006, c = 1.0 / kSpeckleCellsPerM;
-    const bool speckle_on = fp_hi < 0.05;  // as in floorKey
-    auto axis = [&](double p, double s, std::int64_t tile, std::int64_t speckle, std::int64_t line) {
-      if (s == 0.0)
-        return std::numeric_limits<double>::infinity();
-      const double C = t * static_cast<double>(line);
-      const double n = pixelsUntil(p, s, { t * static_cast<double>(tile), t * static_cast<double>(tile + 1), C - 0.5 * t, C + 0.5 * t,
-                                           C - out, C - in, C, C + in, C + out });
-      return speckle_on ? std::min(n, pixelsUntil(p, s, { c * static_cast<double>(speckle), c * static_cast<double>(speckle + 1) })) : n;
-    };
-    return std::min(axis(x, sx, key.k[0], key.k[2], key.k[4]), axis(y, sy, key.k[1], key.k[3], key.k[5]));
+    if (step == 0.0)
+      return std::numeric_limits<double>::infinity();
+    const double t = room_.tile_m, out = 0.5 * std::max(0.012, fp_hi), in = 0.006;
+    const double C = t * static_cast<double>(key.line);
+    const double n = pixelsUntil(p, step, { C - out, C - in, C, C + in, C + out, C - 0.5 * t, C + 0.5 * t });
+    const double cell = fp_hi < 0.05 ? 1.0 / kSpeckleCellsPerM : t;
+    const double k = static_cast<double>(fp_hi < 0.05 ? key.speckle : key.tile);
+    return std::min(n, pixelsUntil(p, step, { cell * k, cell * (k + 1.0) }));
   }
 
   /// Ceiling colour at (x, y).
@@ -391,7 +420,7 @@ public:
   /// cannot be missed), skirting, door and frame, the rail's side and band.
   RunKey wallKey(const WallColumn& col, const int* ids, double z, double fp_lo, double fp_hi) const
   {
-    // bits: patch n at 2n, 2n + 1 (n < 28); skirting 56; door 57, frame 58; rail 59..61
+    // bits: patch n at 2n, 2n + 1 (n < 28); skirting 56; door 57, frame 58; rail 59..62
     // k[0]: the patch that shows (-1: none), k[1]: the nearest rail centre
     RunKey key;
     key.k[0] = -1;
@@ -428,9 +457,24 @@ public:
     const double zr = z - 1.0;
     key.k[1] = ifloor(zr * (1.0 / 10.0) + 0.5);
     key.constant = lineKey(col.seam_dist, 1.2, 0.012, fp_lo, fp_hi, &seam) &&  // the same all down the line
-                   lineKey(zr - 10.0 * static_cast<double>(key.k[1]), 10.0, 0.05, fp_lo, fp_hi, &rail);
+                   lineKey(zr - 10.0 * static_cast<double>(key.k[1]), 10.0, 0.05, fp_lo, fp_hi, &rail) &&
+                   !(seam & kLineVarying) && !(rail & kLineVarying);
     key.bits |= rail << 59;
     return key;
+  }
+
+  /// Rows until wallKey() may change from `key` at height z moving by `step` per row: the nearest
+  /// patch edge, skirting, door or rail edge ahead (a prediction, for the search).
+  double wallRunLength(const WallColumn& col, const int* ids, const RunKey& key, double z, double step, double fp_hi) const
+  {
+    double n = pixelsUntil(z, step, { 0.12, 2.0, 2.05 });
+    for (int k = 0; k < col.n_patches; ++k)
+    {
+      const WallPatch& p = room_.patches[ids[col.first_patch + k]];
+      n = std::min(n, pixelsUntil(z, step, { p.z0, p.z1 }));
+    }
+    const double C = 1.0 + 10.0 * static_cast<double>(key.k[1]), out = 0.5 * std::max(0.05, fp_hi);
+    return std::min(n, pixelsUntil(z, step, { C - out, C - 0.025, C, C + 0.025, C + out }));
   }
 
 private:

@@ -49,7 +49,7 @@ struct PlateGroundTruth
   Eigen::Isometry3d T_camera_plate = Eigen::Isometry3d::Identity();  ///< plate frame in the optical frame
 };
 
-/// Timings of the last render() (steady clock), for the benchmark.
+/// Timings of the last render(): CPU time of the calling thread, ms, for the benchmark.
 struct RenderStats
 {
   double static_ms = 0.0;   ///< static scene (0 when the cache was reused)
