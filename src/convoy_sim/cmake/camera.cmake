@@ -36,7 +36,7 @@ if(TARGET convoy_sim_scenario)
   add_executable(camera_sim src/camera_sim_node.cpp)
   target_link_libraries(camera_sim ${catkin_LIBRARIES})
 
-  add_executable(render_frame src/render_frame.cpp)
+  add_executable(render_frame src/render_frame.cpp src/render_bench.cpp)
   target_link_libraries(render_frame convoy_sim_camera convoy_sim_render convoy_sim_scenario ${OpenCV_LIBRARIES})
 
   install(TARGETS convoy_sim_camera convoy_sim_camera_nodelet camera_sim render_frame
@@ -56,6 +56,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_render_projection convoy_sim_render)
   catkin_add_gtest(test_render_image test/test_render_image.cpp)
   target_link_libraries(test_render_image convoy_sim_render)
+  catkin_add_gtest(test_render_reference test/test_render_reference.cpp)
+  target_link_libraries(test_render_reference convoy_sim_render)
   catkin_add_gtest(test_camera_model test/test_camera_model.cpp)
   target_link_libraries(test_camera_model convoy_sim_render)
   if(TARGET convoy_sim_camera)

@@ -59,7 +59,8 @@ struct BoxView
 };
 
 /// The reference renderer's ray/box test: entry distance and face of the ray d (box frame).
-inline bool slabHit(const BoxView& bv, const Eigen::Vector3d& d, double* t_entry, int* face_entry)
+inline bool slabHit(const Eigen::Vector3d& o, const Eigen::Vector3d& half, const Eigen::Vector3d& d, double* t_entry,
+                    int* face_entry)
 {
   double tmin = -1e300, tmax = 1e300;
   int face = -1;
@@ -67,11 +68,11 @@ inline bool slabHit(const BoxView& bv, const Eigen::Vector3d& d, double* t_entry
   {
     if (std::fabs(d[a]) < 1e-15)
     {
-      if (std::fabs(bv.o[a]) > bv.half[a])
+      if (std::fabs(o[a]) > half[a])
         return false;
       continue;
     }
-    double t1 = (-bv.half[a] - bv.o[a]) / d[a], t2 = (bv.half[a] - bv.o[a]) / d[a];
+    double t1 = (-half[a] - o[a]) / d[a], t2 = (half[a] - o[a]) / d[a];
     int f = 2 * a + 1;  // entering through the - face
     if (t1 > t2)
     {
@@ -94,21 +95,21 @@ inline bool slabHit(const BoxView& bv, const Eigen::Vector3d& d, double* t_entry
   return true;
 }
 
-/// Writes the hit at distance t through `face` into pixel i if it is nearer than what is there.
-inline void shadeHit(const BoxObstacle& box, const BoxView& bv, float tint, const Eigen::Vector3d& d, double t, int face,
-                     std::size_t i, RadianceLayer* layer)
+/// Writes the hit at distance t through `face` into pixel u of the row if it is nearer than what is there.
+inline void shadeHit(const BoxObstacle& box, const Eigen::Vector3d& o, const Eigen::Vector3d& half, float tint,
+                     const Eigen::Vector3d& d, double t, int face, int u, RowView& row)
 {
-  if (t >= layer->z[i])
+  if (t >= row.z[u])
     return;
   // darker 2 cm bands along the box's edges
-  const Eigen::Vector3d p = bv.o + t * d;
+  const Eigen::Vector3d p = o + t * d;
   const int axis = face / 2;
   float edge = 1.f;
   for (int a = 0; a < 3; ++a)
-    if (a != axis && bv.half[a] - std::fabs(p[a]) < 0.02)
+    if (a != axis && half[a] - std::fabs(p[a]) < 0.02)
       edge = 0.72f;
   const float k = kFaceShade[face] * edge * tint;
-  layer->set(i, box.colour.r * k, box.colour.g * k, box.colour.b * k, static_cast<float>(t));
+  row.set(u, box.colour.r * k, box.colour.g * k, box.colour.b * k, static_cast<float>(t));
 }
 
 /// The u-interval where every edge's signed distance exceeds `thr` on row v (lo > hi: none).
@@ -147,18 +148,27 @@ BoxRasterizer::BoxRasterizer(const PinholeCamera& camera) : camera_(camera)
     ys_[v] = (v - camera_.cy) / camera_.fy;
 }
 
-PixelRect BoxRasterizer::bounds(const BoxObstacle& box, const Eigen::Isometry3d& T) const
+BoxRasterizer::Prepared BoxRasterizer::prepare(const BoxObstacle& box, const Eigen::Isometry3d& T) const
 {
   const BoxView bv(box, T);
-  PixelRect r;
+  Prepared p;
+  p.box = box;
+  p.half = bv.half;
+  p.o = bv.o;
+  p.Rcb = bv.Rcb;
+  p.camera_inside = bv.camera_inside;
+  p.tint = 0.92f + 0.16f * hash01(static_cast<std::int64_t>(box.x * 100), static_cast<std::int64_t>(box.y * 100), 5);
   if (bv.camera_inside)
-    return r;
+    return p;
   const PixelRect image{ 0, 0, camera_.width - 1, camera_.height - 1 };
   for (int f = 0; f < 6; ++f)
   {
     if (!bv.faces(f))
       continue;
-    const Poly q = projectClipped(camera_, bv.corners(f));
+    Face face;
+    face.f = f;
+    face.poly.build(projectClipped(camera_, bv.corners(f)));
+    const Poly& q = face.poly.poly;
     if (q.n < 3)
       continue;
     double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
@@ -172,77 +182,71 @@ PixelRect BoxRasterizer::bounds(const BoxObstacle& box, const Eigen::Isometry3d&
     const PixelRect fr{ static_cast<int>(std::floor(std::max(umin, -1.0))) - 1, static_cast<int>(std::floor(std::max(vmin, -1.0))) - 1,
                         static_cast<int>(std::ceil(std::min(umax, camera_.width + 1.0))) + 1,
                         static_cast<int>(std::ceil(std::min(vmax, camera_.height + 1.0))) + 1 };
-    r.unite(fr.intersect(image));
+    p.bounds.unite(fr.intersect(image));
+    if (!face.poly.valid)
+      continue;  // seen edge-on: its pixels are near an edge of a neighbouring face
+    face.v0 = std::max(0, fr.v0);
+    face.v1 = std::min(camera_.height - 1, fr.v1);
+    const int a = f / 2;
+    face.plane = (f % 2 == 0 ? bv.half[a] : -bv.half[a]) - bv.o[a];
+    const float k_plain = kFaceShade[f] * 1.f * p.tint, k_edge = kFaceShade[f] * 0.72f * p.tint;
+    face.plain = { box.colour.r * k_plain, box.colour.g * k_plain, box.colour.b * k_plain };
+    face.banded = { box.colour.r * k_edge, box.colour.g * k_edge, box.colour.b * k_edge };
+    p.faces.push_back(face);
   }
-  return r;
+  return p;
+}
+
+void BoxRasterizer::drawRow(const Prepared& p, int v, int cu0, int cu1, RowView row) const
+{
+  if (p.camera_inside || cu1 < cu0)
+    return;
+  for (const Face& face : p.faces)
+  {
+    if (v < face.v0 || v > face.v1)
+      continue;
+    double lo_c, hi_c, lo_i, hi_i;
+    spanAbove(face.poly, v, -kEdgeEps, &lo_c, &hi_c);
+    if (lo_c > hi_c)
+      continue;
+    spanAbove(face.poly, v, kEdgeEps, &lo_i, &hi_i);
+    const int u0 = std::max(cu0, static_cast<int>(std::ceil(std::max(lo_c, cu0 - 1.0))));
+    const int u1 = std::min(cu1, static_cast<int>(std::floor(std::min(hi_c, cu1 + 1.0))));
+    // this face's constants: the axis it is normal to and the other two (see shadeHit)
+    const int a = face.f / 2, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+    const double o1 = p.o[b1], o2 = p.o[b2], h1 = p.half[b1], h2 = p.half[b2];
+    for (int u = u0; u <= u1; ++u)
+    {
+      const Eigen::Vector3d d = p.Rcb * Eigen::Vector3d(xs_[u], ys_[v], 1.0);
+      if (u > lo_i && u < hi_i)
+      {
+        // inside this face: its plane is where the ray enters (the reference's t of this face)
+        const double t = face.plane / d[a];
+        if (!(t > kNear) || t >= row.z[u])
+          continue;
+        // darker 2 cm bands along the box's edges (shadeHit for this face)
+        const bool edge = h1 - std::fabs(o1 + t * d[b1]) < 0.02 || h2 - std::fabs(o2 + t * d[b2]) < 0.02;
+        const Rgb& col = edge ? face.banded : face.plain;
+        row.set(u, col.r, col.g, col.b, static_cast<float>(t));
+      }
+      else
+      {
+        double t;
+        int hit;
+        if (slabHit(p.o, p.half, d, &t, &hit))
+          shadeHit(p.box, p.o, p.half, p.tint, d, t, hit, u, row);
+      }
+    }
+  }
 }
 
 void BoxRasterizer::draw(const BoxObstacle& box, const Eigen::Isometry3d& T, const PixelRect& clip,
                          RadianceLayer* layer) const
 {
-  const BoxView bv(box, T);
-  if (bv.camera_inside || clip.empty())
-    return;
-  const float tint = 0.92f + 0.16f * hash01(static_cast<std::int64_t>(box.x * 100), static_cast<std::int64_t>(box.y * 100), 5);
-  const int W = camera_.width;
-  for (int f = 0; f < 6; ++f)
-  {
-    if (!bv.faces(f))
-      continue;
-    EdgePoly ep;
-    ep.build(projectClipped(camera_, bv.corners(f)));
-    if (!ep.valid)
-      continue;  // seen edge-on: its pixels are near an edge of a neighbouring face
-    double vmin = 1e300, vmax = -1e300;
-    for (int k = 0; k < ep.poly.n; ++k)
-    {
-      vmin = std::min(vmin, ep.poly.p[k].y());
-      vmax = std::max(vmax, ep.poly.p[k].y());
-    }
-    const int v0 = std::max(clip.v0, static_cast<int>(std::floor(std::max(vmin, -1.0))));
-    const int v1 = std::min(clip.v1, static_cast<int>(std::ceil(std::min(vmax, camera_.height + 1.0))));
-    // this face's constants: the axis it is normal to, the other two, its colours (see shadeHit)
-    const int a = f / 2, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
-    const double plane = (f % 2 == 0 ? bv.half[a] : -bv.half[a]) - bv.o[a];
-    const double o1 = bv.o[b1], o2 = bv.o[b2], h1 = bv.half[b1], h2 = bv.half[b2];
-    const float k_plain = kFaceShade[f] * 1.f * tint, k_edge = kFaceShade[f] * 0.72f * tint;
-    const Rgb plain{ box.colour.r * k_plain, box.colour.g * k_plain, box.colour.b * k_plain };
-    const Rgb banded{ box.colour.r * k_edge, box.colour.g * k_edge, box.colour.b * k_edge };
-    for (int v = v0; v <= v1; ++v)
-    {
-      double lo_c, hi_c, lo_i, hi_i;
-      spanAbove(ep, v, -kEdgeEps, &lo_c, &hi_c);
-      if (lo_c > hi_c)
-        continue;
-      spanAbove(ep, v, kEdgeEps, &lo_i, &hi_i);
-      const int u0 = std::max(clip.u0, static_cast<int>(std::ceil(std::max(lo_c, clip.u0 - 1.0))));
-      const int u1 = std::min(clip.u1, static_cast<int>(std::floor(std::min(hi_c, clip.u1 + 1.0))));
-      const std::size_t row = static_cast<std::size_t>(v) * W;
-      for (int u = u0; u <= u1; ++u)
-      {
-        const Eigen::Vector3d d = bv.Rcb * Eigen::Vector3d(xs_[u], ys_[v], 1.0);
-        const std::size_t i = row + u;
-        if (u > lo_i && u < hi_i)
-        {
-          // inside this face: its plane is where the ray enters (the reference's t of this face)
-          const double t = plane / d[a];
-          if (!(t > kNear) || t >= layer->z[i])
-            continue;
-          // darker 2 cm bands along the box's edges (shadeHit for this face)
-          const bool edge = h1 - std::fabs(o1 + t * d[b1]) < 0.02 || h2 - std::fabs(o2 + t * d[b2]) < 0.02;
-          const Rgb& col = edge ? banded : plain;
-          layer->set(i, col.r, col.g, col.b, static_cast<float>(t));
-        }
-        else
-        {
-          double t;
-          int face;
-          if (slabHit(bv, d, &t, &face))
-            shadeHit(box, bv, tint, d, t, face, i, layer);
-        }
-      }
-    }
-  }
+  const Prepared p = prepare(box, T);
+  const PixelRect r = clip.intersect(p.bounds);
+  for (int v = r.v0; v <= r.v1; ++v)
+    drawRow(p, v, r.u0, r.u1, layer->row(v));
 }
 
 }  // namespace detail

@@ -39,6 +39,27 @@ struct PixelRect
   }
 };
 
+/// One row of radiance planes (indexed by column).
+struct RowView
+{
+  float* r;
+  float* g;
+  float* b;
+  float* z;
+  void set(int u, float cr, float cg, float cb, float depth)
+  {
+    r[u] = cr; g[u] = cg; b[u] = cb; z[u] = depth;
+  }
+};
+
+/// A row of radiance the width of the image (the static scene is produced a row at a time).
+struct RadianceRow
+{
+  std::vector<float> r, g, b, z;
+  void resize(int w) { r.assign(w, 0.f); g.assign(w, 0.f); b.assign(w, 0.f); z.assign(w, kInfDepth); }
+  RowView view() { return { r.data(), g.data(), b.data(), z.data() }; }
+};
+
 struct RadianceLayer
 {
   int width = 0;
@@ -54,6 +75,22 @@ struct RadianceLayer
     r.assign(n, 0.f); g.assign(n, 0.f); b.assign(n, 0.f); z.assign(n, kInfDepth);
   }
   std::size_t index(int u, int v) const { return static_cast<std::size_t>(v) * width + u; }
+  RowView row(int v)
+  {
+    const std::size_t i = index(0, v);
+    return { r.data() + i, g.data() + i, b.data() + i, z.data() + i };
+  }
+  /// Copies columns [u0, u1] of `src` into row v.
+  void copyRow(int v, const RowView& src, int u0, int u1)
+  {
+    if (u1 < u0)
+      return;
+    const std::size_t i = index(u0, v), n = static_cast<std::size_t>(u1 - u0 + 1);
+    std::copy_n(src.r + u0, n, r.data() + i);
+    std::copy_n(src.g + u0, n, g.data() + i);
+    std::copy_n(src.b + u0, n, b.data() + i);
+    std::copy_n(src.z + u0, n, z.data() + i);
+  }
   void set(std::size_t i, float cr, float cg, float cb, float depth)
   {
     r[i] = cr; g[i] = cg; b[i] = cb; z[i] = depth;

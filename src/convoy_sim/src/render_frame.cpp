@@ -8,15 +8,17 @@
 // tracked), e.g. the leader beyond the follower ahead in a convoy. Without --scenario the built-in defaults of scenario.h
 // are used. --gain overrides the scenario's lighting at --t; --t also drives the plate jitter.
 // --bench N renders N frames with the follower moving (static scene re-rendered every frame) and
-// N with it standing still (static layer cached) and prints the timings in ms.
+// N with it standing still (static layer cached), each with the reference renderer and the renderer
+// in use, and prints their CPU times side by side (render_bench.h). Without --leader the plate is on
+// the vehicle the follower follows (scenario `follows`), and without --other the vehicles further
+// ahead are drawn too.
 #include <convoy_sim/camera_scenario.h>
+
+#include "render_bench.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <algorithm>
-#include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -44,30 +46,6 @@ bool parsePose(const std::string& s, PlanarPose* p)
   return !ss.fail() && c1 == ',' && c2 == ',' && ss.peek() == EOF;
 }
 
-// CPU time of this thread, ms: what a frame costs, independent of other processes on a busy machine
-double cpuMs()
-{
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
-}
-
-struct Timing
-{
-  double mean = 0, p95 = 0, max = 0;
-};
-Timing summarise(std::vector<double> v)
-{
-  Timing t;
-  if (v.empty())
-    return t;
-  std::sort(v.begin(), v.end());
-  for (double x : v)
-    t.mean += x / v.size();
-  t.p95 = v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * v.size()))];
-  t.max = v.back();
-  return t;
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -130,10 +108,33 @@ int main(int argc, char** argv)
         if (f.name == follower)
           follower_pose = { f.start.x, f.start.y, f.start.yaw };
     if (!leader_given)
-      leader = { scenario.leader.start.x, scenario.leader.start.y, scenario.leader.start.yaw };
+    {
+      // the vehicle this follower's camera tracks (a convoy: the follower ahead), and, unless --other
+      // is given, the vehicles further ahead as others in view
+      auto startOf = [&](const std::string& name, std::string* follows) {
+        for (const auto& f : scenario.followers)
+          if (f.name == name)
+          {
+            *follows = f.follows;
+            return PlanarPose{ f.start.x, f.start.y, f.start.yaw };
+          }
+        follows->clear();
+        return PlanarPose{ scenario.leader.start.x, scenario.leader.start.y, scenario.leader.start.yaw };
+      };
+      std::string ahead;
+      startOf(follower, &ahead);
+      std::string next;
+      leader = startOf(ahead, &next);
+      const bool add_others = others.empty();
+      for (int n = 0; add_others && !next.empty() && n < 64; ++n)
+      {
+        std::string after;
+        others.push_back(startOf(next, &after));
+        next = after;
+      }
+    }
     s.scene.backdrop.textured = texture;
 
-    Renderer renderer(s.camera, s.scene);
     FrameInput in;
     in.T_world_camera = cameraInWorld(follower_pose, s.mount);
     in.T_world_plate = plateInWorld(leader, s.mount.z, jitterAngles(s.jitter, t, s.jitter_seed));
@@ -150,45 +151,24 @@ int main(int argc, char** argv)
     in.noise_std = noise >= 0.0 ? noise : s.noise_std;
     in.frame_index = static_cast<std::uint64_t>(std::llround(t * s.rate_hz));
 
-    const int w = s.camera.width, h = s.camera.height;
-    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(4) * w * h);
     if (bench > 0)
     {
-      std::vector<double> moving, still, moving_wall, still_wall;
-      for (int k = 0; k < bench; ++k)
-      {
-        FrameInput f = in;
-        const PlanarPose p = extrapolate(follower_pose, 0.3, 0.0, 0.2, k / s.rate_hz);
-        f.T_world_camera = cameraInWorld(p, s.mount);
-        f.frame_index = k;
-        const auto t0 = std::chrono::steady_clock::now();
-        const double c0 = cpuMs();
-        renderer.render(f, rgba.data(), w, h, 4u * w);
-        moving.push_back(cpuMs() - c0);
-        moving_wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      }
-      for (int k = 0; k < bench; ++k)
-      {
-        FrameInput f = in;
-        f.T_world_plate.translation().y() += 0.001 * k;
-        f.frame_index = k;
-        const auto t0 = std::chrono::steady_clock::now();
-        const double c0 = cpuMs();
-        renderer.render(f, rgba.data(), w, h, 4u * w);
-        still.push_back(cpuMs() - c0);
-        still_wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      }
-      const Timing m = summarise(moving), c = summarise(still), mw = summarise(moving_wall), cw = summarise(still_wall);
-      std::printf("render_frame bench: %dx%d, %zu obstacles, %zu distractors, noise %.1f, %d frames each\n", w, h,
-                  s.scene.obstacles.size(), s.scene.backdrop.patches.size(), in.noise_std, bench);
-      std::printf("  CPU time per frame (thread clock):\n");
-      std::printf("    follower moving (full re-render): mean %.2f ms, p95 %.2f ms, max %.2f ms\n", m.mean, m.p95, m.max);
-      std::printf("    follower still (static cached):   mean %.2f ms, p95 %.2f ms, max %.2f ms\n", c.mean, c.p95, c.max);
-      std::printf("  wall time per frame (includes waiting for the CPU on a busy machine):\n");
-      std::printf("    follower moving: mean %.2f ms, p95 %.2f ms;  still: mean %.2f ms, p95 %.2f ms\n", mw.mean, mw.p95,
-                  cw.mean, cw.p95);
-      std::printf("  budget at %.0f Hz: %.1f ms\n", s.rate_hz, 1000.0 / s.rate_hz);
+      RenderBenchSetup b;
+      b.title = (scenario_file.empty() ? std::string("built-in scenario") : scenario.name) + ", " + follower;
+      b.camera = s.camera;
+      b.mount = s.mount;
+      b.scene = s.scene;
+      b.frame = in;
+      b.follower = follower_pose;
+      b.rate_hz = s.rate_hz;
+      b.frames = bench;
+      const int rc = runRenderBench(b);
+      if (out.empty())
+        return rc;
     }
+    Renderer renderer(s.camera, s.scene);
+    const int w = s.camera.width, h = s.camera.height;
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(4) * w * h);
     if (!out.empty())
     {
       const PlateGroundTruth gt = renderer.render(in, rgba.data(), w, h, 4u * w);

@@ -37,13 +37,16 @@ struct Renderer::Impl
   detail::BoxRasterizer boxes;
   detail::PlateRasterizer plates;
   detail::SensorOutput sensor;
-  detail::RadianceLayer static_layer;  ///< room and obstacles, cached while the camera stands still
+  detail::RadianceLayer static_layer;  ///< room and obstacles, stored while the camera stands still
   detail::RadianceLayer work_layer;    ///< this frame's moving things, valid inside the dirty rectangle
-  Eigen::Isometry3d cached_pose = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d cached_pose = Eigen::Isometry3d::Identity();  ///< the pose static_layer was drawn for
   bool cache_valid = false;
+  Eigen::Isometry3d last_pose = Eigen::Isometry3d::Identity();    ///< the camera pose of the last frame
+  bool have_last_pose = false;
   RenderStats stats;
   // per-frame scratch, kept to allocate nothing after the first frame
-  std::vector<detail::PixelRect> box_rects, other_rects;
+  std::vector<detail::BoxRasterizer::Prepared> obstacles, vehicles;
+  std::vector<detail::PixelRect> other_rects;
   std::vector<std::pair<double, Eigen::Isometry3d>> others;
 
   Impl(const PinholeCamera& c, const Scene& s)
@@ -54,12 +57,17 @@ struct Renderer::Impl
     work_layer.resize(camera.width, camera.height);
   }
 
-  void renderStatic(const Eigen::Isometry3d& T)
+  /// The static scene seen from T, a row at a time: the room, then the obstacles drawn into each row.
+  void renderStatic(const Eigen::Isometry3d& T, const detail::RoomRasterizer::RowSink& sink)
   {
-    room.render(T, &static_layer);
-    const detail::PixelRect image{ 0, 0, camera.width - 1, camera.height - 1 };
+    obstacles.clear();
     for (const auto& box : scene.obstacles)
-      boxes.draw(box, T, image, &static_layer);
+      obstacles.push_back(boxes.prepare(box, T));
+    room.render(T, [&](int v, detail::RowView& row) {
+      for (const auto& box : obstacles)
+        boxes.drawRow(box, v, 0, camera.width - 1, row);
+      sink(v, row);
+    });
   }
 
   PlateGroundTruth render(const FrameInput& in, std::uint8_t* data, int width, int height, std::size_t step)
@@ -68,31 +76,21 @@ struct Renderer::Impl
 
     auto t0 = Clock::now();
     stats = RenderStats();
-    const bool same_pose = cache_valid && cached_pose.matrix() == in.T_world_camera.matrix();
-    if (!same_pose)
-    {
-      renderStatic(in.T_world_camera);
-      cached_pose = in.T_world_camera;
-      cache_valid = true;
-      stats.static_ms = msSince(t0);
-    }
-    stats.static_cached = same_pose;
-
-    t0 = Clock::now();
-    // moving things are drawn into the work layer over a copy of the static layer, only where they can be
+    const Eigen::Isometry3d& T = in.T_world_camera;
+    // where the moving things can be: the dirty rectangle, drawn over the static scene
     const PlateGroundTruth gt = plateGroundTruth(camera, scene.plate, in);
-    box_rects.clear();
+    vehicles.clear();
     detail::PixelRect dirty;
     for (const auto& b : in.vehicle_boxes)
     {
-      box_rects.push_back(boxes.bounds(b, in.T_world_camera));
-      dirty.unite(box_rects.back());
+      vehicles.push_back(boxes.prepare(b, T));
+      dirty.unite(vehicles.back().bounds);
     }
     const detail::PixelRect plate_rect = in.plate_present ? plates.bounds(gt.T_camera_plate) : detail::PixelRect();
     dirty.unite(plate_rect);
     // other plates, farthest first
     others.clear();
-    const Eigen::Isometry3d T_cam_world = in.T_world_camera.inverse(Eigen::Isometry);
+    const Eigen::Isometry3d T_cam_world = T.inverse(Eigen::Isometry);
     for (const auto& T_wp : in.other_plates_in_world)
     {
       const Eigen::Isometry3d T_cp = T_cam_world * T_wp;
@@ -105,9 +103,48 @@ struct Renderer::Impl
       other_rects.push_back(plates.bounds(o.second));
       dirty.unite(other_rects.back());
     }
-    work_layer.copyRect(static_layer, dirty);
-    for (std::size_t k = 0; k < in.vehicle_boxes.size(); ++k)
-      boxes.draw(in.vehicle_boxes[k], in.T_world_camera, box_rects[k], &work_layer);
+    sensor.begin(in.gain, in.noise_std, scene.noise_seed, in.frame_index);
+
+    // The static scene. While the camera moves it is drawn a row at a time, each row going straight
+    // to the sensor except under the dirty rectangle (kept for the moving things): nothing of it is
+    // stored, which saves writing and reading back a frame of float planes. When the camera has not
+    // moved since the last frame, the rows are stored too, and from the next frame on they come
+    // from that cache.
+    const bool cached = cache_valid && cached_pose.matrix() == T.matrix();
+    const bool store = !cached && have_last_pose && last_pose.matrix() == T.matrix();
+    stats.static_cached = cached;
+    if (cached)
+      work_layer.copyRect(static_layer, dirty);
+    else
+    {
+      renderStatic(T, [&](int v, detail::RowView& row) {
+        if (store)
+          static_layer.copyRow(v, row, 0, camera.width - 1);
+        std::uint8_t* out = data + static_cast<std::size_t>(v) * step;
+        if (dirty.empty() || v < dirty.v0 || v > dirty.v1)
+          sensor.exposeSpan(v, row.r, row.g, row.b, 0, camera.width, out);
+        else
+        {
+          work_layer.copyRow(v, row, dirty.u0, dirty.u1);
+          sensor.exposeSpan(v, row.r, row.g, row.b, 0, dirty.u0, out);
+          sensor.exposeSpan(v, row.r, row.g, row.b, dirty.u1 + 1, camera.width, out);
+        }
+      });
+      cache_valid = store;
+      cached_pose = T;
+    }
+    last_pose = T;
+    have_last_pose = true;
+    stats.static_ms = msSince(t0);
+
+    t0 = Clock::now();
+    // moving things are drawn into the work layer over the static scene, only where they can be
+    for (const auto& b : vehicles)
+    {
+      const detail::PixelRect r = b.bounds;
+      for (int v = r.v0; v <= r.v1; ++v)
+        boxes.drawRow(b, v, r.u0, r.u1, work_layer.row(v));
+    }
     const double plate_z = gt.T_camera_plate.translation().z();
     for (std::size_t k = 0; k < others.size(); ++k)
       if (others[k].first > plate_z)
@@ -120,7 +157,16 @@ struct Renderer::Impl
     stats.dynamic_ms = msSince(t0);
 
     t0 = Clock::now();
-    sensor.expose(static_layer, work_layer, dirty, in.gain, in.noise_std, scene.noise_seed, in.frame_index, data, step);
+    if (!cached)
+    {
+      for (int v = dirty.v0; v <= dirty.v1; ++v)
+      {
+        const detail::RowView row = work_layer.row(v);
+        sensor.exposeSpan(v, row.r, row.g, row.b, dirty.u0, dirty.u1 + 1, data + static_cast<std::size_t>(v) * step);
+      }
+    }
+    else
+      sensor.expose(static_layer, work_layer, dirty, in.gain, in.noise_std, scene.noise_seed, in.frame_index, data, step);
     stats.output_ms = msSince(t0);
     return gt;
   }
@@ -149,6 +195,10 @@ PlateGroundTruth Renderer::groundTruth(const FrameInput& in) const
 const PinholeCamera& Renderer::camera() const { return impl_->camera; }
 const Scene& Renderer::scene() const { return impl_->scene; }
 const RenderStats& Renderer::lastStats() const { return impl_->stats; }
-void Renderer::invalidateCache() { impl_->cache_valid = false; }
+void Renderer::invalidateCache()
+{
+  impl_->cache_valid = false;
+  impl_->have_last_pose = false;
+}
 
 }  // namespace convoy_sim

@@ -15,11 +15,8 @@ constexpr double kMinSlope = 0.03;  // footprint: |d.n| is floored at this (graz
 
 struct Store
 {
-  RadianceLayer* out;
-  void operator()(std::size_t i, const Rgb& c, double t) const
-  {
-    out->set(i, c.r, c.g, c.b, static_cast<float>(t));
-  }
+  RowView& out;
+  void operator()(int u, const Rgb& c, double t) const { out.set(u, c.r, c.g, c.b, static_cast<float>(t)); }
 };
 
 /// The nearest wall along a horizontal direction (dx, dy) from c: distance and wall id (-1: none).
@@ -52,8 +49,10 @@ RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room
   col_floor_row_.resize(w); col_wall_row_.resize(w); col_top_.resize(w);
   wall_r_.resize(w); wall_g_.resize(w); wall_b_.resize(w); wall_depth_.resize(w);
   segments_.reserve(8 * w);
-  row_events_.resize(camera_.height);
   const std::size_t h = static_cast<std::size_t>(camera_.height);
+  row_first_segment_.resize(h);
+  row_.resize(camera_.width);
+  row_floor_count_.resize(h); row_floor_first_.resize(h); row_floor_last_.resize(h);
   row_dz_.resize(h); row_tg_.resize(h); row_tc_.resize(h);
   col_wall_.resize(w);
   col_line_.resize(w);
@@ -66,24 +65,29 @@ bool RoomRasterizer::isLevel(const Eigen::Matrix3d& R)
   return R(2, 0) == 0.0 && R(0, 1) == 0.0 && R(1, 1) == 0.0;
 }
 
-void RoomRasterizer::render(const Eigen::Isometry3d& T, RadianceLayer* out)
+void RoomRasterizer::render(const Eigen::Isometry3d& T, const RowSink& sink)
 {
+  RowView rv = row_.view();
   if (!room_.textured)
   {
     const Rgb& c = room_.plain_colour;
-    std::fill(out->r.begin(), out->r.end(), c.r);
-    std::fill(out->g.begin(), out->g.end(), c.g);
-    std::fill(out->b.begin(), out->b.end(), c.b);
-    std::fill(out->z.begin(), out->z.end(), kInfDepth);
+    for (int v = 0; v < camera_.height; ++v)
+    {
+      std::fill_n(rv.r, camera_.width, c.r);
+      std::fill_n(rv.g, camera_.width, c.g);
+      std::fill_n(rv.b, camera_.width, c.b);
+      std::fill_n(rv.z, camera_.width, kInfDepth);
+      sink(v, rv);
+    }
     return;
   }
   if (isLevel(T.linear()) && T.linear()(2, 1) < 0.0)  // level and upright
-    renderLevel(T, out);
+    renderLevel(T, rv, sink);
   else
-    renderGeneral(T, out);
+    renderGeneral(T, rv, sink);
 }
 
-void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
+void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, const RowSink& sink)
 {
   const Backdrop& b = room_;
   const Eigen::Matrix3d R = T.linear();
@@ -92,7 +96,7 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
   const double fpx = 1.0 / std::min(camera_.fx, camera_.fy);
   const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y &&
                            c.z() > 0.0 && c.z() < b.wall_height;
-  const Store store{ out };
+  const Store store{ rv };
 
   // Per row: the ray's vertical component (R(2,0) = 0), so the floor and ceiling distances. With
   // R(2,1) < 0 it decreases down the image: everything below that depends on it is monotone in v.
@@ -157,6 +161,25 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
     col_floor_row_[u] = std::min(v_inside, v_nearer);
     col_wall_row_[u] = wall < 0 ? H : firstRow([&](int v) { return c.z() + tw * row_dz_[v] <= b.wall_height; });
   }
+  // per row: how many columns are floor, the first and the last (the floor of a row grows downwards)
+  std::fill(row_floor_count_.begin(), row_floor_count_.end(), 0);
+  std::fill(row_floor_first_.begin(), row_floor_first_.end(), W);
+  std::fill(row_floor_last_.begin(), row_floor_last_.end(), -1);
+  for (int u = 0; u < W; ++u)
+  {
+    const int r = col_floor_row_[u];
+    if (r >= H)
+      continue;
+    ++row_floor_count_[r];
+    row_floor_first_[r] = std::min(row_floor_first_[r], u);
+    row_floor_last_[r] = std::max(row_floor_last_[r], u);
+  }
+  for (int v = 1; v < H; ++v)
+  {
+    row_floor_count_[v] += row_floor_count_[v - 1];
+    row_floor_first_[v] = std::min(row_floor_first_[v], row_floor_first_[v - 1]);
+    row_floor_last_[v] = std::max(row_floor_last_[v], row_floor_last_[v - 1]);
+  }
   const int* ids = patch_ids_.data();
   const auto [dxy2_lo, dxy2_hi] = std::minmax_element(col_dxy2_.begin(), col_dxy2_.end());
 
@@ -165,8 +188,7 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
   LineMemo rail;
   const double z_step = R(2, 1) / camera_.fy;  // the change of dz from one row to the next
   segments_.clear();
-  for (auto& e : row_events_)
-    e.clear();
+  std::fill(row_first_segment_.begin(), row_first_segment_.end(), -1);
   int last_top = 0;
   for (int u = 0; u < W; ++u)
   {
@@ -183,8 +205,8 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
       return texture_.wall(line, ids, c.z() + tw * dz, Footprint(lo, hi, [&] { return tw * dn2 * fpx / den; }), rail);
     };
     auto segment = [&](int first, const Rgb& colour) {
-      row_events_[first].push_back(static_cast<int>(segments_.size()));
-      segments_.push_back({ u, colour });
+      segments_.push_back({ u, row_first_segment_[first], colour });
+      row_first_segment_[first] = static_cast<int>(segments_.size()) - 1;
     };
     forEachRun(
         top, floor_row - 1, [&](int v) { return texture_.wallKey(line, ids, c.z() + tw * row_dz_[v], lo, hi); },
@@ -202,18 +224,27 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
   // and runs of floor columns below it drawn over it.
   FloorMemos memo;
   const int first_floor_row = *std::min_element(col_floor_row_.begin(), col_floor_row_.end());
-  for (int v = 0; v < H; ++v)
-  {
-    for (int k : row_events_[v])
+  auto drawRow = [&](int v) {
+    for (int k = row_first_segment_[v]; k >= 0; k = segments_[k].next)
     {
       const Segment& sg = segments_[k];
       wall_r_[sg.column] = sg.colour.r; wall_g_[sg.column] = sg.colour.g; wall_b_[sg.column] = sg.colour.b;
     }
-    const std::size_t row = static_cast<std::size_t>(v) * W;
-    std::copy_n(wall_r_.data(), W, out->r.data() + row);
-    std::copy_n(wall_g_.data(), W, out->g.data() + row);
-    std::copy_n(wall_b_.data(), W, out->b.data() + row);
-    std::copy_n(wall_depth_.data(), W, out->z.data() + row);
+    // the columns' wall colours, but where the floor covers the row (one span [first, last])
+    const bool one_span = row_floor_count_[v] > 0 && row_floor_count_[v] == row_floor_last_[v] - row_floor_first_[v] + 1;
+    auto copyWall = [&](int a, int e) {
+      std::copy(wall_r_.data() + a, wall_r_.data() + e, rv.r + a);
+      std::copy(wall_g_.data() + a, wall_g_.data() + e, rv.g + a);
+      std::copy(wall_b_.data() + a, wall_b_.data() + e, rv.b + a);
+      std::copy(wall_depth_.data() + a, wall_depth_.data() + e, rv.z + a);
+    };
+    if (one_span)
+    {
+      copyWall(0, row_floor_first_[v]);
+      copyWall(row_floor_last_[v] + 1, W);
+    }
+    else
+      copyWall(0, W);
     const double dz = row_dz_[v], dz2 = dz * dz;
     if (v < last_top)
     {
@@ -225,14 +256,14 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
         if (col_wall_[u] >= 0 && dz > 1e-12)
         {
           const double dn2 = col_dxy2_[u] + dz2;
-          store(row + u, RoomTexture::ceiling(c.x() + tc * col_dx_[u], c.y() + tc * col_dy_[u], tc * dn2 * fpx / ceil_den), tc);
+          store(u, RoomTexture::ceiling(c.x() + tc * col_dx_[u], c.y() + tc * col_dy_[u], tc * dn2 * fpx / ceil_den), tc);
         }
         else
-          store(row + u, b.plain_colour, kInf);
+          store(u, b.plain_colour, kInf);
       }
     }
     if (v < first_floor_row)
-      continue;
+      return;
     const double tg = row_tg_[v];
     const double floor_den = std::max(std::fabs(dz), kMinSlope);
     const double floor_lo = tg * (*dxy2_lo + dz2) * fpx / floor_den, floor_hi = tg * (*dxy2_hi + dz2) * fpx / floor_den;
@@ -246,7 +277,8 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
     };
     const bool decided = texture_.floorRowDecided(floor_lo, floor_hi);
     const float tgf = static_cast<float>(tg);
-    for (int u = 0; u < W;)
+    // the floor's columns in this row: one span when they are contiguous, else found by a scan
+    for (int u = one_span ? row_floor_first_[v] : 0; u < W;)
     {
       if (v < col_floor_row_[u])
       {
@@ -254,13 +286,16 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
         continue;
       }
       int e = u;
-      while (e + 1 < W && v >= col_floor_row_[e + 1])
-        ++e;
+      if (one_span)
+        e = row_floor_last_[v];
+      else
+        while (e + 1 < W && v >= col_floor_row_[e + 1])
+          ++e;
       if (!decided)
       {
         for (int k = u; k <= e; ++k)
-          store(row + k, scale(RoomTexture::floorColour(floorPartsAt(k)), RoomTexture::kFloorShade), tg);
-        u = e + 1;
+          store(k, scale(RoomTexture::floorColour(floorPartsAt(k)), RoomTexture::kFloorShade), tg);
+        u = one_span ? W : e + 1;
         continue;
       }
       // Runs: the x part and the y part of the floor's decisions change independently along the
@@ -281,15 +316,12 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
       while (true)
       {
         const int end = std::min(ex, ey);  // the run is [u, end)
-        const std::size_t i = row + u, n = static_cast<std::size_t>(end - u);
-        std::fill_n(out->z.data() + i, n, tgf);
         RoomTexture::FloorParts parts = floorPartsAt(u);
         if (!kx.varying() && !ky.varying())
         {
           const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
-          std::fill_n(out->r.data() + i, n, col.r);
-          std::fill_n(out->g.data() + i, n, col.g);
-          std::fill_n(out->b.data() + i, n, col.b);
+          for (int k = u; k < end; ++k)
+            rv.set(k, col.r, col.g, col.b, tgf);
         }
         else
         {
@@ -303,7 +335,7 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
             if (ky.varying())
               parts.grout_y = texture_.grout(std::fabs(gy(k) - cy), fp);
             const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
-            out->r[row + k] = col.r; out->g[row + k] = col.g; out->b[row + k] = col.b;
+            rv.set(k, col.r, col.g, col.b, tgf);
           }
         }
         if (end > e)
@@ -320,12 +352,17 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out)
           ey = changeY(u, ky);
         }
       }
-      u = e + 1;
+      u = one_span ? W : e + 1;
     }
+  };
+  for (int v = 0; v < H; ++v)
+  {
+    drawRow(v);
+    sink(v, rv);
   }
 }
 
-void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* out)
+void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, const RowSink& sink)
 {
   const Backdrop& b = room_;
   const Eigen::Matrix3d R = T.linear();
@@ -334,7 +371,7 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
   const double fpx = 1.0 / std::min(camera_.fx, camera_.fy);
   const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y &&
                            c.z() > 0.0 && c.z() < b.wall_height;
-  const Store store{ out };
+  const Store store{ rv };
   FloorMemos memo;
   LineMemo rail;
   RoomTexture::WallColumn line;
@@ -343,7 +380,7 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
     const Eigen::Vector3d row = R.col(2) + R.col(1) * ys_[v];
     for (int u = 0; u < W; ++u)
     {
-      const std::size_t i = static_cast<std::size_t>(v) * W + u;
+      const int i = u;
       const Eigen::Vector3d d = row + R.col(0) * xs_[u];
       const double dn2 = d.squaredNorm();
       double tg = kInf;
@@ -391,6 +428,7 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* ou
       else
         store(i, b.plain_colour, kInf);
     }
+    sink(v, rv);
   }
 }
 

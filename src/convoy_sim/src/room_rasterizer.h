@@ -17,6 +17,7 @@
 #include "room_texture.h"
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
 namespace convoy_sim
@@ -28,15 +29,17 @@ class RoomRasterizer
 public:
   RoomRasterizer(const PinholeCamera& camera, const Backdrop& room);
 
-  /// Overwrites every pixel of `out` (sized for the camera) with the room seen from T_world_camera.
-  void render(const Eigen::Isometry3d& T_world_camera, RadianceLayer* out);
+  /// Receives each row of the room, top to bottom; may draw into it (it is rewritten for the next).
+  using RowSink = std::function<void(int v, RowView& row)>;
+  /// The room seen from T_world_camera, a row at a time into `sink`.
+  void render(const Eigen::Isometry3d& T_world_camera, const RowSink& sink);
 
   /// True when the fast separable path applies to this pose.
   static bool isLevel(const Eigen::Matrix3d& R_world_camera);
 
 private:
-  void renderLevel(const Eigen::Isometry3d& T, RadianceLayer* out);
-  void renderGeneral(const Eigen::Isometry3d& T, RadianceLayer* out);
+  void renderLevel(const Eigen::Isometry3d& T, RowView& row, const RowSink& sink);
+  void renderGeneral(const Eigen::Isometry3d& T, RowView& row, const RowSink& sink);
 
   PinholeCamera camera_;
   Backdrop room_;
@@ -47,18 +50,21 @@ private:
   std::vector<double> col_fp_lo_, col_fp_hi_;  ///< bounds of the wall footprint over the column's rows
   std::vector<int> col_floor_row_, col_wall_row_;  ///< first row of floor, of wall (height when none)
   std::vector<int> col_top_;                       ///< first row below the ceiling (wall or floor)
-  struct Segment  ///< rows of one wall colour in a column, from the row of its event on
+  struct Segment  ///< rows of one wall colour in a column, from the row it starts at on
   {
     int column;
+    int next;  ///< the next segment starting at the same row (-1: none)
     Rgb colour;
   };
   std::vector<Segment> segments_;
-  std::vector<std::vector<int>> row_events_;        ///< per row: the segments that start there
+  std::vector<int> row_first_segment_;  ///< per row: the first segment starting there (-1: none)
   std::vector<float> wall_r_, wall_g_, wall_b_, wall_depth_;  ///< each column's wall at the current row
   std::vector<double> row_dz_, row_tg_, row_tc_;   ///< per row: ray z, floor and ceiling distance
+  std::vector<int> row_floor_count_, row_floor_first_, row_floor_last_;  ///< per row: floor columns
   std::vector<int> col_wall_;
   std::vector<RoomTexture::WallColumn> col_line_;
   std::vector<int> patch_ids_;
+  RadianceRow row_;  ///< the row being drawn
 };
 
 }  // namespace detail

@@ -68,44 +68,58 @@ SensorOutput::SensorOutput(int width) : noise_r_(width), noise_g_(width), noise_
   gaussTable();  // build the table now, not in the first frame
 }
 
-void SensorOutput::expose(const RadianceLayer& back, const RadianceLayer& front, const PixelRect& fr, double gain_d,
-                          double noise_std, std::uint64_t seed, std::uint64_t frame_index, std::uint8_t* data,
-                          std::size_t step)
+void SensorOutput::begin(double gain, double noise_std, std::uint64_t seed, std::uint64_t frame_index)
 {
-  const int W = back.width, H = back.height;
-  const float gain = static_cast<float>(gain_d);
-  const float sigma = static_cast<float>(noise_std);
-  const bool noisy = sigma > 0.f;
-  if (noisy && sigma != table_sigma_)
+  gain_ = static_cast<float>(gain);
+  sigma_ = static_cast<float>(noise_std);
+  if (sigma_ > 0.f && sigma_ != table_sigma_)
   {
     // sigma * n per table entry: the product the reference forms per pixel
     const float* table = gaussTable();
     for (std::size_t i = 0; i < scaled_table_.size(); ++i)
-      scaled_table_[i] = sigma * table[i];
-    table_sigma_ = sigma;
+      scaled_table_[i] = sigma_ * table[i];
+    table_sigma_ = sigma_;
   }
+  frame_key_ = noiseFrameKey(seed, frame_index);
+}
+
+void SensorOutput::exposeSpan(int v, const float* r, const float* g, const float* b, int a, int e, std::uint8_t* out)
+{
+  if (e <= a)
+    return;
+  if (!(sigma_ > 0.f))
+  {
+    writeSpan(r, g, b, nullptr, nullptr, nullptr, gain_, a, e, out);
+    return;
+  }
+  // counter-based: the noise of pixel (u, v) depends only on (seed, frame, v, u)
   const float* table = scaled_table_.data();
-  const std::uint64_t frame_key = noiseFrameKey(seed, frame_index);
-  float* nr = noisy ? noise_r_.data() : nullptr;
-  float* ng = noisy ? noise_g_.data() : nullptr;
-  float* nb = noisy ? noise_b_.data() : nullptr;
+  const std::uint64_t row_key = noiseRowKey(frame_key_, v);
+  float* nr = noise_r_.data();
+  float* ng = noise_g_.data();
+  float* nb = noise_b_.data();
+  for (int u = a; u < e; ++u)
+  {
+    const std::uint64_t bits = noisePixelBits(row_key, u);
+    nr[u] = table[bits & 0xFFFFu];
+    ng[u] = table[(bits >> 16) & 0xFFFFu];
+    nb[u] = table[(bits >> 32) & 0xFFFFu];
+  }
+  writeSpan(r, g, b, nr, ng, nb, gain_, a, e, out);
+}
+
+void SensorOutput::expose(const RadianceLayer& back, const RadianceLayer& front, const PixelRect& fr, double gain,
+                          double noise_std, std::uint64_t seed, std::uint64_t frame_index, std::uint8_t* data,
+                          std::size_t step)
+{
+  begin(gain, noise_std, seed, frame_index);
+  const int W = back.width, H = back.height;
   for (int v = 0; v < H; ++v)
   {
-    if (noisy)
-    {
-      const std::uint64_t row_key = noiseRowKey(frame_key, v);
-      for (int u = 0; u < W; ++u)
-      {
-        const std::uint64_t bits = noisePixelBits(row_key, u);
-        nr[u] = table[bits & 0xFFFFu];
-        ng[u] = table[(bits >> 16) & 0xFFFFu];
-        nb[u] = table[(bits >> 32) & 0xFFFFu];
-      }
-    }
     std::uint8_t* out = data + static_cast<std::size_t>(v) * step;
     const std::size_t row = static_cast<std::size_t>(v) * W;
     auto span = [&](const RadianceLayer& L, int a, int e) {
-      writeSpan(L.r.data() + row, L.g.data() + row, L.b.data() + row, nr, ng, nb, gain, a, e, out);
+      exposeSpan(v, L.r.data() + row, L.g.data() + row, L.b.data() + row, a, e, out);
     };
     if (fr.empty() || v < fr.v0 || v > fr.v1)
       span(back, 0, W);

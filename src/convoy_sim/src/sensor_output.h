@@ -21,12 +21,19 @@ class SensorOutput
 public:
   explicit SensorOutput(int width);
 
+  /// Sets the frame's gain and noise (noise_std grey levels, keyed by seed and frame_index).
+  void begin(double gain, double noise_std, std::uint64_t seed, std::uint64_t frame_index);
+  /// Writes pixels [a, e) of row v, radiance planes r, g, b indexed by column, into `out_row`
+  /// (the output's row v).
+  void exposeSpan(int v, const float* r, const float* g, const float* b, int a, int e, std::uint8_t* out_row);
   /// Writes the frame whose radiance is `front` inside `front_rect` and `back` elsewhere (both
   /// sized for the image) into `data` (row v at data + v * step).
   void expose(const RadianceLayer& back, const RadianceLayer& front, const PixelRect& front_rect, double gain,
               double noise_std, std::uint64_t seed, std::uint64_t frame_index, std::uint8_t* data, std::size_t step);
 
 private:
+  float gain_ = 1.f, sigma_ = 0.f;
+  std::uint64_t frame_key_ = 0;
   std::vector<float> noise_r_, noise_g_, noise_b_;  ///< sigma * n of the current row
   std::vector<float> scaled_table_;                 ///< sigma * gaussTable() for sigma = table_sigma_
   float table_sigma_ = -1.f;

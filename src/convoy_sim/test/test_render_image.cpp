@@ -166,14 +166,27 @@ TEST(RenderImage, StaticLayerIsCachedAndStillCorrect)
   std::vector<std::uint8_t> a(640 * 480 * 4), b(a.size()), c(a.size());
   r.render(f, a.data(), 640, 480, 2560);
   EXPECT_FALSE(r.lastStats().static_cached);
-  // the plate moves, the camera does not: cached background, image equals a fresh render
+  // the plate moves, the camera does not: the static layer is stored (from the second frame at a
+  // pose) and reused (from the third), and the image equals a fresh render
   f.T_world_plate.translation().y() += 0.1;
   r.render(f, b.data(), 640, 480, 2560);
-  EXPECT_TRUE(r.lastStats().static_cached);
+  EXPECT_FALSE(r.lastStats().static_cached) << "second frame at this pose: drawn and stored";
+  f.T_world_plate.translation().y() += 0.1;
+  r.render(f, b.data(), 640, 480, 2560);
+  EXPECT_TRUE(r.lastStats().static_cached) << "third frame at this pose: from the cache";
   Renderer fresh(shot.camera, scene);
   fresh.render(f, c.data(), 640, 480, 2560);
   EXPECT_EQ(b, c);
   EXPECT_NE(a, b);
+  // a camera that moves is drawn afresh, and the cache is forgotten
+  f.T_world_camera.translation().x() += 0.01;
+  r.render(f, b.data(), 640, 480, 2560);
+  EXPECT_FALSE(r.lastStats().static_cached);
+  r.render(f, b.data(), 640, 480, 2560);
+  EXPECT_FALSE(r.lastStats().static_cached);
+  Renderer fresh2(shot.camera, scene);
+  fresh2.render(f, c.data(), 640, 480, 2560);
+  EXPECT_EQ(b, c);
 }
 
 TEST(RenderImage, TexturedBackgroundHasTextureAndDistractorHues)
