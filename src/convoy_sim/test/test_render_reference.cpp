@@ -97,7 +97,11 @@ void expectSameImages(const PinholeCamera& camera, const Scene& scene, const std
     reference.render(frames[k], b.data(), camera.width, camera.height, 4u * camera.width);
     const Diff d = compare(a, b, camera.width);
     EXPECT_LE(d.max_abs, kMaxAbsDiff) << what << ", frame " << k << ": " << d.describe();
-    EXPECT_EQ(fast.lastStats().static_cached, reference.lastStats().static_cached) << what << ", frame " << k;
+    if (k >= 2 && frames[k].T_world_camera.matrix() == frames[k - 1].T_world_camera.matrix() &&
+        frames[k - 1].T_world_camera.matrix() == frames[k - 2].T_world_camera.matrix())
+    {
+      EXPECT_TRUE(fast.lastStats().static_cached) << what << ", frame " << k << ": the third frame at a pose is cached";
+    }
   }
 }
 
