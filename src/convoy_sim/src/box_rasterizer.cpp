@@ -192,7 +192,7 @@ BoxRasterizer::Prepared BoxRasterizer::prepare(const BoxObstacle& box, const Eig
     const float k_plain = kFaceShade[f] * 1.f * p.tint, k_edge = kFaceShade[f] * 0.72f * p.tint;
     face.plain = { box.colour.r * k_plain, box.colour.g * k_plain, box.colour.b * k_plain };
     face.banded = { box.colour.r * k_edge, box.colour.g * k_edge, box.colour.b * k_edge };
-    p.faces.push_back(face);
+    p.faces[p.n_faces++] = face;
   }
   return p;
 }
@@ -201,8 +201,9 @@ void BoxRasterizer::drawRow(const Prepared& p, int v, int cu0, int cu1, RowView 
 {
   if (p.camera_inside || cu1 < cu0)
     return;
-  for (const Face& face : p.faces)
+  for (int n = 0; n < p.n_faces; ++n)
   {
+    const Face& face = p.faces[n];
     if (v < face.v0 || v > face.v1)
       continue;
     double lo_c, hi_c, lo_i, hi_i;

@@ -13,6 +13,7 @@
 #include "radiance_layer.h"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <vector>
 
 namespace convoy_sim
@@ -41,7 +42,8 @@ public:
     Eigen::Matrix3d Rcb;      ///< optical-frame direction -> box frame
     float tint = 1.f;
     bool camera_inside = false;
-    std::vector<Face> faces;
+    std::array<Face, 3> faces;  ///< at most three faces of a box are turned towards a camera outside it
+    int n_faces = 0;
     PixelRect bounds;         ///< pixels it can cover (empty: none)
   };
   Prepared prepare(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera) const;

@@ -1,4 +1,3 @@
-#include <convoy_sim/pixel_coverage.h>
 #include <convoy_sim/render_types.h>
 
 #include "convex_polygon.h"
@@ -25,18 +24,28 @@ PlateGroundTruth plateGroundTruth(const PinholeCamera& camera, const PlateSpec& 
     gt.in_front = gt.in_front && c.z() > detail::kNear;
   if (!gt.in_front)
     return gt;
-  std::vector<Eigen::Vector2d> quad;
   gt.inside_image = true;
   for (int i = 0; i < 4; ++i)
   {
     gt.inner_corners_px[i] = camera.project(inner[i]);
     gt.outer_corners_px[i] = camera.project(outer[i]);
-    quad.push_back(gt.inner_corners_px[i]);
     const Eigen::Vector2d& o = gt.outer_corners_px[i];
     gt.inside_image = gt.inside_image && o.x() >= -0.5 && o.x() <= camera.width - 0.5 && o.y() >= -0.5 &&
                       o.y() <= camera.height - 0.5;
   }
-  gt.inner_area_px = std::fabs(polygonArea(quad, &gt.inner_centroid_px));
+  // shoelace area and centroid of the inner quadrilateral (polygonArea without a vector: no allocation)
+  double a2 = 0.0, cx = 0.0, cy = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    const Eigen::Vector2d& p0 = gt.inner_corners_px[i];
+    const Eigen::Vector2d& p1 = gt.inner_corners_px[(i + 1) % 4];
+    const double cr = p0.x() * p1.y() - p1.x() * p0.y();
+    a2 += cr;
+    cx += (p0.x() + p1.x()) * cr;
+    cy += (p0.y() + p1.y()) * cr;
+  }
+  gt.inner_centroid_px = std::fabs(a2) > 0.0 ? Eigen::Vector2d(cx / (3.0 * a2), cy / (3.0 * a2)) : Eigen::Vector2d(0, 0);
+  gt.inner_area_px = std::fabs(0.5 * a2);
   gt.centre_px = camera.project(p0);
   return gt;
 }

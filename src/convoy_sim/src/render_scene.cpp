@@ -9,7 +9,7 @@ namespace convoy_sim
 {
 namespace
 {
-void require(bool ok, const std::string& field, double value, const char* range)
+void require(bool ok, const char* field, double value, const char* range)  // no string unless it fails
 {
   if (!ok)
   {
@@ -19,7 +19,7 @@ void require(bool ok, const std::string& field, double value, const char* range)
   }
 }
 
-void requireColour(const Rgb& c, const std::string& field)
+void requireColour(const Rgb& c, const char* field)
 {
   for (float v : { c.r, c.g, c.b })
     require(std::isfinite(v) && v >= 0.f && v <= 255.f, field, v, "a colour channel in [0, 255]");

@@ -58,16 +58,25 @@ struct Renderer::Impl
   }
 
   /// The static scene seen from T, a row at a time: the room, then the obstacles drawn into each row.
-  void renderStatic(const Eigen::Isometry3d& T, const detail::RoomRasterizer::RowSink& sink)
+  template <class Consume>
+  void renderStatic(const Eigen::Isometry3d& T, Consume&& consume)
   {
     obstacles.clear();
     for (const auto& box : scene.obstacles)
       obstacles.push_back(boxes.prepare(box, T));
-    room.render(T, [&](int v, detail::RowView& row) {
-      for (const auto& box : obstacles)
-        boxes.drawRow(box, v, 0, camera.width - 1, row);
-      sink(v, row);
-    });
+    struct Sink : detail::RoomRasterizer::RowSink
+    {
+      Impl& r;
+      Consume& consume;
+      Sink(Impl& renderer, Consume& c) : r(renderer), consume(c) {}
+      void row(int v, detail::RowView& row) override
+      {
+        for (const auto& box : r.obstacles)
+          r.boxes.drawRow(box, v, 0, r.camera.width - 1, row);
+        consume(v, row);
+      }
+    } sink(*this, consume);
+    room.render(T, sink);
   }
 
   PlateGroundTruth render(const FrameInput& in, std::uint8_t* data, int width, int height, std::size_t step)

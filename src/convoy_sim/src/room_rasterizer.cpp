@@ -48,8 +48,8 @@ RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room
   col_fp_lo_.resize(w); col_fp_hi_.resize(w);
   col_floor_row_.resize(w); col_wall_row_.resize(w); col_top_.resize(w);
   wall_r_.resize(w); wall_g_.resize(w); wall_b_.resize(w); wall_depth_.resize(w);
-  segments_.reserve(8 * w);
   const std::size_t h = static_cast<std::size_t>(camera_.height);
+  segments_.reserve(w * h / 8);  // a wall segment per 8 pixels: more than the rooms need
   row_first_segment_.resize(h);
   row_.resize(camera_.width);
   row_floor_count_.resize(h); row_floor_first_.resize(h); row_floor_last_.resize(h);
@@ -65,7 +65,7 @@ bool RoomRasterizer::isLevel(const Eigen::Matrix3d& R)
   return R(2, 0) == 0.0 && R(0, 1) == 0.0 && R(1, 1) == 0.0;
 }
 
-void RoomRasterizer::render(const Eigen::Isometry3d& T, const RowSink& sink)
+void RoomRasterizer::render(const Eigen::Isometry3d& T, RowSink& sink)
 {
   RowView rv = row_.view();
   if (!room_.textured)
@@ -77,7 +77,7 @@ void RoomRasterizer::render(const Eigen::Isometry3d& T, const RowSink& sink)
       std::fill_n(rv.g, camera_.width, c.g);
       std::fill_n(rv.b, camera_.width, c.b);
       std::fill_n(rv.z, camera_.width, kInfDepth);
-      sink(v, rv);
+      sink.row(v, rv);
     }
     return;
   }
@@ -87,7 +87,7 @@ void RoomRasterizer::render(const Eigen::Isometry3d& T, const RowSink& sink)
     renderGeneral(T, rv, sink);
 }
 
-void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, const RowSink& sink)
+void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSink& sink)
 {
   const Backdrop& b = room_;
   const Eigen::Matrix3d R = T.linear();
@@ -358,11 +358,11 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, const 
   for (int v = 0; v < H; ++v)
   {
     drawRow(v);
-    sink(v, rv);
+    sink.row(v, rv);
   }
 }
 
-void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, const RowSink& sink)
+void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, RowSink& sink)
 {
   const Backdrop& b = room_;
   const Eigen::Matrix3d R = T.linear();
@@ -428,7 +428,7 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, cons
       else
         store(i, b.plain_colour, kInf);
     }
-    sink(v, rv);
+    sink.row(v, rv);
   }
 }
 

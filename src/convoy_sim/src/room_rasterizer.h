@@ -1,13 +1,18 @@
 // The room as the camera sees it (private to convoy_sim_render): for every pixel, the surface its
-// centre ray hits first (floor, wall, ceiling) with its colour and depth.
+// centre ray hits first (floor, wall, ceiling) with its colour and depth, delivered a row at a time.
+// The values are the reference renderer's, bit for bit (test_render_reference).
 //
-// Two paths give the same values as the reference renderer's per-pixel ray caster:
-// - level camera (optical x horizontal, optical y vertical, which every camera on a vehicle on
-//   the ground is): the ray's horizontal direction depends only on the column and its vertical
-//   component only on the row, so the wall hit (which wall, how far) is computed once per column
-//   and the floor and ceiling distances once per row; a pixel costs no division besides its
-//   texture footprint;
-// - any other pose: the same computations per pixel.
+// Level camera (optical x horizontal, optical y vertical: every camera on a vehicle on the ground):
+// the ray's horizontal direction depends only on the column and its vertical component only on
+// the row. So per column: which wall, how far, and the rows where ceiling, wall and floor begin
+// (each of the reference's per-pixel tests is monotone down a column: a binary search finds the
+// row exactly). Per row: the floor and ceiling distances. Then the texture is filled in runs of
+// one colour: every decision of the texture (cell, line, band, patch edge) is a monotone function
+// of the position along a floor row or down a wall column, so two pixels with equal decisions
+// have every pixel between them equal to them; the ends of a run are found by probing the exact
+// per-pixel decisions (room_texture.h, RunKey). Walls are run down the columns and kept as
+// segments, the floor along the rows; rows are written left to right.
+// Any other pose: the reference's computation per pixel (the same texture functions).
 #pragma once
 
 #include <convoy_sim/render_camera.h>
@@ -17,7 +22,6 @@
 #include "room_texture.h"
 
 #include <Eigen/Geometry>
-#include <functional>
 #include <vector>
 
 namespace convoy_sim
@@ -30,16 +34,20 @@ public:
   RoomRasterizer(const PinholeCamera& camera, const Backdrop& room);
 
   /// Receives each row of the room, top to bottom; may draw into it (it is rewritten for the next).
-  using RowSink = std::function<void(int v, RowView& row)>;
+  struct RowSink
+  {
+    virtual ~RowSink() = default;
+    virtual void row(int v, RowView& row) = 0;
+  };
   /// The room seen from T_world_camera, a row at a time into `sink`.
-  void render(const Eigen::Isometry3d& T_world_camera, const RowSink& sink);
+  void render(const Eigen::Isometry3d& T_world_camera, RowSink& sink);
 
   /// True when the fast separable path applies to this pose.
   static bool isLevel(const Eigen::Matrix3d& R_world_camera);
 
 private:
-  void renderLevel(const Eigen::Isometry3d& T, RowView& row, const RowSink& sink);
-  void renderGeneral(const Eigen::Isometry3d& T, RowView& row, const RowSink& sink);
+  void renderLevel(const Eigen::Isometry3d& T, RowView& row, RowSink& sink);
+  void renderGeneral(const Eigen::Isometry3d& T, RowView& row, RowSink& sink);
 
   PinholeCamera camera_;
   Backdrop room_;

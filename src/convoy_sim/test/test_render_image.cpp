@@ -1,14 +1,37 @@
 // Image-level behaviour of the renderer: occlusion, lighting gain, noise statistics, determinism,
 // the static-layer cache, the textured background and its distractors, and bad input.
+#include <convoy_sim/camera_model.h>
 #include <convoy_sim/renderer.h>
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
 using namespace convoy_sim;
+
+// every allocation of this test program is counted (for RenderAllocatesNothingOnceWarm); GCC
+// takes the malloc / free of these replacements for a mismatched pair once they are inlined
+namespace
+{
+std::atomic<long> g_allocations{ 0 };
+}
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n)
+{
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1))
+    return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace
 {
@@ -224,6 +247,40 @@ TEST(RenderImage, TexturedBackgroundHasTextureAndDistractorHues)
   // distractors show up in the image
   shot.background = PlateShot::Background::Distractors;
   EXPECT_NE(renderPlateShot(shot).data, img.data);
+}
+
+TEST(RenderImage, RenderAllocatesNothingOnceWarm)
+{
+  // a follower driving in a textured room with an obstacle, the leader's body and plate, another
+  // vehicle: after a few frames, render() takes no memory, moving or standing still
+  Scene scene;
+  scene.backdrop.min_x = -4.0; scene.backdrop.max_x = 9.5; scene.backdrop.min_y = -4.0; scene.backdrop.max_y = 7.0;
+  scene.backdrop.patches = makeDistractors(scene.backdrop, scene.plate.colour, 6, 4);
+  BoxObstacle box;
+  box.x = 4.0; box.y = 1.5; box.size_x = 0.8; box.size_y = 0.8; box.height = 0.8;
+  scene.obstacles.push_back(box);
+  Renderer r(PinholeCamera(), scene);
+  const CameraMount mount;
+  const PlanarPose leader{ 1.5, 0.0, 0.0 }, other{ 3.0, 0.3, 0.1 };
+  FrameInput f;
+  f.T_world_plate = plateInWorld(leader, mount.z, Eigen::Vector3d::Zero());
+  f.vehicle_boxes = leaderBody(leader, mount.z - 0.045, mount.z);
+  f.other_plates_in_world = { plateInWorld(other, mount.z, Eigen::Vector3d::Zero()) };
+  f.noise_std = 2.0;
+  std::vector<std::uint8_t> buf(640 * 480 * 4);
+  auto frame = [&](int k, bool moving) {
+    f.T_world_camera = cameraInWorld(extrapolate({ 0.0, 0.0, 0.0 }, 0.3, 0.0, 0.2, moving ? k / 30.0 : 0.0), mount);
+    f.frame_index = k;
+    r.render(f, buf.data(), 640, 480, 2560);
+  };
+  for (int k = 0; k < 5; ++k)
+    frame(k, true);
+  frame(5, false);
+  frame(6, false);
+  const long before = g_allocations.load();
+  for (int k = 7; k < 40; ++k)
+    frame(k, k % 3 != 0);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in 33 frames after warming up";
 }
 
 TEST(RenderImage, BadInputIsAClearError)

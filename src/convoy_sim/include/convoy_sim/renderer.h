@@ -6,21 +6,27 @@
 //   convoy_sim::FrameInput in;                        // camera and plate poses, gain, noise, frame index
 //   convoy_sim::PlateGroundTruth gt = r.render(in, msg.data.data(), w, h, msg.step);
 //
-// Image model, in order: the static scene (room, obstacles; cached while the camera does not move),
+// Image model, in order: the static scene (room, obstacles; cached while the camera stands still),
 // the optional leader body box, the plate and its border (exact pixel coverage of the projected
 // quadrilaterals, so area and centroid match the analytic projection; occluded per pixel by anything
 // nearer), then value * gain, then additive Gaussian noise (std in grey levels, per channel, from a
 // counter-based RNG: deterministic per (scene.noise_seed, frame_index)), rounded and clamped to 0..255.
-// Alpha is 255. Not thread-safe (one Renderer per thread); render() allocates nothing after the first frame.
+// Alpha is 255. Not thread-safe (one Renderer per thread); render() allocates nothing once warm (the first frames).
 //
-// Pipeline (docs/camera.md, "Render time"): scene radiance, planar float layers ->
-//   static layer (room rasterised per row/column for a level camera, obstacles as face spans)
-//   -> moving layer over the dirty rectangle (vehicle boxes, plates)
-//   -> sensor (gain, noise, quantisation) -> rgba8.
-// A post-processing stage (optics: blur, distortion, motion blur) goes between the radiance and the
-// sensor; sensor-side effects (exposure, noise models, compression) go into the sensor stage.
+// Pipeline (docs/camera.md, "Render time"): scene radiance in planar float rows ->
+//   static scene: the room (a level camera's rows and columns filled in runs of one colour),
+//     the obstacles (faces filled over their spans), a row at a time;
+//   moving things over the dirty rectangle: vehicle boxes, plates (exact coverage);
+//   sensor: gain, noise, quantisation -> rgba8.
+// While the camera moves, each static row goes straight to the sensor (only the part under the
+// dirty rectangle is kept, for the moving things): nothing is stored. On the second frame at one
+// pose the static scene is stored, and from the third on it comes from that cache.
+// A post-processing stage (optics: blur, distortion, motion blur) goes between the radiance and
+// the sensor: it needs the whole frame, so it composes the static rows and the moving things into
+// a full layer first and hands that to the sensor. Sensor-side effects (exposure, noise models,
+// compression) go into the sensor stage (src/sensor_output.h).
 // The image equals that of ReferenceRenderer (reference_renderer.h), the plain per-pixel ray
-// caster it replaces; test_render_reference checks this.
+// caster it replaces, byte for byte; test_render_reference checks this.
 #pragma once
 
 #include <convoy_sim/pixel_coverage.h>
