@@ -30,7 +30,9 @@ BENCHES = {
                          "--out", os.path.join(ROOT, ".runs", "leaderpos")]),
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
-    "camera": ("simulated camera: render time per 640x480 frame, moving and still follower (convoy_sim)",
+    "camera": ("simulated camera: CPU time per 640x480 frame, moving and still follower, the first renderer "
+               "(ReferenceRenderer) and the new one side by side on the same frames, images compared (convoy_sim; "
+               "other scenes: --scenario FILE [--follower NAME])",
                ["devel:convoy_sim/render_frame", "--scenario", os.path.join(ROOT, "scenarios", "corner_obstacle.yaml"),
                 "--bench", "200"]),
     "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080 "

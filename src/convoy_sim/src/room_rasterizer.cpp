@@ -32,6 +32,39 @@ inline void nearestWall(const Backdrop& b, const Eigen::Vector3d& c, double dx, 
   else if (dy < -1e-12) { ty = (b.min_y - c.y()) / dy; wy = 3; }
   if (ty < *tw) { *tw = ty; *wall = wy; }
 }
+/// Runs of columns [u, e] of one row along which the x key and the y key (each monotone along the
+/// row, see RunKey) stay the same: emit(first, end, kx, ky) for [first, end). A run ends where
+/// either key changes, found exactly (nextChange) from a guess of each axis's run length.
+template <class KeyX, class KeyY, class GuessX, class GuessY, class Emit>
+void runsAlongRow(int u, int e, KeyX&& key_x, KeyY&& key_y, GuessX&& guess_x, GuessY&& guess_y, Emit&& emit)
+{
+  using Key = decltype(key_x(u));
+  auto change = [e](int k, const Key& key, double n, auto&& key_at, Key* next, bool* known) {
+    return nextChange(k, e, key, n < e - k ? k + static_cast<int>(n) : e, key_at, next, known);
+  };
+  Key kx = key_x(u), ky = key_y(u), nx{}, ny{};
+  bool nx_known = false, ny_known = false;
+  int ex = change(u, kx, guess_x(u, kx), key_x, &nx, &nx_known);
+  int ey = change(u, ky, guess_y(u, ky), key_y, &ny, &ny_known);
+  while (true)
+  {
+    const int end = std::min(ex, ey);
+    emit(u, end, kx, ky);
+    if (end > e)
+      return;
+    u = end;
+    if (ex == end)
+    {
+      kx = nx_known ? nx : key_x(u);
+      ex = change(u, kx, guess_x(u, kx), key_x, &nx, &nx_known);
+    }
+    if (ey == end)
+    {
+      ky = ny_known ? ny : key_y(u);
+      ey = change(u, ky, guess_y(u, ky), key_y, &ny, &ny_known);
+    }
+  }
+}
 }  // namespace
 
 RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room)
@@ -223,6 +256,7 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSin
   // Row by row: every column's current wall colour, then the ceiling (or nothing) above the wall
   // and runs of floor columns below it drawn over it.
   FloorMemos memo;
+  RoomTexture::CellShades shades;
   const int first_floor_row = *std::min_element(col_floor_row_.begin(), col_floor_row_.end());
   auto drawRow = [&](int v) {
     for (int k = row_first_segment_[v]; k >= 0; k = segments_[k].next)
@@ -248,18 +282,65 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSin
     const double dz = row_dz_[v], dz2 = dz * dz;
     if (v < last_top)
     {
+      // above the walls: the ceiling (where the column has a wall and the ray goes up) or nothing;
+      // the ceiling in runs of one colour between its grid lines, like the floor below
       const double tc = row_tc_[v], ceil_den = std::max(dz, kMinSlope);
-      for (int u = 0; u < W; ++u)
+      const bool up = dz > 1e-12;
+      const double c_lo = tc * (*dxy2_lo + dz2) * fpx / ceil_den, c_hi = tc * (*dxy2_hi + dz2) * fpx / ceil_den;
+      const bool decided = RoomTexture::ceilingRowDecided(c_lo, c_hi);
+      const float tcf = static_cast<float>(tc);
+      auto px = [&](int u) { return c.x() + tc * col_dx_[u]; };
+      auto py = [&](int u) { return c.y() + tc * col_dy_[u]; };
+      auto exactAt = [&](int u) { return tc * (col_dxy2_[u] + dz2) * fpx / ceil_den; };
+      for (int u = 0; u < W;)
       {
         if (v >= col_top_[u])
-          continue;
-        if (col_wall_[u] >= 0 && dz > 1e-12)
         {
-          const double dn2 = col_dxy2_[u] + dz2;
-          store(u, RoomTexture::ceiling(c.x() + tc * col_dx_[u], c.y() + tc * col_dy_[u], tc * dn2 * fpx / ceil_den), tc);
+          ++u;
+          continue;
         }
-        else
+        if (!(col_wall_[u] >= 0 && up))
+        {
           store(u, b.plain_colour, kInf);
+          ++u;
+          continue;
+        }
+        int e = u;
+        while (e + 1 < W && v < col_top_[e + 1] && col_wall_[e + 1] >= 0)
+          ++e;
+        if (!decided)
+        {
+          for (int k = u; k <= e; ++k)
+            store(k, RoomTexture::ceiling(px(k), py(k), exactAt(k)), tc);
+          u = e + 1;
+          continue;
+        }
+        using AxisKey = RoomTexture::AxisKey;
+        auto keyX = [&](int k) { return RoomTexture::ceilingAxisKey(px(k), c_lo, c_hi); };
+        auto keyY = [&](int k) { return RoomTexture::ceilingAxisKey(py(k), c_lo, c_hi); };
+        const double sx = tc * R(0, 0) / camera_.fx, sy = tc * R(1, 0) / camera_.fx;
+        runsAlongRow(
+            u, e, keyX, keyY,
+            [&](int k, const AxisKey& key) { return RoomTexture::ceilingAxisRunLength(key, px(k), sx, c_hi); },
+            [&](int k, const AxisKey& key) { return RoomTexture::ceilingAxisRunLength(key, py(k), sy, c_hi); },
+            [&](int first, int end, const AxisKey& kx, const AxisKey& ky) {
+              float grid_x = RoomTexture::ceilingGrid(kx, c_lo), grid_y = RoomTexture::ceilingGrid(ky, c_lo);
+              const double cx = 1.2 * static_cast<double>(kx.line), cy = 1.2 * static_cast<double>(ky.line);
+              for (int k = first; k < end; ++k)
+              {
+                if (kx.varying() || ky.varying())
+                {
+                  const double fp = exactAt(k);
+                  if (kx.varying())
+                    grid_x = lineDarkness(std::fabs(px(k) - cx), 1.2, 0.02, fp);
+                  if (ky.varying())
+                    grid_y = lineDarkness(std::fabs(py(k) - cy), 1.2, 0.02, fp);
+                }
+                const Rgb col = RoomTexture::ceilingColour(grid_x, grid_y);
+                rv.set(k, col.r, col.g, col.b, tcf);
+              }
+            });
+        u = e + 1;
       }
     }
     if (v < first_floor_row)
@@ -301,57 +382,33 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSin
       // Runs: the x part and the y part of the floor's decisions change independently along the
       // row; a run ends where either does (found exactly, one axis at a time).
       using AxisKey = RoomTexture::AxisKey;
-      auto keyX = [&](int k) { return texture_.floorAxisKey(gx(k), floor_lo, floor_hi); };
-      auto keyY = [&](int k) { return texture_.floorAxisKey(gy(k), floor_lo, floor_hi); };
-      auto changeX = [&](int k, const AxisKey& key) {
-        const double n = texture_.floorAxisRunLength(key, gx(k), sx, floor_hi);
-        return nextChange(k, e, key, n < W ? k + static_cast<int>(n) : e, keyX);
-      };
-      auto changeY = [&](int k, const AxisKey& key) {
-        const double n = texture_.floorAxisRunLength(key, gy(k), sy, floor_hi);
-        return nextChange(k, e, key, n < W ? k + static_cast<int>(n) : e, keyY);
-      };
-      AxisKey kx = keyX(u), ky = keyY(u);
-      int ex = changeX(u, kx), ey = changeY(u, ky);
-      while (true)
-      {
-        const int end = std::min(ex, ey);  // the run is [u, end)
-        RoomTexture::FloorParts parts = floorPartsAt(u);
-        if (!kx.varying() && !ky.varying())
-        {
-          const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
-          for (int k = u; k < end; ++k)
-            rv.set(k, col.r, col.g, col.b, tgf);
-        }
-        else
-        {
-          // an axis's grout depends on each pixel's exact footprint; the rest is the run's
-          const double cx = b.tile_m * static_cast<double>(kx.line), cy = b.tile_m * static_cast<double>(ky.line);
-          for (int k = u; k < end; ++k)
-          {
-            const double fp = tg * (col_dxy2_[k] + dz2) * fpx / floor_den;
-            if (kx.varying())
-              parts.grout_x = texture_.grout(std::fabs(gx(k) - cx), fp);
-            if (ky.varying())
-              parts.grout_y = texture_.grout(std::fabs(gy(k) - cy), fp);
-            const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
-            rv.set(k, col.r, col.g, col.b, tgf);
-          }
-        }
-        if (end > e)
-          break;
-        u = end;
-        if (ex == end)
-        {
-          kx = keyX(u);
-          ex = changeX(u, kx);
-        }
-        if (ey == end)
-        {
-          ky = keyY(u);
-          ey = changeY(u, ky);
-        }
-      }
+      runsAlongRow(
+          u, e, [&](int k) { return texture_.floorAxisKey(gx(k), floor_lo, floor_hi); },
+          [&](int k) { return texture_.floorAxisKey(gy(k), floor_lo, floor_hi); },
+          [&](int k, const AxisKey& key) { return texture_.floorAxisRunLength(key, gx(k), sx, floor_hi); },
+          [&](int k, const AxisKey& key) { return texture_.floorAxisRunLength(key, gy(k), sy, floor_hi); },
+          [&](int first, int end, const AxisKey& kx, const AxisKey& ky) {
+            RoomTexture::FloorParts parts = texture_.floorPartsOf(kx, ky, floor_lo, floor_hi, shades);
+            if (!kx.varying() && !ky.varying())
+            {
+              const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
+              for (int k = first; k < end; ++k)
+                rv.set(k, col.r, col.g, col.b, tgf);
+              return;
+            }
+            // an axis's grout depends on each pixel's exact footprint; the rest is the run's
+            const double cx = b.tile_m * static_cast<double>(kx.line), cy = b.tile_m * static_cast<double>(ky.line);
+            for (int k = first; k < end; ++k)
+            {
+              const double fp = tg * (col_dxy2_[k] + dz2) * fpx / floor_den;
+              if (kx.varying())
+                parts.grout_x = texture_.grout(std::fabs(gx(k) - cx), fp);
+              if (ky.varying())
+                parts.grout_y = texture_.grout(std::fabs(gy(k) - cy), fp);
+              const Rgb col = scale(RoomTexture::floorColour(parts), RoomTexture::kFloorShade);
+              rv.set(k, col.r, col.g, col.b, tgf);
+            }
+          });
       u = one_span ? W : e + 1;
     }
   };

@@ -175,34 +175,38 @@ inline bool lineKey(double d, double p, double w, double fp_lo, double fp_hi, st
 }
 
 /// The first i in (u, b] with key_at(i) != key, or b + 1, for keys monotone in the sense of RunKey
-/// (the pixels with key form an interval from u). guess: a predicted last pixel with key.
+/// (the pixels with key form an interval from u). guess: a predicted last pixel with key. If
+/// `next` is given it receives key_at(result) when that was probed (and *next_known says so).
 template <class Key, class KeyAt>
-int nextChange(int u, int b, const Key& key, int guess, KeyAt&& key_at)
+int nextChange(int u, int b, const Key& key, int guess, KeyAt&& key_at, Key* next = nullptr, bool* next_known = nullptr)
 {
   int good = u, bad = b + 1;  // key_at(good) == key; key_at(bad) != key or bad == b + 1
+  Key bad_key{};
+  bool bad_known = false;
+  auto probe = [&](int i) {
+    const Key k = key_at(i);
+    if (k == key)
+      good = i;
+    else
+    {
+      bad = i;
+      bad_key = k;
+      bad_known = true;
+    }
+  };
   const int g = std::min(b, std::max(u, guess));
   if (g > u)
-  {
-    if (key_at(g) == key)
-      good = g;
-    else
-      bad = g;
-  }
-  for (int step = 1; bad == b + 1 && good < b; step *= 2)
-  {
-    const int probe = std::min(b, good + step);
-    if (key_at(probe) == key)
-      good = probe;
-    else
-      bad = probe;
-  }
+    probe(g);
+  if (bad == b + 1 && good < b)
+    probe(good + 1);  // a good guess is the last pixel of the run: the next one differs
+  for (int step = 2; bad == b + 1 && good < b; step *= 2)
+    probe(std::min(b, good + step));
   while (bad - good > 1)
+    probe(good + (bad - good) / 2);
+  if (next)
   {
-    const int mid = good + (bad - good) / 2;
-    if (key_at(mid) == key)
-      good = mid;
-    else
-      bad = mid;
+    *next = bad_key;
+    *next_known = bad_known && bad <= b;
   }
   return bad;
 }
@@ -326,6 +330,78 @@ public:
     lineKey(p - t * static_cast<double>(key.line), t, 0.012, fp_lo, fp_hi, &key.bits);
     return key;
   }
+  /// The hash shades of the last tile and speckle cell looked up (floorPartsOf).
+  struct CellShades
+  {
+    std::int64_t tile_x = std::numeric_limits<std::int64_t>::min(), tile_y = 0, speckle_x = 0, speckle_y = 0;
+    bool speckle_known = false;
+    float tile = 0.f, speckle = 0.f;
+  };
+  /// floorParts() of any point of a run with keys kx, ky on a row that floorRowDecided(): the same
+  /// values, taken from the keys (a varying axis's grout is left to the caller, per pixel).
+  FloorParts floorPartsOf(const AxisKey& kx, const AxisKey& ky, double fp_lo, double fp_hi, CellShades& m) const
+  {
+    const double t = room_.tile_m;
+    if (kx.tile != m.tile_x || ky.tile != m.tile_y)
+    {
+      m.tile_x = kx.tile;
+      m.tile_y = ky.tile;
+      m.tile = 0.9f + 0.18f * hash01(kx.tile, ky.tile, 17);
+    }
+    float var = m.tile;
+    if (fp_lo > t)  // decided: fp_lo > t or fp_hi <= t
+      var = 0.99f;
+    if (fp_hi < 0.05)  // decided: fp_hi < 0.05 or fp_lo >= 0.05
+    {
+      if (!m.speckle_known || kx.speckle != m.speckle_x || ky.speckle != m.speckle_y)
+      {
+        m.speckle_x = kx.speckle;
+        m.speckle_y = ky.speckle;
+        m.speckle_known = true;
+        m.speckle = 0.96f + 0.08f * hash01(kx.speckle, ky.speckle, 99);
+      }
+      var *= m.speckle;
+    }
+    // Footprint::lines decided by the bounds: w / p all along (fp_lo >= p), 0 out of the band,
+    // else (fp_hi <= w) inside it, where max(w, fp) = w: w / w
+    auto grout = [&](const AxisKey& k) {
+      if (fp_lo >= t)
+        return static_cast<float>(0.012 / t);
+      return (k.bits & 2u) || k.varying() ? 0.f : 1.f;
+    };
+    return { var, grout(kx), grout(ky) };
+  }
+
+  /// The ceiling's version of floorAxisKey: its grid lines (1.2 m apart, 2 cm wide) along one axis.
+  static AxisKey ceilingAxisKey(double p, double fp_lo, double fp_hi)
+  {
+    AxisKey key;
+    key.line = ifloor(p * (1.0 / 1.2) + 0.5);
+    lineKey(p - 1.2 * static_cast<double>(key.line), 1.2, 0.02, fp_lo, fp_hi, &key.bits);
+    return key;
+  }
+  /// Whether the bounds of a ceiling row decide how to compute the grid (else: pixel by pixel).
+  static bool ceilingRowDecided(double fp_lo, double fp_hi) { return fp_lo >= 1.2 || fp_hi < 1.2; }
+  /// ceiling() of a run with keys kx, ky (a varying axis's grid darkness is the caller's, per pixel).
+  static float ceilingGrid(const AxisKey& k, double fp_lo)
+  {
+    if (fp_lo >= 1.2)
+      return static_cast<float>(0.02 / 1.2);
+    return (k.bits & 2u) || k.varying() ? 0.f : 1.f;
+  }
+  static Rgb ceilingColour(float grid_x, float grid_y)
+  {
+    return scale(Rgb{ 228.f, 228.f, 224.f }, 1.f - 0.25f * std::max(grid_x, grid_y));
+  }
+  /// Pixels until ceilingAxisKey() may change (a prediction, for the search).
+  static double ceilingAxisRunLength(const AxisKey& key, double p, double step, double fp_hi)
+  {
+    if (step == 0.0)
+      return std::numeric_limits<double>::infinity();
+    const double C = 1.2 * static_cast<double>(key.line), out = 0.5 * std::max(0.02, fp_hi), in = 0.01;
+    return pixelsUntil(p, step, { C - out, C - in, C, C + in, C + out, C - 0.6, C + 0.6 });
+  }
+
   /// Pixels until floorAxisKey() may change from `key` at p moving by `step` per pixel: the nearest
   /// cell edge, line centre or band edge ahead (a prediction, for the search).
   double floorAxisRunLength(const AxisKey& key, double p, double step, double fp_hi) const
