@@ -52,9 +52,12 @@ struct PlateGroundTruth
 /// Timings of the last render(): CPU time of the calling thread, ms, for the benchmark.
 struct RenderStats
 {
-  double static_ms = 0.0;   ///< static scene (0 when the cache was reused)
+  /// Static scene (the copy out of the cache when it was reused). While the camera moves, Renderer
+  /// sends each static row to the sensor as it is drawn, so this includes the output of the pixels
+  /// outside the moving things' rectangle.
+  double static_ms = 0.0;
   double dynamic_ms = 0.0;  ///< body and plate
-  double output_ms = 0.0;   ///< gain, noise, write to the buffer
+  double output_ms = 0.0;   ///< gain, noise, write to the buffer (of what static_ms does not include)
   bool static_cached = false;
 };
 
