@@ -1,5 +1,6 @@
 # Camera part of convoy_sim, included by the package CMakeLists.txt.
-#   convoy_sim_render          ROS-free renderer core (Eigen): pinhole camera, scene, renderer, camera geometry
+#   convoy_sim_render          ROS-free renderer core (Eigen): pinhole camera, scene, renderer (and the reference
+#                              renderer it is checked against), camera geometry
 #   convoy_sim_camera          scenario -> camera setup, vehicle_sim params and ROS wrapper (odometry + camera)
 #   convoy_sim_vehicle_nodelet nodelet convoy_sim/VehicleSimNodelet;  vehicle_sim node (loads the nodelet)
 #   render_frame               CLI: one frame of a scenario to PNG, and the render benchmark (--bench N)
@@ -7,7 +8,17 @@
 add_library(convoy_sim_render
   src/render_camera.cpp
   src/render_scene.cpp
+  src/frame_arguments.cpp
+  src/plate_ground_truth.cpp
+  src/pixel_coverage.cpp
+  src/counter_noise.cpp
+  src/room_rasterizer.cpp
+  src/box_rasterizer.cpp
+  src/plate_rasterizer.cpp
+  src/sensor_output.cpp
   src/renderer.cpp
+  src/reference_renderer.cpp
+  src/plate_shot.cpp
   src/camera_model.cpp)
 target_compile_options(convoy_sim_render PRIVATE -O3)
 
@@ -25,7 +36,7 @@ if(TARGET convoy_sim_scenario)
   add_executable(vehicle_sim src/vehicle_sim_node.cpp)
   target_link_libraries(vehicle_sim ${catkin_LIBRARIES})
 
-  add_executable(render_frame src/render_frame.cpp)
+  add_executable(render_frame src/render_frame.cpp src/render_bench.cpp)
   target_link_libraries(render_frame convoy_sim_camera convoy_sim_render convoy_sim_scenario ${OpenCV_LIBRARIES})
 
   install(TARGETS convoy_sim_camera convoy_sim_vehicle_nodelet vehicle_sim render_frame
@@ -45,6 +56,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_render_projection convoy_sim_render)
   catkin_add_gtest(test_render_image test/test_render_image.cpp)
   target_link_libraries(test_render_image convoy_sim_render)
+  catkin_add_gtest(test_render_reference test/test_render_reference.cpp)
+  target_link_libraries(test_render_reference convoy_sim_render)
   catkin_add_gtest(test_camera_model test/test_camera_model.cpp)
   target_link_libraries(test_camera_model convoy_sim_render)
   if(TARGET convoy_sim_camera)
