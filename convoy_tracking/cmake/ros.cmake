@@ -1,5 +1,5 @@
 # ROS wrappers, nodelets, nodes, the convoy_track CLI (included from CMakeLists.txt).
-add_library(convoy_tracking_ros src/snake_tracker_ros.cpp src/interface_ros.cpp)
+add_library(convoy_tracking_ros src/snake_tracker_ros.cpp src/interface_ros.cpp src/contour_rectifier.cpp)
 target_link_libraries(convoy_tracking_ros convoy_tracking_core ${catkin_LIBRARIES})
 add_dependencies(convoy_tracking_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
@@ -43,12 +43,13 @@ target_link_libraries(convoy_track convoy_tracking_core ${OpenCV_LIBRARIES})
 install(TARGETS convoy_track RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # evaluation tools and rendered-image tests: need the sim's renderer (convoy_sim_render)
-if(TARGET convoy_sim_render)
+if(TARGET convoy_sim_render AND TARGET convoy_sim_camera_core)
   add_library(convoy_tracking_eval tools/eval_common.cpp)
   target_include_directories(convoy_tracking_eval SYSTEM PUBLIC ${convoy_sim_SOURCE_DIR}/include)
   target_link_libraries(convoy_tracking_eval convoy_tracking_core convoy_sim_render)
-  add_executable(tracking_eval tools/tracking_eval.cpp)
-  target_link_libraries(tracking_eval convoy_tracking_eval ${OpenCV_LIBRARIES} ${VISP_LIBRARIES})
+  add_executable(tracking_eval tools/tracking_eval.cpp tools/sensing_eval.cpp)
+  target_link_libraries(tracking_eval convoy_tracking_eval convoy_tracking_ros convoy_sim_camera_core convoy_sim_scenario
+                        ${OpenCV_LIBRARIES} ${VISP_LIBRARIES})
   if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_rendered test/test_rendered.cpp)
     target_include_directories(test_rendered PRIVATE tools)

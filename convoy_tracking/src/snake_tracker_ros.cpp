@@ -141,6 +141,21 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   // the tracking chain is never lazy: subscribe now
   timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
   image_sub_ = nh_.subscribe("camera/image_raw", 2, &SnakeTrackerRos::imageCallback, this);
+  info_sub_ = nh_.subscribe("camera/camera_info", 2, &SnakeTrackerRos::cameraInfoCallback, this);
+}
+
+void SnakeTrackerRos::cameraInfoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(snake_mutex_);
+  const bool was_active = rectifier_.active();
+  std::string err;
+  rectifier_.setCameraInfo(*msg, &err);
+  if (!err.empty())
+    ROS_WARN_STREAM_THROTTLE(5.0, "snake tracker: camera/camera_info not usable for undistortion (" << err
+                                                                                                   << "): moments of the raw contour");
+  else if (rectifier_.active() != was_active)
+    ROS_INFO_STREAM("snake tracker: " << (rectifier_.active() ? "undistorting the contour through camera/camera_info's D"
+                                                              : "camera/camera_info has no distortion: raw contour"));
 }
 
 void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
@@ -227,12 +242,15 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
     s->contour[i].x = static_cast<float>(r.contour[i].x());
     s->contour[i].y = static_cast<float>(r.contour[i].y());
   }
-  s->area_px2 = r.moments.m00;
-  s->xc_px = r.moments.xc;
-  s->yc_px = r.moments.yc;
-  s->l_px = r.moments.l;
-  s->h_px = r.moments.h;
-  s->phi_rad = r.moments.phi;
+  // the measurement in the undistorted (rectified) image when the camera has lens distortion
+  const ContourMoments m =
+      rectifier_.active() && r.status == SnakeStatus::Tracking ? rectifier_.moments(r.contour) : r.moments;
+  s->area_px2 = m.m00;
+  s->xc_px = m.xc;
+  s->yc_px = m.yc;
+  s->l_px = m.l;
+  s->h_px = m.h;
+  s->phi_rad = m.phi;
   s->colour_match = r.colour_match;
   s->image_width = msg->width;
   s->image_height = msg->height;
@@ -332,6 +350,7 @@ void SnakeTrackerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
     stat.add("callback cpu ms (median of the last frames)", v[v.size() / 2]);
   }
   stat.add("iterations", last_.iterations);
+  stat.add("undistorting (camera_info D)", rectifier_.active());
   stat.add("last image error", last_error_);
 }
 

@@ -16,6 +16,9 @@
 //       a 640x480 MJPG video of the plate (P px wide, default 100) moving and yawing over the
 //       distractor room with noise, for Debian's image_publisher (the nodelet benchmark's bgr8 source);
 //       FILE.png: the first frame only (the still plate, facing the camera, centred).
+//   tracking_eval sensing --scenario FILE [--realism R] [--only EFFECT] [--study stationary|yaw|both] [--csv]
+//       the breadcrumb scatter of a standing target and of the 0-80 deg yaw study through the simulated
+//       camera device with a sensing profile (sensing_eval.h, docs/sensing.md).
 //   tracking_eval depth-study [--out FILE.csv] [--step DEG]
 //       Fig 3.6-3.9: depth error of the major, minor and switching strategies vs yaw, for discrete
 //       roll and pitch angles, from rendered images through the snake (and from analytic moments).
@@ -39,6 +42,7 @@
 
 #include "convoy_tracking/image_encode.h"
 #include "eval_common.h"
+#include "sensing_eval.h"
 
 using namespace convoy_tracking;
 using namespace convoy_tracking_eval;
@@ -808,12 +812,14 @@ int main(int argc, char** argv)
       return snapshot(argc, argv);
     if (cmd == "video")
       return video(argc, argv);
+    if (cmd == "sensing")
+      return sensingEval(argc, argv);
   }
   catch (const std::exception& e)
   {
     std::cerr << "tracking_eval: " << e.what() << "\n";
     return 2;
   }
-  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot|video [--out FILE.csv] [--frames N] [--step DEG]\n";
+  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot|video|sensing [--out FILE.csv] [--frames N] [--step DEG]\n";
   return 2;
 }

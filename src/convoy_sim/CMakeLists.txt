@@ -21,7 +21,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES convoy_sim_scenario convoy_sim_metrics convoy_sim_kinematics convoy_sim_render
+  LIBRARIES convoy_sim_scenario convoy_sim_metrics convoy_sim_kinematics convoy_sim_render convoy_sim_camera_core
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros convoy_msgs message_runtime
   DEPENDS EIGEN3 OpenCV)
 

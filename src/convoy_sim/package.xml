@@ -30,6 +30,7 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <depend>libjpeg</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <export>

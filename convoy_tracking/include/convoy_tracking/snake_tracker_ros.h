@@ -1,6 +1,8 @@
 // ROS wrapper of the snake (Image -> convoy_msgs/SnakeState), shared by the nodelet and the node.
 //
-// Topics (relative to the vehicle namespace): sub `camera/image_raw`; pub `snake_state`,
+// Topics (relative to the vehicle namespace): sub `camera/image_raw`, `camera/camera_info` (its lens
+// distortion: the moments in snake_state are those of the contour rectified through it, ContourRectifier);
+// pub `snake_state`,
 // `camera/image_overlay` (the input in its own encoding with the contour drawn in; only while someone
 // subscribes, at most ~overlay_rate_hz), `~view_address` (std_msgs/UInt64MultiArray
 // [image stamp ns, address of the pixel buffer the snake read]: a zero-copy check; only with ~publish_view_address),
@@ -19,9 +21,11 @@
 #include <boost/thread/recursive_mutex.hpp>
 #include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 
 #include "convoy_tracking/SnakeTrackerConfig.h"
+#include "convoy_tracking/contour_rectifier.h"
 #include "convoy_tracking/image_view.h"
 #include "convoy_tracking/snake.h"
 
@@ -47,12 +51,15 @@ public:
 
 private:
   void imageCallback(const sensor_msgs::ImageConstPtr& msg);
+  /// The lens distortion to take out of the moments (runs on the same queue as imageCallback, in order:
+  /// a frame's CameraInfo, published just before it, is applied first).
+  void cameraInfoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
   void reconfigure(SnakeTrackerConfig& config, uint32_t level);
   void publishOverlay(const sensor_msgs::Image& in, const SnakeResult& r);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
-  ros::Subscriber image_sub_;
+  ros::Subscriber image_sub_, info_sub_;
   ros::Publisher state_pub_, overlay_pub_, address_pub_, timing_pub_;
   std::unique_ptr<dynamic_reconfigure::Server<SnakeTrackerConfig>> reconfigure_server_;
   boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server lock
@@ -65,6 +72,7 @@ private:
   ImageView view_;
   bool roi_pending_ = false;
   SnakeResult last_;
+  ContourRectifier rectifier_;  ///< the camera's distortion, from camera/camera_info
   bool last_zero_copy_ = false;
   std::string last_access_ = "no image yet", last_encoding_;  // ImageView::describe() of the current layout
   std::uint32_t last_step_ = 0;

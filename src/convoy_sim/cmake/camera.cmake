@@ -16,18 +16,29 @@ add_library(convoy_sim_render
   src/box_rasterizer.cpp
   src/plate_rasterizer.cpp
   src/sensor_output.cpp
+  src/image_filters.cpp
+  src/jpeg_round_trip.cpp
   src/renderer.cpp
   src/reference_renderer.cpp
   src/plate_shot.cpp
   src/camera_model.cpp)
 target_compile_options(convoy_sim_render PRIVATE -O3)
+find_package(JPEG REQUIRED)  # the optional compression artefacts (docs/sensing.md)
+target_include_directories(convoy_sim_render SYSTEM PRIVATE ${JPEG_INCLUDE_DIRS})
+target_link_libraries(convoy_sim_render ${JPEG_LIBRARIES})
 
 if(TARGET convoy_sim_scenario)
-  add_library(convoy_sim_camera
+  # ROS-free: the scenario's camera and the camera device with its imperfections (docs/sensing.md)
+  add_library(convoy_sim_camera_core
     src/camera_scenario.cpp
+    src/sim_camera.cpp)
+  target_link_libraries(convoy_sim_camera_core convoy_sim_render convoy_sim_scenario)
+  target_compile_options(convoy_sim_camera_core PRIVATE -O3)
+
+  add_library(convoy_sim_camera
     src/vehicle_sim_params.cpp
     src/vehicle_sim_ros.cpp)
-  target_link_libraries(convoy_sim_camera convoy_sim_render convoy_sim_scenario ${catkin_LIBRARIES})
+  target_link_libraries(convoy_sim_camera convoy_sim_camera_core convoy_sim_render convoy_sim_scenario ${catkin_LIBRARIES})
   add_dependencies(convoy_sim_camera ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
   add_library(convoy_sim_vehicle_nodelet src/vehicle_sim_nodelet.cpp)
@@ -36,10 +47,10 @@ if(TARGET convoy_sim_scenario)
   add_executable(vehicle_sim src/vehicle_sim_node.cpp)
   target_link_libraries(vehicle_sim ${catkin_LIBRARIES})
 
-  add_executable(render_frame src/render_frame.cpp src/render_bench.cpp)
-  target_link_libraries(render_frame convoy_sim_camera convoy_sim_render convoy_sim_scenario ${OpenCV_LIBRARIES})
+  add_executable(render_frame src/render_frame.cpp src/render_bench.cpp src/sensing_bench.cpp)
+  target_link_libraries(render_frame convoy_sim_camera_core convoy_sim_render convoy_sim_scenario ${OpenCV_LIBRARIES})
 
-  install(TARGETS convoy_sim_camera convoy_sim_vehicle_nodelet vehicle_sim render_frame
+  install(TARGETS convoy_sim_camera_core convoy_sim_camera convoy_sim_vehicle_nodelet vehicle_sim render_frame
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -62,7 +73,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_camera_model convoy_sim_render)
   if(TARGET convoy_sim_camera)
     catkin_add_gtest(test_camera_scenario test/test_camera_scenario.cpp)
-    target_link_libraries(test_camera_scenario convoy_sim_camera convoy_sim_render convoy_sim_scenario)
+    target_link_libraries(test_camera_scenario convoy_sim_camera_core convoy_sim_render convoy_sim_scenario)
+    catkin_add_gtest(test_sim_camera test/test_sim_camera.cpp)
+    target_link_libraries(test_sim_camera convoy_sim_camera_core convoy_sim_render convoy_sim_scenario)
     find_package(rostest REQUIRED)
     add_rostest_gtest(test_camera_sim_rostest test/test_camera_sim.test test/test_camera_sim_rostest.cpp)
     target_link_libraries(test_camera_sim_rostest ${catkin_LIBRARIES})

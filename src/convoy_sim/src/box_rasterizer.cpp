@@ -148,6 +148,15 @@ BoxRasterizer::BoxRasterizer(const PinholeCamera& camera) : camera_(camera)
     ys_[v] = (v - camera_.cy) / camera_.fy;
 }
 
+void BoxRasterizer::setPrincipalRow(double cy)
+{
+  if (cy == camera_.cy)
+    return;
+  camera_.cy = cy;
+  for (int v = 0; v < camera_.height; ++v)
+    ys_[v] = (v - camera_.cy) / camera_.fy;
+}
+
 BoxRasterizer::Prepared BoxRasterizer::prepare(const BoxObstacle& box, const Eigen::Isometry3d& T) const
 {
   const BoxView bv(box, T);

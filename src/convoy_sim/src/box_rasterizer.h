@@ -47,6 +47,8 @@ public:
     PixelRect bounds;         ///< pixels it can cover (empty: none)
   };
   Prepared prepare(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera) const;
+  /// Moves the principal point's row (px), as RoomRasterizer::setPrincipalRow.
+  void setPrincipalRow(double cy);
 
   /// Pixels the box can cover seen from T_world_camera (empty when the camera is inside it or it
   /// is out of view).

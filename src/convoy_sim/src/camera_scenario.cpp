@@ -85,6 +85,13 @@ CameraSetup cameraSetupFromScenario(const Scenario& s, const std::string& follow
   c.mount.z = s.camera.mount_z;
   c.rate_hz = s.camera.rate_hz;
   c.noise_std = s.camera.noise_std;
+  const Sensing& sensing = s.sensing;
+  c.camera.distortion.k1 = sensing.distortion.k1;
+  c.camera.distortion.k2 = sensing.distortion.k2;
+  c.camera.distortion.p1 = sensing.distortion.p1;
+  c.camera.distortion.p2 = sensing.distortion.p2;
+  c.camera.distortion.k3 = sensing.distortion.k3;
+  c.plate_tilt = Eigen::Vector3d(sensing.plate.tilt_roll_deg, sensing.plate.tilt_pitch_deg, 0.0) * (M_PI / 180.0);
 
   const Target& t = s.leader.target;
   c.scene.plate.width_m = t.width_m;
@@ -92,6 +99,9 @@ CameraSetup cameraSetupFromScenario(const Scenario& s, const std::string& follow
   c.scene.plate.border_m = t.border_m;
   c.scene.plate.colour = rgbOf(t.colour);
   c.scene.plate.border_colour = rgbOf(t.border_colour);
+  c.scene.plate.gloss_strength = sensing.plate.glare_strength;
+  c.scene.plate.gloss_exponent = sensing.plate.glare_exponent;
+  c.scene.lamp = Eigen::Vector3d(sensing.plate.lamp_x, sensing.plate.lamp_y, sensing.plate.lamp_z);
   for (const auto& o : s.obstacles)
   {
     BoxObstacle b;
@@ -126,13 +136,13 @@ FrameInput frameInput(const CameraSetup& s, const PlanarPose& self, const Planar
   in.plate_present = target != nullptr;
   if (target)
   {
-    in.T_world_plate = plateInWorld(*target, s.mount.z, jitterAngles(s.jitter, t_s, s.jitter_seed));
+    in.T_world_plate = plateInWorld(*target, s.mount.z, jitterAngles(s.jitter, t_s, s.jitter_seed) + s.plate_tilt);
     if (bodies)
       in.vehicle_boxes = leaderBody(*target, plate_bottom, s.mount.z);
   }
   for (const PlanarPose& o : others)
   {
-    in.other_plates_in_world.push_back(plateInWorld(o, s.mount.z, Eigen::Vector3d::Zero()));
+    in.other_plates_in_world.push_back(plateInWorld(o, s.mount.z, s.plate_tilt));
     if (bodies)
       for (const BoxObstacle& b : leaderBody(o, plate_bottom, s.mount.z))
         in.vehicle_boxes.push_back(b);

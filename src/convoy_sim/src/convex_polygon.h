@@ -145,6 +145,21 @@ inline Poly projectClipped(const PinholeCamera& cam, const std::array<Eigen::Vec
   return out;
 }
 
+/// PinholeCamera::distortPixel for a point anywhere: beyond 1.25 times the image corner's radius
+/// (where a radial polynomial may turn over and fold the image) the radial factor of that radius is
+/// kept, so a polygon reaching far outside the image stays a sensible polygon.
+inline Eigen::Vector2d distortClamped(const PinholeCamera& cam, const Eigen::Vector2d& ideal)
+{
+  const double x = (ideal.x() - cam.cx) / cam.fx, y = (ideal.y() - cam.cy) / cam.fy;
+  const double cu = std::max(cam.cx, cam.width - cam.cx) / cam.fx, cv = std::max(cam.cy, cam.height - cam.cy) / cam.fy;
+  const double r_max = 1.25 * std::sqrt(cu * cu + cv * cv), r = std::sqrt(x * x + y * y);
+  if (r <= r_max)
+    return cam.distortPixel(ideal);
+  const Eigen::Vector2d edge = cam.distortion.apply({ x * r_max / r, y * r_max / r });
+  const double s = r / r_max;
+  return { cam.fx * edge.x() * s + cam.cx, cam.fy * edge.y() * s + cam.cy };
+}
+
 /// Plate corners in the frame of T: top-left, top-right, bottom-right, bottom-left seen from the
 /// front (see PlateGroundTruth).
 inline std::array<Eigen::Vector3d, 4> plateCorners(const Eigen::Isometry3d& T, double half_w, double half_h)

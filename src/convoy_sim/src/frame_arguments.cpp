@@ -45,6 +45,34 @@ void checkFrameArguments(const PinholeCamera& camera, const FrameInput& in, cons
     throw std::invalid_argument("render: noise_std must be finite and >= 0, got " + std::to_string(in.noise_std));
   for (const auto& b : in.vehicle_boxes)
     b.validate();
+  for (const auto& e : in.exposure)
+  {
+    checkFinite(e.T_world_camera, "exposure[].T_world_camera");
+    if (in.plate_present)
+      checkFinite(e.T_world_plate, "exposure[].T_world_plate");
+    for (const auto& T : e.other_plates_in_world)
+      checkFinite(T, "exposure[].other_plates_in_world");
+    for (const auto& b : e.vehicle_boxes)
+      b.validate();
+  }
+  if (in.exposure.size() > kMaxExposureSamples)
+    throw std::invalid_argument("render: at most " + std::to_string(kMaxExposureSamples) + " exposure samples, got " +
+                                std::to_string(in.exposure.size()));
+  const SensorEffects& s = in.sensor;
+  auto check = [](bool ok, const char* what, double v) {
+    if (!ok)
+      throw std::invalid_argument(std::string("render: sensor.") + what + ", got " + std::to_string(v));
+  };
+  check(std::isfinite(s.analog_gain) && s.analog_gain >= 0.0, "analog_gain must be finite and >= 0", s.analog_gain);
+  check(std::isfinite(s.shot_noise) && s.shot_noise >= 0.0, "shot_noise must be finite and >= 0", s.shot_noise);
+  for (double w : s.white_balance)
+    check(std::isfinite(w) && w > 0.0 && w <= 10.0, "white_balance must be in (0, 10]", w);
+  check(std::isfinite(s.defocus_px) && s.defocus_px >= 0.0 && s.defocus_px <= kMaxBlurSigmaPx,
+        "defocus_px must be in [0, 8] px", s.defocus_px);
+  check(std::isfinite(s.analog_bandwidth_px) && s.analog_bandwidth_px >= 0.0 &&
+            s.analog_bandwidth_px <= kMaxBlurSigmaPx,
+        "analog_bandwidth_px must be in [0, 8] px", s.analog_bandwidth_px);
+  check(s.jpeg_quality >= 0 && s.jpeg_quality <= 100, "jpeg_quality must be in [0, 100]", s.jpeg_quality);
 }
 
 }  // namespace convoy_sim

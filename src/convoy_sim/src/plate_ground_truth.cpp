@@ -27,8 +27,9 @@ PlateGroundTruth plateGroundTruth(const PinholeCamera& camera, const PlateSpec& 
   gt.inside_image = true;
   for (int i = 0; i < 4; ++i)
   {
-    gt.inner_corners_px[i] = camera.project(inner[i]);
-    gt.outer_corners_px[i] = camera.project(outer[i]);
+    // as drawn: distorted corners (docs/sensing.md), the pinhole projection without distortion
+    gt.inner_corners_px[i] = detail::distortClamped(camera, camera.project(inner[i]));
+    gt.outer_corners_px[i] = detail::distortClamped(camera, camera.project(outer[i]));
     const Eigen::Vector2d& o = gt.outer_corners_px[i];
     gt.inside_image = gt.inside_image && o.x() >= -0.5 && o.x() <= camera.width - 0.5 && o.y() >= -0.5 &&
                       o.y() <= camera.height - 0.5;
@@ -46,7 +47,7 @@ PlateGroundTruth plateGroundTruth(const PinholeCamera& camera, const PlateSpec& 
   }
   gt.inner_centroid_px = std::fabs(a2) > 0.0 ? Eigen::Vector2d(cx / (3.0 * a2), cy / (3.0 * a2)) : Eigen::Vector2d(0, 0);
   gt.inner_area_px = std::fabs(0.5 * a2);
-  gt.centre_px = camera.project(p0);
+  gt.centre_px = detail::distortClamped(camera, camera.project(p0));
   return gt;
 }
 

@@ -18,11 +18,19 @@ PlateRasterizer::PlateRasterizer(const PinholeCamera& camera, const PlateSpec& p
     ys_[v] = (v - camera_.cy) / camera_.fy;
 }
 
+Poly PlateRasterizer::project(const std::array<Eigen::Vector3d, 4>& corners) const
+{
+  Poly q = projectClipped(camera_, corners);
+  if (!camera_.distortion.none())
+    for (int k = 0; k < q.n; ++k)
+      q.p[k] = distortClamped(camera_, q.p[k]);
+  return q;
+}
+
 PixelRect PlateRasterizer::bounds(const Eigen::Isometry3d& T_camera_plate) const
 {
   const PlateSpec& ps = plate_;
-  const Poly outer =
-      projectClipped(camera_, plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
+  const Poly outer = project(plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
   PixelRect r;
   if (outer.n < 3)
     return r;
@@ -41,12 +49,13 @@ PixelRect PlateRasterizer::bounds(const Eigen::Isometry3d& T_camera_plate) const
   return r;
 }
 
-void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, RadianceLayer* layer) const
+void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, RadianceLayer* layer,
+                           const Eigen::Vector3d& lamp) const
 {
   const PlateSpec& ps = plate_;
   EdgePoly outer, inner;
-  outer.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m)));
-  inner.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m, 0.5 * ps.height_m)));
+  outer.build(project(plateCorners(Tcp, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m)));
+  inner.build(project(plateCorners(Tcp, 0.5 * ps.width_m, 0.5 * ps.height_m)));
   if (!outer.valid || rect.empty())
     return;
   const Eigen::Vector3d p0 = Tcp.translation();
@@ -54,6 +63,7 @@ void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, 
   const double np0 = n.dot(p0);
   const bool front_facing = np0 > 0.0;  // the camera is on the coloured side (see plateGroundTruth)
   const Rgb fill = front_facing ? ps.colour : ps.back_colour;
+  const bool glossy = front_facing && ps.gloss_strength > 0.0;
   const Rgb edge = front_facing ? ps.border_colour : ps.back_colour;
   for (int v = rect.v0; v <= rect.v1; ++v)
   {
@@ -73,6 +83,17 @@ void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, 
       layer->r[i] = a_bg * layer->r[i] + a_edge * edge.r + a_in * fill.r;
       layer->g[i] = a_bg * layer->g[i] + a_edge * edge.g + a_in * fill.g;
       layer->b[i] = a_bg * layer->b[i] + a_edge * edge.b + a_in * fill.b;
+      if (glossy)
+      {
+        // Blinn-Phong highlight of the lamp at the plate's point under this pixel's centre
+        const Eigen::Vector3d p = t * Eigen::Vector3d(xs_[u], ys_[v], 1.0);
+        const Eigen::Vector3d h = (lamp - p).normalized() - p.normalized();
+        const double c = std::max(0.0, -n.dot(h) / std::max(h.norm(), 1e-12));
+        const float spec = static_cast<float>(co * ps.gloss_strength * std::pow(c, ps.gloss_exponent));
+        layer->r[i] += spec;
+        layer->g[i] += spec;
+        layer->b[i] += spec;
+      }
       if (co >= 0.5)
         layer->z[i] = static_cast<float>(t);
     }

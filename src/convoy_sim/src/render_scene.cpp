@@ -63,6 +63,10 @@ void PlateSpec::validate() const
   requireColour(colour, "target.colour");
   requireColour(border_colour, "target.border_colour");
   requireColour(back_colour, "target.back_colour");
+  require(std::isfinite(gloss_strength) && gloss_strength >= 0.0 && gloss_strength <= 1000.0, "target.gloss_strength",
+          gloss_strength, "in [0, 1000] grey levels");
+  require(std::isfinite(gloss_exponent) && gloss_exponent >= 1.0 && gloss_exponent <= 10000.0, "target.gloss_exponent",
+          gloss_exponent, "in [1, 10000]");
 }
 
 void BoxObstacle::validate() const
@@ -95,6 +99,8 @@ void Scene::validate() const
   backdrop.validate();
   for (const auto& o : obstacles)
     o.validate();
+  if (!lamp.allFinite())
+    throw std::invalid_argument("lamp: must be finite");
 }
 
 double hueDeg(const Rgb& c)

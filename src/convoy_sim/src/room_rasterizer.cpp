@@ -92,6 +92,15 @@ RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room
   patch_ids_.reserve(w * 4);
 }
 
+void RoomRasterizer::setPrincipalRow(double cy)
+{
+  if (cy == camera_.cy)
+    return;
+  camera_.cy = cy;
+  for (int v = 0; v < camera_.height; ++v)
+    ys_[v] = (v - camera_.cy) / camera_.fy;
+}
+
 bool RoomRasterizer::isLevel(const Eigen::Matrix3d& R)
 {
   // optical x has no vertical component, optical y no horizontal one

@@ -42,6 +42,11 @@ public:
   /// The room seen from T_world_camera, a row at a time into `sink`.
   void render(const Eigen::Isometry3d& T_world_camera, RowSink& sink);
 
+  /// Moves the principal point's row (px) for the frames that follow (a level camera standing in for
+  /// a slightly pitched one, FrameInput::level_static_scene); the constructor's camera has its own.
+  void setPrincipalRow(double cy);
+  double principalRow() const { return camera_.cy; }
+
   /// True when the fast separable path applies to this pose.
   static bool isLevel(const Eigen::Matrix3d& R_world_camera);
 

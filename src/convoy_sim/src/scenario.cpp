@@ -324,10 +324,10 @@ Follower readFollower(const YAML::Node& n, const std::string& path, std::size_t 
   return f;
 }
 
-Camera readCamera(const YAML::Node& n, const std::string& path)
+Camera readCamera(const YAML::Node& n, const std::string& path, const Camera& def)
 {
   MapReader r(n, path);
-  Camera c;
+  Camera c = def;
   c.width = r.integer("width", c.width, [](int v) { return v > 0; }, "> 0 (px)");
   c.height = r.integer("height", c.height, [](int v) { return v > 0; }, "> 0 (px)");
   c.rate_hz = r.number("rate_hz", c.rate_hz, positive, "> 0 (Hz)");
@@ -351,6 +351,96 @@ Camera readCamera(const YAML::Node& n, const std::string& path)
   return c;
 }
 
+/// `sensing:` over the profile's values `def` (docs/sensing.md).
+Sensing readSensing(const YAML::Node& n, const std::string& path, const Sensing& def)
+{
+  MapReader r(n, path);
+  Sensing s = def;
+  const auto in = [](double lo, double hi) { return [lo, hi](double v) { return v >= lo && v <= hi; }; };
+  s.exposure_s = r.number("exposure_s", s.exposure_s, in(0.0, 0.1), "in [0, 0.1] (s)");
+  s.latency_s = r.number("latency_s", s.latency_s, in(0.0, 0.5), "in [0, 0.5] (s)");
+  s.stamp_jitter_s = r.number("stamp_jitter_s", s.stamp_jitter_s, in(0.0, 0.5), "in [0, 0.5] (s)");
+  if (r.has("vibration"))
+  {
+    MapReader v(r.get("vibration"), r.keyPath("vibration"));
+    Vibration& x = s.vibration;
+    x.idle_roll_deg = v.number("idle_roll_deg", x.idle_roll_deg, in(0.0, 10.0), "in [0, 10] (deg)");
+    x.idle_pitch_deg = v.number("idle_pitch_deg", x.idle_pitch_deg, in(0.0, 10.0), "in [0, 10] (deg)");
+    x.idle_yaw_deg = v.number("idle_yaw_deg", x.idle_yaw_deg, in(0.0, 10.0), "in [0, 10] (deg)");
+    x.idle_height_m = v.number("idle_height_m", x.idle_height_m, in(0.0, 0.05), "in [0, 0.05] (m)");
+    x.roll_deg_per_mps = v.number("roll_deg_per_mps", x.roll_deg_per_mps, in(0.0, 10.0), "in [0, 10] (deg per m/s)");
+    x.pitch_deg_per_mps = v.number("pitch_deg_per_mps", x.pitch_deg_per_mps, in(0.0, 10.0), "in [0, 10] (deg per m/s)");
+    x.yaw_deg_per_mps = v.number("yaw_deg_per_mps", x.yaw_deg_per_mps, in(0.0, 10.0), "in [0, 10] (deg per m/s)");
+    x.height_m_per_mps = v.number("height_m_per_mps", x.height_m_per_mps, in(0.0, 0.05), "in [0, 0.05] (m per m/s)");
+    x.band_low_hz = v.number("band_low_hz", x.band_low_hz, in(0.01, 200.0), "in [0.01, 200] (Hz)");
+    x.band_high_hz = v.number("band_high_hz", x.band_high_hz, in(0.01, 200.0), "in [0.01, 200] (Hz)");
+    if (x.band_high_hz < x.band_low_hz)
+      fail(v.keyPath("band_high_hz"), "must be >= band_low_hz (" + fmt(x.band_low_hz) + "), got " + fmt(x.band_high_hz));
+    v.finish();
+  }
+  if (r.has("distortion"))
+  {
+    MapReader d(r.get("distortion"), r.keyPath("distortion"));
+    Distortion& x = s.distortion;
+    x.k1 = d.number("k1", x.k1, in(-1.0, 1.0), "in [-1, 1]");
+    x.k2 = d.number("k2", x.k2, in(-1.0, 1.0), "in [-1, 1]");
+    x.p1 = d.number("p1", x.p1, in(-0.1, 0.1), "in [-0.1, 0.1]");
+    x.p2 = d.number("p2", x.p2, in(-0.1, 0.1), "in [-0.1, 0.1]");
+    x.k3 = d.number("k3", x.k3, in(-1.0, 1.0), "in [-1, 1]");
+    d.finish();
+  }
+  s.shot_noise = r.number("shot_noise", s.shot_noise, in(0.0, 10.0), "in [0, 10] (DN per photo-electron)");
+  if (r.has("auto_exposure"))
+  {
+    MapReader a(r.get("auto_exposure"), r.keyPath("auto_exposure"));
+    AutoExposure& x = s.auto_exposure;
+    x.target_level = a.number("target_level", x.target_level, in(0.0, 255.0), "in [0, 255] (grey levels; 0: off)");
+    x.time_constant_s = a.number("time_constant_s", x.time_constant_s, in(1e-3, 60.0), "in [0.001, 60] (s)");
+    x.min_gain = a.number("min_gain", x.min_gain, in(0.01, 64.0), "in [0.01, 64]");
+    x.max_gain = a.number("max_gain", x.max_gain, in(0.01, 64.0), "in [0.01, 64]");
+    if (x.max_gain < x.min_gain)
+      fail(a.keyPath("max_gain"), "must be >= min_gain (" + fmt(x.min_gain) + "), got " + fmt(x.max_gain));
+    a.finish();
+  }
+  if (r.has("white_balance"))
+  {
+    MapReader w(r.get("white_balance"), r.keyPath("white_balance"));
+    WhiteBalance& x = s.white_balance;
+    x.red_gain = w.number("red_gain", x.red_gain, in(0.25, 4.0), "in [0.25, 4] (relative to green)");
+    x.blue_gain = w.number("blue_gain", x.blue_gain, in(0.25, 4.0), "in [0.25, 4] (relative to green)");
+    x.awb_time_constant_s = w.number("awb_time_constant_s", x.awb_time_constant_s, in(0.0, 600.0),
+                                     "in [0, 600] (s; 0: no automatic white balance)");
+    w.finish();
+  }
+  s.defocus_px = r.number("defocus_px", s.defocus_px, in(0.0, 8.0), "in [0, 8] (px)");
+  s.analog_bandwidth_px = r.number("analog_bandwidth_px", s.analog_bandwidth_px, in(0.0, 8.0), "in [0, 8] (px)");
+  s.jpeg_quality = r.integer("jpeg_quality", s.jpeg_quality, [](int v) { return v >= 0 && v <= 100; },
+                             "in [0, 100] (0: no compression)");
+  if (r.has("plate"))
+  {
+    MapReader p(r.get("plate"), r.keyPath("plate"));
+    PlateImperfection& x = s.plate;
+    x.tilt_pitch_deg = p.number("tilt_pitch_deg", x.tilt_pitch_deg, in(-20.0, 20.0), "in [-20, 20] (deg)");
+    x.tilt_roll_deg = p.number("tilt_roll_deg", x.tilt_roll_deg, in(-20.0, 20.0), "in [-20, 20] (deg)");
+    x.glare_strength = p.number("glare_strength", x.glare_strength, in(0.0, 1000.0), "in [0, 1000] (grey levels)");
+    x.glare_exponent = p.number("glare_exponent", x.glare_exponent, in(1.0, 10000.0), "in [1, 10000]");
+    if (p.has("lamp"))
+    {
+      MapReader l(p.get("lamp"), p.keyPath("lamp"));
+      x.lamp_x = l.number("x", x.lamp_x);
+      x.lamp_y = l.number("y", x.lamp_y);
+      x.lamp_z = l.number("z", x.lamp_z, positive, "> 0 (m above the ground)");
+      l.finish();
+    }
+    p.finish();
+  }
+  r.finish();
+  if (s.stamp_jitter_s > s.latency_s)
+    fail(join(path, "stamp_jitter_s"), "must be <= latency_s (" + fmt(s.latency_s) +
+                                           " s: the stamp never precedes the exposure), got " + fmt(s.stamp_jitter_s));
+  return s;
+}
+
 template <typename T, typename F>
 std::vector<T> readList(MapReader& parent, const std::string& key, F readItem)
 {
@@ -366,12 +456,17 @@ std::vector<T> readList(MapReader& parent, const std::string& key, F readItem)
   return out;
 }
 
-Scenario readScenario(const YAML::Node& root)
+Scenario readScenario(const YAML::Node& root, const std::string& realism_override)
 {
   if (!root || root.IsNull())
     throw ScenarioError("(top level): the scenario is empty");
   MapReader r(root, "");
   Scenario s;
+  // the profile first: it sets the defaults of camera.noise_std and of every sensing key
+  const std::string realism = r.string("realism", realismName(kDefaultRealism));
+  s.realism = realism_override.empty() ? parseRealism(realism) : parseRealism(realism_override, "realism (override)");
+  s.sensing = sensingProfile(s.realism);
+  s.camera = cameraProfile(s.realism);
   s.name = r.string("name", s.name);
   s.duration_s = r.number("duration_s", s.duration_s, positive, "> 0 (s)");
   if (r.has("rate_factor") && r.get("rate_factor").IsScalar() && r.get("rate_factor").Scalar() == "max")
@@ -409,7 +504,12 @@ Scenario readScenario(const YAML::Node& root)
   }
 
   if (r.has("camera"))
-    s.camera = readCamera(r.get("camera"), "camera");
+    s.camera = readCamera(r.get("camera"), "camera", s.camera);
+  if (r.has("sensing"))
+    s.sensing = readSensing(r.get("sensing"), "sensing", s.sensing);
+  if (s.sensing.exposure_s > 1.0 / s.camera.rate_hz)
+    fail("sensing.exposure_s", "must be <= one frame period, 1 / camera.rate_hz = " + fmt(1.0 / s.camera.rate_hz) +
+                                   " s, got " + fmt(s.sensing.exposure_s));
 
   s.lighting = readList<LightingKey>(r, "lighting", [](const YAML::Node& n, const std::string& p, std::size_t) {
     MapReader k(n, p);
@@ -459,7 +559,7 @@ Scenario readScenario(const YAML::Node& root)
   return s;
 }
 
-Scenario parseNode(const std::function<YAML::Node()>& load)
+Scenario parseNode(const std::function<YAML::Node()>& load, const std::string& realism_override)
 {
   YAML::Node root;
   try
@@ -472,7 +572,7 @@ Scenario parseNode(const std::function<YAML::Node()>& load)
   }
   try
   {
-    return readScenario(root);
+    return readScenario(root, realism_override);
   }
   catch (const YAML::Exception& e)  // anything the readers did not anticipate still names itself
   {
@@ -481,6 +581,140 @@ Scenario parseNode(const std::function<YAML::Node()>& load)
 }
 
 }  // namespace
+
+Realism parseRealism(const std::string& name, const std::string& key)
+{
+  if (name == "clean")
+    return Realism::Clean;
+  if (name == "thesis_hardware")
+    return Realism::ThesisHardware;
+  throw ScenarioError(key + ": must be 'clean' or 'thesis_hardware', got '" + name + "'");
+}
+
+std::string realismName(Realism r)
+{
+  return r == Realism::Clean ? "clean" : "thesis_hardware";
+}
+
+// The thesis_hardware profile: a 2007 lab robot's camera (an analog 640x480 camera on a PTU through a
+// frame grabber, thesis Sec 2.2), calibrated so that the breadcrumbs of a standing target 1.5 m
+// ahead scatter with a std of 1.5-2 cm (the thesis: ~1.7 cm, its 3 sigma = 5 cm uniqueness radius,
+// Sec 4.2) and those of the 0-80 deg yaw study with 2-3 cm (Fig 3.10: 2.5 cm). docs/sensing.md has
+// each value's reason and each effect's share (./convoy bench sensing).
+Sensing sensingProfile(Realism r)
+{
+  Sensing s;  // clean: the ideal camera
+  if (r == Realism::Clean)
+    return s;
+  s.exposure_s = 0.015;
+  s.vibration.idle_yaw_deg = 0.8;
+  s.vibration.idle_pitch_deg = 0.4;
+  s.vibration.roll_deg_per_mps = 0.3;
+  s.vibration.pitch_deg_per_mps = 0.5;
+  s.vibration.yaw_deg_per_mps = 0.2;
+  s.vibration.height_m_per_mps = 0.002;
+  s.latency_s = 0.04;
+  s.stamp_jitter_s = 0.005;
+  s.distortion.k1 = -0.15;
+  s.distortion.k2 = 0.08;
+  s.distortion.p1 = 0.0005;
+  s.distortion.p2 = -0.0003;
+  s.shot_noise = 0.05;
+  s.auto_exposure.target_level = 110.0;
+  s.white_balance.red_gain = 1.05;
+  s.white_balance.blue_gain = 0.93;
+  s.defocus_px = 0.8;
+  s.analog_bandwidth_px = 0.6;
+  s.plate.tilt_pitch_deg = 2.0;
+  s.plate.tilt_roll_deg = 1.0;
+  s.plate.glare_strength = 40.0;
+  s.plate.glare_exponent = 30.0;
+  return s;
+}
+
+const std::vector<std::string>& sensingEffects()
+{
+  static const std::vector<std::string> names{ "motion_blur",   "mount_jitter",  "vibration",  "latency",    "distortion",
+                                               "sensor_noise",  "auto_exposure", "white_balance",    "defocus",
+                                               "analog_bandwidth", "jpeg",       "plate_tilt",       "glare" };
+  return names;
+}
+
+void keepOnlyEffect(Scenario* s, Realism profile, const std::string& effect)
+{
+  const Sensing full = sensingProfile(profile);
+  Sensing x = sensingProfile(Realism::Clean);
+  s->camera.noise_std = cameraProfile(Realism::Clean).noise_std;
+  if (effect == "motion_blur")
+    x.exposure_s = full.exposure_s;
+  else if (effect == "mount_jitter")
+  {
+    x.vibration.idle_roll_deg = full.vibration.idle_roll_deg;
+    x.vibration.idle_pitch_deg = full.vibration.idle_pitch_deg;
+    x.vibration.idle_yaw_deg = full.vibration.idle_yaw_deg;
+    x.vibration.idle_height_m = full.vibration.idle_height_m;
+    x.vibration.band_low_hz = full.vibration.band_low_hz;
+    x.vibration.band_high_hz = full.vibration.band_high_hz;
+  }
+  else if (effect == "vibration")
+  {
+    x.vibration = full.vibration;
+    x.vibration.idle_roll_deg = x.vibration.idle_pitch_deg = x.vibration.idle_yaw_deg = 0.0;
+    x.vibration.idle_height_m = 0.0;
+  }
+  else if (effect == "latency")
+  {
+    x.latency_s = full.latency_s;
+    x.stamp_jitter_s = full.stamp_jitter_s;
+  }
+  else if (effect == "distortion")
+    x.distortion = full.distortion;
+  else if (effect == "sensor_noise")
+  {
+    x.shot_noise = full.shot_noise;
+    s->camera.noise_std = cameraProfile(profile).noise_std;
+  }
+  else if (effect == "auto_exposure")
+    x.auto_exposure = full.auto_exposure;
+  else if (effect == "white_balance")
+    x.white_balance = full.white_balance;
+  else if (effect == "defocus")
+    x.defocus_px = full.defocus_px;
+  else if (effect == "analog_bandwidth")
+    x.analog_bandwidth_px = full.analog_bandwidth_px;
+  else if (effect == "jpeg")
+    x.jpeg_quality = full.jpeg_quality > 0 ? full.jpeg_quality : kOptionalJpegQuality;
+  else if (effect == "plate_tilt")
+  {
+    x.plate.tilt_pitch_deg = full.plate.tilt_pitch_deg;
+    x.plate.tilt_roll_deg = full.plate.tilt_roll_deg;
+  }
+  else if (effect == "glare")
+  {
+    x.plate.glare_strength = full.plate.glare_strength;
+    x.plate.glare_exponent = full.plate.glare_exponent;
+    x.plate.lamp_x = full.plate.lamp_x;
+    x.plate.lamp_y = full.plate.lamp_y;
+    x.plate.lamp_z = full.plate.lamp_z;
+  }
+  else
+  {
+    std::string known;
+    for (const auto& n : sensingEffects())
+      known += (known.empty() ? "" : ", ") + n;
+    throw ScenarioError("effect '" + effect + "' is not one of " + known);
+  }
+  s->sensing = x;
+  s->realism = Realism::Clean;
+}
+
+Camera cameraProfile(Realism r)
+{
+  Camera c;  // clean: the first renderer's camera
+  if (r == Realism::ThesisHardware)
+    c.noise_std = 3.0;  // read noise at gain 1, grey levels
+  return c;
+}
 
 double Scenario::lightingGain(double t_s) const
 {
@@ -500,19 +734,19 @@ double Scenario::lightingGain(double t_s) const
   return lighting.back().gain;
 }
 
-Scenario parseScenario(const std::string& yaml_text)
+Scenario parseScenario(const std::string& yaml_text, const std::string& realism_override)
 {
-  return parseNode([&] { return YAML::Load(yaml_text); });
+  return parseNode([&] { return YAML::Load(yaml_text); }, realism_override);
 }
 
-Scenario loadScenario(const std::string& path)
+Scenario loadScenario(const std::string& path, const std::string& realism_override)
 {
   std::ifstream in(path);
   if (!in)
     throw ScenarioError("(file): cannot open '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  Scenario s = parseScenario(ss.str());
+  Scenario s = parseScenario(ss.str(), realism_override);
   if (s.name.empty())
   {
     // default name: the file's stem

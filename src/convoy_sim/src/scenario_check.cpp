@@ -56,12 +56,13 @@ int main(int argc, char** argv)
     {
       std::cout << "ok: " << s.name << ": " << s.followers.size() << " follower(s), " << s.duration_s
                 << " s of sim time at rate factor " << rate(s) << (s.lockstep ? ", lock-step" : ", free-running")
-                << std::endl;
+                << ", camera " << convoy_sim::realismName(s.realism) << std::endl;
       return 0;
     }
     std::cout << "{\"name\": " << quoted(s.name) << ", \"duration_s\": " << s.duration_s
               << ", \"rate_factor\": " << (std::isinf(s.rate_factor) ? "\"max\"" : std::to_string(s.rate_factor))
               << ", \"lockstep\": " << (s.lockstep ? "true" : "false")
+              << ", \"realism\": " << quoted(convoy_sim::realismName(s.realism))
               << ", \"pipeline_latency_s\": " << s.pipeline_latency_s << ", \"seed\": " << s.seed << ", \"leader_mode\": "
               << quoted(s.leader.mode) << ", \"obstacles\": " << s.obstacles.size() << ", \"followers\": [";
     for (std::size_t i = 0; i < s.followers.size(); ++i)

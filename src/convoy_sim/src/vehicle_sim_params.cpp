@@ -65,6 +65,17 @@ std::string VehicleSimParams::describe() const
      << setup.scene.obstacles.size() << " obstacles; " << setup.scene.backdrop.patches.size()
      << " distractors; room x [" << setup.scene.backdrop.min_x << ", " << setup.scene.backdrop.max_x << "] y ["
      << setup.scene.backdrop.min_y << ", " << setup.scene.backdrop.max_y << "] m";
+  const Sensing& x = setup.scenario.sensing;
+  os << "\n  sensing: realism " << realismName(setup.scenario.realism) << " (docs/sensing.md): exposure " << x.exposure_s
+     << " s, latency " << x.latency_s << " +- " << x.stamp_jitter_s << " s, vibration roll/pitch/yaw "
+     << x.vibration.roll_deg_per_mps << "/" << x.vibration.pitch_deg_per_mps << "/" << x.vibration.yaw_deg_per_mps
+     << " deg and height " << x.vibration.height_m_per_mps << " m per m/s, distortion D [" << x.distortion.k1 << ", "
+     << x.distortion.k2 << ", " << x.distortion.p1 << ", " << x.distortion.p2 << ", " << x.distortion.k3
+     << "], shot noise " << x.shot_noise << " DN/e-, auto-exposure target " << x.auto_exposure.target_level
+     << ", white balance R " << x.white_balance.red_gain << " B " << x.white_balance.blue_gain << ", defocus "
+     << x.defocus_px << " px, analog bandwidth " << x.analog_bandwidth_px << " px, JPEG " << x.jpeg_quality
+     << ", plate tilt " << x.plate.tilt_pitch_deg << "/" << x.plate.tilt_roll_deg << " deg, glare "
+     << x.plate.glare_strength;
   return os.str();
 }
 

@@ -67,14 +67,21 @@ VehicleSimParams loadVehicleSimParams(const ros::NodeHandle& pnh)
   VehicleSimParams p;
   pnh.param("scenario_file", p.scenario_file, p.scenario_file);
   pnh.param("vehicle", p.vehicle, p.vehicle);
+  pnh.param("realism", p.realism, p.realism);
   Scenario scenario;
   if (!p.scenario_file.empty())
-    scenario = loadScenario(p.scenario_file);
+    scenario = loadScenario(p.scenario_file, p.realism);
   else
   {
     Follower f;
     f.name = p.vehicle;
     scenario.followers.push_back(f);
+    if (!p.realism.empty())
+    {
+      scenario.realism = parseRealism(p.realism, "parameter 'realism'");
+      scenario.sensing = sensingProfile(scenario.realism);
+      scenario.camera = cameraProfile(scenario.realism);
+    }
   }
   p.setup = cameraSetupFromScenario(scenario, p.vehicle);  // throws when the vehicle is not a follower
   for (const Follower& f : scenario.followers)
@@ -121,7 +128,7 @@ VehicleSimParams loadVehicleSimParams(const ros::NodeHandle& pnh)
 VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadVehicleSimParams(pnh))
 {
   if (params_.camera)
-    renderer_ = std::make_unique<Renderer>(params_.setup.camera, params_.setup.scene);
+    camera_ = std::make_unique<SimCamera>(params_.setup);
   ROS_INFO_STREAM(params_.describe());
   odom_pub_ = nh.advertise<nav_msgs::Odometry>(params_.odom_topic, 10);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
@@ -220,26 +227,30 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
   const convoy_common::StageClock clock;
   const ros::Time stamp = s.header.stamp;
   const int target = find(s, params_.target);
-  PlanarPose target_pose;
   const bool have_target = target >= 0 && finite(s.vehicles[static_cast<std::size_t>(target)].truth);
-  if (have_target)
-    target_pose = planar(s.vehicles[static_cast<std::size_t>(target)].truth);
-  else if (!warned_missing_)
+  if (!have_target && !warned_missing_)
   {
     ROS_WARN_STREAM("vehicle_sim [" << params_.vehicle << "]: no vehicle '" << params_.target << "' in "
                                     << params_.state_topic << ": rendering without its plate");
     warned_missing_ = true;
   }
-  std::vector<PlanarPose> others;
+  auto motion = [&](std::size_t i) {
+    const convoy_sim::VehicleState& v = s.vehicles[i];
+    return VehicleMotion{ planar(v.truth), v.truth_v, v.truth_omega };
+  };
+  VehicleMotion target_motion;
+  if (have_target)
+    target_motion = motion(static_cast<std::size_t>(target));
+  std::vector<VehicleMotion> others;
   for (std::size_t i = 0; i < s.vehicles.size(); ++i)
     if (i != self && static_cast<int>(i) != target && finite(s.vehicles[i].truth))
-      others.push_back(planar(s.vehicles[i].truth));
+      others.push_back(motion(i));
 
   const CameraSetup& cs = params_.setup;
-  const FrameInput in = frameInput(cs, planar(s.vehicles[self].truth), have_target ? &target_pose : nullptr, others,
-                                   stamp.toSec(), s.frame_index, params_.render_leader_body);
   const int w = cs.camera.width, h = cs.camera.height;
   sensor_msgs::ImagePtr img = boost::make_shared<sensor_msgs::Image>();
+  // stamped with the frame's instant, as a driver stamps a frame when it has it; the exposure was
+  // the sensing profile's latency earlier (SimCamera)
   img->header.stamp = stamp;
   img->header.frame_id = params_.optical_frame;
   img->width = w;
@@ -248,10 +259,11 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
   img->is_bigendian = 0;
   img->step = 4 * w;
   img->data.resize(static_cast<std::size_t>(img->step) * h);
-  PlateGroundTruth gt;
+  SimCameraFrame frame;
   try
   {
-    gt = renderer_->render(in, img->data.data(), w, h, img->step);
+    frame = camera_->render(motion(self), have_target ? &target_motion : nullptr, others, stamp.toSec(), s.frame_index,
+                            params_.render_leader_body, img->data.data(), w, h, img->step);
   }
   catch (const std::exception& e)
   {
@@ -260,13 +272,15 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
                        stamp.toSec(), e.what());
     return;
   }
+  const PlateGroundTruth& gt = frame.truth;
 
   sensor_msgs::CameraInfoPtr info = boost::make_shared<sensor_msgs::CameraInfo>();
   info->header = img->header;
   info->width = w;
   info->height = h;
   info->distortion_model = "plumb_bob";
-  info->D.assign(5, 0.0);
+  const LensDistortion& d = camera_->camera().distortion;
+  info->D = { d.k1, d.k2, d.p1, d.p2, d.k3 };
   info->K = { cs.camera.fx, 0.0, cs.camera.cx, 0.0, cs.camera.fy, cs.camera.cy, 0.0, 0.0, 1.0 };
   info->R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
   info->P = { cs.camera.fx, 0.0, cs.camera.cx, 0.0, 0.0, cs.camera.fy, cs.camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0 };

@@ -33,6 +33,11 @@ struct PlateSpec
   Rgb colour{ 230.f, 40.f, 140.f };        ///< target colour
   Rgb border_colour{ 30.f, 170.f, 60.f };  ///< border colour
   Rgb back_colour{ 70.f, 70.f, 75.f };     ///< what the plate's back (x_P > 0 side) looks like
+  /// Gloss of the coloured face (glare, docs/sensing.md): the lamp's specular reflection adds
+  /// gloss_strength * max(0, n.h)^gloss_exponent grey levels to every channel (Blinn-Phong; n the
+  /// face's normal, h the half vector of the directions to the lamp and to the camera). 0: matte.
+  double gloss_strength = 0.0;  ///< grey levels at the highlight's peak, >= 0
+  double gloss_exponent = 20.0; ///< Blinn-Phong exponent (larger: a smaller, sharper highlight), >= 1
   /// Throws std::invalid_argument naming the field, its value and the allowed range.
   void validate() const;
 };
@@ -85,6 +90,9 @@ struct Scene
   std::vector<BoxObstacle> obstacles;  ///< static obstacles
   Backdrop backdrop;
   std::uint64_t noise_seed = 1;        ///< sensor noise: the noise of frame k depends only on (seed, k)
+  /// The lamp whose reflection is the plates' glare (a point light in the world, m); used only when
+  /// plate.gloss_strength > 0.
+  Eigen::Vector3d lamp{ 0.75, 0.0, 2.5 };
   void validate() const;
 };
 

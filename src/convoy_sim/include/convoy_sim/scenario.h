@@ -89,7 +89,8 @@ struct Camera
   double fy = 835.235;
   double cx = -1.0;          ///< px; < 0 means width / 2 (the image centre, OpenCV pixel-centre convention)
   double cy = -1.0;          ///< px; < 0 means height / 2
-  double noise_std = 2.0;    ///< std of additive Gaussian sensor noise, grey levels 0..255
+  double noise_std = 2.0;    ///< std of additive Gaussian sensor noise (read noise at gain 1), grey levels 0..255;
+                             ///< the default is the profile's (cameraProfile)
   double mount_x = 0.1;      ///< m, in base_link
   double mount_y = 0.0;
   double mount_z = 0.3;
@@ -129,6 +130,108 @@ struct Background
   int distractors = 6;      ///< coloured patches on the walls, some in the target's hue family
 };
 
+/// Mount vibration (docs/sensing.md): roll, pitch, yaw and height of the camera relative to the body
+/// wander as band-limited noise (a sum of sinusoids with frequencies spread over [band_low_hz,
+/// band_high_hz] and phases fixed by the seed) whose standard deviation is the idle value (the pan-tilt
+/// unit's hold jitter, the robot standing with its motors on) plus the per-m/s value times the
+/// vehicle's speed (driving).
+struct Vibration
+{
+  double idle_roll_deg = 0.0;       ///< std of the roll at rest, deg
+  double idle_pitch_deg = 0.0;      ///< std of the pitch at rest, deg
+  double idle_yaw_deg = 0.0;        ///< std of the yaw (pan) at rest, deg
+  double idle_height_m = 0.0;       ///< std of the height at rest, m
+  double roll_deg_per_mps = 0.0;    ///< std of the roll per m/s of speed, deg / (m/s)
+  double pitch_deg_per_mps = 0.0;   ///< std of the pitch per m/s, deg / (m/s)
+  double yaw_deg_per_mps = 0.0;     ///< std of the yaw per m/s, deg / (m/s)
+  double height_m_per_mps = 0.0;    ///< std of the height per m/s, m / (m/s)
+  double band_low_hz = 3.0;         ///< lowest frequency of the vibration, Hz
+  double band_high_hz = 12.0;       ///< highest frequency, Hz
+  bool any() const
+  {
+    return roll_deg_per_mps != 0.0 || pitch_deg_per_mps != 0.0 || yaw_deg_per_mps != 0.0 || height_m_per_mps != 0.0 ||
+           idle_roll_deg != 0.0 || idle_pitch_deg != 0.0 || idle_yaw_deg != 0.0 || idle_height_m != 0.0;
+  }
+};
+
+/// The camera's auto-exposure (docs/sensing.md): after every frame its gain moves towards holding the
+/// metered mean level at target_level, with a first-order response of time_constant_s.
+struct AutoExposure
+{
+  double target_level = 0.0;     ///< grey level (0..255) the metered mean is held at; 0: off (gain 1)
+  double time_constant_s = 0.5;  ///< s, > 0
+  double min_gain = 0.25;        ///< > 0
+  double max_gain = 4.0;         ///< >= min_gain
+};
+
+/// White balance (docs/sensing.md): a fixed colour cast (red and blue gains relative to green), and an
+/// optional automatic white balance that moves the gains towards a grey-world mean.
+struct WhiteBalance
+{
+  double red_gain = 1.0;          ///< > 0
+  double blue_gain = 1.0;         ///< > 0
+  double awb_time_constant_s = 0.0;  ///< s; 0: no automatic white balance (the cast stays)
+};
+
+/// Lens distortion, plumb_bob (OpenCV / sensor_msgs CameraInfo D), unitless.
+struct Distortion
+{
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
+};
+
+/// The plate's own imperfections (docs/sensing.md).
+struct PlateImperfection
+{
+  double tilt_pitch_deg = 0.0;  ///< the plate's mount leans back by this (top away from the follower), deg
+  double tilt_roll_deg = 0.0;   ///< ... and is turned in its plane by this, deg
+  double glare_strength = 0.0;  ///< grey levels of the lamp's highlight at its peak; 0: a matte plate
+  double glare_exponent = 20.0; ///< Blinn-Phong exponent of the gloss (larger: smaller, sharper highlight)
+  double lamp_x = 0.75, lamp_y = 0.0, lamp_z = 2.5;  ///< the lamp in the world, m
+};
+
+/// Everything that makes the simulated camera as imperfect as a real one (docs/sensing.md). Every
+/// default (the `clean` profile) is the ideal camera; `realism: thesis_hardware` sets other defaults
+/// (sensingProfile), and the scenario's `sensing:` keys override those one by one.
+struct Sensing
+{
+  double exposure_s = 0.0;        ///< motion blur: the image integrates the scene over this, s
+  Vibration vibration;
+  double latency_s = 0.0;         ///< exposure middle -> image stamp (the driver stamps at receipt), s
+  double stamp_jitter_s = 0.0;    ///< that delay varies by up to +- this per frame (uniform), s
+  Distortion distortion;
+  double shot_noise = 0.0;        ///< DN per photo-electron at gain 1 (shot-noise variance = gain shot_noise S)
+  AutoExposure auto_exposure;
+  WhiteBalance white_balance;
+  double defocus_px = 0.0;        ///< Gaussian sigma of the optics' blur, px
+  double analog_bandwidth_px = 0.0;  ///< Gaussian sigma of the horizontal low-pass after the noise, px
+  int jpeg_quality = 0;           ///< 1..100: every frame JPEG-compressed; 0: none
+  PlateImperfection plate;
+};
+
+/// The named profiles of `realism:` (docs/sensing.md).
+enum class Realism
+{
+  Clean,          ///< the ideal camera (every Sensing default; camera.noise_std 2)
+  ThesisHardware  ///< calibrated to the thesis's breadcrumb scatter (Sec 4.2: ~1.7 cm; Fig 3.10: 2.5 cm)
+};
+/// "clean" / "thesis_hardware"; throws ScenarioError for another name.
+Realism parseRealism(const std::string& name, const std::string& key = "realism");
+std::string realismName(Realism r);
+/// The defaults a profile gives the `sensing:` keys (the one place the thesis_hardware numbers live).
+Sensing sensingProfile(Realism r);
+/// The camera a profile gives a scenario without `camera:` keys (thesis_hardware: its read noise).
+Camera cameraProfile(Realism r);
+/// The effects of the sensing profiles one by one, in the order of docs/sensing.md's table:
+/// motion_blur, mount_jitter (the idle part of the vibration), vibration (its driving part), latency,
+/// distortion, sensor_noise (shot noise and the profile's read noise),
+/// auto_exposure, white_balance, defocus, analog_bandwidth, jpeg, plate_tilt, glare.
+const std::vector<std::string>& sensingEffects();
+/// JPEG quality of the `jpeg` effect when the profile leaves compression off (it is optional).
+constexpr int kOptionalJpegQuality = 75;
+
+/// The profile of a scenario that does not name one.
+constexpr Realism kDefaultRealism = Realism::ThesisHardware;
+
 /// Default of Scenario::pipeline_latency_s: the median image stamp -> command at the base measured
 /// in the free-running simulation on the 2-core reference machine (docs/simulation.md "Lock-step").
 constexpr double kDefaultPipelineLatencyS = 0.05;
@@ -145,15 +248,21 @@ struct Scenario
   int seed = 1;
   Leader leader;
   std::vector<Follower> followers;
-  Camera camera;
+  Camera camera = cameraProfile(kDefaultRealism);
   std::vector<LightingKey> lighting;
   std::vector<Obstacle> obstacles;
   TargetJitter target_jitter;
   Background background;
+  Realism realism = kDefaultRealism;  ///< the camera's profile (top-level `realism:`)
+  Sensing sensing = sensingProfile(kDefaultRealism);  ///< the camera's imperfections (`sensing:`)
 
   /// Brightness gain at sim time t (piecewise linear over `lighting`; 1 when empty).
   double lightingGain(double t_s) const;
 };
+
+/// Makes `s`'s camera the clean one but for `effect` (a name of sensingEffects()), which gets
+/// `profile`'s values. Throws ScenarioError naming the effect when it is unknown.
+void keepOnlyEffect(Scenario* s, Realism profile, const std::string& effect);
 
 /// Thrown by loadScenario / parseScenario; what() names the key and the problem.
 class ScenarioError : public std::runtime_error
@@ -162,9 +271,11 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// Reads and validates a scenario file. Throws ScenarioError.
-Scenario loadScenario(const std::string& path);
+/// Reads and validates a scenario file. Throws ScenarioError. A non-empty `realism_override`
+/// ("clean" / "thesis_hardware") replaces the file's `realism:` before anything is read (the
+/// scenario's own `sensing:` keys still apply on top of that profile).
+Scenario loadScenario(const std::string& path, const std::string& realism_override = "");
 /// Same, from YAML text (for tests).
-Scenario parseScenario(const std::string& yaml_text);
+Scenario parseScenario(const std::string& yaml_text, const std::string& realism_override = "");
 
 }  // namespace convoy_sim

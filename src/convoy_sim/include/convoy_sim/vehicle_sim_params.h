@@ -14,6 +14,7 @@ struct VehicleSimParams
 {
   std::string scenario_file;           ///< scenario YAML; empty: the built-in defaults of scenario.h
   std::string vehicle = "follower0";   ///< which follower this is (a scenario follower name)
+  std::string realism;                 ///< "clean" / "thesis_hardware" replaces the scenario's `realism:`; empty: the scenario's
   std::string target;                  ///< the vehicle whose plate the camera tracks; empty: the scenario's `follows`
   std::string state_topic = "/world/state";  ///< convoy_sim/WorldState from the world
   bool camera = true;                  ///< render the camera (false: odometry only)

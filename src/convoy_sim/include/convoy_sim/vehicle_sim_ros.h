@@ -5,7 +5,8 @@
 //   pub  odom (nav_msgs/Odometry)                  frame <vehicle>/odom, child <vehicle>/base_link (param odom_topic)
 //   pub  base_pose_ground_truth (nav_msgs/Odometry) frame world
 //   tf   <vehicle>/odom -> <vehicle>/base_link; (static) base_link -> camera_link -> camera_optical_frame
-//   pub  camera/camera_info, camera/image_raw (rgba8, a new message per frame), camera/target_truth
+//   pub  camera/camera_info (with the lens distortion D), camera/image_raw (rgba8, a new message per frame),
+//        camera/target_truth (the plate in the camera's true optical frame at the exposure's middle)
 //   pub  pipeline_timing (convoy_msgs/StageTiming, stage "camera")  render time of each frame
 //
 // For every state, in this order: tf, odometry, ground truth; when the state is a camera frame,
@@ -16,7 +17,7 @@
 #pragma once
 
 #include <convoy_sim/WorldState.h>
-#include <convoy_sim/renderer.h>
+#include <convoy_sim/sim_camera.h>
 #include <convoy_sim/vehicle_sim_params.h>
 
 #include <ros/ros.h>
@@ -46,7 +47,7 @@ private:
   void publishStaticTf();
 
   VehicleSimParams params_;
-  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<SimCamera> camera_;
   ros::Subscriber state_sub_;
   ros::Publisher odom_pub_, truth_pub_, image_pub_, info_pub_, target_pub_, timing_pub_;
   tf2_ros::TransformBroadcaster tf_;

@@ -1,0 +1,217 @@
+// tracking_eval sensing (sensing_eval.h): the thesis's breadcrumb-scatter tests through the simulated
+// camera device. Every frame is what the vehicle_sim nodelet would publish for the scenario's first
+// follower (convoy_sim::SimCamera with the scenario's sensing profile, its CameraInfo with the lens
+// distortion), tracked by the snake as the tracker nodelet does (colour model from the target colour,
+// the contour rectified through the CameraInfo, ContourRectifier) and turned into a breadcrumb by the
+// interface's maths (computeRelativePosition with the CameraInfo's intrinsics), at 1 Hz by the
+// interface's BreadcrumbSchedule.
+//   stationary: the target stands `distance` m ahead of the standing follower (the thesis's Sec 4.2
+//               measurement behind its 5 cm = 3 sigma uniqueness radius: sigma ~1.7 cm), 60 s;
+//   yaw:        the target turns in place 0 -> 80 -> 0 deg over 36 s, held by hand (roll and pitch
+//               wander 2 deg, the circle scenario's hand-held jitter; the thesis's Fig 3.10: 2.5 cm).
+// The scatter is sqrt(var x + var y) of the body-frame positions (the radius the uniqueness test
+// compares), of the 1 Hz breadcrumbs and of every frame's position.
+#include "sensing_eval.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <sensor_msgs/CameraInfo.h>
+
+#include <convoy_sim/camera_scenario.h>
+#include <convoy_sim/scenario.h>
+#include <convoy_sim/sim_camera.h>
+
+#include "convoy_tracking/breadcrumb_schedule.h"
+#include "convoy_tracking/contour_rectifier.h"
+#include "eval_common.h"
+
+namespace convoy_tracking_eval
+{
+namespace
+{
+std::string arg(int argc, char** argv, const std::string& name, const std::string& def)
+{
+  for (int i = 2; i + 1 < argc; ++i)
+    if (argv[i] == name)
+      return argv[i + 1];
+  return def;
+}
+bool flag(int argc, char** argv, const std::string& name)
+{
+  for (int i = 2; i < argc; ++i)
+    if (argv[i] == name)
+      return true;
+  return false;
+}
+
+/// The scatter radius sqrt(var x + var y) of points, m.
+double scatter(const std::vector<Eigen::Vector2d>& p)
+{
+  if (p.size() < 2)
+    return NAN;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& q : p)
+    mean += q;
+  mean /= static_cast<double>(p.size());
+  double s = 0.0;
+  for (const auto& q : p)
+    s += (q - mean).squaredNorm();
+  return std::sqrt(s / static_cast<double>(p.size() - 1));
+}
+
+sensor_msgs::CameraInfo cameraInfo(const convoy_sim::PinholeCamera& c)
+{
+  // what vehicle_sim publishes
+  sensor_msgs::CameraInfo info;
+  info.width = c.width;
+  info.height = c.height;
+  info.distortion_model = "plumb_bob";
+  info.D = { c.distortion.k1, c.distortion.k2, c.distortion.p1, c.distortion.p2, c.distortion.k3 };
+  info.K = { c.fx, 0.0, c.cx, 0.0, c.fy, c.cy, 0.0, 0.0, 1.0 };
+  info.R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+  info.P = { c.fx, 0.0, c.cx, 0.0, 0.0, c.fy, c.cy, 0.0, 0.0, 0.0, 1.0, 0.0 };
+  return info;
+}
+
+struct Result
+{
+  double crumb_scatter_m = NAN, frame_scatter_m = NAN, mean_depth_error_m = NAN, mean_lateral_error_m = NAN;
+  int crumbs = 0, frames = 0, lost_frames = 0;
+};
+
+Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance_m, double seconds)
+{
+  convoy_sim::CameraSetup setup = convoy_sim::cameraSetupFromScenario(scenario, scenario.followers.front().name);
+  // a plate on a stand (stationary) or held by hand (yaw: the circle scenario's wander, roll and pitch)
+  setup.jitter = convoy_sim::PlateJitter();
+  if (yaw_study)
+  {
+    setup.jitter.roll_rad = 2.0 * M_PI / 180.0;
+    setup.jitter.pitch_rad = 2.0 * M_PI / 180.0;
+    setup.jitter.period_s = 4.0;
+  }
+  convoy_sim::SimCamera cam(setup);
+  const convoy_sim::PinholeCamera& c = cam.camera();
+  ContourRectifier rectifier;
+  std::string err;
+  rectifier.setCameraInfo(cameraInfo(c), &err);
+  if (!err.empty())
+    throw std::runtime_error("sensing: CameraInfo: " + err);
+  Intrinsics k;
+  k.fx = c.fx;
+  k.fy = c.fy;
+  k.cx = c.cx;
+  k.cy = c.cy;
+  InterfaceParams ip;
+  ip.camera_in_body = Eigen::Vector3d(setup.mount.x, setup.mount.y, setup.mount.z);
+  SnakeParams sp;
+  Snake snake(sp);
+  snake.setColourModel(targetColourModel(sp));
+  BreadcrumbSchedule schedule(ip.breadcrumb_rate_hz);
+  ImageView view;
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(4) * c.width * c.height);
+
+  const double rate = setup.rate_hz, turn_s = 36.0, peak = 80.0 * M_PI / 180.0;
+  const double duration = yaw_study ? turn_s : seconds;
+  const int n = static_cast<int>(std::lround(duration * rate));
+  const convoy_sim::VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.0, 0.0 };
+  std::vector<Eigen::Vector2d> crumbs, frames;
+  Result out;
+  double depth_err = 0.0, lateral_err = 0.0;
+  for (int f = 0; f <= n; ++f)
+  {
+    const double t = f / rate;
+    convoy_sim::VehicleMotion target{ { distance_m, 0.0, 0.0 }, 0.0, 0.0 };
+    if (yaw_study)
+    {
+      target.pose.yaw = peak * std::sin(M_PI * t / turn_s);
+      target.omega = peak * M_PI / turn_s * std::cos(M_PI * t / turn_s);
+    }
+    cam.render(self, &target, {}, t, static_cast<std::uint64_t>(f), true, img.data(), c.width, c.height, 4u * c.width);
+    view.set(img.data(), img.size(), c.width, c.height, 4u * c.width, "rgba8");
+    const SnakeResult r = snake.track(view);
+    const bool crumb_due = schedule.due(static_cast<std::int64_t>(std::llround(t * 1e9)));
+    if (t < 1.0)
+      continue;  // acquisition and the auto-exposure's first frames
+    ++out.frames;
+    if (r.status != SnakeStatus::Tracking)
+    {
+      ++out.lost_frames;
+      continue;
+    }
+    const ContourMoments m = rectifier.active() ? rectifier.moments(r.contour) : r.moments;
+    const RelativePosition rp = computeRelativePosition({ m.xc, m.yc, m.l, m.h, m.phi }, k, ip);
+    if (!rp.valid)
+    {
+      ++out.lost_frames;
+      continue;
+    }
+    const Eigen::Vector2d p(rp.body.x(), rp.body.y());
+    frames.push_back(p);
+    depth_err += p.x() - distance_m;
+    lateral_err += p.y();
+    if (crumb_due)
+      crumbs.push_back(p);
+  }
+  out.crumbs = static_cast<int>(crumbs.size());
+  out.crumb_scatter_m = scatter(crumbs);
+  out.frame_scatter_m = scatter(frames);
+  if (!frames.empty())
+  {
+    out.mean_depth_error_m = depth_err / static_cast<double>(frames.size());
+    out.mean_lateral_error_m = lateral_err / static_cast<double>(frames.size());
+  }
+  return out;
+}
+}  // namespace
+
+int sensingEval(int argc, char** argv)
+{
+  const std::string file = arg(argc, argv, "--scenario", "");
+  const std::string realism = arg(argc, argv, "--realism", "");
+  const std::string only = arg(argc, argv, "--only", "");
+  const std::string study = arg(argc, argv, "--study", "both");
+  const double distance = std::stod(arg(argc, argv, "--distance", "1.5"));
+  const double seconds = std::stod(arg(argc, argv, "--seconds", "60"));
+  const int seed = std::stoi(arg(argc, argv, "--seed", "1"));
+  const bool csv = flag(argc, argv, "--csv");
+  if (file.empty() || !(distance > 0.3) || !(seconds >= 5.0) || (study != "stationary" && study != "yaw" && study != "both"))
+  {
+    std::fprintf(stderr, "usage: tracking_eval sensing --scenario FILE [--realism clean|thesis_hardware] [--only EFFECT]\n"
+                         "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv]\n");
+    return 2;
+  }
+  convoy_sim::Scenario s = convoy_sim::loadScenario(file, realism);
+  s.seed = seed;
+  std::string config = convoy_sim::realismName(s.realism);
+  if (!only.empty())
+  {
+    convoy_sim::keepOnlyEffect(&s, realism.empty() ? convoy_sim::kDefaultRealism : convoy_sim::parseRealism(realism), only);
+    config = "clean+" + only;
+  }
+  if (!csv)
+    std::printf("sensing: %s, camera %s, seed %d, target %.2f m ahead of the follower\n", file.c_str(), config.c_str(),
+                seed, distance);
+  for (const char* st : { "stationary", "yaw" })
+  {
+    if (study != "both" && study != st)
+      continue;
+    const Result r = run(s, std::string(st) == "yaw", distance, seconds);
+    if (csv)
+      std::printf("%s,%s,%d,%.4f,%.4f,%d,%d,%d,%.4f,%.4f\n", st, config.c_str(), seed, 100.0 * r.crumb_scatter_m,
+                  100.0 * r.frame_scatter_m, r.crumbs, r.frames, r.lost_frames, 100.0 * r.mean_depth_error_m,
+                  100.0 * r.mean_lateral_error_m);
+    else
+      std::printf("  %-10s breadcrumb scatter %.3f cm (%d crumbs at 1 Hz), every frame %.3f cm (%d frames, %d lost), "
+                  "mean error depth %+.2f cm lateral %+.2f cm\n",
+                  st, 100.0 * r.crumb_scatter_m, r.crumbs, 100.0 * r.frame_scatter_m, r.frames, r.lost_frames,
+                  100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m);
+  }
+  return 0;
+}
+
+}  // namespace convoy_tracking_eval

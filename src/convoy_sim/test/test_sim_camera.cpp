@@ -1,0 +1,134 @@
+// The camera device with its imperfections (sim_camera.h, docs/sensing.md) against analytic answers.
+#include <convoy_sim/camera_scenario.h>
+#include <convoy_sim/sim_camera.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace convoy_sim;
+
+namespace
+{
+Scenario scenario(Realism r)
+{
+  Scenario s;
+  s.realism = r;
+  s.sensing = sensingProfile(r);
+  s.camera = cameraProfile(r);
+  Follower f;
+  f.name = "follower0";
+  s.followers.push_back(f);
+  return s;
+}
+
+struct Image
+{
+  std::vector<std::uint8_t> data = std::vector<std::uint8_t>(640 * 480 * 4);
+};
+
+constexpr double kAngleTol = 1e-9;  // rad: exact geometry
+}  // namespace
+
+TEST(SimCamera, CleanProfileRendersTheFrameOfTheSceneAtTheStamp)
+{
+  // the clean camera: no latency, no blur, the plain frameInput of the first renderer
+  const CameraSetup setup = cameraSetupFromScenario(scenario(Realism::Clean), "follower0");
+  SimCamera cam(setup);
+  Renderer reference(setup.camera, setup.scene);
+  Image a, b;
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.3, 0.2 }, leader{ { 1.5, 0.1, 0.2 }, 0.3, 0.1 };
+  const SimCameraFrame f = cam.render(self, &leader, {}, 2.0, 60, true, a.data.data(), 640, 480, 2560);
+  EXPECT_EQ(f.delay_s, 0.0);
+  EXPECT_EQ(f.exposure_mid_s, 2.0);
+  const FrameInput in = frameInput(setup, self.pose, &leader.pose, {}, 2.0, 60, true);
+  reference.render(in, b.data.data(), 640, 480, 2560);
+  EXPECT_EQ(a.data, b.data) << "the clean device is the renderer at the stamp, byte for byte";
+}
+
+TEST(SimCamera, LatencyShowsTheSceneOfTheExposureNotOfTheStamp)
+{
+  Scenario s = scenario(Realism::Clean);
+  s.sensing.latency_s = 0.04;
+  s.sensing.stamp_jitter_s = 0.01;
+  SimCamera cam(cameraSetupFromScenario(s, "follower0"));
+  Image img;
+  // the leader drives straight away at 0.5 m/s: 40 +- 10 ms earlier it was 2 +- 0.5 cm nearer
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.0, 0.0 }, leader{ { 1.5, 0.0, 0.0 }, 0.5, 0.0 };
+  double lo = 1.0, hi = 0.0;
+  for (std::uint64_t k = 0; k < 200; ++k)
+  {
+    const SimCameraFrame f = cam.render(self, &leader, {}, 10.0, k, true, img.data.data(), 640, 480, 2560);
+    EXPECT_GE(f.delay_s, 0.03 - 1e-12);
+    EXPECT_LE(f.delay_s, 0.05 + 1e-12);
+    EXPECT_DOUBLE_EQ(f.exposure_mid_s, 10.0 - f.delay_s);
+    // the plate's depth along the optical axis: leader x - mount x at the exposure instant
+    EXPECT_NEAR(f.truth.T_camera_plate.translation().z(), 1.5 - 0.5 * f.delay_s - 0.1, 1e-9);
+    lo = std::min(lo, f.delay_s);
+    hi = std::max(hi, f.delay_s);
+    EXPECT_EQ(f.delay_s, cam.delay(k)) << "the jitter is a function of the frame index";
+  }
+  EXPECT_LT(lo, 0.032);
+  EXPECT_GT(hi, 0.048);
+}
+
+TEST(SimCamera, VibrationGrowsWithSpeedAndHasTheConfiguredStd)
+{
+  Scenario s = scenario(Realism::Clean);
+  s.sensing.vibration.pitch_deg_per_mps = 0.5;
+  s.sensing.vibration.height_m_per_mps = 0.002;
+  SimCamera cam(cameraSetupFromScenario(s, "follower0"));
+  EXPECT_TRUE(cam.vibration(1.234, 0.0).isZero()) << "a standing robot does not shake";
+  // over a long time the sum of 8 unit-variance-normalised sinusoids has the configured std
+  double sum2 = 0.0, sumh2 = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i)
+  {
+    const Eigen::Vector4d v = cam.vibration(i * 0.00731, 0.4);
+    EXPECT_EQ(v[0], 0.0);
+    EXPECT_EQ(v[2], 0.0);
+    sum2 += v[1] * v[1];
+    sumh2 += v[3] * v[3];
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.5 * 0.4 * M_PI / 180.0, 0.05 * 0.5 * 0.4 * M_PI / 180.0);
+  EXPECT_NEAR(std::sqrt(sumh2 / n), 0.002 * 0.4, 0.05 * 0.002 * 0.4);
+}
+
+TEST(SimCamera, VibrationMovesTheCameraNotTheMountTheRobotKnows)
+{
+  Scenario s = scenario(Realism::Clean);
+  s.sensing.vibration.pitch_deg_per_mps = 1.0;
+  SimCamera cam(cameraSetupFromScenario(s, "follower0"));
+  Image img;
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.5, 0.0 }, leader{ { 1.5, 0.0, 0.0 }, 0.5, 0.0 };
+  const SimCameraFrame f = cam.render(self, &leader, {}, 3.0, 90, true, img.data.data(), 640, 480, 2560);
+  const Eigen::Vector4d j = cam.vibration(3.0, 0.5);
+  ASSERT_GT(std::fabs(j[1]), 1e-5);
+  // the vibration is a pitch of camera_link about its y axis
+  const Eigen::AngleAxisd aa(f.mount_vibration.linear());
+  EXPECT_NEAR(std::fabs(aa.angle()), std::fabs(j[1]), kAngleTol);
+  EXPECT_NEAR(std::fabs(aa.axis().y()), 1.0, 1e-9);
+}
+
+TEST(SimCamera, AutoExposureHoldsTheTargetLevel)
+{
+  Scenario s = scenario(Realism::Clean);
+  s.sensing.auto_exposure.target_level = 90.0;
+  s.lighting = { LightingKey{ 0.0, 1.0 }, LightingKey{ 10.0, 0.5 } };
+  SimCamera cam(cameraSetupFromScenario(s, "follower0"));
+  Image img;
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.0, 0.0 }, leader{ { 1.5, 0.0, 0.0 }, 0.0, 0.0 };
+  SimCameraFrame f;
+  for (int k = 0; k <= 600; ++k)  // 20 s at 30 Hz: the light halves over the first 10 s
+    f = cam.render(self, &leader, {}, k / 30.0, static_cast<std::uint64_t>(k), true, img.data.data(), 640, 480, 2560);
+  const auto& m = f.stats.metered_mean;
+  EXPECT_NEAR(0.299 * m[0] + 0.587 * m[1] + 0.114 * m[2], 90.0, 1.0) << "the metered level settles at the target";
+  EXPECT_GT(f.analog_gain, 1.0) << "half the light: the gain went up";
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
