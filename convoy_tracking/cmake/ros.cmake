@@ -35,6 +35,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_bad_input test/bad_input.test test/test_bad_input.cpp)
   target_link_libraries(test_bad_input ${catkin_LIBRARIES})
   add_dependencies(test_bad_input convoy_tracking_nodelets snake_tracker_node interface_node)
+  catkin_add_gtest(test_contour_rectifier test/test_contour_rectifier.cpp)
+  target_link_libraries(test_contour_rectifier convoy_tracking_ros ${catkin_LIBRARIES})
 endif()
 
 # the offline tracker (./convoy track): ROS-free, core + OpenCV image reading

@@ -13,11 +13,29 @@ void ContourRectifier::setCameraInfo(const sensor_msgs::CameraInfo& info, std::s
     distorted = distorted || d != 0.0;
   if (!distorted)
     return;
+  // image_geometry takes any model name silently (and then does not undistort): only the two OpenCV
+  // polynomial models vehicle_sim and real drivers publish
+  const bool plumb_bob = info.distortion_model == "plumb_bob" && info.D.size() == 5;
+  const bool rational = info.distortion_model == "rational_polynomial" && info.D.size() == 8;
+  if (!plumb_bob && !rational)
+  {
+    if (error)
+      *error = "distortion_model '" + info.distortion_model + "' with " + std::to_string(info.D.size()) +
+               " coefficients: expected plumb_bob (5) or rational_polynomial (8)";
+    return;
+  }
+  if (!(info.K[0] > 0.0) || !(info.K[4] > 0.0))
+  {
+    if (error)
+      *error = "K has no positive focal length";
+    return;
+  }
   try
   {
-    active_ = model_.fromCameraInfo(info);
-    if (!active_ && error)
-      *error = "image_geometry refused the CameraInfo";
+    // fromCameraInfo's return value says whether the model changed (not whether it is valid); it
+    // throws on a CameraInfo it cannot use
+    model_.fromCameraInfo(info);
+    active_ = model_.initialized();
   }
   catch (const std::exception& e)
   {

@@ -607,8 +607,12 @@ Sensing sensingProfile(Realism r)
   if (r == Realism::Clean)
     return s;
   s.exposure_s = 0.015;
-  s.vibration.idle_yaw_deg = 0.8;
-  s.vibration.idle_pitch_deg = 0.4;
+  // the pan-tilt unit's hold jitter at rest: the largest single contributor (docs/sensing.md), and
+  // with the exposure it also blurs; 1-6 Hz (a slow servo loop, the mount's sway)
+  s.vibration.idle_yaw_deg = 0.7;
+  s.vibration.idle_pitch_deg = 0.3;
+  s.vibration.band_low_hz = 1.0;
+  s.vibration.band_high_hz = 6.0;
   s.vibration.roll_deg_per_mps = 0.3;
   s.vibration.pitch_deg_per_mps = 0.5;
   s.vibration.yaw_deg_per_mps = 0.2;
@@ -710,10 +714,10 @@ void keepOnlyEffect(Scenario* s, Realism profile, const std::string& effect)
 
 Camera cameraProfile(Realism r)
 {
-  Camera c;  // clean: the first renderer's camera
-  if (r == Realism::ThesisHardware)
-    c.noise_std = 3.0;  // read noise at gain 1, grey levels
-  return c;
+  // both profiles: the first renderer's camera. The read noise is camera.noise_std in both (the
+  // scenario files set it); thesis_hardware adds shot noise and the auto-exposure's gain to it.
+  (void)r;
+  return Camera();
 }
 
 double Scenario::lightingGain(double t_s) const

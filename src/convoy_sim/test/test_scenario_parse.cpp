@@ -237,6 +237,62 @@ TEST(ScenarioParse, CircleScenarioIsTheThesisCircle)
   EXPECT_GT(s.target_jitter.roll_deg, 0.0) << "hand-held target";
 }
 
+// ---- realism: and sensing: (docs/sensing.md) ------------------------------------------------
+TEST(ScenarioParse, WithoutRealismTheCameraIsClean)
+{
+  const Scenario s = convoy_sim::parseScenario(kMinimal);
+  EXPECT_EQ(s.realism, convoy_sim::Realism::Clean);
+  EXPECT_EQ(s.sensing.exposure_s, 0.0);
+  EXPECT_EQ(s.sensing.latency_s, 0.0);
+  EXPECT_FALSE(s.sensing.vibration.any());
+  EXPECT_EQ(s.sensing.distortion.k1, 0.0);
+  EXPECT_EQ(s.sensing.shot_noise, 0.0);
+  EXPECT_EQ(s.sensing.auto_exposure.target_level, 0.0);
+  EXPECT_EQ(s.sensing.defocus_px, 0.0);
+  EXPECT_EQ(s.sensing.jpeg_quality, 0);
+  EXPECT_EQ(s.sensing.plate.glare_strength, 0.0);
+}
+
+TEST(ScenarioParse, ThesisHardwareProfileAndOverrides)
+{
+  const Scenario p = convoy_sim::parseScenario(std::string(kMinimal) + "realism: thesis_hardware\n");
+  EXPECT_EQ(p.realism, convoy_sim::Realism::ThesisHardware);
+  const convoy_sim::Sensing th = convoy_sim::sensingProfile(convoy_sim::Realism::ThesisHardware);
+  EXPECT_EQ(p.sensing.exposure_s, th.exposure_s);
+  EXPECT_GT(p.sensing.exposure_s, 0.0);
+  EXPECT_TRUE(p.sensing.vibration.any());
+  // a sensing key overrides the profile's value, the others stay the profile's
+  const Scenario o = convoy_sim::parseScenario(std::string(kMinimal) +
+                                               "realism: thesis_hardware\n"
+                                               "sensing: {exposure_s: 0.005, vibration: {idle_yaw_deg: 0.0}, jpeg_quality: 60}\n");
+  EXPECT_EQ(o.sensing.exposure_s, 0.005);
+  EXPECT_EQ(o.sensing.vibration.idle_yaw_deg, 0.0);
+  EXPECT_EQ(o.sensing.vibration.idle_pitch_deg, th.vibration.idle_pitch_deg);
+  EXPECT_EQ(o.sensing.jpeg_quality, 60);
+  EXPECT_EQ(o.sensing.latency_s, th.latency_s);
+  // the override replaces the file's profile; the file's sensing keys still apply on top
+  const Scenario c = convoy_sim::parseScenario(std::string(kMinimal) + "realism: thesis_hardware\nsensing: {latency_s: 0.1}\n",
+                                               "clean");
+  EXPECT_EQ(c.realism, convoy_sim::Realism::Clean);
+  EXPECT_EQ(c.sensing.exposure_s, 0.0);
+  EXPECT_EQ(c.sensing.latency_s, 0.1);
+}
+
+TEST(ScenarioParse, KeepOnlyEffectKeepsOneEffect)
+{
+  for (const std::string& e : convoy_sim::sensingEffects())
+  {
+    Scenario s = convoy_sim::parseScenario(kMinimal);
+    convoy_sim::keepOnlyEffect(&s, convoy_sim::Realism::ThesisHardware, e);
+    EXPECT_EQ(s.realism, convoy_sim::Realism::Clean) << e;
+  }
+  Scenario s = convoy_sim::parseScenario(kMinimal);
+  convoy_sim::keepOnlyEffect(&s, convoy_sim::Realism::ThesisHardware, "motion_blur");
+  EXPECT_GT(s.sensing.exposure_s, 0.0);
+  EXPECT_EQ(s.sensing.latency_s, 0.0);
+  EXPECT_THROW(convoy_sim::keepOnlyEffect(&s, convoy_sim::Realism::ThesisHardware, "lens_flare"), ScenarioError);
+}
+
 // ---- bad files: one clear error each, naming the key ----------------------------------------
 struct BadCase
 {
@@ -263,6 +319,23 @@ const std::string kFollowers = "followers: [{}]\n";
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioBad,
     ::testing::Values(
+        BadCase{ "realism_unknown", kLeader + kFollowers + "realism: perfect\n",
+                 "realism: must be 'clean' or 'thesis_hardware', got 'perfect'" },
+        BadCase{ "sensing_unknown_key", kLeader + kFollowers + "sensing: {exposure_ms: 10}\n", "sensing.exposure_ms: unknown key" },
+        BadCase{ "sensing_negative_exposure", kLeader + kFollowers + "sensing: {exposure_s: -0.01}\n",
+                 "sensing.exposure_s: must be in [0, 0.1], got -0.01 (s)" },
+        BadCase{ "sensing_exposure_over_frame", kLeader + kFollowers + "camera: {rate_hz: 30}\nsensing: {exposure_s: 0.05}\n",
+                 "sensing.exposure_s: must be <= one frame period" },
+        BadCase{ "sensing_jitter_over_latency", kLeader + kFollowers + "sensing: {latency_s: 0.01, stamp_jitter_s: 0.02}\n",
+                 "sensing.stamp_jitter_s: must be <= latency_s" },
+        BadCase{ "sensing_vibration_band", kLeader + kFollowers + "sensing: {vibration: {band_low_hz: 5, band_high_hz: 2}}\n",
+                 "sensing.vibration.band_high_hz: must be >= band_low_hz" },
+        BadCase{ "sensing_distortion_key", kLeader + kFollowers + "sensing: {distortion: {k4: 0.1}}\n",
+                 "sensing.distortion.k4: unknown key" },
+        BadCase{ "sensing_jpeg_quality", kLeader + kFollowers + "sensing: {jpeg_quality: 101}\n",
+                 "sensing.jpeg_quality: must be in [0, 100]" },
+        BadCase{ "sensing_ae_gains", kLeader + kFollowers + "sensing: {auto_exposure: {min_gain: 2, max_gain: 1}}\n",
+                 "sensing.auto_exposure.max_gain: must be >= min_gain" },
         BadCase{ "unknown_top_key", kLeader + kFollowers + "durration_s: 5\n", "durration_s: unknown key" },
         BadCase{ "unknown_nested_key", "leader: {start: {x: 1, z: 2}}\n" + kFollowers, "leader.start.z: unknown key" },
         BadCase{ "negative_radius", "leader: {path: [{straight: 1, speed: 1}, {arc: 1, radius: -1, speed: 1}]}\n" + kFollowers,

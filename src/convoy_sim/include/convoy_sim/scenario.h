@@ -219,7 +219,8 @@ Realism parseRealism(const std::string& name, const std::string& key = "realism"
 std::string realismName(Realism r);
 /// The defaults a profile gives the `sensing:` keys (the one place the thesis_hardware numbers live).
 Sensing sensingProfile(Realism r);
-/// The camera a profile gives a scenario without `camera:` keys (thesis_hardware: its read noise).
+/// The camera a profile gives a scenario without `camera:` keys (the same for both profiles today: the
+/// read noise is camera.noise_std either way, docs/sensing.md).
 Camera cameraProfile(Realism r);
 /// The effects of the sensing profiles one by one, in the order of docs/sensing.md's table:
 /// motion_blur, mount_jitter (the idle part of the vibration), vibration (its driving part), latency,
@@ -229,8 +230,9 @@ const std::vector<std::string>& sensingEffects();
 /// JPEG quality of the `jpeg` effect when the profile leaves compression off (it is optional).
 constexpr int kOptionalJpegQuality = 75;
 
-/// The profile of a scenario that does not name one.
-constexpr Realism kDefaultRealism = Realism::ThesisHardware;
+/// The profile of a scenario that does not name one. Clean until the closed-loop goals are shown to hold
+/// under thesis_hardware (issue 12; docs/sensing.md has the side-by-side runs).
+constexpr Realism kDefaultRealism = Realism::Clean;
 
 /// Default of Scenario::pipeline_latency_s: the median image stamp -> command at the base measured
 /// in the free-running simulation on the 2-core reference machine (docs/simulation.md "Lock-step").
