@@ -13,6 +13,7 @@
 // compares), of the 1 Hz breadcrumbs and of every frame's position.
 #include "sensing_eval.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -63,6 +64,32 @@ double scatter(const std::vector<Eigen::Vector2d>& p)
   return std::sqrt(s / static_cast<double>(p.size() - 1));
 }
 
+/// The same radius from the median absolute deviations (1.4826 MAD per axis: the std for normal data),
+/// which one lost-and-reacquired outlier does not dominate, m.
+double robustScatter(const std::vector<Eigen::Vector2d>& p)
+{
+  if (p.size() < 2)
+    return NAN;
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  double s2 = 0.0;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    std::vector<double> v;
+    for (const auto& q : p)
+      v.push_back(q[axis]);
+    const double m = median(v);
+    for (double& x : v)
+      x = std::fabs(x - m);
+    const double sigma = 1.4826 * median(v);
+    s2 += sigma * sigma;
+  }
+  return std::sqrt(s2);
+}
+
 sensor_msgs::CameraInfo cameraInfo(const convoy_sim::PinholeCamera& c)
 {
   // what vehicle_sim publishes
@@ -79,11 +106,11 @@ sensor_msgs::CameraInfo cameraInfo(const convoy_sim::PinholeCamera& c)
 
 struct Result
 {
-  double crumb_scatter_m = NAN, frame_scatter_m = NAN, mean_depth_error_m = NAN, mean_lateral_error_m = NAN;
+  double crumb_scatter_m = NAN, crumb_robust_m = NAN, frame_scatter_m = NAN, mean_depth_error_m = NAN, mean_lateral_error_m = NAN;
   int crumbs = 0, frames = 0, lost_frames = 0;
 };
 
-Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance_m, double seconds)
+Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance_m, double seconds, bool trace)
 {
   convoy_sim::CameraSetup setup = convoy_sim::cameraSetupFromScenario(scenario, scenario.followers.front().name);
   // a plate on a stand (stationary) or held by hand (yaw: the circle scenario's wander, roll and pitch)
@@ -140,6 +167,8 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
     ++out.frames;
     if (r.status != SnakeStatus::Tracking)
     {
+      if (trace)
+        std::printf("    lost  t %6.2f s  target yaw %5.1f deg\n", t, target.pose.yaw * 180.0 / M_PI);
       ++out.lost_frames;
       continue;
     }
@@ -155,10 +184,16 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
     depth_err += p.x() - distance_m;
     lateral_err += p.y();
     if (crumb_due)
+    {
       crumbs.push_back(p);
+      if (trace)
+        std::printf("    crumb t %6.2f s  target yaw %5.1f deg  x %.4f m  y %+.4f m\n", t, target.pose.yaw * 180.0 / M_PI,
+                    p.x(), p.y());
+    }
   }
   out.crumbs = static_cast<int>(crumbs.size());
   out.crumb_scatter_m = scatter(crumbs);
+  out.crumb_robust_m = robustScatter(crumbs);
   out.frame_scatter_m = scatter(frames);
   if (!frames.empty())
   {
@@ -179,10 +214,11 @@ int sensingEval(int argc, char** argv)
   const double seconds = std::stod(arg(argc, argv, "--seconds", "60"));
   const int seed = std::stoi(arg(argc, argv, "--seed", "1"));
   const bool csv = flag(argc, argv, "--csv");
+  const bool trace = flag(argc, argv, "--trace");
   if (file.empty() || !(distance > 0.3) || !(seconds >= 5.0) || (study != "stationary" && study != "yaw" && study != "both"))
   {
     std::fprintf(stderr, "usage: tracking_eval sensing --scenario FILE [--realism clean|thesis_hardware] [--only EFFECT]\n"
-                         "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv]\n");
+                         "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv] [--trace]\n");
     return 2;
   }
   convoy_sim::Scenario s = convoy_sim::loadScenario(file, realism);
@@ -200,15 +236,15 @@ int sensingEval(int argc, char** argv)
   {
     if (study != "both" && study != st)
       continue;
-    const Result r = run(s, std::string(st) == "yaw", distance, seconds);
+    const Result r = run(s, std::string(st) == "yaw", distance, seconds, trace && !csv);
     if (csv)
-      std::printf("%s,%s,%d,%.4f,%.4f,%d,%d,%d,%.4f,%.4f\n", st, config.c_str(), seed, 100.0 * r.crumb_scatter_m,
+      std::printf("%s,%s,%d,%.4f,%.4f,%d,%d,%d,%.4f,%.4f,%.4f\n", st, config.c_str(), seed, 100.0 * r.crumb_scatter_m,
                   100.0 * r.frame_scatter_m, r.crumbs, r.frames, r.lost_frames, 100.0 * r.mean_depth_error_m,
-                  100.0 * r.mean_lateral_error_m);
+                  100.0 * r.mean_lateral_error_m, 100.0 * r.crumb_robust_m);
     else
-      std::printf("  %-10s breadcrumb scatter %.3f cm (%d crumbs at 1 Hz), every frame %.3f cm (%d frames, %d lost), "
+      std::printf("  %-10s breadcrumb scatter %.3f cm (robust %.3f cm; %d crumbs at 1 Hz), every frame %.3f cm (%d frames, %d lost), "
                   "mean error depth %+.2f cm lateral %+.2f cm\n",
-                  st, 100.0 * r.crumb_scatter_m, r.crumbs, 100.0 * r.frame_scatter_m, r.frames, r.lost_frames,
+                  st, 100.0 * r.crumb_scatter_m, 100.0 * r.crumb_robust_m, r.crumbs, 100.0 * r.frame_scatter_m, r.frames, r.lost_frames,
                   100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m);
   }
   return 0;

@@ -67,7 +67,9 @@ std::string VehicleSimParams::describe() const
      << setup.scene.backdrop.min_y << ", " << setup.scene.backdrop.max_y << "] m";
   const Sensing& x = setup.scenario.sensing;
   os << "\n  sensing: realism " << realismName(setup.scenario.realism) << " (docs/sensing.md): exposure " << x.exposure_s
-     << " s, latency " << x.latency_s << " +- " << x.stamp_jitter_s << " s, vibration roll/pitch/yaw "
+     << " s, latency " << x.latency_s << " +- " << x.stamp_jitter_s << " s, mount jitter at rest roll/pitch/yaw " << x.vibration.idle_roll_deg << "/" << x.vibration.idle_pitch_deg << "/"
+     << x.vibration.idle_yaw_deg << " deg and height " << x.vibration.idle_height_m << " m, vibration ("
+     << x.vibration.band_low_hz << "-" << x.vibration.band_high_hz << " Hz) roll/pitch/yaw "
      << x.vibration.roll_deg_per_mps << "/" << x.vibration.pitch_deg_per_mps << "/" << x.vibration.yaw_deg_per_mps
      << " deg and height " << x.vibration.height_m_per_mps << " m per m/s, distortion D [" << x.distortion.k1 << ", "
      << x.distortion.k2 << ", " << x.distortion.p1 << ", " << x.distortion.p2 << ", " << x.distortion.k3

@@ -127,6 +127,49 @@ TEST(SimCamera, AutoExposureHoldsTheTargetLevel)
   EXPECT_GT(f.analog_gain, 1.0) << "half the light: the gain went up";
 }
 
+TEST(SimCamera, ThesisHardwareIsDeterministicGivenTheSeed)
+{
+  // lock-step runs must repeat: the same seed gives the same bytes, with every effect on (and JPEG)
+  Scenario s = scenario(Realism::ThesisHardware);
+  s.sensing.jpeg_quality = 75;
+  s.seed = 7;
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.3, 0.2 }, leader{ { 1.5, 0.1, 0.2 }, 0.3, 0.1 };
+  auto frames = [&](const Scenario& sc) {
+    SimCamera cam(cameraSetupFromScenario(sc, "follower0"));
+    std::vector<Image> out(4);
+    for (std::uint64_t k = 0; k < out.size(); ++k)
+      cam.render(self, &leader, {}, 2.0 + k / 30.0, 60 + k, true, out[k].data.data(), 640, 480, 2560);
+    return out;
+  };
+  const auto a = frames(s), b = frames(s);
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_EQ(a[k].data, b[k].data) << "frame " << k;
+  Scenario other = s;
+  other.seed = 8;
+  const auto c = frames(other);
+  EXPECT_NE(a[1].data, c[1].data) << "another seed, other noise";
+}
+
+TEST(SimCamera, EveryEffectAloneChangesTheCleanImage)
+{
+  // both moving (motion blur, latency and the driving vibration need motion)
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.3, 0.2 }, leader{ { 1.5, 0.1, 0.2 }, 0.3, 0.1 };
+  auto frame = [&](const Scenario& sc) {
+    SimCamera cam(cameraSetupFromScenario(sc, "follower0"));
+    Image img;
+    for (std::uint64_t k = 0; k < 3; ++k)  // three frames: the auto-exposure reacts after the first
+      cam.render(self, &leader, {}, 2.0 + k / 30.0, 60 + k, true, img.data.data(), 640, 480, 2560);
+    return img;
+  };
+  const Image clean = frame(scenario(Realism::Clean));
+  for (const std::string& e : sensingEffects())
+  {
+    Scenario s = scenario(Realism::Clean);
+    keepOnlyEffect(&s, Realism::ThesisHardware, e);
+    EXPECT_NE(frame(s).data, clean.data) << e << " alone leaves the clean image as it was";
+  }
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
