@@ -606,7 +606,7 @@ Sensing sensingProfile(Realism r)
   Sensing s;  // clean: the ideal camera
   if (r == Realism::Clean)
     return s;
-  s.exposure_s = 0.015;
+  s.exposure_s = 0.010;  // 10 ms: with the mount jitter a 15 ms exposure smeared the 80 deg plate (9 px wide) away
   // the pan-tilt unit's hold jitter at rest: the largest single contributor (docs/sensing.md), and
   // with the exposure it also blurs; 1-6 Hz (a slow servo loop, the mount's sway)
   s.vibration.idle_yaw_deg = 0.7;
