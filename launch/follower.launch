@@ -18,7 +18,7 @@
   <arg name="camera_info" default="camera/camera_info" doc="camera:=real: the driver's camera_info topic"/>
   <arg name="start_manager" default="true" doc="false when another launch file (the sim) started the manager"/>
   <arg name="manager" default="/$(arg name)/manager" doc="the vehicle's nodelet manager"/>
-  <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis)"/>
+  <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis) | pursuit (baseline: steers at the leader, no path)"/>
   <arg name="follow_distance" default="1.0" doc="planner: m behind the leader along its path"/>
   <arg name="forget_distance" default="0.5" doc="planner: crumbs this far behind the follower are forgotten, m"/>
   <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
@@ -76,6 +76,8 @@
     <param name="/$(arg name)/controller/cycle" value="desired_state"/>
   </group>
   <param name="/$(arg name)/controller/cmd_vel_stamped" value="$(arg cmd_vel_stamped)"/>
+  <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
+  <param name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
 
   <!-- p2os starts with its motors disabled: enable them once (p2os_msgs/MotorState where
        installed, else std_msgs/Int32 for the simulated p2os contract; see docs/bases.md) -->

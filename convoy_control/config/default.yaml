@@ -3,7 +3,7 @@
 # law, lambda_*, k_*, epsilon, cutoff_hz, cross_track_gain and max_heading_offset_rad also live
 # through dynamic_reconfigure.
 
-# control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md)
+# control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md) | pursuit (baseline)
 law: path_frame_smc   # the default since the closed-loop comparison (docs/closed_loop.md); sliding_mode is the thesis verbatim
 
 # --- integral sliding mode (Eq 5.3, 5.9), Table 6.1 ---
@@ -31,6 +31,11 @@ path_k_theta: 0.5              #   on a base with turn-acceleration limits and l
 cross_track_gain: 3.0          # heading offset per cross-track error (small errors), rad/m
 max_heading_offset_rad: 0.2    # bound of that offset, rad (keeps the target in the camera's ~21 deg half field of view)
 offset_speed_scale_mps: 0.02   # the offset fades in with |v| up to this speed, m/s (no turning on the spot)
+
+# --- pursuit (law: pursuit, the baseline that steers at the leader, no path; docs/control.md) ---
+pursuit_distance_m: 1.0        # range kept to the leader's plate, m (the planner's follow distance)
+pursuit_speed_gain: 0.8        # v = gain * (range - distance), 1/s
+pursuit_turn_gain: 2.0         # omega = gain * bearing, 1/s
 
 # --- desired state ---
 extrapolate_desired: true   # advance the desired point by v_d * (now - stamp) along the path angle

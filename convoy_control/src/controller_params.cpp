@@ -11,6 +11,8 @@ bool parseLaw(const std::string& name, ControlLaw* law)
     *law = ControlLaw::SLIDING_MODE;
   else if (name == "path_frame_smc")
     *law = ControlLaw::PATH_FRAME_SMC;
+  else if (name == "pursuit")
+    *law = ControlLaw::PURSUIT;
   else
     return false;
   return true;
@@ -18,7 +20,16 @@ bool parseLaw(const std::string& name, ControlLaw* law)
 
 std::string lawName(ControlLaw law)
 {
-  return law == ControlLaw::SLIDING_MODE ? "sliding_mode" : "path_frame_smc";
+  switch (law)
+  {
+    case ControlLaw::SLIDING_MODE:
+      return "sliding_mode";
+    case ControlLaw::PATH_FRAME_SMC:
+      return "path_frame_smc";
+    case ControlLaw::PURSUIT:
+      return "pursuit";
+  }
+  return "?";
 }
 
 bool parseHeadingRateSource(const std::string& name, HeadingRateSource* source)
@@ -76,6 +87,9 @@ std::string ControllerParams::validate() const
   c.range("cross_track_gain", cross_track_gain, 0.0, 100.0, false, "rad/m");
   c.range("max_heading_offset_rad", max_heading_offset_rad, 0.0, 1.4, false, "rad");
   c.range("offset_speed_scale_mps", offset_speed_scale_mps, 0.0, 10.0, true, "m/s");
+  c.range("pursuit_distance_m", pursuit_distance_m, 0.0, 50.0, true, "m");
+  c.range("pursuit_speed_gain", pursuit_speed_gain, 0.0, 100.0, true, "1/s");
+  c.range("pursuit_turn_gain", pursuit_turn_gain, 0.0, 100.0, true, "1/s");
   c.range("max_extrapolation_s", max_extrapolation_s, 0.0, 10.0, false, "s");
   c.range("wheel_radius_m", wheel_radius_m, 0.0, 10.0, true, "m");
   c.range("axle_track_m", axle_track_m, 0.0, 10.0, true, "m");
@@ -102,6 +116,8 @@ std::string ControllerParams::describe() const
     << "path_lambda_theta: " << path_lambda_theta << " 1/s, path_k_theta: " << path_k_theta << " rad/s, "
     << "cross_track_gain: " << cross_track_gain << " rad/m, max_heading_offset_rad: " << max_heading_offset_rad
     << " rad, offset_speed_scale_mps: " << offset_speed_scale_mps << " m/s\n"
+    << "pursuit_distance_m: " << pursuit_distance_m << " m, pursuit_speed_gain: " << pursuit_speed_gain
+    << " 1/s, pursuit_turn_gain: " << pursuit_turn_gain << " 1/s\n"
     << "extrapolate_desired: " << (extrapolate_desired ? "true" : "false") << " (max " << max_extrapolation_s
     << " s)\n"
     << "wheel_radius_m: " << wheel_radius_m << " m, axle_track_m: " << axle_track_m << " m\n"

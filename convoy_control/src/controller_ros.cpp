@@ -40,7 +40,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   std::string law = lawName(params_.law), rate_source = headingRateSourceName(params_.heading_rate_source);
   readParam(pnh_, "law", law);
   if (!parseLaw(law, &params_.law))
-    throw std::invalid_argument("~law = '" + law + "': allowed sliding_mode, path_frame_smc");
+    throw std::invalid_argument("~law = '" + law + "': allowed sliding_mode, path_frame_smc, pursuit");
   readParam(pnh_, "heading_rate_source", rate_source);
   if (!parseHeadingRateSource(rate_source, &params_.heading_rate_source))
     throw std::invalid_argument("~heading_rate_source = '" + rate_source + "': allowed finite_difference, planner");
@@ -51,6 +51,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "anti_windup", params_.anti_windup);
   readVector(pnh_, "max_integral_term", params_.max_integral_term);
   readParam(pnh_, "path_lambda_theta", params_.path_lambda_theta);
+  readParam(pnh_, "pursuit_distance_m", params_.pursuit_distance_m);
+  readParam(pnh_, "pursuit_speed_gain", params_.pursuit_speed_gain);
+  readParam(pnh_, "pursuit_turn_gain", params_.pursuit_turn_gain);
   readParam(pnh_, "path_k_theta", params_.path_k_theta);
   readParam(pnh_, "cross_track_gain", params_.cross_track_gain);
   readParam(pnh_, "max_heading_offset_rad", params_.max_heading_offset_rad);
@@ -130,6 +133,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   desired_sub_ = nh_.subscribe("desired_state", 5, &ControllerRos::desiredCallback, this, hints);
   odom_sub_ = nh_.subscribe("odom", 5, &ControllerRos::odomCallback, this, hints);
   snake_sub_ = nh_.subscribe("snake_state", 5, &ControllerRos::snakeCallback, this, hints);
+  // the pursuit baseline's input: the leader's relative position of every frame (convoy_tracking's interface)
+  leader_sub_ = nh_.subscribe("leader_position", 5, &ControllerRos::leaderCallback, this, hints);
   timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &ControllerRos::timerCallback, this);
 }
 
@@ -237,12 +242,25 @@ void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
   odom_frame_ = msg->header.frame_id;
 }
 
+// runs on the nodelet's queue
+void ControllerRos::leaderCallback(const convoy_msgs::Breadcrumb::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  if (!msg->valid || !std::isfinite(msg->position.x) || !std::isfinite(msg->position.y))
+    return;  // no measurement: the pursuit's input goes stale (and the snake says lost)
+  have_leader_ = true;
+  leader_ = Eigen::Vector2d(msg->position.x, msg->position.y);
+  leader_stamp_ = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+}
+
 // runs on a manager thread
 void ControllerRos::snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
   have_snake_ = true;
-  snake_lost_ = msg->status == convoy_msgs::SnakeState::STATUS_LOST;
+  // a candidate being confirmed is not the target: no measurement, like lost
+  snake_lost_ = msg->status == convoy_msgs::SnakeState::STATUS_LOST ||
+                msg->status == convoy_msgs::SnakeState::STATUS_ACQUIRING;
 }
 
 // runs on a manager thread
@@ -320,6 +338,16 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     in.planner_status = planner_status_;
     in.have_snake = have_snake_;
     in.snake_lost = snake_lost_;
+    const bool pursuit = params_.law == ControlLaw::PURSUIT;
+    if (pursuit)
+    {
+      // the baseline steers at the leader's relative position, not at the planner's point: it runs
+      // on a fresh leader position whatever the planner says
+      in.have_desired = have_leader_;
+      in.desired_age_s = have_leader_ ? (now - leader_stamp_).toSec() : 0.0;
+      in.desired_invalid = false;
+      in.planner_status = PlannerStatus::TRACKING;
+    }
     ControlStatus status = supervise(in, ros_params_.timeout_s);
 
     if (!desired_frame_.empty() && !odom_frame_.empty() && desired_frame_ != odom_frame_)
@@ -329,7 +357,7 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     ControlOutput out;
     if (status == ControlStatus::RUNNING)
     {
-      out = controller_->update(now.toSec(), pose_);
+      out = pursuit ? controller_->pursue(now.toSec(), leader_) : controller_->update(now.toSec(), pose_);
       if (!out.valid)
       {
         status = ControlStatus::STOPPED_INVALID;

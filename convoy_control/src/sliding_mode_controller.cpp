@@ -171,6 +171,35 @@ ControlOutput SlidingModeController::update(double t, const Pose2D& pose)
   return out;
 }
 
+ControlOutput SlidingModeController::pursue(double t, const Eigen::Vector2d& leader)
+{
+  if (!std::isfinite(t) || !leader.allFinite())
+  {
+    ControlOutput out = stop();
+    out.valid = false;
+    return out;
+  }
+  double dt = 0.0;
+  if (have_last_t_)
+  {
+    dt = t - last_t_;
+    if (!(dt > 0.0) || dt > kMaxCycleS)
+      dt = 0.0;
+  }
+  last_t_ = t;
+  have_last_t_ = true;
+  ControlOutput out;
+  out.valid = true;
+  const double range = leader.norm(), bearing = std::atan2(leader.y(), leader.x());
+  out.error = Eigen::Vector3d(range - params_.pursuit_distance_m, 0.0, bearing);
+  out.v = std::max(0.0, params_.pursuit_speed_gain * (range - params_.pursuit_distance_m));
+  out.omega = params_.pursuit_turn_gain * bearing;
+  out.saturated = limiter_.apply(&out.v, &out.omega, dt);
+  last_saturated_ = out.saturated;
+  out.wheel_rates = kin_.twistToWheelRates(out.v, out.omega);
+  return out;
+}
+
 void SlidingModeController::slidingMode(const Pose2D& pose, const Eigen::Vector3d& /*xd*/,
                                         const Eigen::Vector3d& xdot_d, double dt, ControlOutput* out)
 {

@@ -434,6 +434,59 @@ TEST(ClosedLoop, ImprovedLawBeatsTheFaithfulOne)
   }
 }
 
+TEST(Pursuit, SteersAtTheLeaderAndNeverBacksUp)
+{
+  ControllerParams p = noLimits(ControlLaw::PURSUIT);
+  SlidingModeController c(p);
+  c.pursue(0.0, Eigen::Vector2d(1.0, 0.0));  // the limiter ramps from rest: start at the distance
+  ControlOutput o = c.pursue(0.05, Eigen::Vector2d(2.0, 0.0));
+  ASSERT_TRUE(o.valid);
+  EXPECT_NEAR(o.v, p.pursuit_speed_gain * (2.0 - p.pursuit_distance_m), kTight);
+  EXPECT_NEAR(o.omega, 0.0, kTight);
+  o = c.pursue(0.1, Eigen::Vector2d(1.0, 1.0));  // 45 deg left, range sqrt 2
+  EXPECT_NEAR(o.omega, p.pursuit_turn_gain * M_PI / 4.0, kTight);
+  EXPECT_NEAR(o.v, p.pursuit_speed_gain * (std::sqrt(2.0) - p.pursuit_distance_m), kTight);
+  o = c.pursue(0.2, Eigen::Vector2d(0.5, 0.0));  // closer than the distance: stop, never reverse
+  EXPECT_EQ(o.v, 0.0);
+  o = c.pursue(0.3, Eigen::Vector2d(NAN, 0.0));
+  EXPECT_FALSE(o.valid);
+  EXPECT_EQ(o.v, 0.0);
+  EXPECT_EQ(o.omega, 0.0);
+}
+
+TEST(Pursuit, CutsTheCornerThePathFollowerRetraces)
+{
+  // the leader drives 3 m straight then a 90 deg left arc of radius 1 m at 0.2 m/s; the pursuing
+  // follower starts 1 m behind it. Pursuit steers at the leader's current position, so on the arc it
+  // runs inside it: the baseline cuts the corner (what the path planner avoids).
+  ControllerParams p;  // the Pioneer's limits
+  p.law = ControlLaw::PURSUIT;
+  SlidingModeController c(p);
+  const double v = 0.2, R = 1.0, dt = 1.0 / 30.0;
+  auto leaderAt = [&](double s) {  // arc length s from (0, 0) heading +x
+    if (s <= 3.0)
+      return Eigen::Vector2d(s, 0.0);
+    const double a = std::min((s - 3.0) / R, M_PI / 2);
+    return Eigen::Vector2d(3.0 + R * std::sin(a), R * (1.0 - std::cos(a)));
+  };
+  Pose2D f{ -1.0, 0.0, 0.0 };
+  double min_r = 1e9;
+  for (int k = 0; k * dt < 3.0 / v + (M_PI / 2) * R / v + 5.0; ++k)
+  {
+    const double t = k * dt;
+    const Eigen::Vector2d l = leaderAt(v * t);
+    const Eigen::Vector2d rel(std::cos(f.theta) * (l.x() - f.x) + std::sin(f.theta) * (l.y() - f.y),
+                              -std::sin(f.theta) * (l.x() - f.x) + std::cos(f.theta) * (l.y() - f.y));
+    const ControlOutput o = c.pursue(t, rel);
+    f.x += o.v * std::cos(f.theta) * dt;
+    f.y += o.v * std::sin(f.theta) * dt;
+    f.theta += o.omega * dt;
+    if (f.x > 3.0 && f.y < R)
+      min_r = std::min(min_r, std::hypot(f.x - 3.0, f.y - R));
+  }
+  EXPECT_LT(min_r, R - 0.05) << "pursuit runs " << (R - min_r) * 100 << " cm inside the leader's arc";
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

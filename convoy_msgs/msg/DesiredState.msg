@@ -26,3 +26,8 @@ float64 tau                  # normalised time of the desired point on the cubic
 
 uint32 crumbs_in_buffer      # breadcrumbs the cubic is fitted to (artificial included)
 uint32 crumbs_accepted       # real breadcrumbs accepted since start (unique, finite, transformed)
+uint32 crumbs_refused        # breadcrumbs refused since start: not where the vehicle ahead can be (identity gate)
+uint32 positions_refused     # leader positions (every frame) refused since start by the same gate
+
+float64 leader_speed         # the vehicle ahead's speed, filtered from its measured positions, m/s (0 before any)
+float64 leader_accel         # its acceleration along its heading, m/s^2 (negative: braking)

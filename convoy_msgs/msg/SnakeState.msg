@@ -12,6 +12,8 @@ std_msgs/Header header
 uint8 STATUS_IDLE=0          # no colour model yet (nothing to track)
 uint8 STATUS_TRACKING=1      # the contour encloses the target; the moments below are valid
 uint8 STATUS_LOST=2          # the target was lost this frame; moments hold the last good values
+uint8 STATUS_ACQUIRING=3     # a candidate found after a loss is being confirmed (it did not match the last known
+                             # target's size and position): not the target yet, no measurement; moments are the candidate's
 uint8 status
 
 # --- why it was lost (REASON_NONE while tracking) ---
@@ -22,6 +24,8 @@ uint8 REASON_LEFT_IMAGE=3          # the contour left the image
 uint8 REASON_SELF_INTERSECTION=4   # the contour crossed itself
 uint8 REASON_BAD_IMAGE=5           # the image could not be used (empty, encoding, step)
 uint8 REASON_NO_MODEL=6            # no colour model has been learned
+uint8 REASON_IDENTITY=7            # the contour jumped: area or centroid changed more in a frame than the target can
+uint8 REASON_UNCONFIRMED=8         # (ACQUIRING) the candidate is not confirmed as the target yet
 uint8 reason
 
 # --- quality flags (bit mask; may be set while tracking) ---

@@ -38,6 +38,12 @@ stale_timeout_s: 3.0       # no breadcrumb for this long: status STALE, desired 
 closest_tau_max: 1.1       # closest point to the newest crumb searched over tau in [0, this] (Sec 4.1.3)
 closest_samples: 111       # coarse samples of that search (then refined), count
 min_fit_crumbs: 4          # forgetting never leaves fewer crumbs than this (a cubic needs 4)
+gate_leader: true          # every breadcrumb and leader position must lie where the vehicle ahead can be (a filter of its
+                           #   position, speed and acceleration; docs/planner.md "Identity"): refused ones are counted, not used
+leader_sigma_m: 0.03       # noise of a measured leader position in odom, m (never below the true noise: true ones get refused)
+leader_jerk_sigma_mps3: 0.5  # the leader's white jerk (how fast its acceleration can change), m/s^3
+leader_gate_nis: 16.0      # the gate on the normalised innovation squared (2 dof; 16: 0.03 % of true measurements refused)
+leader_reinit_s: 5.0       # no accepted measurement for this long: the next one starts a new track, s
 reproject_desired: false   # false (thesis): on each new crumb the desired point is one follow distance behind the leader's point;
                            #   true: the previous desired point is projected onto the new cubic (no jumps, may drift)
 

@@ -14,6 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 PathPlanner::PathPlanner(const PlannerParams& params)
   : params_(params), buffer_(static_cast<std::size_t>(params.capacity)), t_start_(kNaN), last_cycle_t_(kNaN)
+  , track_(params.leader)
 {
   params_.validate();
 }
@@ -23,6 +24,7 @@ void PathPlanner::setParams(const PlannerParams& params)
   params.validate();
   params_ = params;
   buffer_.setCapacity(static_cast<std::size_t>(params_.capacity));
+  track_.setParams(params_.leader);
 }
 
 void PathPlanner::reset(double t_start)
@@ -38,6 +40,9 @@ void PathPlanner::reset(double t_start)
   last_accepted_t_ = 0.0;
   time_offset_ = 0.0;
   accepted_ = 0;
+  track_.setParams(params_.leader);
+  track_.reset();
+  crumbs_refused_ = positions_refused_ = 0;
   prev_closest_.setZero();
   prev_closest_t_ = 0.0;
   v_stat_ = v_stat_prev_ = v_f_ = 0.0;
@@ -129,6 +134,15 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   if (!std::isfinite(t_start_))
   {
     t_start_ = t;
+  }
+  // identity: the crumb must lie where the vehicle ahead can be (the same frame's leader position
+  // was offered already when that stream runs: one measurement, one decision)
+  if (params_.gate_leader && !track_.update(t, crumb))
+  {
+    ++crumbs_refused_;
+    out_.crumbs_refused = crumbs_refused_;
+    report.result = CrumbResult::Refused;
+    return report;
   }
 
   if (status_ == Status::Idle)
@@ -271,6 +285,12 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
 
 bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
 {
+  if (params_.gate_leader && std::isfinite(t) && position.allFinite() && !track_.update(t, position))
+  {
+    ++positions_refused_;
+    out_.positions_refused = positions_refused_;
+    return false;
+  }
   if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !std::isfinite(t) ||
       !position.allFinite() || t < cap_t_)
     return false;
@@ -391,6 +411,10 @@ void PathPlanner::fillOutput(double t)
   out_.t = t;
   out_.crumbs_in_buffer = buffer_.size();
   out_.crumbs_accepted = accepted_;
+  out_.crumbs_refused = crumbs_refused_;
+  out_.positions_refused = positions_refused_;
+  out_.leader_speed = track_.initialized() ? track_.speed() : 0.0;
+  out_.leader_accel = track_.initialized() ? track_.accelAlong() : 0.0;
   out_.statistical_speed = v_stat_;
   out_.filtered_speed = status_ == Status::Initializing ? 0.0 : v_f_;
   out_.speed = status_ == Status::Idle ? 0.0 : point_speed_;

@@ -47,6 +47,7 @@ void PlannerParams::validate() const
   checkRange("closest_tau_max", closest_tau_max, 1.0, 2.0, false);
   checkRange("closest_samples", closest_samples, 8, 1000000, false);
   checkRange("min_fit_crumbs", min_fit_crumbs, 4, capacity / 2, false);
+  leader.validate();
 }
 
 std::string PlannerParams::describe() const
@@ -60,7 +61,9 @@ std::string PlannerParams::describe() const
     << " m/s^2), restart_speed_after_stop " << (restart_speed_after_stop ? "true" : "false") << ", keep_follow_distance " << (keep_follow_distance ? "true" : "false")
     << ", forget_search_arc " << forget_search_arc_m << " m, speed_hold " << speed_hold_s << " s, max_crumb_gap " << max_crumb_gap_s << " s, stale_timeout " << stale_timeout_s << " s, closest_tau_max " << closest_tau_max
     << ", chord_parametrization " << (chord_parametrization ? "true" : "false") << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
-    << (reproject_desired ? "true" : "false");
+    << (reproject_desired ? "true" : "false") << ", gate_leader " << (gate_leader ? "true" : "false") << " (sigma "
+    << leader.sigma_m << " m, jerk " << leader.jerk_sigma_mps3 << " m/s^3, NIS gate " << leader.gate_nis << ", reinit "
+    << leader.reinit_s << " s)";
   return s.str();
 }
 

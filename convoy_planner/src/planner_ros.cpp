@@ -89,6 +89,11 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("min_fit_crumbs", p.min_fit_crumbs, p.min_fit_crumbs);
   pnh.param("reproject_desired", p.reproject_desired, p.reproject_desired);
   pnh.param("chord_parametrization", p.chord_parametrization, p.chord_parametrization);
+  pnh.param("gate_leader", p.gate_leader, p.gate_leader);
+  pnh.param("leader_sigma_m", p.leader.sigma_m, p.leader.sigma_m);
+  pnh.param("leader_jerk_sigma_mps3", p.leader.jerk_sigma_mps3, p.leader.jerk_sigma_mps3);
+  pnh.param("leader_gate_nis", p.leader.gate_nis, p.leader.gate_nis);
+  pnh.param("leader_reinit_s", p.leader.reinit_s, p.leader.reinit_s);
   p.validate();
   return p;
 }
@@ -374,6 +379,11 @@ void PlannerRos::processPending(const ros::Time& now)
       case PathPlanner::CrumbResult::NotUnique:
         ++not_unique_;
         break;
+      case PathPlanner::CrumbResult::Refused:
+        ROS_WARN_THROTTLE(2.0, "%s: breadcrumb at %.3f s (%.2f, %.2f) refused: not where the vehicle ahead can be "
+                          "(NIS %.1f > %.1f): another vehicle's plate?", name_.c_str(), stamp.toSec(), crumb.x(),
+                          crumb.y(), planner_.leaderTrack().lastNis(), planner_.params().leader.gate_nis);
+        break;
       default:
         break;
     }
@@ -437,6 +447,10 @@ void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now, c
   state->tau = out.tau;
   state->crumbs_in_buffer = static_cast<uint32_t>(out.crumbs_in_buffer);
   state->crumbs_accepted = static_cast<uint32_t>(out.crumbs_accepted);
+  state->crumbs_refused = static_cast<uint32_t>(out.crumbs_refused);
+  state->positions_refused = static_cast<uint32_t>(out.positions_refused);
+  state->leader_speed = out.leader_speed;
+  state->leader_accel = out.leader_accel;
 
   geometry_msgs::PoseStampedPtr pose = boost::make_shared<geometry_msgs::PoseStamped>();
   pose->header = state->header;
@@ -554,6 +568,9 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("crumbs accepted", planner_.crumbsAccepted());
   stat.add("crumbs in buffer", planner_.buffer().size());
   stat.add("not unique", not_unique_);
+  stat.add("refused (not where the vehicle ahead can be)", planner_.output().crumbs_refused);
+  stat.add("leader positions refused", planner_.output().positions_refused);
+  stat.add("leader speed (m/s)", planner_.output().leader_speed);
   stat.add("rejected non-finite", rejected_nonfinite_);
   stat.add("dropped (tf)", rejected_tf_);
   stat.add("buffer overflows", overflows_);

@@ -33,6 +33,14 @@ snake_tracker:
   overlay_rate_hz: 10.0     # camera/image_overlay (debug, only while subscribed) at most this often, Hz of image time
   search_step_px: 6         # grid step of the coarse colour search (re-acquisition), px
   min_search_cells: 4       # smallest colour blob (grid cells) the search accepts
+  # --- target identity (a confident track never jumps to another blob, e.g. the plate of the vehicle
+  #     beyond the one ahead; docs/tracking.md "Identity") ---
+  max_area_change: 0.5      # a frame whose area is > (1 + this) x or < 1 / (1 + this) of the last frame's: not the target, per frame
+  max_centroid_jump_px: 40.0  # ... nor one whose centroid jumped more than this beyond the predicted motion, px per frame
+  reacquire_area_ratio: 2.0 # after a loss a candidate is the target again at once only within this factor of the last area ...
+  reacquire_radius_px: 60.0 #   ... and this far from the last centroid, px ...
+  reacquire_radius_growth_px: 10.0  #   ... plus this per frame lost, px/frame
+  confirm_frames: 5         # any other candidate is followed this many frames (status ACQUIRING, no breadcrumbs) first, frames
 
 interface:
   # depth_gain and focal_length_px come from config/calibration.yaml (loaded after this file)

@@ -19,6 +19,8 @@ const char* statusName(SnakeStatus s)
       return "tracking";
     case SnakeStatus::Lost:
       return "lost";
+    case SnakeStatus::Acquiring:
+      return "acquiring";
   }
   return "?";
 }
@@ -41,6 +43,10 @@ const char* reasonName(LostReason r)
       return "bad image";
     case LostReason::NoModel:
       return "no colour model";
+    case LostReason::Identity:
+      return "identity (the contour jumped)";
+    case LostReason::Unconfirmed:
+      return "unconfirmed candidate";
   }
   return "?";
 }
@@ -504,7 +510,7 @@ bool Snake::coarseSearchPixels(const Px& image, const Roi& area, Roi* found) con
 }
 
 template <class Px>
-bool Snake::reacquire(const Px& image)
+bool Snake::reacquire(const Px& image, bool whole_image)
 {
   Roi box;
   bool ok = false;
@@ -517,12 +523,32 @@ bool Snake::reacquire(const Px& image)
     near.h *= 2;
     ok = coarseSearchPixels(image, near, &box);
   }
-  if (!ok)
+  if (!ok && (whole_image || !have_good_))
     ok = coarseSearchPixels(image, Roi(), &box);
   if (!ok)
     return false;
   startContour(box);
   return true;
+}
+
+bool Snake::matchesLastTarget(const ContourMoments& m) const
+{
+  if (!have_good_ || !m.valid || !last_good_.valid || last_good_.m00 <= 0.0)
+    return false;
+  const double ratio = m.m00 / last_good_.m00;
+  const double radius = params_.reacquire_radius_px + params_.reacquire_radius_growth_px * frames_lost_;
+  return ratio <= params_.reacquire_area_ratio && ratio >= 1.0 / params_.reacquire_area_ratio &&
+         std::hypot(m.xc - last_good_.xc, m.yc - last_good_.yc) <= radius;
+}
+
+bool Snake::sameBlob(const ContourMoments& previous, const ContourMoments& m, const Eigen::Vector2d& motion) const
+{
+  if (!previous.valid || !m.valid || previous.m00 <= 0.0)
+    return true;  // nothing to compare with
+  const double ratio = m.m00 / previous.m00;
+  const double grow = 1.0 + params_.max_area_change;
+  const double jump = std::hypot(m.xc - previous.xc - motion.x(), m.yc - previous.yc - motion.y());
+  return ratio <= grow && ratio >= 1.0 / grow && jump <= params_.max_centroid_jump_px;
 }
 
 SnakeResult Snake::lostResult(LostReason reason) const
@@ -574,12 +600,14 @@ SnakeResult Snake::trackPixels(const Px& image)
 
   const double match_needed = 1.0 - params_.max_colour_mismatch;
   const bool was_tracking = tracking_;
-  bool reacquired = false;
+  const bool was_acquiring = acquiring_;
+  bool searched = false;
   double mean_eps = 0.0;
   // a new frame: every control point may move at the full step again
   std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
   std::fill(last_sign_.begin(), last_sign_.end(), 0);
   // constant-velocity prediction of the contour from the last two tracked frames
+  const Eigen::Vector2d motion = tracking_ && have_velocity_ ? velocity_ : Eigen::Vector2d::Zero();
   if (tracking_ && have_velocity_)
   {
     Eigen::Vector2d v = velocity_;
@@ -593,8 +621,9 @@ SnakeResult Snake::trackPixels(const Px& image)
       p.y() = std::min(std::max(p.y(), 0.0), h);
     }
   }
-  if (tracking_ && interiorMatch(image, &mean_eps) < match_needed)
-    tracking_ = false;  // the target is no longer under the contour: look for it again right away
+  bool on_target = tracking_ || acquiring_;  // the contour starts on the target or on a candidate
+  if (on_target && interiorMatch(image, &mean_eps) < match_needed)
+    on_target = false;  // the colour is no longer under the contour: look for it again right away
   int iterations = 0;
   std::vector<Eigen::Vector2d> refined;
   ContourMoments m;
@@ -623,43 +652,93 @@ SnakeResult Snake::trackPixels(const Px& image)
       return LostReason::LeftImage;
     return LostReason::None;
   };
-  if (tracking_)
+  if (on_target)
   {
     reason = attempt(params_.max_iterations);
     // a contour that could not follow (it crossed itself or collapsed): restart it from the colour search
     if (reason == LostReason::SelfIntersection || reason == LostReason::AreaCollapse)
-      tracking_ = false;
+      on_target = false;
+    // identity: in one frame the target's area and position change only so much; a contour that
+    // jumped (onto another plate, say) is not the target, whatever its colour
+    else if (reason == LostReason::None && !sameBlob(was_tracking ? last_good_ : candidate_, m, motion))
+    {
+      reason = LostReason::Identity;
+      on_target = false;
+    }
   }
-  if (!tracking_)
+  if (!on_target)
   {
-    if (!reacquire(image))
+    // the search: near the last target on the frame the track fails; over the whole image only once
+    // it has been declared lost (a confident track never jumps to another blob in the same frame)
+    const bool whole_image = !was_tracking;
+    if (!reacquire(image, whole_image))
     {
       const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
                                                 last_good_box_.x + last_good_box_.w >= image.width() - 2 ||
                                                 last_good_box_.y + last_good_box_.h >= image.height() - 2);
       if (reason == LostReason::None)
         reason = was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch;
-      tracking_ = false;
+      tracking_ = acquiring_ = false;
+      if (have_good_)
+        ++frames_lost_;
       SnakeResult lost = lostResult(reason);
       lost.iterations = iterations;
       return finish(lost);
     }
-    reacquired = true;
+    searched = true;
     std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
+    const LostReason why_lost = reason;
     reason = attempt(params_.reacquire_iterations);
+    if (reason == LostReason::None && was_tracking && !matchesLastTarget(m))
+      reason = why_lost != LostReason::None ? why_lost : LostReason::Identity;  // not the target: lost this frame
   }
 
-  SnakeResult r;
-  r.iterations = iterations;
   if (reason != LostReason::None)
   {
-    tracking_ = false;
+    tracking_ = acquiring_ = false;
+    if (have_good_)
+      ++frames_lost_;
     SnakeResult lost = lostResult(reason);
     lost.iterations = iterations;
     lost.colour_match = mean_eps;
     return finish(lost);
   }
+
+  // a good contour: the target, or a candidate that must still prove it is
+  bool confirmed = true;
+  if (have_good_ && !was_tracking)
+  {
+    if (searched && matchesLastTarget(m))
+      confirmed = true;  // the last known target again, where and as large as it was
+    else
+    {
+      // a new candidate, or one followed from the last frame: confirmed after confirm_frames frames
+      confirm_count_ = searched ? 1 : (was_acquiring ? confirm_count_ + 1 : 1);
+      confirmed = confirm_count_ >= params_.confirm_frames;
+    }
+  }
+  if (!confirmed)
+  {
+    acquiring_ = true;
+    tracking_ = false;
+    candidate_ = m;
+    ++frames_lost_;
+    SnakeResult r;
+    r.status = SnakeStatus::Acquiring;
+    r.reason = LostReason::Unconfirmed;
+    r.iterations = iterations;
+    r.contour.swap(refined);
+    r.moments = m;
+    r.colour_match = mean_eps;
+    return finish(r);
+  }
+  const bool reacquired = !was_tracking;
   tracking_ = true;
+  acquiring_ = false;
+  confirm_count_ = 0;
+  frames_lost_ = 0;
+  SnakeResult r;
+  r.iterations = iterations;
   r.status = SnakeStatus::Tracking;
   r.reason = LostReason::None;
   r.contour.swap(refined);
@@ -671,10 +750,10 @@ SnakeResult Snake::trackPixels(const Px& image)
   if (rect < params_.partial_rectangularity ||
       (mean_area_ > 0 && was_tracking && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
     r.flags |= kFlagPartial;
-  if (reacquired && have_good_ && !was_tracking)
+  if (reacquired && have_good_)
     r.flags |= kFlagReacquired;
   // velocity for the next frame's prediction (only between consecutive tracked frames)
-  have_velocity_ = have_good_ && was_tracking && !reacquired;
+  have_velocity_ = have_good_ && was_tracking && !searched;
   velocity_ = have_velocity_ ? Eigen::Vector2d(m.xc - last_good_.xc, m.yc - last_good_.yc) : Eigen::Vector2d::Zero();
   // follow slow lighting changes: the model's S and V means drift towards the matched interior
   // colour (never the hue: it names the target), only on clean frames

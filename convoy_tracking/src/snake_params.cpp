@@ -46,7 +46,13 @@ std::string SnakeParams::validate() const
          outside(o, "partial_area_drop", partial_area_drop, kTiny, 1.0 - kTiny, "(0, 1)") ||
          outside(o, "partial_rectangularity", partial_rectangularity, kTiny, 1.0, "(0, 1]") ||
          outside(o, "search_step_px", search_step_px, 1, 64, "[1, 64]") ||
-         outside(o, "min_search_cells", min_search_cells, 1, 100000, "[1, 100000]"));
+         outside(o, "min_search_cells", min_search_cells, 1, 100000, "[1, 100000]") ||
+         outside(o, "max_area_change", max_area_change, kTiny, 100.0, "(0, 100]") ||
+         outside(o, "max_centroid_jump_px", max_centroid_jump_px, kTiny, 1e4, "(0, 1e4]") ||
+         outside(o, "reacquire_area_ratio", reacquire_area_ratio, 1.0, 1e4, "[1, 1e4]") ||
+         outside(o, "reacquire_radius_px", reacquire_radius_px, kTiny, 1e4, "(0, 1e4]") ||
+         outside(o, "reacquire_radius_growth_px", reacquire_radius_growth_px, 0.0, 1e4, "[0, 1e4]") ||
+         outside(o, "confirm_frames", confirm_frames, 1, 1000, "[1, 1000]"));
   return o.str();
 }
 

@@ -85,6 +85,12 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("partial_rectangularity", p.partial_rectangularity, p.partial_rectangularity);
   pnh_.param("search_step_px", p.search_step_px, p.search_step_px);
   pnh_.param("min_search_cells", p.min_search_cells, p.min_search_cells);
+  pnh_.param("max_area_change", p.max_area_change, p.max_area_change);
+  pnh_.param("max_centroid_jump_px", p.max_centroid_jump_px, p.max_centroid_jump_px);
+  pnh_.param("reacquire_area_ratio", p.reacquire_area_ratio, p.reacquire_area_ratio);
+  pnh_.param("reacquire_radius_px", p.reacquire_radius_px, p.reacquire_radius_px);
+  pnh_.param("reacquire_radius_growth_px", p.reacquire_radius_growth_px, p.reacquire_radius_growth_px);
+  pnh_.param("confirm_frames", p.confirm_frames, p.confirm_frames);
   const std::string err = p.validate();
   if (!err.empty())
     throw std::invalid_argument(err);

@@ -166,14 +166,146 @@ TEST(Snake, LostWithinOneFrameWhenRemovedAndReacquired)
   EXPECT_NE(r.reason, LostReason::None);
   EXPECT_NEAR(r.moments.xc, c.x(), 1.0) << "lost results keep the last good moments";
   EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
-  // comes back elsewhere
-  const Eigen::Vector2d c2(150, 330);
-  auto back = targetImage(640, 480, c2, 90, 60, 0.0, 15.0, 1.0, 2.0, 8);
+  // comes back where it was: the last known target, at once
+  auto back = targetImage(640, 480, c, 90, 60, 0.0, 15.0, 1.0, 2.0, 8);
   r = snake.track(back);
   ASSERT_EQ(r.status, SnakeStatus::Tracking) << reasonName(r.reason);
   EXPECT_TRUE(r.flags & kFlagReacquired);
-  EXPECT_NEAR(r.moments.xc, c2.x(), 1.0);
-  EXPECT_NEAR(r.moments.yc, c2.y(), 1.0);
+  EXPECT_NEAR(r.moments.xc, c.x(), 1.0);
+  EXPECT_NEAR(r.moments.yc, c.y(), 1.0);
+}
+
+// ---- target identity ------------------------------------------------------------------------
+namespace
+{
+/// Two identical plates: the tracked one at `a`, another at `b` (either may be absent).
+vpImage<vpRGBa> twoPlates(const Eigen::Vector2d* a, const Eigen::Vector2d* b, double wa, double wb, unsigned seed)
+{
+  auto img = plainImage(640, 480, kGrey);
+  for (const auto& [c, w] : { std::make_pair(a, wa), std::make_pair(b, wb) })
+    if (c)
+    {
+      fillPolygon(img, rectangle(*c, w + 30, w * 2.0 / 3.0 + 30, 0.0), kGreen);
+      fillPolygon(img, rectangle(*c, w, w * 2.0 / 3.0, 0.0), kPink);
+    }
+  applyGainNoise(img, 1.0, 2.0, seed);
+  return img;
+}
+}  // namespace
+
+TEST(SnakeIdentity, ATrackNeverJumpsToAnotherPlateInOneFrame)
+{
+  // the vehicle ahead's plate (large, centre) is tracked; the identical plate of the vehicle beyond
+  // it stands aside (small). Then the tracked plate is hidden: the snake must not take the other.
+  SnakeParams p;
+  Snake snake(p);
+  const Eigen::Vector2d a(320, 240), b(520, 200);
+  auto both = twoPlates(&a, &b, 90, 30, 3);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(both, roiAround(a, 90, 60, 10), &err)) << err;
+  for (int i = 0; i < 5; ++i)
+  {
+    const SnakeResult r = snake.track(both);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking);
+    ASSERT_NEAR(r.moments.xc, a.x(), 2.0) << "on the near plate";
+  }
+  auto other = twoPlates(nullptr, &b, 90, 30, 4);
+  SnakeResult r = snake.track(other);
+  EXPECT_EQ(r.status, SnakeStatus::Lost) << "the frame the track fails is lost, not the other plate: "
+                                        << statusName(r.status);
+  // the other plate is a candidate, never the target before confirm_frames frames of it
+  int tracking_on_b = 0, acquiring = 0;
+  for (int f = 0; f < p.confirm_frames + 3; ++f)
+  {
+    r = snake.track(other);
+    if (r.status == SnakeStatus::Acquiring)
+    {
+      ++acquiring;
+      EXPECT_EQ(tracking_on_b, 0) << "acquiring after tracking";
+    }
+    if (r.status == SnakeStatus::Tracking)
+    {
+      EXPECT_NEAR(r.moments.xc, b.x(), 2.0);
+      EXPECT_EQ(static_cast<bool>(r.flags & kFlagReacquired), tracking_on_b == 0) << "flagged on the first frame only";
+      ++tracking_on_b;
+    }
+  }
+  EXPECT_EQ(acquiring, p.confirm_frames - 1) << "confirmed on its confirm_frames-th frame";
+  EXPECT_EQ(tracking_on_b, 3 + 1);
+}
+
+TEST(SnakeIdentity, AnAreaJumpIsNotTheSameTarget)
+{
+  // the contour's plate is replaced in one frame by a much smaller one at the same place (the
+  // issue's 4950 -> 156 px^2): not the same target
+  Snake snake;
+  const Eigen::Vector2d a(320, 240);
+  auto big = twoPlates(&a, nullptr, 90, 0, 5);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(big, roiAround(a, 90, 60, 10), &err)) << err;
+  for (int i = 0; i < 4; ++i)
+    ASSERT_EQ(snake.track(big).status, SnakeStatus::Tracking);
+  auto small = twoPlates(&a, nullptr, 18, 0, 6);
+  const SnakeResult r = snake.track(small);
+  EXPECT_NE(r.status, SnakeStatus::Tracking) << "area " << r.moments.m00 << " px^2 after ~5400: a jump";
+}
+
+TEST(SnakeIdentity, SmallFramesToFrameChangesKeepTracking)
+{
+  // approach and turn: the area grows 3 % and the centroid moves 8 px a frame: the same target throughout
+  Snake snake;
+  Eigen::Vector2d c(300, 240);
+  double w = 60;
+  auto img = twoPlates(&c, nullptr, w, 0, 7);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(c, w, w * 2 / 3, 8), &err)) << err;
+  for (int f = 0; f < 20; ++f)
+  {
+    c.x() += 8.0;
+    w *= 1.015;
+    img = twoPlates(&c, nullptr, w, 0, 100 + f);
+    const SnakeResult r = snake.track(img);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking) << "frame " << f << ": " << reasonName(r.reason);
+  }
+}
+
+TEST(SnakeIdentity, ACandidateElsewhereIsConfirmedBeforeItCounts)
+{
+  SnakeParams p;
+  p.confirm_frames = 3;
+  Snake snake(p);
+  const Eigen::Vector2d a(320, 240), far(120, 380);
+  auto img = twoPlates(&a, nullptr, 90, 0, 8);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(a, 90, 60, 10), &err)) << err;
+  snake.track(img);
+  auto empty = twoPlates(nullptr, nullptr, 0, 0, 9);
+  EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
+  auto there = twoPlates(&far, nullptr, 90, 0, 10);
+  EXPECT_EQ(snake.track(there).status, SnakeStatus::Acquiring) << "230 px from where it was lost";
+  EXPECT_EQ(snake.track(there).status, SnakeStatus::Acquiring);
+  const SnakeResult r = snake.track(there);
+  EXPECT_EQ(r.status, SnakeStatus::Tracking);
+  EXPECT_NEAR(r.moments.xc, far.x(), 2.0);
+}
+
+TEST(SnakeIdentity, TheReacquireRadiusGrowsWithTheFramesLost)
+{
+  SnakeParams p;
+  p.reacquire_radius_px = 20.0;
+  p.reacquire_radius_growth_px = 10.0;
+  Snake snake(p);
+  const Eigen::Vector2d a(320, 240), moved(370, 240);  // 50 px away
+  auto img = twoPlates(&a, nullptr, 60, 0, 11);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(a, 60, 40, 8), &err)) << err;
+  snake.track(img);
+  auto empty = twoPlates(nullptr, nullptr, 0, 0, 12);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
+  // after 3 frames lost the radius is 20 + 3 x 10 = 50 px: the plate 50 px away is the target again
+  const SnakeResult r = snake.track(twoPlates(&moved, nullptr, 60, 0, 13));
+  EXPECT_EQ(r.status, SnakeStatus::Tracking) << statusName(r.status);
 }
 
 TEST(Snake, LeavingTheFrameIsReportedLost)

@@ -48,7 +48,7 @@ struct SupervisorInput
   bool odom_invalid = false;     ///< the latest odometry was rejected (non-finite)
   PlannerStatus planner_status = PlannerStatus::IDLE;
   bool have_snake = false;
-  bool snake_lost = false;     ///< latest SnakeState.status == STATUS_LOST
+  bool snake_lost = false;     ///< latest SnakeState.status is STATUS_LOST or STATUS_ACQUIRING
 };
 
 /// @param timeout_s watchdog timeout (> 0), s.

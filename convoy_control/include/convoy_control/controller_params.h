@@ -13,9 +13,11 @@ enum class ControlLaw
 {
   SLIDING_MODE,    ///< the thesis's law, faithful (Eq 5.3-5.15)
   PATH_FRAME_SMC,  ///< sliding mode on along-track / heading error, cross-track through a bounded heading offset
+  PURSUIT,         ///< baseline: steer at the leader's current relative position, no path (turtlebot_follower,
+                   ///< the visp_ros Pioneer visual servo): what cuts corners
 };
 
-/// "sliding_mode" / "path_frame_smc" <-> ControlLaw; parseLaw returns false on an unknown name.
+/// "sliding_mode" / "path_frame_smc" / "pursuit" <-> ControlLaw; parseLaw returns false on an unknown name.
 bool parseLaw(const std::string& name, ControlLaw* law);
 std::string lawName(ControlLaw law);
 
@@ -51,6 +53,11 @@ struct ControllerParams
   double cross_track_gain = 3.0;          ///< heading offset per cross-track error at small errors, rad/m
   double max_heading_offset_rad = 0.2;    ///< bound of the cross-track heading offset (keeps the target in view), rad
   double offset_speed_scale_mps = 0.02;   ///< heading offset fades in with |v| up to this speed, m/s (no turning on the spot)
+
+  // --- pursuit (the baseline) ---
+  double pursuit_distance_m = 1.0;    ///< range to the leader's plate it keeps, m (the follow distance), (0, 50]
+  double pursuit_speed_gain = 0.8;    ///< v = gain * (range - distance), 1/s, (0, 100]
+  double pursuit_turn_gain = 2.0;     ///< omega = gain * bearing, 1/s, (0, 100]
 
   // --- desired state handling ---
   bool extrapolate_desired = true;  ///< move the desired point by v_d * age along the path angle between planner updates

@@ -9,7 +9,8 @@
 //
 // Topics (relative to the vehicle namespace):
 //   sub desired_state (convoy_msgs/DesiredState), odom (nav_msgs/Odometry),
-//       snake_state (convoy_msgs/SnakeState: STATUS_LOST -> zero command)
+//       snake_state (convoy_msgs/SnakeState: STATUS_LOST or ACQUIRING -> zero command),
+//       leader_position (convoy_msgs/Breadcrumb: the law "pursuit" steers at it)
 //   pub cmd_vel (geometry_msgs/Twist; TwistStamped with ~cmd_vel_stamped, stamp = the newest camera
 //       image behind the command), controller_state (convoy_msgs/ControllerState),
 //       pipeline_timing (convoy_msgs/StageTiming, stage "controller")
@@ -19,6 +20,7 @@
 #define CONVOY_CONTROL_CONTROLLER_ROS_H
 
 #include <convoy_common/stage_clock.h>
+#include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/SnakeState.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -61,6 +63,7 @@ private:
   void storeDesired(const convoy_msgs::DesiredState& msg, const ros::Time& now);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg);
+  void leaderCallback(const convoy_msgs::Breadcrumb::ConstPtr& msg);
   void timerCallback(const ros::TimerEvent& event);
   /// One control cycle at `now`: supervise, control, publish cmd_vel and controller_state; with a
   /// clock, also the stage's timing. Call unlocked.
@@ -89,7 +92,10 @@ private:
   ControlOutput last_output_;
   bool was_running_ = false;
 
-  ros::Subscriber desired_sub_, odom_sub_, snake_sub_;
+  ros::Subscriber desired_sub_, odom_sub_, snake_sub_, leader_sub_;
+  bool have_leader_ = false;  // pursuit: the latest valid leader position (base_link) and its stamp
+  Eigen::Vector2d leader_ = Eigen::Vector2d::Zero();
+  ros::Time leader_stamp_;
   ros::Publisher cmd_pub_, state_pub_, timing_pub_;
   ros::Timer timer_;
 

@@ -18,6 +18,10 @@
 //            the target in view; |th - th_p| stays near d_max at most).
 //            e_h = th - th_p - delta, s_h = e_h + l3 I_h, omega = th_p_dot + delta' - l3 e_h - k3 sat(s_h / eps)
 //
+// Law "pursuit" (a baseline, not a path follower): steer at the leader's current relative position
+// (the tracker's every-frame measurement in base_link), v = k_v (range - d), omega = k_w bearing,
+// never backwards; what turtlebot_follower and the visp_ros Pioneer visual servo do. It cuts corners.
+//
 // Both: integral anti-windup (clamp |Lambda_i I_i| <= max_integral_term_i and integrate only while
 // the last command was not clipped by a limit), speed / turn-rate / acceleration limits
 // (CommandLimiter), non-finite inputs rejected.
@@ -93,6 +97,10 @@ public:
   /// One control cycle at time t_s (the same clock as the desired stamps) with the follower's pose.
   /// A non-finite pose, or no desired state yet, gives a zero command with valid = false.
   ControlOutput update(double t_s, const Pose2D& pose);
+
+  /// One cycle of the pursuit law at t_s: `leader` the leader's plate in base_link (x forward, y
+  /// left), m. Non-finite input gives a zero command with valid = false. Limits as for update().
+  ControlOutput pursue(double t_s, const Eigen::Vector2d& leader);
 
   /// A stopped cycle (watchdog): zero command, integrators frozen, and the next command ramps up
   /// from zero under the acceleration limits.

@@ -11,6 +11,7 @@
 
 #include "convoy_planner/breadcrumb_buffer.h"
 #include "convoy_planner/cubic_path.h"
+#include "convoy_planner/leader_track.h"
 #include "convoy_planner/planner_params.h"
 
 namespace convoy_planner
@@ -33,7 +34,8 @@ public:
     Accepted,     ///< unique crumb: added, old ones forgotten, refitted, speed updated
     NotUnique,    ///< within uniqueness_radius_m of the last accepted crumb: dropped, speed input 0 (Eq 4.8)
     NonFinite,    ///< NaN / inf in time or position: rejected, state untouched
-    OutOfOrder    ///< not newer than the last crumb: rejected, state untouched
+    OutOfOrder,   ///< not newer than the last crumb: rejected, state untouched
+    Refused       ///< not where the vehicle ahead can be (gate_leader, LeaderTrack): rejected, state untouched
   };
 
   struct CrumbReport
@@ -59,6 +61,10 @@ public:
     double statistical_speed = 0.0;                      ///< v of Eq 4.6 (the filter input), m/s
     std::size_t crumbs_in_buffer = 0;
     std::size_t crumbs_accepted = 0;
+    std::size_t crumbs_refused = 0;      ///< breadcrumbs refused by the gate since the reset
+    std::size_t positions_refused = 0;   ///< leader positions refused by the gate since the reset
+    double leader_speed = 0.0;           ///< the leader's speed (LeaderTrack), m/s
+    double leader_accel = 0.0;           ///< its acceleration along its heading (negative: braking), m/s^2
     bool time_reset = false;  ///< this cycle's time was before the previous one: the planner was reset
   };
 
@@ -85,7 +91,12 @@ public:
   /// re-anchored one follow distance behind it, its progress since the newest crumb measured along
   /// the cubic's tangent there; the fit and the speed are untouched. A braking leader is then seen
   /// within a frame instead of a crumb interval. Returns whether the cap moved.
+  /// With gate_leader the position first goes through the leader track's gate; a refused one is
+  /// counted and changes nothing.
   bool observeLeader(double t, const Eigen::Vector2d& position);
+
+  /// The filter of where the leader can be (gate_leader), fed by observeLeader and addCrumb.
+  const LeaderTrack& leaderTrack() const { return track_; }
 
   /// One planner cycle at time t (Sec 4.2): staleness, the low-pass of Eq 4.7, propagation of the
   /// desired point by v_f dt of arc length (Eq 4.13). Time before the previous cycle resets.
@@ -132,6 +143,8 @@ private:
   double last_accepted_t_ = 0.0;  // its real stamp
   double time_offset_ = 0.0;  // real time minus fit time: the waits cut to max_crumb_gap_s
   std::size_t accepted_ = 0;  // real crumbs accepted since the reset
+  LeaderTrack track_;         // where the leader can be (gate_leader)
+  std::size_t crumbs_refused_ = 0, positions_refused_ = 0;
 
   Eigen::Vector2d prev_closest_ = Eigen::Vector2d::Zero();  // closest point at the last accepted crumb
   double prev_closest_t_ = 0.0;

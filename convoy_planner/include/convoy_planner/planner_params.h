@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "convoy_planner/leader_track.h"
+
 namespace convoy_planner
 {
 /// Every tunable of the core, with the thesis's defaults. Units are in the names where SI is
@@ -47,6 +49,10 @@ struct PlannerParams
                                       ///< swings across the path at a corner); false = the thesis (time)
   bool reproject_desired = false;     ///< on a new cubic: false (thesis) = desired point one follow distance behind the
                                       ///< leader's point; true = previous desired point projected onto the new cubic
+  bool gate_leader = true;            ///< every breadcrumb and leader position must lie where the vehicle ahead can be
+                                      ///< (LeaderTrack: its filtered position, speed and acceleration, the measurement
+                                      ///< noise); refused ones are counted and not used; false = the thesis (all taken)
+  LeaderTrackParams leader;           ///< that filter and its gate (leader_sigma_m, leader_jerk_sigma_mps3, leader_gate_nis, leader_reinit_s)
 
   /// Angular cutoff omega_c, rad/s.
   double cutoffRadPerSec() const;

@@ -27,7 +27,8 @@ enum class SnakeStatus : std::uint8_t
 {
   Idle = 0,
   Tracking = 1,
-  Lost = 2
+  Lost = 2,
+  Acquiring = 3  ///< a candidate found after a loss is being confirmed: not the target yet, no measurement
 };
 enum class LostReason : std::uint8_t
 {
@@ -37,7 +38,9 @@ enum class LostReason : std::uint8_t
   LeftImage = 3,
   SelfIntersection = 4,
   BadImage = 5,
-  NoModel = 6
+  NoModel = 6,
+  Identity = 7,     ///< the contour jumped (area or centroid changed more in a frame than the target can)
+  Unconfirmed = 8   ///< (Acquiring) the candidate does not match the last known target yet
 };
 enum SnakeFlags : std::uint8_t
 {
@@ -98,6 +101,8 @@ public:
 
   const std::vector<Eigen::Vector2d>& contour() const { return contour_; }
   bool tracking() const { return tracking_; }
+  /// A candidate found after a loss is being confirmed (status Acquiring).
+  bool acquiring() const { return acquiring_; }
 
 private:
   // The per-frame work is a template on the pixel reader Px (pixel_access.h); instantiated in
@@ -123,8 +128,16 @@ private:
   template <class Px>
   std::vector<Eigen::Vector2d> refinedContour(const Px& px) const;
   SnakeResult lostResult(LostReason reason) const;
+  /// Searches the colour near the last target (and, when `whole_image`, everywhere after that) and
+  /// starts the contour on the blob found; false if none.
   template <class Px>
-  bool reacquire(const Px& px);
+  bool reacquire(const Px& px, bool whole_image);
+  /// The candidate `m` is the last known target again: its area within reacquire_area_ratio and its
+  /// centroid within the reacquire radius (grown by the frames lost) of the last good ones.
+  bool matchesLastTarget(const ContourMoments& m) const;
+  /// `m` can be the same blob as `previous` one frame later (area change and centroid jump beyond
+  /// `predicted_motion` within max_area_change / max_centroid_jump_px).
+  bool sameBlob(const ContourMoments& previous, const ContourMoments& m, const Eigen::Vector2d& predicted_motion) const;
 
   SnakeParams params_;
   ColourModel model_;
@@ -134,7 +147,11 @@ private:
   std::vector<int> last_sign_;  // per-point sign of the last pressure
   std::vector<double> scratch_steps_;
   std::vector<int> scratch_signs_;
-  bool tracking_ = false;
+  bool tracking_ = false;    // the contour is on the confirmed target
+  bool acquiring_ = false;   // the contour is on a candidate being confirmed
+  int confirm_count_ = 0;    // frames the candidate has been tracked
+  ContourMoments candidate_; // the candidate's moments in the last frame
+  int frames_lost_ = 0;      // frames since the last Tracking frame
   bool have_good_ = false;
   ContourMoments last_good_;
   Roi last_good_box_;

@@ -34,6 +34,17 @@ struct SnakeParams
   int search_step_px = 6;           ///< grid step of the coarse colour search, px, [1, 64]
   int min_search_cells = 4;         ///< a colour blob of fewer grid cells is ignored, [1, 100000]
 
+  // --- target identity: a confident track never jumps to another blob (another vehicle's plate) ---
+  double max_area_change = 0.5;     ///< a tracked frame whose area is more than (1 + this) times or less than 1 / (1 + this)
+                                    ///< of the previous frame's is not the same target: lost (identity), per frame, (0, 100]
+  double max_centroid_jump_px = 40.0;  ///< ... nor one whose centroid moved more than this beyond the predicted motion, px per frame, (0, 1e4]
+  double reacquire_area_ratio = 2.0;   ///< after a loss, a candidate is the target again at once only if its area is within this
+                                       ///< factor of the last known one, [1, 1e4] ...
+  double reacquire_radius_px = 60.0;   ///< ... and its centroid within this of the last known one, px, (0, 1e4] ...
+  double reacquire_radius_growth_px = 10.0;  ///< ... plus this per frame lost, px/frame, [0, 1e4]
+  int confirm_frames = 5;           ///< a candidate that does not match is tracked this many frames (status ACQUIRING, no
+                                    ///< measurement) before it counts as the target, frames, [1, 1000]
+
   /// Empty when valid; otherwise names the first invalid parameter, its value and the allowed range.
   std::string validate() const;
 };

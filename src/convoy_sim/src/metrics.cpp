@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -48,6 +49,74 @@ double boxDistance(const Obstacle& b, const Eigen::Vector2d& p)
   const double outside = q.cwiseMax(0.0).norm();
   const double inside = std::min(std::max(q.x(), q.y()), 0.0);
   return outside + inside;
+}
+
+namespace
+{
+std::array<Eigen::Vector2d, 4> bodyCorners(const Pose2D& p, double length, double width)
+{
+  const Eigen::Vector2d f(std::cos(p.yaw), std::sin(p.yaw)), l(-f.y(), f.x()), c(p.x, p.y);
+  return { c + 0.5 * length * f + 0.5 * width * l, c - 0.5 * length * f + 0.5 * width * l,
+           c - 0.5 * length * f - 0.5 * width * l, c + 0.5 * length * f - 0.5 * width * l };
+}
+
+double pointSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  const Eigen::Vector2d ab = b - a;
+  const double u = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (q - (a + u * ab)).norm();
+}
+}  // namespace
+
+double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m)
+{
+  const auto ca = bodyCorners(a, length_m, width_m), cb = bodyCorners(b, length_m, width_m);
+  // separating axes of two rectangles: the edge normals of each; the least overlap says how deep they are
+  double min_overlap = std::numeric_limits<double>::infinity();
+  bool separated = false;
+  for (const auto* poly : { &ca, &cb })
+    for (int e = 0; e < 2; ++e)
+    {
+      const Eigen::Vector2d axis = ((*poly)[e + 1] - (*poly)[e]).normalized();
+      double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+      for (const auto& q : ca)
+      {
+        a0 = std::min(a0, q.dot(axis));
+        a1 = std::max(a1, q.dot(axis));
+      }
+      for (const auto& q : cb)
+      {
+        b0 = std::min(b0, q.dot(axis));
+        b1 = std::max(b1, q.dot(axis));
+      }
+      const double overlap = std::min(a1, b1) - std::max(a0, b0);
+      separated = separated || overlap <= 0.0;
+      min_overlap = std::min(min_overlap, overlap);
+    }
+  if (!separated)
+    return -min_overlap;
+  // apart: the least distance is between a corner of one and an edge of the other
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+    {
+      d = std::min(d, pointSegment(ca[i], cb[j], cb[(j + 1) % 4]));
+      d = std::min(d, pointSegment(cb[i], ca[j], ca[(j + 1) % 4]));
+    }
+  return d;
+}
+
+std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle)
+{
+  // the plate centre in the follower's body frame, then in the camera (looking along body x, level)
+  const double dx = vehicle.x - self.x, dy = vehicle.y - self.y;
+  const double c = std::cos(self.yaw), s = std::sin(self.yaw);
+  const double forward = c * dx + s * dy - camera.mount_x, left = -s * dx + c * dy - camera.mount_y;
+  if (forward < 0.05)
+    return std::nullopt;
+  const double cx = camera.cx < 0.0 ? 0.5 * camera.width : camera.cx;
+  const double cy = camera.cy < 0.0 ? 0.5 * camera.height : camera.cy;
+  return Eigen::Vector2d(cx - camera.fx * left / forward, cy);
 }
 
 double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double radius_m)
@@ -211,7 +280,14 @@ FollowerMetrics::FollowerMetrics(std::string name, double follow_distance_m, std
     throw std::invalid_argument("follow_distance_m must be > 0");
 }
 
-FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const LeaderPath& leader)
+void FollowerMetrics::setConvoy(const std::string& follows, const Camera& camera)
+{
+  follows_ = follows;
+  camera_ = camera;
+}
+
+FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const LeaderPath& leader,
+                                           const LeaderPath* convoy_leader)
 {
   FollowerRowMetrics row;
   if (!std::isfinite(sample.t_s) || (last_t_ && sample.t_s <= *last_t_))
@@ -220,7 +296,7 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
   last_t_ = sample.t_s;
 
   // target lost time: the interval since the previous row counts when the status held over it was LOST
-  if (last_snake_status_ && *last_snake_status_ == SNAKE_LOST)
+  if (last_snake_status_ && (*last_snake_status_ == SNAKE_LOST || *last_snake_status_ == SNAKE_ACQUIRING))
     *lost_s_ += dt;
   if (sample.snake_status)
   {
@@ -230,6 +306,9 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
   }
   if (sample.crumbs_accepted)
     crumbs_accepted_ = sample.crumbs_accepted;
+  if (sample.crumbs_refused)
+    crumbs_refused_ = sample.crumbs_refused;
+  leader_moved_ = leader_moved_ || sample.leader_moving;
 
   if (sample.odom && sample.desired && sample.odom->allFinite() && sample.desired->allFinite())
   {
@@ -261,7 +340,56 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
       row.gap_error = gap;
       gap_.add(gap);
       last_gap_ = gap;
+      if (leader_moved_)
+      {
+        gap_sq_dt_ += gap * gap * dt;
+        gap_peak_ = std::max(gap_peak_, std::abs(gap));
+        have_gap_norm_ = true;
+      }
     }
+    if (convoy_leader && !convoy_leader->empty())
+    {
+      const double d = convoy_leader->project(p).distance;
+      row.leader_path_deviation = d;
+      if (settle_t_)
+        leader_deviation_.add(d);
+    }
+    if (sample.truth_yaw && !sample.others.empty())
+    {
+      const Pose2D self{ p.x(), p.y(), *sample.truth_yaw };
+      double g = std::numeric_limits<double>::infinity();
+      for (const auto& o : sample.others)
+        g = std::min(g, bodyGap(self, o.second, params_.body_length_m, params_.body_width_m));
+      row.vehicle_gap = g;
+      min_vehicle_gap_ = min_vehicle_gap_ ? std::min(*min_vehicle_gap_, g) : g;
+      const bool contact = g <= 0.0;
+      if (contact && !in_vehicle_contact_)
+        ++vehicle_collisions_;
+      in_vehicle_contact_ = contact;
+    }
+    // identity: whose plate projects nearest to the tracked contour's centroid
+    if (camera_ && sample.truth_yaw && sample.snake_centroid_px)
+    {
+      const Pose2D self{ p.x(), p.y(), *sample.truth_yaw };
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& o : sample.others)
+      {
+        const auto px = plateInImage(self, *camera_, o.second);
+        if (px && (*px - *sample.snake_centroid_px).norm() < best)
+        {
+          best = (*px - *sample.snake_centroid_px).norm();
+          row.tracked_vehicle = o.first;
+        }
+      }
+      const bool swapped = row.tracked_vehicle && *row.tracked_vehicle != follows_;
+      if (swapped && !swapped_)
+        ++swaps_;
+      if (swapped)
+        swap_s_ += dt;
+      swapped_ = swapped;
+    }
+    else
+      swapped_ = false;
     if (!obstacles_.empty())
     {
       double c = std::numeric_limits<double>::infinity();
@@ -293,6 +421,19 @@ FollowerSummary FollowerMetrics::summary() const
   s.breadcrumbs_accepted = crumbs_accepted_;
   s.settle_time_s = settle_t_;
   s.final_gap_error_m = last_gap_;
+  s.rms_leader_path_deviation_m = leader_deviation_.rms();
+  s.max_leader_path_deviation_m = leader_deviation_.maximum();
+  s.vehicle_collisions = vehicle_collisions_;
+  s.collisions = collisions_ + vehicle_collisions_;
+  s.min_vehicle_gap_m = min_vehicle_gap_;
+  s.breadcrumbs_rejected = crumbs_refused_;
+  s.identity_swaps = swaps_;
+  s.identity_swap_s = swap_s_;
+  if (have_gap_norm_)
+  {
+    s.gap_error_l2 = std::sqrt(gap_sq_dt_);
+    s.gap_error_peak_m = gap_peak_;
+  }
   return s;
 }
 
@@ -374,6 +515,17 @@ std::string toJson(const RunSummary& run)
     os << "      \"breadcrumbs_accepted\": " << jsonNumber(f.breadcrumbs_accepted) << ",\n";
     os << "      \"settle_time_s\": " << jsonNumber(f.settle_time_s) << ",\n";
     os << "      \"final_gap_error_m\": " << jsonNumber(f.final_gap_error_m) << ",\n";
+    os << "      \"rms_leader_path_deviation_m\": " << jsonNumber(f.rms_leader_path_deviation_m) << ",\n";
+    os << "      \"max_leader_path_deviation_m\": " << jsonNumber(f.max_leader_path_deviation_m) << ",\n";
+    os << "      \"vehicle_collisions\": " << f.vehicle_collisions << ",\n";
+    os << "      \"min_vehicle_gap_m\": " << jsonNumber(f.min_vehicle_gap_m) << ",\n";
+    os << "      \"breadcrumbs_rejected\": " << jsonNumber(f.breadcrumbs_rejected) << ",\n";
+    os << "      \"identity_swaps\": " << f.identity_swaps << ",\n";
+    os << "      \"identity_swap_s\": " << jsonNumber(f.identity_swap_s) << ",\n";
+    os << "      \"gap_error_l2\": " << jsonNumber(f.gap_error_l2) << ",\n";
+    os << "      \"gap_error_peak_m\": " << jsonNumber(f.gap_error_peak_m) << ",\n";
+    os << "      \"gap_error_ratio_l2\": " << jsonNumber(f.gap_error_ratio_l2) << ",\n";
+    os << "      \"gap_error_ratio_peak\": " << jsonNumber(f.gap_error_ratio_peak) << ",\n";
     const auto pct = [](const Percentiles& p) {
       return "{\"median\": " + jsonNumber(p.median) + ", \"p99\": " + jsonNumber(p.p99) +
              ", \"n\": " + std::to_string(p.n) + "}";

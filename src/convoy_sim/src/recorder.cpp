@@ -20,6 +20,7 @@ namespace convoy_sim
 {
 static_assert(int(convoy_msgs::SnakeState::STATUS_TRACKING) == int(SNAKE_TRACKING), "SnakeState constants changed");
 static_assert(int(convoy_msgs::SnakeState::STATUS_LOST) == int(SNAKE_LOST), "SnakeState constants changed");
+static_assert(int(convoy_msgs::SnakeState::STATUS_ACQUIRING) == int(SNAKE_ACQUIRING), "SnakeState constants changed");
 
 namespace
 {
@@ -180,6 +181,8 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
     for (const auto& ahead : followers_)
       if (ahead->name == fs.follows)
         f->reference = &ahead->path;  // a convoy: gap and path deviation against the vehicle ahead
+    f->follows = fs.follows;
+    f->metrics->setConvoy(fs.follows, scenario_.camera);
     const std::string ns = "/" + fs.name + "/";
     f->subs.push_back(nh.subscribe<convoy_msgs::DesiredState>(
         ns + "desired_state", kQueue,
@@ -452,19 +455,36 @@ void Recorder::writeRow(double t, double previous_t)
     FollowerSample sample;
     sample.t_s = t;
     if (truth_opt)
+    {
       sample.truth = Eigen::Vector2d(truth.x, truth.y);
+      sample.truth_yaw = truth.yaw;
+    }
+    // every other vehicle's true pose: contacts, and whose plate the tracker is on
+    const convoy_sim::WorldStateConstPtr* st = states_.at(t);
+    if (st)
+      for (std::size_t i = 0; i < (*st)->vehicles.size(); ++i)
+        if (i != f.vehicle)
+          if (const std::optional<Pose> o = vehicleAt(i, t, false))
+            sample.others.emplace_back((*st)->vehicles[i].name, Pose2D{ o->x, o->y, o->yaw });
+    if (snake && snake->status == convoy_msgs::SnakeState::STATUS_TRACKING && std::isfinite(snake->xc_px) &&
+        std::isfinite(snake->yc_px))
+      sample.snake_centroid_px = Eigen::Vector2d(snake->xc_px, snake->yc_px);
+    sample.leader_moving = leader && std::abs(leader->v) > 1e-3;
     if (odom_opt)
       sample.odom = Eigen::Vector2d(odom.x, odom.y);
     const bool des_ok = desired && desired->status != convoy_msgs::DesiredState::STATUS_IDLE;
     if (des_ok && std::isfinite(des_x) && std::isfinite(des_y))
       sample.desired = Eigen::Vector2d(des_x, des_y);
     if (desired)
+    {
       sample.crumbs_accepted = desired->crumbs_accepted;
+      sample.crumbs_refused = desired->crumbs_refused;
+    }
     if (snake)
       sample.snake_status = snake->status;
     if (truth_opt)
       f.path.add(Eigen::Vector2d(truth.x, truth.y), truth.yaw);
-    const FollowerRowMetrics m = f.metrics->update(sample, *f.reference);
+    const FollowerRowMetrics m = f.metrics->update(sample, *f.reference, &leader_path_);
 
     field(line, truth.x);
     field(line, truth.y);
@@ -550,6 +570,15 @@ void Recorder::finish(double t)
     FollowerSummary s = f->metrics->summary();
     s.pipeline_ms = f->timing.latencyMs();
     s.stage_cpu_ms = f->timing.stageCpuMs();
+    // string stability: this follower's gap-error norms against the vehicle ahead's (a follower of a follower)
+    for (const FollowerSummary& ahead : run.followers)
+      if (ahead.name == f->follows)
+      {
+        if (s.gap_error_l2 && ahead.gap_error_l2 && *ahead.gap_error_l2 > 0.0)
+          s.gap_error_ratio_l2 = *s.gap_error_l2 / *ahead.gap_error_l2;
+        if (s.gap_error_peak_m && ahead.gap_error_peak_m && *ahead.gap_error_peak_m > 0.0)
+          s.gap_error_ratio_peak = *s.gap_error_peak_m / *ahead.gap_error_peak_m;
+      }
     run.followers.push_back(s);
   }
   const std::string path = params_.out_dir + "/metrics.json";

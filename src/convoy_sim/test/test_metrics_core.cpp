@@ -305,6 +305,93 @@ TEST(FollowerMetricsTest, TimeGoingBackwardsIsIgnored)
   EXPECT_TRUE(m.update(at(1.5, Vector2d(0.0, 0.0)), leader).gap_error);
 }
 
+// ---- convoys: vehicle contacts, identity, leader path, string stability -----------------------
+TEST(BodyGap, ApartTouchingAndOverlapping)
+{
+  using convoy_sim::Pose2D;
+  const double L = 0.511, W = 0.425;
+  // one behind the other on a line: centres 1 m apart -> 1 - L apart
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 0, 0, 0 }, Pose2D{ 1, 0, 0 }, L, W), 1.0 - L, 1e-12);
+  // side by side, 1 m between centres: 1 - W
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 0, 0, 0 }, Pose2D{ 0, 1, 0 }, L, W), 1.0 - W, 1e-12);
+  // diagonal, corner to corner
+  const double dx = 1.0 - L, dy = 1.0 - W;
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 0, 0, 0 }, Pose2D{ 1, 1, 0 }, L, W), std::hypot(dx, dy), 1e-12);
+  // touching, then overlapping by 10 cm
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 0, 0, 0 }, Pose2D{ L, 0, 0 }, L, W), 0.0, 1e-12);
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 0, 0, 0 }, Pose2D{ L - 0.1, 0, 0 }, L, W), -0.1, 1e-12);
+  // turned by 90 degrees, 1 m ahead: its side (W/2) faces our front (L/2)
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 0, 0, 0 }, Pose2D{ 1, 0, M_PI / 2 }, L, W), 1.0 - 0.5 * L - 0.5 * W, 1e-12);
+  // symmetric
+  EXPECT_NEAR(convoy_sim::bodyGap(Pose2D{ 1, 2, 0.3 }, Pose2D{ 0, 0, -0.7 }, L, W),
+              convoy_sim::bodyGap(Pose2D{ 0, 0, -0.7 }, Pose2D{ 1, 2, 0.3 }, L, W), 1e-12);
+}
+
+TEST(PlateInImage, PinholeOfTheMountedCamera)
+{
+  convoy_sim::Camera cam;  // 640x480, fx 835.235, mount x 0.1
+  const convoy_sim::Pose2D self{ 0, 0, 0 };
+  const auto ahead = convoy_sim::plateInImage(self, cam, convoy_sim::Pose2D{ 1.1, 0.0, 0.0 });
+  ASSERT_TRUE(ahead);
+  EXPECT_NEAR(ahead->x(), 320.0, 1e-9);
+  EXPECT_NEAR(ahead->y(), 240.0, 1e-9);
+  // 0.1 m to the left at 1 m from the camera: u = 320 - 835.235 * 0.1 / 1
+  const auto left = convoy_sim::plateInImage(self, cam, convoy_sim::Pose2D{ 1.1, 0.1, 0.0 });
+  EXPECT_NEAR(left->x(), 320.0 - 83.5235, 1e-9);
+  // the follower turned left by 90 degrees: a plate on its world +y axis is straight ahead
+  const auto turned = convoy_sim::plateInImage(convoy_sim::Pose2D{ 0, 0, M_PI / 2 }, cam, convoy_sim::Pose2D{ 0, 2, 0 });
+  EXPECT_NEAR(turned->x(), 320.0, 1e-9);
+  EXPECT_FALSE(convoy_sim::plateInImage(self, cam, convoy_sim::Pose2D{ -1.0, 0.0, 0.0 })) << "behind";
+}
+
+TEST(FollowerMetricsTest, VehicleContactsIdentitySwapsAndStringStability)
+{
+  using convoy_sim::Pose2D;
+  // follower1 drives along x behind follower0 (which it follows), the leader beside follower0
+  FollowerMetrics m("follower1", 1.0, {});
+  convoy_sim::Camera cam;
+  m.setConvoy("follower0", cam);
+  LeaderPath ahead;  // follower0's path along y = 0
+  for (int i = 0; i <= 100; ++i)
+    ahead.add(Vector2d(0.05 * i, 0.0), 0.0);
+  double t = 0.0;
+  auto row = [&](double x, double f0x, double leader_y, bool on_leader, bool moving) {
+    FollowerSample s = at(t, Vector2d(x, 0.0));
+    s.truth_yaw = 0.0;
+    s.others = { { "follower0", Pose2D{ f0x, 0.0, 0.0 } }, { "leader", Pose2D{ f0x + 1.0, leader_y, 0.0 } } };
+    const auto target = on_leader ? s.others[1].second : s.others[0].second;
+    s.snake_centroid_px = convoy_sim::plateInImage(Pose2D{ x, 0.0, 0.0 }, cam, target);
+    s.leader_moving = moving;
+    const convoy_sim::FollowerRowMetrics r = m.update(s, ahead);
+    t += 0.1;
+    return r;
+  };
+  // 1 s standing: the leader not yet moving (no gap-error norm), on follower0's plate
+  for (int k = 0; k < 10; ++k)
+    EXPECT_EQ(*row(1.0, 2.1, 0.5, false, false).tracked_vehicle, "follower0");
+  // 1 s on the leader's plate: one swap episode, 1 s long
+  for (int k = 0; k < 10; ++k)
+    EXPECT_EQ(*row(1.0, 2.1, 0.5, true, true).tracked_vehicle, "leader");
+  for (int k = 0; k < 5; ++k)
+    row(1.0, 2.1, 0.5, false, true);
+  // then it closes in until the bodies overlap by 5 cm
+  const convoy_sim::FollowerRowMetrics hit = row(2.1 - 0.511 + 0.05, 2.1, 0.5, false, true);
+  EXPECT_NEAR(*hit.vehicle_gap, -0.05, 1e-9);
+  row(1.0, 2.1, 0.5, false, true);
+  const convoy_sim::FollowerSummary s = m.summary();
+  EXPECT_EQ(s.identity_swaps, 1);
+  EXPECT_NEAR(s.identity_swap_s, 1.0, 1e-9);
+  EXPECT_EQ(s.vehicle_collisions, 1);
+  EXPECT_EQ(s.collisions, 1) << "collisions counts vehicle contacts too";
+  EXPECT_NEAR(*s.min_vehicle_gap_m, -0.05, 1e-9);
+  // gap error: follower0's path length is 5 m, the follower at x = 1: gap 5 - 1 - 1 = 3 m on every
+  // row from the leader's first motion on (17 rows of 0.1 s, the hit row at x = 1.639: 2.361 m)
+  ASSERT_TRUE(s.gap_error_l2);
+  const double l2 = std::sqrt(16 * 0.1 * 9.0 + 0.1 * 2.361 * 2.361);
+  EXPECT_NEAR(*s.gap_error_l2, l2, 1e-3);
+  EXPECT_NEAR(*s.gap_error_peak_m, 3.0, 1e-9);
+}
+
 TEST(MetricsJson, NullsAndKeys)
 {
   convoy_sim::RunSummary run;
@@ -321,6 +408,9 @@ TEST(MetricsJson, NullsAndKeys)
   EXPECT_NE(j.find("\"rms_gap_error_m\": 0.25"), std::string::npos) << j;
   EXPECT_NE(j.find("\"collisions\": 0"), std::string::npos) << j;
   EXPECT_NE(j.find("\"breadcrumbs_accepted\": null"), std::string::npos) << j;
+  for (const char* k : { "\"vehicle_collisions\": 0", "\"min_vehicle_gap_m\": null", "\"identity_swaps\": 0",
+                         "\"breadcrumbs_rejected\": null", "\"gap_error_ratio_l2\": null", "\"max_leader_path_deviation_m\": null" })
+    EXPECT_NE(j.find(k), std::string::npos) << k << " in " << j;
 }
 
 int main(int argc, char** argv)

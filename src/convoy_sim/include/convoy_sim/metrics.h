@@ -23,6 +23,8 @@ struct MetricsParams
   double backward_extension_m = 100.0;  ///< leader polyline extended backwards from its start along its start heading, m
   double min_point_spacing_m = 0.01;    ///< leader truth points closer than this to the previous are not added, m
   double gap_search_window_m = 1.0;     ///< the follower's arc-length projection is searched within +-this of the previous one, m
+  double body_length_m = 0.511;         ///< vehicle body for contacts (ARIA p3dx: 0.511 x 0.425 m, centred on base_link), m
+  double body_width_m = 0.425;          ///< m
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
@@ -33,7 +35,8 @@ enum SnakeStatus : int
 {
   SNAKE_IDLE = 0,
   SNAKE_TRACKING = 1,
-  SNAKE_LOST = 2
+  SNAKE_LOST = 2,
+  SNAKE_ACQUIRING = 3  ///< a candidate being confirmed: counts as lost (no measurement)
 };
 
 /// A planar pose with its stamp and body twist (a sample of an Odometry-like topic).
@@ -55,6 +58,16 @@ double boxDistance(const Obstacle& b, const Eigen::Vector2d& p);
 
 /// Clearance of a footprint circle of radius r centred on p to box b: boxDistance - r, m (<= 0: collision).
 double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double radius_m);
+
+/// Signed distance between two vehicle bodies, rectangles length x width centred on their poses (x
+/// along the heading): > 0 the least distance between them, <= 0 touching or overlapping (minus the
+/// smallest overlap along a separating axis), m.
+double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m);
+
+/// Pixel (u right, v down) of a vehicle's plate centre, on its origin at the camera's height, in the
+/// image of the camera (scenario.h Camera: intrinsics and mount) of a vehicle at `self`; nullopt when
+/// it is less than 5 cm in front of the camera.
+std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle);
 
 /// The leader's ground-truth path as a polyline growing with each sample, extended backwards from
 /// its first point along its first heading. Arc length s is 0 at the start, negative on the extension.
@@ -101,10 +114,16 @@ struct FollowerSample
 {
   double t_s = 0.0;                         ///< sim time of the row
   std::optional<Eigen::Vector2d> truth;     ///< ground truth, world
+  std::optional<double> truth_yaw;          ///< its heading, rad
+  /// every other vehicle's true pose (world), named: contacts, and which plate the tracker is on
+  std::vector<std::pair<std::string, Pose2D>> others;
+  std::optional<Eigen::Vector2d> snake_centroid_px;  ///< the tracked contour's centroid while TRACKING, px
+  bool leader_moving = false;               ///< the leader moves at this row (gap-error norms count from its first motion)
   std::optional<Eigen::Vector2d> odom;      ///< odometry position, odom
   std::optional<Eigen::Vector2d> desired;   ///< planner desired point, odom
   std::optional<int> snake_status;          ///< latest SnakeState status
   std::optional<unsigned> crumbs_accepted;  ///< latest DesiredState crumbs_accepted
+  std::optional<unsigned> crumbs_refused;   ///< latest DesiredState crumbs_refused
 };
 
 /// The per-row metrics (trace.csv columns desired_error, path_deviation, gap_error, clearance).
@@ -114,6 +133,9 @@ struct FollowerRowMetrics
   std::optional<double> path_deviation;  ///< distance of truth to the leader polyline, m
   std::optional<double> gap_error;       ///< arc length leader - follower - follow distance, m
   std::optional<double> clearance;       ///< least footprint clearance to any obstacle, m
+  std::optional<double> vehicle_gap;     ///< least body-to-body distance to any other vehicle, m
+  std::optional<double> leader_path_deviation;  ///< distance of truth to the leader's own path (a convoy), m
+  std::optional<std::string> tracked_vehicle;   ///< whose plate the tracked contour is on (nearest projection)
 };
 
 /// Median and 99th percentile (nearest rank) of a sample; nullopt when empty.
@@ -161,6 +183,19 @@ struct FollowerSummary
   std::optional<unsigned> breadcrumbs_accepted;
   std::optional<double> settle_time_s;         ///< sim time the desired error first fell below the threshold (extension)
   std::optional<double> final_gap_error_m;     ///< gap error at the last row (extension)
+  std::optional<double> rms_leader_path_deviation_m;  ///< distance from the leader's true path (a convoy), after settling
+  std::optional<double> max_leader_path_deviation_m;
+  int vehicle_collisions = 0;                  ///< contacts with another vehicle's body (gap going <= 0)
+  std::optional<double> min_vehicle_gap_m;     ///< least body-to-body distance to any vehicle, m
+  std::optional<unsigned> breadcrumbs_rejected;  ///< breadcrumbs the planner refused (not where the vehicle ahead can be)
+  int identity_swaps = 0;                      ///< times the tracked plate became another vehicle's than the one followed
+  double identity_swap_s = 0.0;                ///< time spent tracking another vehicle's plate, s
+  /// string stability: the gap error's L2 norm (sqrt of the integral of its square, m s^0.5) and peak |e|
+  /// from the leader's first motion on, and their ratios to the vehicle ahead's (null for the first follower)
+  std::optional<double> gap_error_l2;
+  std::optional<double> gap_error_peak_m;
+  std::optional<double> gap_error_ratio_l2;
+  std::optional<double> gap_error_ratio_peak;
   /// Host timing, not the simulation's (differs run to run): image in -> command out per frame, and
   /// CPU per stage, ms
   Percentiles pipeline_ms;
@@ -174,8 +209,14 @@ public:
   FollowerMetrics(std::string name, double follow_distance_m, std::vector<Obstacle> obstacles,
                   const MetricsParams& params = MetricsParams());
 
+  /// A convoy: the vehicle this follower's camera tracks and its camera (for the identity check).
+  void setConvoy(const std::string& follows, const Camera& camera);
+
   /// Rows must come in increasing time; a row not later than the previous one is ignored (returns nullopt values).
-  FollowerRowMetrics update(const FollowerSample& sample, const LeaderPath& leader);
+  /// `leader` is the path of the vehicle followed (gap, path deviation); `convoy_leader`, when given, the
+  /// leader's own path (leader_path_deviation).
+  FollowerRowMetrics update(const FollowerSample& sample, const LeaderPath& leader,
+                            const LeaderPath* convoy_leader = nullptr);
   FollowerSummary summary() const;
 
 private:
@@ -205,6 +246,20 @@ private:
   std::optional<double> lost_s_;
   std::optional<unsigned> crumbs_accepted_;
   std::optional<double> last_gap_;
+  Stat leader_deviation_;
+  std::optional<double> min_vehicle_gap_;
+  int vehicle_collisions_ = 0;
+  bool in_vehicle_contact_ = false;
+  std::optional<unsigned> crumbs_refused_;
+  std::string follows_ = "leader";
+  std::optional<Camera> camera_;
+  int swaps_ = 0;
+  double swap_s_ = 0.0;
+  bool swapped_ = false;
+  bool leader_moved_ = false;
+  double gap_sq_dt_ = 0.0;   // integral of the gap error squared since the leader's first motion, m^2 s
+  double gap_peak_ = 0.0;
+  bool have_gap_norm_ = false;
 };
 
 /// metrics.json content.

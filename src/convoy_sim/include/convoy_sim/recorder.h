@@ -107,6 +107,7 @@ private:
   struct FollowerState
   {
     std::string name;
+    std::string follows;      // the vehicle its camera tracks
     std::size_t vehicle = 0;  // index in WorldState.vehicles (looked up on the first state)
     StampedSeries<convoy_msgs::DesiredStateConstPtr> desired;
     StampedSeries<convoy_msgs::SnakeStateConstPtr> snake;

@@ -1,0 +1,152 @@
+#include "convoy_planner/leader_track.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace convoy_planner
+{
+namespace
+{
+void check(const char* name, double v, double lo, double hi)
+{
+  if (!std::isfinite(v) || v <= lo || v > hi)
+  {
+    std::ostringstream s;
+    s << "parameter '" << name << "' = " << v << " is out of range (" << lo << ", " << hi << "]";
+    throw std::invalid_argument(s.str());
+  }
+}
+}  // namespace
+
+void LeaderTrackParams::validate() const
+{
+  check("leader_sigma_m", sigma_m, 0.0, 10.0);
+  check("leader_jerk_sigma_mps3", jerk_sigma_mps3, 0.0, 1000.0);
+  check("leader_gate_nis", gate_nis, 0.0, 1e6);
+  check("leader_reinit_s", reinit_s, 0.0, 3600.0);
+  check("leader_init_speed_sigma_mps", init_speed_sigma_mps, 0.0, 100.0);
+  check("leader_init_accel_sigma_mps2", init_accel_sigma_mps2, 0.0, 100.0);
+}
+
+LeaderTrack::LeaderTrack(const LeaderTrackParams& params) : params_(params)
+{
+  params_.validate();
+}
+
+void LeaderTrack::setParams(const LeaderTrackParams& params)
+{
+  params.validate();
+  params_ = params;
+}
+
+void LeaderTrack::reset()
+{
+  initialized_ = false;
+  last_offer_t_.reset();
+  accepted_ = refused_ = 0;
+}
+
+LeaderTrack::Mat6 LeaderTrack::transition(double dt)
+{
+  Mat6 F = Mat6::Identity();
+  for (int i = 0; i < 2; ++i)
+  {
+    F(i, 2 + i) = dt;
+    F(i, 4 + i) = 0.5 * dt * dt;
+    F(2 + i, 4 + i) = dt;
+  }
+  return F;
+}
+
+LeaderTrack::Mat6 LeaderTrack::processNoise(double dt) const
+{
+  // white jerk of spectral density q = sigma_j^2, integrated exactly over dt (per axis)
+  const double q = params_.jerk_sigma_mps3 * params_.jerk_sigma_mps3;
+  const double d2 = dt * dt, d3 = d2 * dt, d4 = d3 * dt, d5 = d4 * dt;
+  Eigen::Matrix3d Q1;
+  Q1 << d5 / 20.0, d4 / 8.0, d3 / 6.0, d4 / 8.0, d3 / 3.0, d2 / 2.0, d3 / 6.0, d2 / 2.0, dt;
+  Q1 *= q;
+  Mat6 Q = Mat6::Zero();
+  for (int i = 0; i < 2; ++i)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        Q(2 * r + i, 2 * c + i) = Q1(r, c);
+  return Q;
+}
+
+void LeaderTrack::start(double t, const Eigen::Vector2d& p)
+{
+  x_.setZero();
+  x_.head<2>() = p;
+  P_.setZero();
+  const double s = params_.sigma_m * params_.sigma_m;
+  const double sv = params_.init_speed_sigma_mps * params_.init_speed_sigma_mps;
+  const double sa = params_.init_accel_sigma_mps2 * params_.init_accel_sigma_mps2;
+  for (int i = 0; i < 2; ++i)
+  {
+    P_(i, i) = s;
+    P_(2 + i, 2 + i) = sv;
+    P_(4 + i, 4 + i) = sa;
+  }
+  t_ = t;
+  initialized_ = true;
+}
+
+bool LeaderTrack::update(double t, const Eigen::Vector2d& p)
+{
+  if (last_offer_t_ && *last_offer_t_ == t)
+    return last_decision_;  // the same frame again (its breadcrumb after its leader position)
+  if (!std::isfinite(t) || !p.allFinite())
+    return false;
+  last_offer_t_ = t;
+  if (!initialized_ || t - t_ > params_.reinit_s || t < t_ - params_.reinit_s)
+  {
+    start(t, p);  // a new track (the first measurement, after a long silence, or time went far back)
+    last_nis_ = 0.0;
+    ++accepted_;
+    return last_decision_ = true;
+  }
+  if (t <= t_)
+  {
+    ++refused_;
+    return last_decision_ = false;
+  }
+  const double dt = t - t_;
+  const Mat6 F = transition(dt);
+  const Vec6 xp = F * x_;
+  const Mat6 Pp = F * P_ * F.transpose() + processNoise(dt);
+  Eigen::Matrix<double, 2, 6> H = Eigen::Matrix<double, 2, 6>::Zero();
+  H(0, 0) = H(1, 1) = 1.0;
+  const Eigen::Vector2d nu = p - xp.head<2>();
+  const Eigen::Matrix2d S = Pp.topLeftCorner<2, 2>() + params_.sigma_m * params_.sigma_m * Eigen::Matrix2d::Identity();
+  last_nis_ = nu.dot(S.ldlt().solve(nu));
+  if (!(last_nis_ <= params_.gate_nis))
+  {
+    ++refused_;
+    return last_decision_ = false;
+  }
+  const Eigen::Matrix<double, 6, 2> K = Pp * H.transpose() * S.inverse();
+  x_ = xp + K * nu;
+  P_ = (Mat6::Identity() - K * H) * Pp;
+  P_ = 0.5 * (P_ + P_.transpose());
+  t_ = t;
+  ++accepted_;
+  return last_decision_ = true;
+}
+
+double LeaderTrack::accelAlong() const
+{
+  const Eigen::Vector2d v = velocity();
+  const double s = v.norm();
+  return s < 0.01 ? 0.0 : acceleration().dot(v) / s;
+}
+
+Eigen::Vector2d LeaderTrack::predict(double t) const
+{
+  return (transition(std::max(0.0, t - t_)) * x_).head<2>();
+}
+
+}  // namespace convoy_planner
