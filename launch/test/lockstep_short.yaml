@@ -1,6 +1,6 @@
-# A short lock-step run for the determinism rostest (launch/test/lockstep.test): the follower forms
-# up, the leader drives off on the thesis's circle at 0.3 m/s, with hand-held jitter, slip noise and
-# sensor noise, so every random source of a run is in it.
+# A short lock-step run for the determinism rostest (launch/test/lockstep.test): two followers in a
+# convoy form up, the leader drives off on the thesis's circle at 0.3 m/s, with hand-held jitter, slip
+# noise and sensor noise, so every random source and every cross-follower path of a run is in it.
 name: lockstep_short
 duration_s: 12              # s of sim time
 rate_factor: max            # lock-step, as fast as the machine allows
@@ -17,5 +17,11 @@ followers:
     follow_distance: 1.0
     forget_distance: 0.5
     odometry: {wheel_radius_error_right: 0.005, slip_noise: 0.01}
+  - name: follower1
+    follows: follower0
+    start: {x: -1.5, y: 0.0, yaw: 0.0}
+    follow_distance: 1.0
+    forget_distance: 0.5
+    odometry: {wheel_radius_error_left: -0.004, slip_noise: 0.01}
 camera: {width: 640, height: 480, rate_hz: 30, fx: 835.235, fy: 835.235, noise_std: 2.0, mount: {x: 0.1, z: 0.3}}
 target_jitter: {roll_deg: 3, pitch_deg: 3, yaw_deg: 5, period_s: 4}

@@ -119,6 +119,40 @@ std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& ca
   return Eigen::Vector2d(cx - camera.fx * left / forward, cy);
 }
 
+std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& camera,
+                                          const std::vector<std::pair<std::string, Pose2D>>& others,
+                                          const Eigen::Vector2d& centroid_px, double body_width_m)
+{
+  struct Seen
+  {
+    const std::string* name;
+    double u, forward;
+  };
+  std::vector<Seen> seen;
+  const double c = std::cos(self.yaw), s = std::sin(self.yaw);
+  for (const auto& o : others)
+  {
+    const auto px = plateInImage(self, camera, o.second);
+    if (px)
+      seen.push_back({ &o.first, px->x(),
+                       c * (o.second.x - self.x) + s * (o.second.y - self.y) - camera.mount_x });
+  }
+  std::sort(seen.begin(), seen.end(), [](const Seen& a, const Seen& b) { return a.forward < b.forward; });
+  // a plate behind a nearer vehicle's body (within its half width on the image) is hidden
+  const Seen* best = nullptr;
+  for (std::size_t i = 0; i < seen.size(); ++i)
+  {
+    bool hidden = false;
+    for (std::size_t j = 0; j < i && !hidden; ++j)
+      hidden = std::abs(seen[i].u - seen[j].u) < camera.fx * 0.5 * body_width_m / seen[j].forward;
+    if (!hidden && (!best || std::abs(seen[i].u - centroid_px.x()) < std::abs(best->u - centroid_px.x())))
+      best = &seen[i];
+  }
+  if (!best)
+    return std::nullopt;
+  return *best->name;
+}
+
 double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double radius_m)
 {
   return boxDistance(b, p) - radius_m;
@@ -367,20 +401,11 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
         ++vehicle_collisions_;
       in_vehicle_contact_ = contact;
     }
-    // identity: whose plate projects nearest to the tracked contour's centroid
+    // identity: whose plate the tracked contour's centroid is on, judged from ground truth
     if (camera_ && sample.truth_yaw && sample.snake_centroid_px)
     {
-      const Pose2D self{ p.x(), p.y(), *sample.truth_yaw };
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& o : sample.others)
-      {
-        const auto px = plateInImage(self, *camera_, o.second);
-        if (px && (*px - *sample.snake_centroid_px).norm() < best)
-        {
-          best = (*px - *sample.snake_centroid_px).norm();
-          row.tracked_vehicle = o.first;
-        }
-      }
+      row.tracked_vehicle = trackedVehicle(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
+                                           *sample.snake_centroid_px, params_.body_width_m);
       const bool swapped = row.tracked_vehicle && *row.tracked_vehicle != follows_;
       if (swapped && !swapped_)
         ++swaps_;

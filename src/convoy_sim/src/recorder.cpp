@@ -29,7 +29,8 @@ const char* const kFollowerColumns[] = {
   "des_path_angle", "des_speed", "des_path_angle_rate", "desired_error", "path_deviation", "gap_error", "clearance",
   "snake_status", "snake_phi", "snake_area", "crumb_new", "crumb_valid", "crumb_x", "crumb_y", "crumb_odom_x",
   "crumb_odom_y", "cmd_v", "cmd_omega", "ctrl_status", "ctrl_err_x", "ctrl_err_y", "ctrl_err_th", "ctrl_s_x",
-  "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl"
+  "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl", "snake_x", "snake_y", "tracked_ahead",
+  "vehicle_gap", "leader_path_deviation"
 };
 
 void require(bool ok, const char* name, double value, const char* range)
@@ -524,6 +525,11 @@ void Recorder::writeRow(double t, double previous_t)
       field(line, ctrl ? ctrl->u_eq[i] : NAN);
     for (int i = 0; i < 2; ++i)
       field(line, ctrl ? ctrl->wheel_rates[i] : NAN);
+    field(line, sample.snake_centroid_px ? sample.snake_centroid_px->x() : NAN);
+    field(line, sample.snake_centroid_px ? sample.snake_centroid_px->y() : NAN);
+    field(line, m.tracked_vehicle ? (*m.tracked_vehicle == f.follows ? 1.0 : 0.0) : NAN);
+    field(line, opt(m.vehicle_gap));
+    field(line, opt(m.leader_path_deviation));
     // what later rows can no longer ask for
     f.desired.prune(t);
     f.snake.prune(t);

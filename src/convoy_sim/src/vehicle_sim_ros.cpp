@@ -5,6 +5,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <tf2_msgs/TFMessage.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
@@ -124,6 +125,7 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(
     renderer_ = std::make_unique<Renderer>(params_.setup.camera, params_.setup.scene);
   ROS_INFO_STREAM(params_.describe());
   odom_pub_ = nh.advertise<nav_msgs::Odometry>(params_.odom_topic, 10);
+  tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
   if (params_.camera)
   {
@@ -203,13 +205,18 @@ void VehicleSimRos::publishOdometry(const convoy_sim::WorldState& s, const convo
 
   if (params_.publish_tf)
   {
-    geometry_msgs::TransformStamped t;
+    // published as a shared pointer, not with tf2_ros::TransformBroadcaster: that one publishes by
+    // value, which roscpp serialises and hands to the manager's subscribers later from its poll thread,
+    // so the planner could see a frame before that frame's tf. A shared pointer reaches them at once.
+    tf2_msgs::TFMessagePtr tf = boost::make_shared<tf2_msgs::TFMessage>();
+    tf->transforms.resize(1);
+    geometry_msgs::TransformStamped& t = tf->transforms[0];
     t.header = odom->header;
     t.child_frame_id = odom->child_frame_id;
     t.transform.translation.x = v.odom.x;
     t.transform.translation.y = v.odom.y;
     t.transform.rotation = odom->pose.pose.orientation;
-    tf_.sendTransform(t);
+    tf_pub_.publish(tf);
   }
   odom_pub_.publish(odom);
   truth_pub_.publish(truth);

@@ -344,6 +344,26 @@ TEST(PlateInImage, PinholeOfTheMountedCamera)
   EXPECT_FALSE(convoy_sim::plateInImage(self, cam, convoy_sim::Pose2D{ -1.0, 0.0, 0.0 })) << "behind";
 }
 
+TEST(TrackedVehicle, TheNearestVisiblePlateUnderTheCentroid)
+{
+  using convoy_sim::Pose2D;
+  convoy_sim::Camera cam;
+  const Pose2D self{ 0, 0, 0 };
+  // follower0 1 m ahead, the leader 2 m ahead on the same line: the leader's plate is behind
+  // follower0's body, so a centroid on the image centre is on follower0
+  const std::vector<std::pair<std::string, Pose2D>> line = { { "leader", Pose2D{ 2.1, 0.0, 0.0 } },
+                                                             { "follower0", Pose2D{ 1.1, 0.0, 0.0 } } };
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, line, Vector2d(320.0, 240.0), 0.425), "follower0");
+  // the leader 0.6 m to the side is in view: a centroid on its projection is on the leader
+  const std::vector<std::pair<std::string, Pose2D>> aside = { { "leader", Pose2D{ 2.1, 0.6, 0.0 } },
+                                                              { "follower0", Pose2D{ 1.1, 0.0, 0.0 } } };
+  const double u_leader = 320.0 - cam.fx * 0.6 / 2.0;
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(u_leader + 3.0, 240.0), 0.425), "leader");
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(322.0, 240.0), 0.425), "follower0");
+  EXPECT_FALSE(convoy_sim::trackedVehicle(self, cam, { { "behind", Pose2D{ -1.0, 0.0, 0.0 } } },
+                                          Vector2d(320.0, 240.0), 0.425));
+}
+
 TEST(FollowerMetricsTest, VehicleContactsIdentitySwapsAndStringStability)
 {
   using convoy_sim::Pose2D;

@@ -24,7 +24,8 @@ FOLLOWER_COLUMNS = [
     "des_path_angle", "des_speed", "des_path_angle_rate", "desired_error", "path_deviation", "gap_error",
     "clearance", "snake_status", "snake_phi", "snake_area", "crumb_new", "crumb_valid", "crumb_x", "crumb_y",
     "crumb_odom_x", "crumb_odom_y", "cmd_v", "cmd_omega", "ctrl_status", "ctrl_err_x", "ctrl_err_y",
-    "ctrl_err_th", "ctrl_s_x", "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl"]
+    "ctrl_err_th", "ctrl_s_x", "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl",
+    "snake_x", "snake_y", "tracked_ahead", "vehicle_gap", "leader_path_deviation"]
 FOLLOWER_KEYS = ["name", "rms_desired_error_m", "max_desired_error_m", "rms_path_deviation_m",
                  "max_path_deviation_m", "rms_gap_error_m", "min_clearance_m", "collisions", "target_lost_s",
                  "breadcrumbs_accepted"]

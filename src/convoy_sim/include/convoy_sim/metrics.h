@@ -69,6 +69,13 @@ double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m
 /// it is less than 5 cm in front of the camera.
 std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle);
 
+/// Whose plate a tracked contour centred at `centroid_px` is on, from ground truth: of the vehicles in
+/// `others` whose plates are in front of the camera and not hidden behind a nearer vehicle's body
+/// (width body_width_m), the one whose plate projects nearest; nullopt when none is in view.
+std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& camera,
+                                          const std::vector<std::pair<std::string, Pose2D>>& others,
+                                          const Eigen::Vector2d& centroid_px, double body_width_m);
+
 /// The leader's ground-truth path as a polyline growing with each sample, extended backwards from
 /// its first point along its first heading. Arc length s is 0 at the start, negative on the extension.
 class LeaderPath

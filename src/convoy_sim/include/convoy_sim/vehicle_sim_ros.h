@@ -12,7 +12,9 @@
 // camera_info then the image. Loaded into the follower's nodelet manager, every one of these
 // reaches the pipeline's nodelets in that order (intra-process publish queues each message before
 // returning, and each nodelet's queue runs in order), so the tracker, planner and controller see
-// the odometry and tf of a frame's instant before the frame itself: runs are repeatable.
+// the odometry and tf of a frame's instant before the frame itself: runs are repeatable. (That holds
+// for messages published as shared pointers, which is why tf goes out as one here, not through
+// tf2_ros::TransformBroadcaster: a message published by value is serialised and delivered later.)
 #pragma once
 
 #include <convoy_sim/WorldState.h>
@@ -21,7 +23,6 @@
 
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include <memory>
 #include <string>
@@ -48,8 +49,7 @@ private:
   VehicleSimParams params_;
   std::unique_ptr<Renderer> renderer_;
   ros::Subscriber state_sub_;
-  ros::Publisher odom_pub_, truth_pub_, image_pub_, info_pub_, target_pub_, timing_pub_;
-  tf2_ros::TransformBroadcaster tf_;
+  ros::Publisher odom_pub_, truth_pub_, image_pub_, info_pub_, target_pub_, timing_pub_, tf_pub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_stamp_;
   bool warned_missing_ = false;
