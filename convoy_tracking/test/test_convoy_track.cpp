@@ -32,7 +32,11 @@ std::string writeImage(const std::string& dir, int k, double cx, double cy, bool
   cv::rectangle(img, cv::Point2d(cx - 40, cy - 30), cv::Point2d(cx + 40, cy + 30), cv::Scalar(60, 170, 30), cv::FILLED);
   cv::rectangle(img, cv::Point2d(cx - 30, cy - 20), cv::Point2d(cx + 30, cy + 20), cv::Scalar(140, 40, 230), cv::FILLED);
   if (grey)
-    cv::cvtColor(img, img, cv::COLOR_BGR2GRAY);
+  {
+    // a bright plate on a dark ground: the colours above are all ~110 grey
+    img = cv::Mat(240, 320, CV_8UC1, cv::Scalar(50));
+    cv::rectangle(img, cv::Point2d(cx - 30, cy - 20), cv::Point2d(cx + 30, cy + 20), cv::Scalar(210), cv::FILLED);
+  }
   const std::string path = dir + "/frame" + std::to_string(k) + ".png";
   cv::imwrite(path, img);
   return path;
@@ -82,7 +86,17 @@ TEST(ConvoyTrack, GreyImagesInValueMode)
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const auto lines = readLines(dir + "/grey.csv");
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_NE(lines[2].find(",tracking,"), std::string::npos) << lines[2];
+  for (int k = 1; k <= 2; ++k)
+  {
+    EXPECT_NE(lines[k].find(",tracking,"), std::string::npos) << lines[k];
+    std::stringstream ss(lines[k]);
+    std::vector<std::string> f;
+    for (std::string x; std::getline(ss, x, ',');)
+      f.push_back(x);
+    ASSERT_EQ(f.size(), 10u) << lines[k];
+    EXPECT_NEAR(std::stod(f[2]), 61 * 41, 0.04 * 61 * 41) << lines[k];
+    EXPECT_NEAR(std::stod(f[3]), k == 1 ? 160 : 163, 0.5) << lines[k];
+  }
 }
 
 TEST(ConvoyTrack, BadUsageFailsClearly)

@@ -119,38 +119,60 @@ std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& ca
   return Eigen::Vector2d(cx - camera.fx * left / forward, cy);
 }
 
-std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& camera,
-                                          const std::vector<std::pair<std::string, Pose2D>>& others,
-                                          const Eigen::Vector2d& centroid_px, double body_width_m)
+namespace
 {
-  struct Seen
-  {
-    const std::string* name;
-    double u, forward;
-  };
-  std::vector<Seen> seen;
+struct SeenPlate
+{
+  const std::string* name;
+  double u, forward;
+  bool hidden;
+};
+
+/// The plates of `others` in front of the camera, nearest first, each marked hidden when a nearer
+/// vehicle's body covers it on the image.
+std::vector<SeenPlate> seenPlates(const Pose2D& self, const Camera& camera,
+                                  const std::vector<std::pair<std::string, Pose2D>>& others, double half_width_m)
+{
+  std::vector<SeenPlate> seen;
   const double c = std::cos(self.yaw), s = std::sin(self.yaw);
   for (const auto& o : others)
   {
     const auto px = plateInImage(self, camera, o.second);
     if (px)
-      seen.push_back({ &o.first, px->x(),
-                       c * (o.second.x - self.x) + s * (o.second.y - self.y) - camera.mount_x });
+      seen.push_back({ &o.first, px->x(), c * (o.second.x - self.x) + s * (o.second.y - self.y) - camera.mount_x,
+                       false });
   }
-  std::sort(seen.begin(), seen.end(), [](const Seen& a, const Seen& b) { return a.forward < b.forward; });
-  // a plate behind a nearer vehicle's body (within its half width on the image) is hidden
-  const Seen* best = nullptr;
+  std::sort(seen.begin(), seen.end(), [](const SeenPlate& a, const SeenPlate& b) { return a.forward < b.forward; });
   for (std::size_t i = 0; i < seen.size(); ++i)
-  {
-    bool hidden = false;
-    for (std::size_t j = 0; j < i && !hidden; ++j)
-      hidden = std::abs(seen[i].u - seen[j].u) < camera.fx * 0.5 * body_width_m / seen[j].forward;
-    if (!hidden && (!best || std::abs(seen[i].u - centroid_px.x()) < std::abs(best->u - centroid_px.x())))
-      best = &seen[i];
-  }
+    for (std::size_t j = 0; j < i && !seen[i].hidden; ++j)
+      seen[i].hidden = std::abs(seen[i].u - seen[j].u) < camera.fx * half_width_m / seen[j].forward;
+  return seen;
+}
+}  // namespace
+
+std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& camera,
+                                          const std::vector<std::pair<std::string, Pose2D>>& others,
+                                          const Eigen::Vector2d& centroid_px, double plate_half_width_m)
+{
+  const SeenPlate* best = nullptr;
+  const auto seen = seenPlates(self, camera, others, plate_half_width_m);
+  for (const SeenPlate& p : seen)
+    if (!p.hidden && (!best || std::abs(p.u - centroid_px.x()) < std::abs(best->u - centroid_px.x())))
+      best = &p;
   if (!best)
     return std::nullopt;
   return *best->name;
+}
+
+std::vector<std::string> visiblePlates(const Pose2D& self, const Camera& camera,
+                                       const std::vector<std::pair<std::string, Pose2D>>& others,
+                                       double plate_half_width_m)
+{
+  std::vector<std::string> out;
+  for (const SeenPlate& p : seenPlates(self, camera, others, plate_half_width_m))
+    if (!p.hidden && p.u >= 0.0 && p.u < camera.width)
+      out.push_back(*p.name);
+  return out;
 }
 
 double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double radius_m)
@@ -314,10 +336,11 @@ FollowerMetrics::FollowerMetrics(std::string name, double follow_distance_m, std
     throw std::invalid_argument("follow_distance_m must be > 0");
 }
 
-void FollowerMetrics::setConvoy(const std::string& follows, const Camera& camera)
+void FollowerMetrics::setConvoy(const std::string& follows, const Camera& camera, double plate_half_width_m)
 {
   follows_ = follows;
   camera_ = camera;
+  plate_half_width_m_ = plate_half_width_m;
 }
 
 FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const LeaderPath& leader,
@@ -401,11 +424,20 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
         ++vehicle_collisions_;
       in_vehicle_contact_ = contact;
     }
+    // another vehicle's plate in view: what an identity swap would need
+    if (camera_ && sample.truth_yaw)
+      for (const std::string& v : visiblePlates(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
+                                                plate_half_width_m_))
+        if (v != follows_)
+        {
+          other_in_view_s_ += dt;
+          break;
+        }
     // identity: whose plate the tracked contour's centroid is on, judged from ground truth
     if (camera_ && sample.truth_yaw && sample.snake_centroid_px)
     {
       row.tracked_vehicle = trackedVehicle(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
-                                           *sample.snake_centroid_px, params_.body_width_m);
+                                           *sample.snake_centroid_px, plate_half_width_m_);
       const bool swapped = row.tracked_vehicle && *row.tracked_vehicle != follows_;
       if (swapped && !swapped_)
         ++swaps_;
@@ -454,6 +486,7 @@ FollowerSummary FollowerMetrics::summary() const
   s.breadcrumbs_rejected = crumbs_refused_;
   s.identity_swaps = swaps_;
   s.identity_swap_s = swap_s_;
+  s.other_plate_in_view_s = other_in_view_s_;
   if (have_gap_norm_)
   {
     s.gap_error_l2 = std::sqrt(gap_sq_dt_);
@@ -547,6 +580,7 @@ std::string toJson(const RunSummary& run)
     os << "      \"breadcrumbs_rejected\": " << jsonNumber(f.breadcrumbs_rejected) << ",\n";
     os << "      \"identity_swaps\": " << f.identity_swaps << ",\n";
     os << "      \"identity_swap_s\": " << jsonNumber(f.identity_swap_s) << ",\n";
+    os << "      \"other_plate_in_view_s\": " << jsonNumber(f.other_plate_in_view_s) << ",\n";
     os << "      \"gap_error_l2\": " << jsonNumber(f.gap_error_l2) << ",\n";
     os << "      \"gap_error_peak_m\": " << jsonNumber(f.gap_error_peak_m) << ",\n";
     os << "      \"gap_error_ratio_l2\": " << jsonNumber(f.gap_error_ratio_l2) << ",\n";

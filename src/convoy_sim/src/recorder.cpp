@@ -183,7 +183,8 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
       if (ahead->name == fs.follows)
         f->reference = &ahead->path;  // a convoy: gap and path deviation against the vehicle ahead
     f->follows = fs.follows;
-    f->metrics->setConvoy(fs.follows, scenario_.camera);
+    f->metrics->setConvoy(fs.follows, scenario_.camera,
+                          0.5 * scenario_.leader.target.width_m + scenario_.leader.target.border_m);
     const std::string ns = "/" + fs.name + "/";
     f->subs.push_back(nh.subscribe<convoy_msgs::DesiredState>(
         ns + "desired_state", kQueue,

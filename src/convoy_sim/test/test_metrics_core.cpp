@@ -350,18 +350,23 @@ TEST(TrackedVehicle, TheNearestVisiblePlateUnderTheCentroid)
   convoy_sim::Camera cam;
   const Pose2D self{ 0, 0, 0 };
   // follower0 1 m ahead, the leader 2 m ahead on the same line: the leader's plate is behind
-  // follower0's body, so a centroid on the image centre is on follower0
+  // follower0's plate (0.12 m wide with its border), so a centroid on the image centre is on follower0
   const std::vector<std::pair<std::string, Pose2D>> line = { { "leader", Pose2D{ 2.1, 0.0, 0.0 } },
                                                              { "follower0", Pose2D{ 1.1, 0.0, 0.0 } } };
-  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, line, Vector2d(320.0, 240.0), 0.425), "follower0");
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, line, Vector2d(320.0, 240.0), 0.06), "follower0");
   // the leader 0.6 m to the side is in view: a centroid on its projection is on the leader
   const std::vector<std::pair<std::string, Pose2D>> aside = { { "leader", Pose2D{ 2.1, 0.6, 0.0 } },
                                                               { "follower0", Pose2D{ 1.1, 0.0, 0.0 } } };
   const double u_leader = 320.0 - cam.fx * 0.6 / 2.0;
-  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(u_leader + 3.0, 240.0), 0.425), "leader");
-  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(322.0, 240.0), 0.425), "follower0");
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(u_leader + 3.0, 240.0), 0.06), "leader");
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(322.0, 240.0), 0.06), "follower0");
   EXPECT_FALSE(convoy_sim::trackedVehicle(self, cam, { { "behind", Pose2D{ -1.0, 0.0, 0.0 } } },
-                                          Vector2d(320.0, 240.0), 0.425));
+                                          Vector2d(320.0, 240.0), 0.06));
+  // in view: the leader aside, follower0; the leader right behind follower0 is hidden
+  EXPECT_EQ(convoy_sim::visiblePlates(self, cam, aside, 0.06).size(), 2u);
+  const auto hidden = convoy_sim::visiblePlates(self, cam, line, 0.06);
+  ASSERT_EQ(hidden.size(), 1u);
+  EXPECT_EQ(hidden[0], "follower0");
 }
 
 TEST(FollowerMetricsTest, VehicleContactsIdentitySwapsAndStringStability)
@@ -370,7 +375,7 @@ TEST(FollowerMetricsTest, VehicleContactsIdentitySwapsAndStringStability)
   // follower1 drives along x behind follower0 (which it follows), the leader beside follower0
   FollowerMetrics m("follower1", 1.0, {});
   convoy_sim::Camera cam;
-  m.setConvoy("follower0", cam);
+  m.setConvoy("follower0", cam, 0.06);
   LeaderPath ahead;  // follower0's path along y = 0
   for (int i = 0; i <= 100; ++i)
     ahead.add(Vector2d(0.05 * i, 0.0), 0.0);

@@ -70,11 +70,18 @@ double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m
 std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle);
 
 /// Whose plate a tracked contour centred at `centroid_px` is on, from ground truth: of the vehicles in
-/// `others` whose plates are in front of the camera and not hidden behind a nearer vehicle's body
-/// (width body_width_m), the one whose plate projects nearest; nullopt when none is in view.
+/// `others` whose plates are in front of the camera and not hidden behind a nearer vehicle's plate
+/// (half width with its border `plate_half_width_m`: the bodies stay below the camera's line of sight),
+/// the one whose plate projects nearest; nullopt when none is in view.
 std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& camera,
                                           const std::vector<std::pair<std::string, Pose2D>>& others,
-                                          const Eigen::Vector2d& centroid_px, double body_width_m);
+                                          const Eigen::Vector2d& centroid_px, double plate_half_width_m);
+
+/// The vehicles of `others` whose plates are in the image (projected inside its width) and not hidden
+/// behind a nearer vehicle's plate.
+std::vector<std::string> visiblePlates(const Pose2D& self, const Camera& camera,
+                                       const std::vector<std::pair<std::string, Pose2D>>& others,
+                                       double plate_half_width_m);
 
 /// The leader's ground-truth path as a polyline growing with each sample, extended backwards from
 /// its first point along its first heading. Arc length s is 0 at the start, negative on the extension.
@@ -197,6 +204,7 @@ struct FollowerSummary
   std::optional<unsigned> breadcrumbs_rejected;  ///< breadcrumbs the planner refused (not where the vehicle ahead can be)
   int identity_swaps = 0;                      ///< times the tracked plate became another vehicle's than the one followed
   double identity_swap_s = 0.0;                ///< time spent tracking another vehicle's plate, s
+  double other_plate_in_view_s = 0.0;          ///< time another vehicle's plate (not the one followed) was in view, s
   /// string stability: the gap error's L2 norm (sqrt of the integral of its square, m s^0.5) and peak |e|
   /// from the leader's first motion on, and their ratios to the vehicle ahead's (null for the first follower)
   std::optional<double> gap_error_l2;
@@ -216,8 +224,9 @@ public:
   FollowerMetrics(std::string name, double follow_distance_m, std::vector<Obstacle> obstacles,
                   const MetricsParams& params = MetricsParams());
 
-  /// A convoy: the vehicle this follower's camera tracks and its camera (for the identity check).
-  void setConvoy(const std::string& follows, const Camera& camera);
+  /// A convoy: the vehicle this follower's camera tracks, its camera and the plates' half width with
+  /// their border, m (for the identity check).
+  void setConvoy(const std::string& follows, const Camera& camera, double plate_half_width_m);
 
   /// Rows must come in increasing time; a row not later than the previous one is ignored (returns nullopt values).
   /// `leader` is the path of the vehicle followed (gap, path deviation); `convoy_leader`, when given, the
@@ -260,9 +269,11 @@ private:
   std::optional<unsigned> crumbs_refused_;
   std::string follows_ = "leader";
   std::optional<Camera> camera_;
+  double plate_half_width_m_ = 0.06;
   int swaps_ = 0;
   double swap_s_ = 0.0;
   bool swapped_ = false;
+  double other_in_view_s_ = 0.0;
   bool leader_moved_ = false;
   double gap_sq_dt_ = 0.0;   // integral of the gap error squared since the leader's first motion, m^2 s
   double gap_peak_ = 0.0;
