@@ -28,6 +28,11 @@ BENCHES = {
                          "fixed_target.yaml,circle_2p75.yaml,circle_fast.yaml,circle_fast_stop.yaml", "--leader-position",
                          "on", "--markers", "leaderpos", "--bench-name", "leader-position",
                          "--out", os.path.join(ROOT, ".runs", "leaderpos")]),
+    "convoy": ("convoys of three and five (corner, stop-and-go, figure eight), every follower, the thesis's law, "
+               "the improved law and the pursuit baseline -> docs/closed_loop.md (takes ~40 minutes)",
+               ["tool:compare_laws.py", "--convoy", "--laws", "sliding_mode,path_frame_smc,pursuit", "--scenarios",
+                "convoy_3.yaml,convoy_5.yaml,convoy_5_stop_go.yaml,convoy_5_figure8.yaml", "--markers", "convoy",
+                "--bench-name", "convoy", "--out", os.path.join(ROOT, ".runs", "convoy")]),
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
     "camera": ("simulated camera: CPU time per 640x480 frame, moving and still follower, the first renderer "

@@ -35,6 +35,19 @@ COLUMNS = [("max_moving_error_m", "max err, leader moving [cm]", 100.0),
            ("settle_time_s", "settle [s]", 1.0),
            ("target_lost_s", "target lost [s]", 1.0),
            ("breadcrumbs_accepted", "crumbs", 1.0)]
+# --convoy: every follower of each run, judged against the vehicle it follows and the leader's path
+CONVOY_COLUMNS = [("max_moving_error_m", "max err, leader moving [cm]", 100.0),
+                  ("max_path_deviation_m", "max path dev from the vehicle ahead [cm]", 100.0),
+                  ("max_leader_path_deviation_m", "max dev from the leader's path [cm]", 100.0),
+                  ("gap_error_peak_m", "gap err peak [cm]", 100.0),
+                  ("gap_error_ratio_l2", "gap err L2 / vehicle ahead's", 1.0),
+                  ("gap_error_ratio_peak", "gap err peak / vehicle ahead's", 1.0),
+                  ("min_vehicle_gap_m", "min vehicle gap [cm]", 100.0),
+                  ("vehicle_collisions", "vehicle contacts", 1.0),
+                  ("collisions", "contacts (all)", 1.0),
+                  ("identity_swaps", "identity swaps", 1.0),
+                  ("other_plate_in_view_s", "other plate in view [s]", 1.0),
+                  ("target_lost_s", "target lost [s]", 1.0)]
 
 
 def fmt(v, scale):
@@ -93,7 +106,10 @@ def main():
     ap.add_argument("--markers", default="compare", help="the docs/closed_loop.md section to write")
     ap.add_argument("--bench-name", default="closed-loop", help="named in the table's stamp")
     ap.add_argument("--no-docs", action="store_true", help="do not update docs/closed_loop.md")
+    ap.add_argument("--convoy", action="store_true",
+                    help="a row per follower of each run, with the convoy columns (identity, contacts, string stability)")
     opts = ap.parse_args()
+    columns = CONVOY_COLUMNS if opts.convoy else COLUMNS
     rates = [float(r) for r in opts.breadcrumb_rates.split(",")]
     scenarios = [s if os.path.isabs(s) else os.path.join(ROOT, "scenarios", s) for s in opts.scenarios.split(",")]
     laws = opts.laws.split(",")
@@ -114,26 +130,29 @@ def main():
             rows.append({"scenario": name, "law": law, "crumb_hz": hz})
             continue
         with open(metrics_file) as f:
-            m = json.load(f)["followers"][0]
-        m.update({"scenario": name, "law": law, "crumb_hz": hz, "wall_s": round(time.time() - t0, 1)})
+            followers = json.load(f)["followers"]
         trace = trace_metrics.load(os.path.join(out_dir, "trace.csv"))
-        mx, rms = trace_metrics.moving_desired_error(trace, m["name"])
-        m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms,
-                  "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"]),
-                  "omega_ripple_radps": trace_metrics.omega_ripple(trace, m["name"])})
-        rows.append(m)
-    keys = ["scenario", "law", "crumb_hz"] + [c[0] for c in COLUMNS]
+        for m in (followers if opts.convoy else followers[:1]):
+            m.update({"scenario": name, "law": law, "crumb_hz": hz, "wall_s": round(time.time() - t0, 1)})
+            mx, rms = trace_metrics.moving_desired_error(trace, m["name"])
+            m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms,
+                      "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"]),
+                      "omega_ripple_radps": trace_metrics.omega_ripple(trace, m["name"])})
+            rows.append(m)
+    keys = ["scenario", "law", "crumb_hz", "name"] + [c[0] for c in columns]
     with open(os.path.join(opts.out, "compare.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
         for r in rows:
             w.writerow(r)
     many = len(rates) > 1
-    table = ["| scenario | law | " + ("crumbs/s | " if many else "") + " | ".join(c[1] for c in COLUMNS) + " |",
-             "|---|---|" + ("---|" if many else "") + "---|" * len(COLUMNS)]
+    who = "follower | " if opts.convoy else ""
+    table = ["| scenario | law | " + who + ("crumbs/s | " if many else "") + " | ".join(c[1] for c in columns) + " |",
+             "|---|---|" + ("---|" if who else "") + ("---|" if many else "") + "---|" * len(columns)]
     for r in rows:
-        table.append("| %s | `%s` | " % (r["scenario"], r["law"]) + ("%g | " % r["crumb_hz"] if many else "")
-                     + " | ".join(fmt(r.get(k), s) for k, _, s in COLUMNS) + " |")
+        table.append("| %s | `%s` | " % (r["scenario"], r["law"]) + ("%s | " % r.get("name", "?") if who else "")
+                     + ("%g | " % r["crumb_hz"] if many else "")
+                     + " | ".join(fmt(r.get(k), s) for k, _, s in columns) + " |")
     text = "\n".join(table) + "\n"
     with open(os.path.join(opts.out, "compare.md"), "w") as f:
         f.write(text)

@@ -266,7 +266,7 @@ def main():
                     help="wall seconds before giving up (default 3 x duration / rate factor + 60)")
     ap.add_argument("--no-plot", action="store_true", help="do not run tools/plot_run.py afterwards")
     ap.add_argument("--law", default=None,
-                    help="control law of every follower (sliding_mode | path_frame_smc); default: the scenario's")
+                    help="control law of every follower (sliding_mode | path_frame_smc | pursuit); default: the scenario's")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,
                     help="the planner's cap on the tracker's every-frame relative position (default on; off = the "
                          "thesis's cap from the breadcrumbs only; docs/planner.md)")

@@ -333,6 +333,11 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     in.have_odom = have_odom_;
     in.desired_age_s = have_desired_ ? (now - desired_arrival_).toSec() : 0.0;
     in.odom_age_s = have_odom_ ? (now - odom_arrival_).toSec() : 0.0;
+    // an input cycle runs at its camera frame's stamp, and odometry stamped after it is normal (the
+    // frame's own latency; a bag replayed beside the pipeline): fresh, not a clock that went back.
+    // Odometry newer than the frame by more than the timeout is not trusted (stale).
+    if (input_cycles_ && in.odom_age_s < 0.0 && in.odom_age_s >= -ros_params_.timeout_s)
+      in.odom_age_s = 0.0;
     in.desired_invalid = desired_invalid_;
     in.odom_invalid = odom_invalid_;
     in.planner_status = planner_status_;

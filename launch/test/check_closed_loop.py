@@ -70,16 +70,19 @@ class ClosedLoop(unittest.TestCase):
     def threshold(self, key):
         return rospy.get_param("~" + key, None)
 
-    def check_metric(self, param, key, minimum=False):
+    def check_metric(self, param, key, minimum=False, at_most=False):
         limit = self.threshold(param)
         if limit is None:
             self.skipTest("%s not asked for" % param)
 
         def check(name):
             value = self.followers[name].get(key)
-            print("[closed loop] %s %s = %s (limit %s %s)" % (name, key, value, ">=" if minimum else "<", limit))
+            print("[closed loop] %s %s = %s (limit %s %s)" % (name, key, value,
+                                                              ">=" if minimum else "<=" if at_most else "<", limit))
             self.assertIsNotNone(value, "%s could not be computed (null in metrics.json)" % key)
-            if minimum:
+            if at_most:  # counts: "max_X: 0" means none
+                self.assertLessEqual(value, limit, "%s = %s, expected <= %s" % (key, value, limit))
+            elif minimum:
                 self.assertGreaterEqual(value, limit, "%s = %.4f, expected >= %.4f" % (key, value, limit))
             else:
                 self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (key, value, limit))
@@ -114,6 +117,32 @@ class ClosedLoop(unittest.TestCase):
 
     def test_target_lost(self):
         self.check_metric("max_target_lost_s", "target_lost_s")
+
+    # convoys (docs/metrics.md): identity, contacts between vehicles, string stability
+    def test_identity_swaps(self):
+        self.check_metric("max_identity_swaps", "identity_swaps", at_most=True)
+
+    def test_vehicle_collisions(self):
+        self.check_metric("max_vehicle_collisions", "vehicle_collisions", at_most=True)
+
+    def test_collisions(self):
+        self.check_metric("max_collisions", "collisions", at_most=True)
+
+    def test_min_vehicle_gap(self):
+        self.check_metric("min_vehicle_gap_m", "min_vehicle_gap_m", minimum=True)
+
+    def test_leader_path_deviation(self):
+        self.check_metric("max_leader_path_deviation_m", "max_leader_path_deviation_m")
+
+    def test_other_plate_in_view(self):
+        """The identity test only tests something if another plate was in view."""
+        self.check_metric("min_other_plate_in_view_s", "other_plate_in_view_s", minimum=True)
+
+    def test_gap_ratio_l2(self):
+        self.check_metric("max_gap_error_ratio_l2", "gap_error_ratio_l2")
+
+    def test_gap_ratio_peak(self):
+        self.check_metric("max_gap_error_ratio_peak", "gap_error_ratio_peak")
 
     def test_breadcrumbs(self):
         self.check_metric("min_breadcrumbs", "breadcrumbs_accepted", minimum=True)
