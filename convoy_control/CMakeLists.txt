@@ -63,3 +63,9 @@ if(CATKIN_ENABLE_TESTING)
   # script test of tools/plot_run.py (./convoy plot DIR) on synthetic traces
   add_rostest(test/plot_run.test)
 endif()
+
+# libFuzzer harnesses of the core (fuzz/): only with -DCONVOY_FUZZ=ON and clang++ (./convoy fuzz)
+option(CONVOY_FUZZ "build the libFuzzer harnesses of the ROS-free core (clang++, ./convoy fuzz)" OFF)
+if(CONVOY_FUZZ)
+  add_subdirectory(fuzz)
+endif()

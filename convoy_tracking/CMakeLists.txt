@@ -10,6 +10,10 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+if(CONVOY_FUZZ)
+  # ViSP's config appends -fopenmp; clang has no omp.h without libomp, and the core uses no OpenMP
+  string(REPLACE "-fopenmp" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
+endif()
 
 generate_dynamic_reconfigure_options(cfg/SnakeTracker.cfg cfg/Interface.cfg)
 
@@ -41,4 +45,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_colour_image convoy_tracking_core)
   catkin_add_gtest(test_relative_position test/test_relative_position.cpp)
   target_link_libraries(test_relative_position convoy_tracking_core)
+endif()
+
+# libFuzzer harnesses of the core (fuzz/): only with -DCONVOY_FUZZ=ON and clang++ (./convoy fuzz)
+option(CONVOY_FUZZ "build the libFuzzer harnesses of the ROS-free core (clang++, ./convoy fuzz)" OFF)
+if(CONVOY_FUZZ)
+  add_subdirectory(fuzz)
 endif()

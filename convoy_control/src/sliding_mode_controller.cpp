@@ -159,8 +159,14 @@ ControlOutput SlidingModeController::update(double t, const Pose2D& pose)
   else
     pathFrame(pose, xd, xdot_d, dt, &out);
 
-  if (!std::isfinite(out.v) || !std::isfinite(out.omega))
+  // finite inputs far out of any real range (a desired point 1e308 m away) overflow on the way:
+  // nothing non-finite is ever published, and an overflowed integral does not stick
+  if (!std::isfinite(out.v) || !std::isfinite(out.omega) || !out.error.allFinite() ||
+      !out.error_integral.allFinite() || !out.sliding_surface.allFinite() || !out.desired_rate.allFinite() ||
+      !out.u_eq.allFinite() || !out.desired_position.allFinite())
   {
+    if (!integral_.allFinite())
+      integral_.setZero();
     ControlOutput bad = stop();
     bad.valid = false;
     return bad;

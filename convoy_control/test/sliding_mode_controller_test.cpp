@@ -273,6 +273,40 @@ TEST(SlidingMode, NonFiniteInputGivesZeroCommand)
   EXPECT_FALSE(c.setDesired(desired(0.5, 1.0, 0.0, 0.0, 0.1))) << "time going backwards is refused";
 }
 
+TEST(BothLaws, OverflowingDesiredStateGivesZeroCommandAndRecovers)
+{
+  // found by fuzz_controller: a finite desired point 1.8e308 m away gave a "valid" cycle whose
+  // published fields (u_eq, surfaces, ...) were infinite
+  const double big = std::numeric_limits<double>::max();
+  for (ControlLaw law : {ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC})
+  {
+    for (double th : {0.0, 0.5, 3.8})
+    {
+      SlidingModeController c(noLimits(law));
+      ASSERT_TRUE(c.setDesired(desired(0.0, -1.6, big, th, 0.1)));
+      for (int i = 0; i < 3; ++i)
+      {
+        const ControlOutput o = c.update(i / 30.0, Pose2D{0.0, 0.0, th});
+        const bool finite = o.error.allFinite() && o.error_integral.allFinite() && o.sliding_surface.allFinite() &&
+                            o.desired_rate.allFinite() && o.u_eq.allFinite() && o.wheel_rates.allFinite() &&
+                            o.desired_position.allFinite() && std::isfinite(o.v) && std::isfinite(o.omega);
+        EXPECT_TRUE(!o.valid || finite) << lawName(law) << " theta " << th << " cycle " << i;
+        if (!o.valid)
+        {
+          EXPECT_EQ(o.v, 0.0);
+          EXPECT_EQ(o.omega, 0.0);
+        }
+      }
+      // a real desired state afterwards is tracked again
+      ASSERT_TRUE(c.setDesired(desired(1.0, 1.0, 0.0, 0.0, 0.1)));
+      c.update(1.0, Pose2D{0.0, 0.0, 0.0});
+      const ControlOutput o = c.update(1.0 + 1.0 / 30.0, Pose2D{0.0, 0.0, 0.0});
+      EXPECT_TRUE(o.valid) << lawName(law);
+      EXPECT_GT(o.v, 0.0) << lawName(law);
+    }
+  }
+}
+
 TEST(SlidingMode, HeadingRateIsFilteredFiniteDifference)
 {
   SlidingModeController c;  // finite difference, 0.2 Hz

@@ -29,6 +29,8 @@ Hsv rgbToHsv(double r, double g, double b)
   h *= 60.0;
   if (h < 0.0)
     h += 360.0;
+  if (h >= 360.0)
+    h -= 360.0;  // -tiny + 360 rounds to 360 (found by fuzz_colour_model): hue stays in [0, 360)
   out.h = h;
   return out;
 }
@@ -116,8 +118,8 @@ bool learnColourModel(const vpImage<vpRGBa>& image, const Roi& roi, ColourMode m
     err << "empty image";
   else if (roi.w <= 0 || roi.h <= 0)
     err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] has zero area";
-  else if (roi.x < 0 || roi.y < 0 || roi.x + roi.w > static_cast<int>(image.getWidth()) ||
-           roi.y + roi.h > static_cast<int>(image.getHeight()))
+  else if (roi.x < 0 || roi.y < 0 || static_cast<long long>(roi.x) + roi.w > image.getWidth() ||
+           static_cast<long long>(roi.y) + roi.h > image.getHeight())  // (int + int overflowed: fuzz_colour_model)
     err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] is not inside the "
         << image.getWidth() << "x" << image.getHeight() << " image";
   if (!err.str().empty())

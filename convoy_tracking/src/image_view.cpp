@@ -35,7 +35,12 @@ bool ImageView::set(const std::uint8_t* data, std::size_t data_size, unsigned wi
   if (!err.str().empty())
   {
     error_ = err.str();
+    // an empty view: vpImage::destroy() frees the rows but keeps the old width and height, so a
+    // rejected frame after a good one left a "640x480" view without pixels (found by fuzz_image_view).
+    // (Not `image_ = vpImage<vpRGBa>()`: ViSP 3.5's swap leaves the ownership flag behind, and the
+    // temporary would delete[] the buffer it never owned.)
     image_.destroy();
+    image_.init(nullptr, 0, 0, false);
     return false;
   }
   if (encoding == "rgba8" && step == static_cast<std::size_t>(width) * 4)

@@ -83,6 +83,14 @@ RelativePosition computeRelativePosition(const SnakeMeasurement& s, const Intrin
   r.camera = Eigen::Vector3d(r.depth_m * u, r.depth_m * v, r.depth_m);
   // optical (x right, y down, z forward) -> body (x forward, y left, z up)
   r.body = p.camera_in_body + Eigen::Vector3d(r.camera.z(), -r.camera.x(), -r.camera.y());
+  // finite inputs can still overflow (a centroid 1e308 px off the principal point, f near 0)
+  // (or underflow: a side of 1e308 px puts the target at depth 0)
+  if (!std::isfinite(r.b_px) || !(r.depth_m > 0.0) || !std::isfinite(r.depth_m) || !std::isfinite(r.bearing_rad) ||
+      !r.camera.allFinite() || !r.body.allFinite())
+  {
+    r.error = "relative position overflows (measurement or intrinsics out of any real range)";
+    return r;
+  }
   r.valid = true;
   return r;
 }
@@ -131,6 +139,16 @@ Calibrator::Result Calibrator::result(double min_lateral_m) const
   }
   else
     r.focal_length_px = k_.fx;
+  // a result the interface refuses to load is no calibration (an offset of 1e-300 m gave f = inf)
+  InterfaceParams check = p_;
+  check.focal_length_px = r.focal_length_px;
+  check.depth_gain = r.depth_gain;
+  const std::string invalid = check.validate();
+  if (!invalid.empty())
+  {
+    r.message = "calibration result rejected: " + invalid;
+    return r;
+  }
   r.success = true;
   std::ostringstream m;
   m << "f = " << r.focal_length_px << " px, gamma = " << r.depth_gain << " m px from " << n_ << " frames";

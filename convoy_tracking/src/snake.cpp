@@ -451,11 +451,13 @@ bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* fou
     }
     if (count > best_count)
     {
+      // the box of the blob's sample points, which the last row / column clamps to the area
+      // (it used to reach past the image by up to a step: fuzz_snake)
       best_count = count;
-      best.x = a.x + minx * step + off;
-      best.y = a.y + miny * step + off;
-      best.w = (maxx - minx) * step + 1;
-      best.h = (maxy - miny) * step + 1;
+      best.x = std::min(a.x + minx * step + off, a.x + a.w - 1);
+      best.y = std::min(a.y + miny * step + off, a.y + a.h - 1);
+      best.w = std::min(a.x + maxx * step + off, a.x + a.w - 1) - best.x + 1;
+      best.h = std::min(a.y + maxy * step + off, a.y + a.h - 1) - best.y + 1;
     }
   }
   if (best_count < params_.min_search_cells)

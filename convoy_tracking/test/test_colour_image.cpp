@@ -68,6 +68,14 @@ TEST(ColourModel, SigmaFloorOnUniformPatchAndModes)
   EXPECT_LT(m.eps(same_value_other_hue), 1.0);
 }
 
+TEST(Hsv, HueStaysBelow360)
+{
+  // found by fuzz_colour_model: a hue just below 0 wrapped to exactly 360
+  const Hsv c = rgbToHsv(254.96109014726244, 0.0, 3.5250123132934963e-15);
+  EXPECT_GE(c.h, 0.0);
+  EXPECT_LT(c.h, 360.0);
+}
+
 TEST(ImageView, Rgba8IsZeroCopy)
 {
   std::vector<std::uint8_t> buf(4 * 6 * 4);
@@ -124,6 +132,23 @@ TEST(ImageView, RejectsBadImages)
   EXPECT_FALSE(v.set(buf.data(), buf.size(), 4, 8, 16, "rgba8"));
   EXPECT_NE(v.error().find("shorter"), std::string::npos) << v.error();
   EXPECT_EQ(v.image().getWidth(), 0u);
+}
+
+TEST(ImageView, RejectedFrameAfterAGoodOneLeavesAnEmptyView)
+{
+  // found by fuzz_image_view: the view kept the good frame's size without its pixels
+  std::vector<std::uint8_t> buf(4 * 6 * 4, 7);
+  ImageView v;
+  ASSERT_TRUE(v.set(buf.data(), buf.size(), 6, 4, 24, "rgba8")) << v.error();
+  EXPECT_FALSE(v.set(buf.data(), buf.size(), 6, 4, 24, "yuv422"));
+  EXPECT_EQ(v.image().getWidth(), 0u);
+  EXPECT_EQ(v.image().getHeight(), 0u);
+  ASSERT_TRUE(v.set(buf.data(), buf.size(), 3, 2, 12, "rgb8")) << v.error();  // converted
+  EXPECT_FALSE(v.set(buf.data(), 4, 3, 2, 12, "rgb8"));
+  EXPECT_EQ(v.image().getWidth(), 0u);
+  EXPECT_EQ(v.image().getHeight(), 0u);
+  ASSERT_TRUE(v.set(buf.data(), buf.size(), 6, 4, 24, "rgba8")) << v.error();  // and usable again
+  EXPECT_EQ(v.image()[3][5].R, 7);
 }
 
 int main(int argc, char** argv)

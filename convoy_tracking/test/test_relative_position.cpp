@@ -1,5 +1,6 @@
 // Interface maths (Eq 3.10, 3.15-3.17) and calibration, against analytic pinhole answers.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -133,6 +134,38 @@ TEST(Calibration, RecoversFocalLengthAndDepthGain)
   EXPECT_FALSE(bad.result().success);
   Calibrator none(1.0, 0.0, guess, p);
   EXPECT_FALSE(none.result().success);
+}
+
+TEST(Calibration, RefusesAResultTheInterfaceWouldReject)
+{
+  // found by fuzz_relative_position: a lateral offset of 1e-300 m gave f = inf, success
+  Intrinsics k;
+  InterfaceParams p;
+  Calibrator tiny(1.0, 1e-300, k, p);
+  tiny.add(project(0.15, 0.0, 1.0, 0.09, k));
+  const Calibrator::Result r = tiny.result(0.0);
+  EXPECT_FALSE(r.success) << "f = " << r.focal_length_px;
+  EXPECT_NE(r.message.find("focal_length_px"), std::string::npos) << r.message;
+  // a target side of 0 px: gamma = 0 is no depth gain either
+  Calibrator flat(1.0, 0.0, k, p);
+  flat.add(SnakeMeasurement{ k.cx, k.cy, 0.0, 0.0, 0.0 });
+  EXPECT_FALSE(flat.result().success);
+}
+
+TEST(RelativePosition, OverflowingResultIsInvalid)
+{
+  // finite but absurd inputs overflow the back-projection: invalid, not an infinite crumb
+  const double big = std::numeric_limits<double>::max();
+  Intrinsics k;
+  k.cx = -big;
+  ASSERT_EQ(k.validate(), "");
+  InterfaceParams p;
+  const RelativePosition r = computeRelativePosition(SnakeMeasurement{ big, 240.0, 45.0, 30.0, 0.0 }, k, p);
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.error.find("overflow"), std::string::npos) << r.error;
+  // and underflow: a side of 1e308 px puts the target at depth 0 (found by fuzz_relative_position)
+  const RelativePosition r0 = computeRelativePosition(SnakeMeasurement{ 320.0, 240.0, 1e308, 1e308, 0.0 }, Intrinsics(), p);
+  EXPECT_FALSE(r0.valid) << "depth " << r0.depth_m;
 }
 
 int main(int argc, char** argv)

@@ -1,5 +1,6 @@
 // The statistical pressure snake on synthetic images (anti-aliased filled polygons).
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -228,6 +229,42 @@ TEST(Snake, BadInput)
   EXPECT_EQ(r.status, SnakeStatus::Lost);
   EXPECT_EQ(r.reason, LostReason::BadImage);
   EXPECT_EQ(snake.track(img).status, SnakeStatus::Tracking) << "recovers on the next good image";
+}
+
+TEST(Snake, RoiNearTheIntLimitIsRejected)
+{
+  // found by fuzz_colour_model: x + w overflowed an int, so the ROI passed as "inside"
+  Snake snake;
+  auto img = targetImage(320, 240, Eigen::Vector2d(160, 120), 60, 40, 0.0, 10.0);
+  std::string err;
+  const int big = std::numeric_limits<int>::max();
+  EXPECT_FALSE(snake.initFromRoi(img, Roi{ big - 5, 10, 50, 20 }, &err));
+  EXPECT_NE(err.find("not inside"), std::string::npos) << err;
+  EXPECT_FALSE(snake.initFromRoi(img, Roi{ 10, big - 5, 50, 20 }, &err));
+  EXPECT_NE(err.find("not inside"), std::string::npos) << err;
+  EXPECT_FALSE(snake.tracking());
+}
+
+TEST(Snake, CoarseSearchBoxStaysInsideTheImage)
+{
+  // found by fuzz_snake: the last grid column / row is sampled at the image edge, but the box
+  // reached a whole step past it (a 7 px image gave a box from x 3 to 9)
+  SnakeParams p;
+  p.search_step_px = 6;
+  p.min_search_cells = 1;
+  Snake snake(p);
+  snake.setColourModel(makeColourModel(rgbToHsv(kPink[0], kPink[1], kPink[2]), Hsv(), ColourMode::Hsv,
+                                       { { 3, 3, 3 } }, SigmaFloor()));
+  for (unsigned size : { 7u, 8u, 13u, 40u })
+  {
+    const vpImage<vpRGBa> img = plainImage(size, size + 1, kPink);
+    Roi found;
+    ASSERT_TRUE(snake.coarseSearch(img, Roi(), &found)) << size;
+    EXPECT_GE(found.x, 0);
+    EXPECT_GE(found.y, 0);
+    EXPECT_LE(found.x + found.w, static_cast<int>(img.getWidth())) << size;
+    EXPECT_LE(found.y + found.h, static_cast<int>(img.getHeight())) << size;
+  }
 }
 
 TEST(Snake, ParamsValidateNamesTheParameter)

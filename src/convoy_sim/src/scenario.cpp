@@ -40,9 +40,29 @@ std::string outOfRange(const std::string& range, const std::string& got)
   return "must be " + range.substr(0, paren) + ", got " + got + range.substr(paren);
 }
 
+/// Control characters (a NUL in a key ends what() early) shown as \xNN, so the message stays whole.
+std::string printable(const std::string& s)
+{
+  std::string out;
+  for (const char c : s)
+  {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+    {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    }
+    else
+      out += c;
+  }
+  return out;
+}
+
 [[noreturn]] void fail(const std::string& path, const std::string& what)
 {
-  throw ScenarioError((path.empty() ? std::string("(top level)") : path) + ": " + what);
+  throw ScenarioError(printable((path.empty() ? std::string("(top level)") : path) + ": " + what));
 }
 
 /// A YAML map being read: every key read is remembered, finish() rejects the rest.
@@ -459,7 +479,7 @@ Scenario parseNode(const std::function<YAML::Node()>& load)
   }
   catch (const YAML::Exception& e)
   {
-    throw ScenarioError("(yaml): " + std::string(e.what()));
+    throw ScenarioError(printable("(yaml): " + std::string(e.what())));
   }
   try
   {
@@ -467,7 +487,7 @@ Scenario parseNode(const std::function<YAML::Node()>& load)
   }
   catch (const YAML::Exception& e)  // anything the readers did not anticipate still names itself
   {
-    throw ScenarioError("(yaml): " + std::string(e.what()));
+    throw ScenarioError(printable("(yaml): " + std::string(e.what())));
   }
 }
 

@@ -159,6 +159,13 @@ TEST(ScenarioParse, LoadNamesTheScenarioAfterTheFileWhenUnnamed)
   EXPECT_EQ(s.name, "scenario_unnamed");
 }
 
+TEST(ScenarioParse, ControlCharactersInAKeyKeepTheMessageWhole)
+{
+  // found by fuzz_scenario: a NUL in an unknown key ended what() before "unknown key"
+  const std::string yaml = "leader: {start: {x: 1, \"y\\0z\": 2}}\nfollowers: [{}]\n";
+  EXPECT_EQ(errorOf(yaml), "leader.start.y\\x00z: unknown key");
+}
+
 TEST(ScenarioParse, MissingFileIsAScenarioError)
 {
   EXPECT_THROW(convoy_sim::loadScenario("/nonexistent/none.yaml"), ScenarioError);

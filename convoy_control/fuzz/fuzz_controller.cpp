@@ -1,0 +1,244 @@
+// libFuzzer harness: the follower's controller (sliding_mode_controller.h) stepped with arbitrary
+// desired states, poses and times (backwards, repeated, long pauses, NaN / inf / huge), watchdog
+// stops, resets and parameter changes, both laws; and the watchdog's decision (control_supervisor.h).
+// Invariants, after every call:
+//   - setDesired refuses exactly the non-finite states and those stamped before the previous one;
+//   - update without a desired state or with a non-finite time / pose is invalid with a zero command;
+//   - a valid cycle is finite everywhere (command, wheel rates, error, integral, surface, rates,
+//     u_eq, desired point), within the speed and turn-rate limits (or, right after the limits were
+//     lowered, between the previous command and them), and within the acceleration limits of the
+//     cycle's time step (dt = t - previous cycle; 0 after a stop, a reset, an invalid cycle, for
+//     repeated or backwards time or a pause over 1 s: no change allowed); the wheel rates give
+//     back the command through the kinematics;
+//   - stop() commands zero.
+#include <algorithm>
+
+#include "convoy_control/control_supervisor.h"
+#include "convoy_control/sliding_mode_controller.h"
+#include "convoy_fuzz.h"
+
+using namespace convoy_control;
+using convoy_fuzz::pickDouble;
+using convoy_fuzz::pickInRange;
+
+namespace
+{
+ControllerParams pickParams(FuzzedDataProvider& in)
+{
+  ControllerParams p;
+  if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
+  {
+    p.law = in.ConsumeBool() ? ControlLaw::SLIDING_MODE : ControlLaw::PATH_FRAME_SMC;
+    return p;  // the defaults
+  }
+  p.law = in.ConsumeBool() ? ControlLaw::SLIDING_MODE : ControlLaw::PATH_FRAME_SMC;
+  for (int i = 0; i < 3; ++i)
+  {
+    p.lambda(i) = pickInRange(in, 1e-6, 100.0);
+    p.k(i) = pickInRange(in, 0.0, 100.0);
+    p.max_integral_term(i) = pickInRange(in, 0.0, 100.0);
+  }
+  p.epsilon = pickInRange(in, 1e-9, 100.0);
+  p.cutoff_hz = pickInRange(in, 1e-9, 100.0);
+  p.heading_rate_source = in.ConsumeBool() ? HeadingRateSource::FINITE_DIFFERENCE : HeadingRateSource::PLANNER;
+  p.anti_windup = in.ConsumeBool();
+  p.path_lambda_theta = pickInRange(in, 0.0, 100.0);
+  p.path_k_theta = pickInRange(in, 0.0, 100.0);
+  p.cross_track_gain = pickInRange(in, 0.0, 100.0);
+  p.max_heading_offset_rad = pickInRange(in, 0.0, 1.4);
+  p.offset_speed_scale_mps = pickInRange(in, 1e-9, 10.0);
+  p.extrapolate_desired = in.ConsumeBool();
+  p.max_extrapolation_s = pickInRange(in, 0.0, 10.0);
+  p.wheel_radius_m = pickInRange(in, 1e-6, 10.0);
+  p.axle_track_m = pickInRange(in, 1e-6, 10.0);
+  p.max_speed_mps = pickInRange(in, 1e-6, 10.0);
+  p.max_reverse_speed_mps = pickInRange(in, 0.0, 10.0);
+  p.max_turn_rate_radps = pickInRange(in, 1e-6, 20.0);
+  p.max_accel_mps2 = pickInRange(in, 1e-6, 100.0);
+  p.max_angular_accel_radps2 = pickInRange(in, 1e-6, 100.0);
+  p.preserve_curvature = in.ConsumeBool();
+  FUZZ_CHECK(p.validate().empty(), "harness built invalid parameters: %s", p.validate().c_str());
+  return p;
+}
+
+double nextTime(FuzzedDataProvider& in, double* clock)
+{
+  const int kind = in.ConsumeIntegralInRange<int>(0, 15);
+  double t;
+  if (kind < 11)
+    t = *clock + in.PickValueInArray({ 0.0, 1.0 / 30.0, 0.1, 0.5, 1.5 }) + pickInRange(in, 0.0, 1e-3);
+  else if (kind < 13)
+    t = *clock - pickInRange(in, 0.0, 2.0);
+  else
+    t = pickDouble(in, -1e4, 1e4);
+  if (std::isfinite(t))
+    *clock = t;
+  return t;
+}
+
+double near(FuzzedDataProvider& in, double centre, double spread)
+{
+  return in.ConsumeIntegralInRange<int>(0, 7) ? centre + pickInRange(in, -spread, spread)
+                                              : pickDouble(in, centre - spread, centre + spread);
+}
+
+bool finiteOutput(const ControlOutput& o)
+{
+  return o.error.allFinite() && o.error_integral.allFinite() && o.sliding_surface.allFinite() &&
+         o.desired_rate.allFinite() && o.u_eq.allFinite() && o.wheel_rates.allFinite() &&
+         o.desired_position.allFinite() && std::isfinite(o.v) && std::isfinite(o.omega);
+}
+
+void checkSupervisor(FuzzedDataProvider& in)
+{
+  SupervisorInput s;
+  s.have_desired = in.ConsumeBool();
+  s.have_odom = in.ConsumeBool();
+  s.desired_age_s = pickDouble(in, -1.0, 2.0);
+  s.odom_age_s = pickDouble(in, -1.0, 2.0);
+  s.desired_invalid = in.ConsumeBool();
+  s.odom_invalid = in.ConsumeBool();
+  s.planner_status = static_cast<PlannerStatus>(in.ConsumeIntegralInRange<int>(0, 3));
+  s.have_snake = in.ConsumeBool();
+  s.snake_lost = in.ConsumeBool();
+  const double timeout = pickInRange(in, 1e-3, 10.0);
+  const ControlStatus st = supervise(s, timeout);
+  const bool fresh = s.have_desired && s.have_odom && s.desired_age_s >= 0.0 && s.desired_age_s <= timeout &&
+                     s.odom_age_s >= 0.0 && s.odom_age_s <= timeout;
+  const bool run = !s.desired_invalid && !s.odom_invalid && fresh && !(s.have_snake && s.snake_lost) &&
+                   s.planner_status != PlannerStatus::IDLE;
+  FUZZ_CHECK((st == ControlStatus::RUNNING) == run, "supervisor says %s", statusName(st));
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  FuzzedDataProvider in(data, size);
+  ControllerParams params = pickParams(in);
+  SlidingModeController c(params);
+  double clock = pickInRange(in, -10.0, 1e4);
+  Pose2D pose{ pickInRange(in, -10.0, 10.0), pickInRange(in, -10.0, 10.0), pickInRange(in, -4.0, 4.0) };
+
+  // the harness's model of the state the limits depend on
+  bool have_desired = false;
+  double desired_stamp = 0.0;
+  bool have_last_t = false;
+  double last_t = 0.0;
+  double prev_v = 0.0, prev_w = 0.0;
+
+  const int ops = in.ConsumeIntegralInRange<int>(1, 100);
+  for (int op = 0; op < ops && in.remaining_bytes() > 0; ++op)
+  {
+    switch (in.ConsumeIntegralInRange<int>(0, 15))
+    {
+      case 0:
+      case 1:
+      case 2:
+      case 3:
+      {
+        DesiredPoint d;
+        d.stamp_s = nextTime(in, &clock);
+        d.x = near(in, pose.x, 2.0);
+        d.y = near(in, pose.y, 2.0);
+        d.path_angle = near(in, pose.theta, 1.0);
+        d.speed = near(in, 0.2, 0.6);
+        d.path_angle_rate = near(in, 0.0, 1.0);
+        const bool finite = std::isfinite(d.stamp_s) && std::isfinite(d.x) && std::isfinite(d.y) &&
+                            std::isfinite(d.path_angle) && std::isfinite(d.speed) && std::isfinite(d.path_angle_rate);
+        const bool want = finite && !(have_desired && d.stamp_s < desired_stamp);
+        const bool got = c.setDesired(d);
+        FUZZ_CHECK(got == want, "setDesired returned %d (finite %d, stamp %g after %g)", got, finite, d.stamp_s,
+                   desired_stamp);
+        if (got)
+        {
+          have_desired = true;
+          desired_stamp = d.stamp_s;
+        }
+        FUZZ_CHECK(c.hasDesired() == have_desired, "hasDesired %d", c.hasDesired());
+        FUZZ_CHECK(std::isfinite(c.desiredHeadingRate()), "heading rate %g", c.desiredHeadingRate());
+        break;
+      }
+      case 4:
+      case 5:
+      case 6:
+      case 7:
+      case 8:
+      case 9:
+      case 10:
+      {
+        const double t = nextTime(in, &clock);
+        pose.x = near(in, pose.x, 0.1);
+        pose.y = near(in, pose.y, 0.1);
+        pose.theta = near(in, pose.theta, 0.2);
+        const ControlOutput o = c.update(t, pose);
+        const bool finite_in = std::isfinite(t) && std::isfinite(pose.x) && std::isfinite(pose.y) &&
+                               std::isfinite(pose.theta);
+        if (!have_desired || !finite_in)
+          FUZZ_CHECK(!o.valid, "valid cycle without a desired state or with a non-finite input");
+        if (!o.valid)
+        {
+          FUZZ_CHECK(o.v == 0.0 && o.omega == 0.0, "invalid cycle commands v %g omega %g", o.v, o.omega);
+          have_last_t = false;
+          prev_v = prev_w = 0.0;
+          // an invalid pose leaves pose as it was for the next cycles' neighbourhood
+          if (!finite_in)
+            pose = Pose2D{ 0.0, 0.0, 0.0 };
+          break;
+        }
+        double dt = 0.0;
+        if (have_last_t)
+        {
+          dt = t - last_t;
+          if (!(dt > 0.0) || dt > 1.0)
+            dt = 0.0;
+        }
+        have_last_t = true;
+        last_t = t;
+        const ControllerParams& p = c.params();
+        FUZZ_CHECK(finiteOutput(o), "non-finite valid output: v %g omega %g error (%g %g %g) integral (%g %g %g) "
+                   "surface (%g %g %g) rate (%g %g %g) at pose (%g %g %g)", o.v, o.omega, o.error.x(), o.error.y(),
+                   o.error.z(), o.error_integral.x(), o.error_integral.y(), o.error_integral.z(), o.sliding_surface.x(),
+                   o.sliding_surface.y(), o.sliding_surface.z(), o.desired_rate.x(), o.desired_rate.y(),
+                   o.desired_rate.z(), pose.x, pose.y, pose.theta);
+        const double tol = 1e-9;
+        FUZZ_CHECK(o.v <= std::max(p.max_speed_mps, prev_v) + tol && o.v >= std::min(-p.max_reverse_speed_mps, prev_v) - tol,
+                   "v %g outside [%g, %g] (previous %g)", o.v, -p.max_reverse_speed_mps, p.max_speed_mps, prev_v);
+        FUZZ_CHECK(std::fabs(o.omega) <= std::max(p.max_turn_rate_radps, std::fabs(prev_w)) + tol,
+                   "omega %g beyond %g (previous %g)", o.omega, p.max_turn_rate_radps, prev_w);
+        FUZZ_CHECK(std::fabs(o.v - prev_v) <= p.max_accel_mps2 * dt * (1 + 1e-12) + tol,
+                   "v %g from %g in %g s: beyond %g m/s^2", o.v, prev_v, dt, p.max_accel_mps2);
+        FUZZ_CHECK(std::fabs(o.omega - prev_w) <= p.max_angular_accel_radps2 * dt * (1 + 1e-12) + tol,
+                   "omega %g from %g in %g s: beyond %g rad/s^2", o.omega, prev_w, dt, p.max_angular_accel_radps2);
+        const Eigen::Vector2d back = c.kinematics().wheelRatesToTwist(o.wheel_rates);
+        FUZZ_CHECK(std::fabs(back(0) - o.v) <= 1e-9 * (1 + std::fabs(o.v)) &&
+                       std::fabs(back(1) - o.omega) <= 1e-9 * (1 + std::fabs(o.omega)),
+                   "wheel rates give (%g, %g) for (%g, %g)", back(0), back(1), o.v, o.omega);
+        prev_v = o.v;
+        prev_w = o.omega;
+        break;
+      }
+      case 11:
+      {
+        const ControlOutput o = c.stop();
+        FUZZ_CHECK(o.v == 0.0 && o.omega == 0.0 && o.valid == have_desired, "stop commands v %g omega %g", o.v, o.omega);
+        have_last_t = false;
+        prev_v = prev_w = 0.0;
+        break;
+      }
+      case 12:
+        c.reset();
+        have_desired = false;
+        have_last_t = false;
+        prev_v = prev_w = 0.0;
+        break;
+      case 13:
+        params = pickParams(in);
+        c.setParams(params);  // valid: must not throw
+        break;
+      default:
+        checkSupervisor(in);
+        break;
+    }
+  }
+  return 0;
+}
