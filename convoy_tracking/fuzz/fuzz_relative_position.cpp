@@ -3,7 +3,7 @@
 // Invariants (relative_position.h): a non-finite measurement or invalid intrinsics give
 // valid = false with an error; a valid position (parameters validated, as the wrapper does) is
 // finite, in front of the camera (depth > 0, camera z = depth = gamma / b), with the bearing in
-// (-pi/2, pi/2) and the body point = mount + optical point rotated into base_link.
+// [-pi/2, pi/2] and the body point = mount + optical point rotated into base_link.
 // A successful calibration has a finite positive focal length and a finite depth gain.
 #include <string>
 
@@ -36,7 +36,8 @@ void checkPosition(const RelativePosition& r, const SnakeMeasurement& s, const I
   FUZZ_CHECK(r.error.empty(), "valid relative position with error '%s'", r.error.c_str());
   FUZZ_CHECK(std::isfinite(r.depth_m) && r.depth_m > 0.0, "depth %g", r.depth_m);
   FUZZ_CHECK(std::isfinite(r.b_px) && r.b_px > 0.0, "b %g", r.b_px);
-  FUZZ_CHECK(std::isfinite(r.bearing_rad) && std::fabs(r.bearing_rad) < M_PI / 2, "bearing %g", r.bearing_rad);
+  // (an offset of 1e17 px rounds atan to pi/2 itself)
+  FUZZ_CHECK(std::isfinite(r.bearing_rad) && std::fabs(r.bearing_rad) <= M_PI / 2, "bearing %g", r.bearing_rad);
   FUZZ_CHECK(r.camera.allFinite() && r.body.allFinite(), "camera (%g %g %g) body (%g %g %g) from xc %g yc %g l %g h %g, "
              "f %g %g c %g %g, gamma %g", r.camera.x(), r.camera.y(), r.camera.z(), r.body.x(), r.body.y(), r.body.z(),
              s.xc, s.yc, s.l, s.h, k.fx, k.fy, k.cx, k.cy, p.depth_gain);

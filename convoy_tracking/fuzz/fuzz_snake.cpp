@@ -70,18 +70,33 @@ vpImage<vpRGBa> render(const Scene& s, FuzzedDataProvider& in)
   return img;
 }
 
+/// A small signed value in [-1, 1] that is 0 for a zero (or exhausted) input byte: the input's
+/// "nothing" decodes to the typical case (a plate in the middle, the ROI on it, no motion), so even
+/// short inputs reach the tracking code and mutations move away from it.
+double signedUnit(FuzzedDataProvider& in)
+{
+  const int v = in.ConsumeIntegral<std::uint8_t>();
+  return (v < 128 ? v : v - 256) / 128.0;
+}
+
+/// true only when the input says so (a zero or exhausted byte is false)
+bool rare(FuzzedDataProvider& in, int one_in)
+{
+  return in.ConsumeIntegral<std::uint8_t>() % one_in == static_cast<unsigned>(one_in - 1);
+}
+
 int smallInt(FuzzedDataProvider& in, int lo, int typical, int hi)
 {
   // mostly a value that keeps a run short, sometimes anything in the valid range
-  return in.ConsumeIntegralInRange<int>(0, 15) ? in.ConsumeIntegralInRange<int>(lo, typical)
-                                               : in.ConsumeIntegralInRange<int>(lo, hi);
+  const bool any = in.ConsumeIntegral<std::uint8_t>() % 16 == 15;
+  return any ? in.ConsumeIntegralInRange<int>(lo, hi) : in.ConsumeIntegralInRange<int>(lo, typical);
 }
 
 SnakeParams pickParams(FuzzedDataProvider& in)
 {
   SnakeParams p;
-  if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
-    return p;  // the defaults
+  if (!rare(in, 3))
+    return p;  // the defaults (two inputs in three)
   p.mode = static_cast<ColourMode>(in.ConsumeIntegralInRange<int>(0, 2));
   p.gains = { pickInRange(in, 0.1, 1000.0), pickInRange(in, 0.1, 1000.0), pickInRange(in, 0.1, 1000.0) };
   p.sigma_floor.hue_deg = pickInRange(in, 1e-9, 180.0);
@@ -105,13 +120,21 @@ SnakeParams pickParams(FuzzedDataProvider& in)
   p.partial_rectangularity = pickInRange(in, 1e-9, 1.0);
   p.search_step_px = in.ConsumeIntegralInRange<int>(1, 64);
   p.min_search_cells = smallInt(in, 1, 8, 100000);
+  // Valid parameters can ask for 10^4 iterations of 10^3 points per frame: seconds per frame by design
+  // (bounded, not a hang). Iterations x points stay under 2e5 so the timeout flags only real hangs
+  // (a contour in a 48 x 48 image has at most ~800 points: perimeter 192 px, spacing >= 0.25 px).
+  const int per_point = 200000 / std::max({ p.min_points, std::min(p.max_points, 800), 50 });
+  p.max_iterations = std::min(p.max_iterations, per_point);
+  p.reacquire_iterations = std::min(p.reacquire_iterations, per_point);
   FUZZ_CHECK(p.validate().empty(), "harness built invalid parameters: %s", p.validate().c_str());
   return p;
 }
 
 int anyInt(FuzzedDataProvider& in, int lo, int hi)
 {
-  return in.ConsumeIntegralInRange<int>(0, 7) ? in.ConsumeIntegralInRange<int>(lo, hi) : in.ConsumeIntegral<int>();
+  if (rare(in, 8))
+    return in.ConsumeIntegral<int>();
+  return static_cast<int>(std::lround(0.5 * (lo + hi) + 0.5 * (hi - lo) * signedUnit(in)));
 }
 
 /// base + d without overflowing an int (a huge d stands for "anything")
@@ -186,26 +209,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Snake snake(params);
 
   Scene s;
-  const int size_kind = in.ConsumeIntegralInRange<int>(0, 7);
-  s.w = size_kind == 0 ? in.ConsumeIntegralInRange<unsigned>(0, 3) : in.ConsumeIntegralInRange<unsigned>(4, 48);
-  s.h = size_kind == 1 ? in.ConsumeIntegralInRange<unsigned>(0, 3) : in.ConsumeIntegralInRange<unsigned>(4, 48);
-  s.kind = in.ConsumeIntegralInRange<int>(0, 7) == 0 ? 0 : (in.ConsumeIntegralInRange<int>(0, 7) == 0 ? 2 : 1);
+  // sizes: 32 x 24 by default, up to 48 x 48, anything down to 0 x 0 (odd sizes, 1-pixel strips)
+  s.w = 32 + 16 * signedUnit(in);
+  s.h = 24 + 24 * signedUnit(in);
+  if (rare(in, 8))
+    s.w = in.ConsumeIntegralInRange<unsigned>(0, 3);
+  if (rare(in, 8))
+    s.h = in.ConsumeIntegralInRange<unsigned>(0, 3);
+  const int kind = in.ConsumeIntegralInRange<int>(0, 7);
+  s.kind = kind == 7 ? 0 : (kind == 6 ? 2 : 1);  // mostly the plate, sometimes raw pixels or uniform
   for (int k = 0; k < 3; ++k)
   {
-    s.bg[k] = in.ConsumeIntegral<std::uint8_t>();
-    s.fg[k] = in.ConsumeIntegral<std::uint8_t>();
+    s.bg[k] ^= in.ConsumeIntegral<std::uint8_t>();  // the defaults (grey, pink) unless the input changes them
+    s.fg[k] ^= in.ConsumeIntegral<std::uint8_t>();
   }
-  s.cx = pickInRange(in, -4.0, s.w + 4.0);
-  s.cy = pickInRange(in, -4.0, s.h + 4.0);
-  s.pw = pickInRange(in, 0.0, s.w + 8.0);
-  s.ph = pickInRange(in, 0.0, s.h + 8.0);
-  s.angle = pickInRange(in, -M_PI, M_PI);
-  s.noise = in.ConsumeIntegralInRange<int>(0, 3) == 0 ? in.ConsumeIntegralInRange<int>(0, 60) : 0;
+  s.cx = 0.5 * s.w + (0.5 * s.w + 4.0) * signedUnit(in);
+  s.cy = 0.5 * s.h + (0.5 * s.h + 4.0) * signedUnit(in);
+  s.pw = 0.5 * s.w * (1.0 + signedUnit(in)) + (rare(in, 4) ? 8.0 * (1.0 + signedUnit(in)) : 0.0);
+  s.ph = 0.5 * s.h * (1.0 + signedUnit(in)) + (rare(in, 4) ? 8.0 * (1.0 + signedUnit(in)) : 0.0);
+  s.angle = M_PI * signedUnit(in);
+  s.noise = rare(in, 4) ? in.ConsumeIntegralInRange<int>(0, 60) : 0;
   s.seed = in.ConsumeIntegral<std::uint32_t>();
 
   vpImage<vpRGBa> img = render(s, in);
   // start the snake
-  const int start = in.ConsumeIntegralInRange<int>(0, 7);
+  const int start = in.ConsumeIntegralInRange<int>(0, 7);  // 0-3: a ROI (the default), 4-6: a colour model, 7: none
   std::string err;
   if (start <= 3)
   {
@@ -232,35 +260,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   bool same_size = true;
-  const int frames = in.ConsumeIntegralInRange<int>(1, 5);
+  const int frames = 1 + (2 + in.ConsumeIntegral<std::uint8_t>()) % 5;  // 3 by default, 1 to 5
   for (int f = 0; f < frames; ++f)
   {
     if (f > 0)
     {
       const int change = in.ConsumeIntegralInRange<int>(0, 15);
-      if (change == 0)
+      if (change == 15)
       {
         const unsigned w = in.ConsumeIntegralInRange<unsigned>(0, 48), h = in.ConsumeIntegralInRange<unsigned>(0, 48);
         same_size = same_size && w == s.w && h == s.h;
         s.w = w;
         s.h = h;
       }
-      else if (change == 1)
+      else if (change == 14)
       {
         params = pickParams(in);
         snake.setParams(params);
       }
-      else if (change == 2)
+      else if (change == 13)
       {
         s.kind = in.ConsumeIntegralInRange<int>(0, 2);
       }
-      s.cx += pickInRange(in, -6.0, 6.0);
-      s.cy += pickInRange(in, -6.0, 6.0);
-      s.angle += pickInRange(in, -0.3, 0.3);
+      s.cx += 6.0 * signedUnit(in);
+      s.cy += 6.0 * signedUnit(in);
+      s.angle += 0.3 * signedUnit(in);
       s.seed = s.seed * 747796405u + 1u;
       img = render(s, in);
     }
-    const SnakeResult r = in.ConsumeIntegralInRange<int>(0, 31) == 0 ? snake.reportBadImage() : snake.track(img);
+    const SnakeResult r = rare(in, 32) ? snake.reportBadImage() : snake.track(img);
     if (r.reason == LostReason::BadImage)
       FUZZ_CHECK(r.status == SnakeStatus::Lost, "bad image not lost");
     checkResult(r, snake, params, img, same_size);

@@ -107,6 +107,10 @@ bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::strin
 {
   ColourModel m;
   m.min_saturation = params_.min_saturation;
+  // the ROI is checked (inside the image) before any arithmetic on it: x + w / 10 of a ROI at
+  // x = INT_MAX overflowed (found by fuzz_snake)
+  if (!learnColourModel(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
+    return false;
   // learn from the ROI shrunk a little, so a hand-drawn box that grazes the background still works
   Roi inner = roi;
   const int sx = roi.w >= 10 ? roi.w / 10 : 0, sy = roi.h >= 10 ? roi.h / 10 : 0;
@@ -114,8 +118,6 @@ bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::strin
   inner.y += sy;
   inner.w -= 2 * sx;
   inner.h -= 2 * sy;
-  if (!learnColourModel(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
-    return false;
   learnColourModel(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
   model_ = m;
   Roi start = roi;

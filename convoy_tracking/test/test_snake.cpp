@@ -242,6 +242,9 @@ TEST(Snake, RoiNearTheIntLimitIsRejected)
   EXPECT_NE(err.find("not inside"), std::string::npos) << err;
   EXPECT_FALSE(snake.initFromRoi(img, Roi{ 10, big - 5, 50, 20 }, &err));
   EXPECT_NE(err.find("not inside"), std::string::npos) << err;
+  // found by fuzz_snake: the shrunk inner ROI (x + w / 10) overflowed before the ROI was checked
+  EXPECT_FALSE(snake.initFromRoi(img, Roi{ big, big, 40, 40 }, &err));
+  EXPECT_NE(err.find("not inside"), std::string::npos) << err;
   EXPECT_FALSE(snake.tracking());
 }
 

@@ -148,6 +148,7 @@ def main():
     ap.add_argument("--junit", help="also write a JUnit XML result here (the test suite)")
     ap.add_argument("harness", nargs="*", help="harness names (default: all)")
     a = ap.parse_args()
+    a.build = os.path.abspath(a.build)
 
     bindir = os.path.join(a.build, "build", "fuzz")
     known = sorted(f[:-5] for f in os.listdir(bindir) if f.endswith(".fuzz")) if os.path.isdir(bindir) else []
