@@ -117,8 +117,9 @@ def write_launch(opts, scenario_file, info, out_dir):
                   # the clock starts once every base and the recorder listen (Twist topics)
                   "wait_for": "[%s]" % ", ".join(["/leader/cmd_vel"] + ["/%s/cmd_vel" % n for n in names]
                                                  + ["/recorder/start_gate"])}
-    if opts.rate_factor is not None:
-        world_args["rate_factor"] = opts.rate_factor
+    # always explicit (the scenario's unless overridden), so that a launch-level rate scaling applies
+    # to it too (./convoy test --sanitize slows the simulation down: tools/sanitize/sitecustomize.py)
+    world_args["rate_factor"] = opts.rate_factor if opts.rate_factor is not None else info["rate_factor"]
     lines += include("$(find convoy_sim)/launch/world.launch", world_args, launch_args(world))
     declared = launch_args(follower)
     for f in info["followers"]:
@@ -245,7 +246,8 @@ def main():
 
     rate = opts.rate_factor if opts.rate_factor is not None else info["rate_factor"]
     duration = info["duration_s"]
-    timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / rate + 60.0
+    sim_scale = float(os.environ.get("CONVOY_SIM_RATE_SCALE", "1") or 1)  # (see above; 1 normally)
+    timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / (rate * sim_scale) + 60.0
     ros_home = os.path.join(out_dir, "ros_home")
     os.makedirs(os.path.join(ros_home, "log"), exist_ok=True)
     port = free_port()

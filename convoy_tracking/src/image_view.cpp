@@ -30,8 +30,8 @@ bool ImageView::set(const std::uint8_t* data, std::size_t data_size, unsigned wi
   else if (step < static_cast<std::size_t>(width) * bpp)
     err << "row step " << step << " is smaller than width * bytes per pixel = " << width * bpp << " (" << encoding
         << ")";
-  else if (data_size < step * height)
-    err << "buffer of " << data_size << " bytes is shorter than step * height = " << step * height;
+  else if (step > data_size / height || data_size < step * height)  // (step * height wrapped around: fuzz_image_view)
+    err << "buffer of " << data_size << " bytes is shorter than step * height = " << step << " * " << height;
   if (!err.str().empty())
   {
     error_ = err.str();

@@ -134,6 +134,17 @@ TEST(ImageView, RejectsBadImages)
   EXPECT_EQ(v.image().getWidth(), 0u);
 }
 
+TEST(ImageView, RejectsAStepTimesHeightThatWrapsAround)
+{
+  // found by fuzz_image_view: step * height overflowed size_t, the check passed, and the rows were
+  // read 2^62 bytes past the buffer (or a 16 GB view was allocated)
+  std::vector<std::uint8_t> buf(64, 0);
+  ImageView v;
+  EXPECT_FALSE(v.set(buf.data(), buf.size(), 4, 4, std::size_t{ 1 } << 62, "rgba8"));
+  EXPECT_NE(v.error().find("shorter"), std::string::npos) << v.error();
+  EXPECT_EQ(v.image().getWidth(), 0u);
+}
+
 TEST(ImageView, RejectedFrameAfterAGoodOneLeavesAnEmptyView)
 {
   // found by fuzz_image_view: the view kept the good frame's size without its pixels
