@@ -209,10 +209,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                    "v %g from %g in %g s: beyond %g m/s^2", o.v, prev_v, dt, p.max_accel_mps2);
         FUZZ_CHECK(std::fabs(o.omega - prev_w) <= p.max_angular_accel_radps2 * dt * (1 + 1e-12) + tol,
                    "omega %g from %g in %g s: beyond %g rad/s^2", o.omega, prev_w, dt, p.max_angular_accel_radps2);
+        // (rounding relative to the wheel rates: a 1e-6 m wheel turns at 1e7 rad/s)
         const Eigen::Vector2d back = c.kinematics().wheelRatesToTwist(o.wheel_rates);
-        FUZZ_CHECK(std::fabs(back(0) - o.v) <= 1e-9 * (1 + std::fabs(o.v)) &&
-                       std::fabs(back(1) - o.omega) <= 1e-9 * (1 + std::fabs(o.omega)),
-                   "wheel rates give (%g, %g) for (%g, %g)", back(0), back(1), o.v, o.omega);
+        const double wheels = p.wheel_radius_m * o.wheel_rates.cwiseAbs().sum();
+        FUZZ_CHECK(std::fabs(back(0) - o.v) <= 1e-12 + 1e-9 * (std::fabs(o.v) + wheels) &&
+                       std::fabs(back(1) - o.omega) <= 1e-12 + 1e-9 * (std::fabs(o.omega) + wheels / p.axle_track_m),
+                   "wheel rates give (%.17g, %.17g) for (%.17g, %.17g)", back(0), back(1), o.v, o.omega);
         prev_v = o.v;
         prev_w = o.omega;
         break;

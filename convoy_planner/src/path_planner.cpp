@@ -150,7 +150,9 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     tau_out_ = tau_follow_;
     tau_cap_ = tau_follow_;
     cap_t_ = t;
-    path_angle_ = path_.pathAngle(tau_desired_, follower_yaw);
+    // (the fallback where the fill is one point: the follower's heading, wrapped like every published
+    // angle; an odometry yaw of 7 rad came out as the path angle: found by fuzz_planner)
+    path_angle_ = path_.pathAngle(tau_desired_, std::remainder(follower_yaw, 2.0 * M_PI));
     prev_closest_ = path_.position(tau_closest_);
     prev_closest_t_ = t;
     v_stat_ = v_stat_prev_ = v_f_ = 0.0;

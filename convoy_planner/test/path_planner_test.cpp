@@ -807,6 +807,23 @@ TEST(PathPlanner, ObserveLeaderKeepsSteadyFollowingAndRejectsBadInput)
   EXPECT_FALSE(planner.observeLeader(1.0, Eigen::Vector2d(nan, 0.0)));
 }
 
+TEST(PathPlanner, PathAngleOfADegenerateFillIsWrapped)
+{
+  // found by fuzz_planner: a first crumb on the follower with a vanishing forget distance lays the
+  // whole fill on one point; the path angle fell back to the follower's yaw unwrapped (7 rad)
+  PlannerParams p;
+  p.forget_distance_m = 1e-13;
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  const double yaw = 7.0;
+  ASSERT_EQ(planner.addCrumb(1.0, Eigen::Vector2d(2.0, 1.0), Eigen::Vector2d(2.0, 1.0), yaw).result,
+            Result::Initialized);
+  const double angle = planner.output().path_angle;
+  EXPECT_LE(std::abs(angle), M_PI) << angle;
+  EXPECT_NEAR(std::cos(angle), std::cos(yaw), 1e-9);
+  EXPECT_NEAR(std::sin(angle), std::sin(yaw), 1e-9);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

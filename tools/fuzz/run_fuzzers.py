@@ -5,7 +5,7 @@ Each harness built by `./convoy fuzz` (tools/fuzz/convoy_fuzz.cmake) sits in BUI
 description file NAME.fuzz (seed corpus directories, dictionary, maximum input length). Every
 harness runs for the given seconds; libFuzzer stops at its first finding (a crash, a sanitizer
 report, a broken FUZZ_CHECK invariant, an uncaught exception, a timeout, running out of memory)
-and saves the input that caused it under BUILD/findings/NAME/.
+and saves the input that caused it under BUILD/findings/NAME/ (BUILD/smoke/findings/NAME/ for --smoke).
 
 Printed per harness: executions, executions per second, corpus size, the finding (if any) and the
 reproducer. The exit status is 1 when any harness found something (or did not run), else 0.
@@ -67,7 +67,9 @@ def stat(log, name):
 
 
 def run_one(name, exe, desc, seconds, build, smoke, seed):
-    findings = os.path.join(build, "findings", name)
+    # the smoke run (the test suite) keeps its logs and findings apart: it may run beside a long run
+    out = os.path.join(build, "smoke") if smoke else build
+    findings = os.path.join(out, "findings", name)
     os.makedirs(findings, exist_ok=True)
     tmp = None
     if smoke:
@@ -92,7 +94,7 @@ def run_one(name, exe, desc, seconds, build, smoke, seed):
         env.pop(var, None)
     env["ASAN_OPTIONS"] = "detect_leaks=1:abort_on_error=0:symbolize=1"
     env["UBSAN_OPTIONS"] = "halt_on_error=1:print_stacktrace=1"
-    logs = os.path.join(build, "logs")
+    logs = os.path.join(out, "logs")
     os.makedirs(logs, exist_ok=True)
     log_path = os.path.join(logs, name + ".log")
     before = set(os.listdir(findings))
