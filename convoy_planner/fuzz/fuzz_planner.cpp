@@ -69,6 +69,9 @@ bool sameOutput(const Output& a, const Output& b)
 /// The largest closest_tau_max of the parameters used so far: taus found under one are kept when
 /// a parameter change lowers it (until the next crumb).
 double g_tau_max = 1.1;
+/// A parameter change since output() was last refreshed (by a cycle or a crumb that got through):
+/// output() is the last cycle's state, so its buffer count may predate a lowered capacity.
+bool g_output_predates_params = false;
 
 void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
 {
@@ -84,14 +87,17 @@ void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
   FUZZ_CHECK(o.statistical_speed >= 0.0, "%s: statistical speed %g", what, o.statistical_speed);
   FUZZ_CHECK(std::fabs(o.path_angle) <= M_PI, "%s: path angle %g", what, o.path_angle);
   FUZZ_CHECK(o.tau >= 0.0 && o.tau <= tau_max, "%s: tau %g", what, o.tau);
-  FUZZ_CHECK(o.crumbs_in_buffer <= static_cast<std::size_t>(p.capacity), "%s: %zu crumbs, capacity %d", what,
-             o.crumbs_in_buffer, p.capacity);
+  FUZZ_CHECK(pl.buffer().size() <= static_cast<std::size_t>(p.capacity), "%s: %zu crumbs, capacity %d", what,
+             pl.buffer().size(), p.capacity);
+  if (!g_output_predates_params)
+    FUZZ_CHECK(pl.buffer().size() == o.crumbs_in_buffer, "%s: buffer size %zu vs output %zu", what,
+               pl.buffer().size(), o.crumbs_in_buffer);
   FUZZ_CHECK(o.status == pl.status(), "%s: output status differs from the planner's", what);
   if (o.status == PathPlanner::Status::Idle)
     FUZZ_CHECK(o.speed == 0.0 && o.position.isZero(0.0), "%s: idle with speed %g", what, o.speed);
   else
-    FUZZ_CHECK(o.crumbs_in_buffer >= 1 && o.crumbs_accepted >= 1, "%s: %zu crumbs after initialization", what,
-               o.crumbs_in_buffer);
+    FUZZ_CHECK(pl.buffer().size() >= 1 && o.crumbs_accepted >= 1, "%s: %zu crumbs after initialization", what,
+               pl.buffer().size());
   if (o.status == PathPlanner::Status::Initializing)
     FUZZ_CHECK(o.filtered_speed == 0.0, "%s: initializing with v_f %g", what, o.filtered_speed);
   for (double t : { pl.closestTau(), pl.followTau(), pl.desiredTau() })
@@ -99,8 +105,6 @@ void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
                what, t, pl.closestTau(), pl.followTau(), pl.desiredTau());
   if (pl.path().valid())
     FUZZ_CHECK(pl.path().coefficients().allFinite(), "%s: valid cubic with non-finite coefficients", what);
-  FUZZ_CHECK(pl.buffer().size() == o.crumbs_in_buffer, "%s: buffer size %zu vs output %zu", what, pl.buffer().size(),
-             o.crumbs_in_buffer);
   FUZZ_CHECK(pl.forgotten().size() <= PathPlanner::kForgottenKept, "%s: %zu forgotten crumbs kept", what,
              pl.forgotten().size());
 }
@@ -135,6 +139,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   PathPlanner planner(pickParams(in));
   g_tau_max = planner.params().closest_tau_max;
+  g_output_predates_params = false;
   double clock = pickDouble(in, -100.0, 100.0);
   if (!std::isfinite(clock))
     clock = 0.0;
@@ -182,6 +187,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         else
         {
+          g_output_predates_params = false;
           last_rx = t;
           if (rep.result == PathPlanner::CrumbResult::Initialized)
           {
@@ -220,6 +226,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         if (std::isfinite(t))
         {
+          g_output_predates_params = false;
           cycled = true;
           if (!o.time_reset && had_cycle)
             FUZZ_CHECK(t >= prev_cycle, "cycle at %g after %g without a time reset", t, prev_cycle);
@@ -245,6 +252,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         planner.reset(t);
         idle = true;
         cycled = false;
+        g_output_predates_params = false;
         last_rx = -std::numeric_limits<double>::infinity();
         FUZZ_CHECK(planner.status() == PathPlanner::Status::Idle && planner.buffer().empty(), "reset left crumbs");
         break;
@@ -254,6 +262,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const PlannerParams p = pickParams(in);
         g_tau_max = std::max(g_tau_max, planner.params().closest_tau_max);
         planner.setParams(p);  // valid parameters: must not throw
+        g_output_predates_params = true;
         checkOutput(planner.output(), planner, "setParams");
         break;
       }

@@ -266,7 +266,9 @@ double CubicPath::closestTau(const Eigen::Vector2d& p, double lo, double hi, int
       break;
     }
     const double next = t - g1 / g2;
-    if (next < lo_b || next > hi_b)
+    // (not a number either: on a path of 1e300 m the squared distances overflow, inf / inf is NaN,
+    // and a NaN tau reached arcLength's int cast, UB: found by fuzz_planner)
+    if (!std::isfinite(next) || next < lo_b || next > hi_b)
     {
       break;
     }

@@ -178,6 +178,21 @@ TEST(CubicPath, ClosestPointAndPathAngle)
   EXPECT_NEAR((p.position(t) - q).dot(p.derivative(t).normalized()), 0.0, 1e-7);
 }
 
+TEST(CubicPath, ClosestTauStaysInItsIntervalOnAHugePath)
+{
+  // found by fuzz_planner: on a path of 1e300 m the squared distances overflow, the Newton polish
+  // turned inf / inf into a NaN tau, and arcLength cast it to int (undefined behaviour)
+  CubicPath path;
+  CubicPath::Coefficients c;
+  c << 1e300, 1e300, 1e300, -1e300, 0.0, 0.0, 0.0, 0.0;
+  path.setCoefficients(c, 1);
+  const double t = path.closestTau(Eigen::Vector2d(0.0, 0.0), 0.0, 1.1, 111);
+  EXPECT_TRUE(std::isfinite(t)) << t;
+  EXPECT_GE(t, 0.0);
+  EXPECT_LE(t, 1.1);
+  EXPECT_TRUE(std::isfinite(path.tauAtArcLength(t, -1.0, 0.0, t)));
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
