@@ -7,7 +7,8 @@
 //   - Idle publishes the zero point at speed 0; the buffer never exceeds its capacity and holds
 //     the first crumb plus its fill once initialized; a valid cubic has finite coefficients;
 //   - a NonFinite or OutOfOrder crumb leaves the state untouched (same output, same buffer);
-//     a crumb with a non-finite field is NonFinite, one not newer than the last is OutOfOrder;
+//     a crumb with a non-finite field (or beyond kMaxAbsTimeS / kMaxAbsPositionM) is NonFinite, one
+//     not newer than the last is OutOfOrder;
 //   - a cycle before the previous one resets (time_reset) and a non-finite cycle time changes nothing;
 //   - bodyToOdom keeps the body point's distance from the follower.
 #include <algorithm>
@@ -109,6 +110,16 @@ void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
              pl.forgotten().size());
 }
 
+/// What the planner accepts as a time / position (path_planner.h: kMaxAbsTimeS, kMaxAbsPositionM).
+bool usableTime(double t)
+{
+  return std::isfinite(t) && std::abs(t) <= PathPlanner::kMaxAbsTimeS;
+}
+bool usablePosition(const Eigen::Vector2d& p)
+{
+  return p.allFinite() && p.cwiseAbs().maxCoeff() <= PathPlanner::kMaxAbsPositionM;
+}
+
 /// Times: mostly forwards from the last one, sometimes backwards, repeated or anything.
 double nextTime(FuzzedDataProvider& in, double* clock)
 {
@@ -173,9 +184,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const Output before = planner.output();
         const std::size_t buffer_before = planner.buffer().size(), accepted_before = planner.crumbsAccepted();
         const PathPlanner::CrumbReport rep = planner.addCrumb(t, crumb, follower, yaw);
-        const bool finite = std::isfinite(t) && crumb.allFinite() && follower.allFinite() && std::isfinite(yaw);
+        const bool finite = usableTime(t) && usablePosition(crumb) && usablePosition(follower) && std::isfinite(yaw);
         if (!finite)
-          FUZZ_CHECK(rep.result == PathPlanner::CrumbResult::NonFinite, "non-finite crumb not rejected");
+          FUZZ_CHECK(rep.result == PathPlanner::CrumbResult::NonFinite, "non-finite / out-of-range crumb not rejected");
         else if (!idle && !(t > last_rx))
           FUZZ_CHECK(rep.result == PathPlanner::CrumbResult::OutOfOrder, "crumb at %g after %g not out of order", t,
                      last_rx);
@@ -213,7 +224,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const Output before = planner.output();
         const double t = nextTime(in, &clock);
         const Output o = planner.propagate(t);
-        if (!std::isfinite(t))
+        if (!usableTime(t))
         {
           FUZZ_CHECK(sameOutput(before, o) && !o.time_reset, "a non-finite cycle time changed the output");
         }
@@ -224,7 +235,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           idle = true;
           last_rx = -std::numeric_limits<double>::infinity();
         }
-        if (std::isfinite(t))
+        if (usableTime(t))
         {
           g_output_predates_params = false;
           cycled = true;
@@ -241,7 +252,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double t = nextTime(in, &clock);
         const Eigen::Vector2d pos = point(in, leader, 0.1);
         const bool moved = planner.observeLeader(t, pos);
-        if (!std::isfinite(t) || !pos.allFinite())
+        if (!usableTime(t) || !usablePosition(pos))
           FUZZ_CHECK(!moved, "a non-finite leader observation moved the cap");
         checkOutput(planner.output(), planner, "observeLeader");
         break;

@@ -10,6 +10,16 @@ namespace
 {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Finite and within the range any real clock / odometry frame stays in (found by fuzz_planner).
+bool usableTime(double t)
+{
+  return std::isfinite(t) && std::abs(t) <= PathPlanner::kMaxAbsTimeS;
+}
+bool usablePosition(const Eigen::Vector2d& p)
+{
+  return p.allFinite() && p.cwiseAbs().maxCoeff() <= PathPlanner::kMaxAbsPositionM;
+}
 }
 
 PathPlanner::PathPlanner(const PlannerParams& params)
@@ -116,7 +126,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
                                                double follower_yaw)
 {
   CrumbReport report;
-  if (!std::isfinite(t) || !crumb.allFinite() || !follower.allFinite() || !std::isfinite(follower_yaw))
+  if (!usableTime(t) || !usablePosition(crumb) || !usablePosition(follower) || !std::isfinite(follower_yaw))
   {
     report.result = CrumbResult::NonFinite;
     return report;
@@ -273,8 +283,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
 
 bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
 {
-  if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !std::isfinite(t) ||
-      !position.allFinite() || t < cap_t_)
+  if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !usableTime(t) ||
+      !usablePosition(position) || t < cap_t_)
     return false;
   const Eigen::Vector2d d = path_.derivative(tau_closest_);
   if (!(d.norm() > 1e-9))
@@ -289,7 +299,7 @@ bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
 PathPlanner::Output PathPlanner::propagate(double t)
 {
   bool time_reset = false;
-  if (!std::isfinite(t))
+  if (!usableTime(t))
   {
     out_.time_reset = false;
     return out_;  // nothing defined to do: the last output again

@@ -807,6 +807,30 @@ TEST(PathPlanner, ObserveLeaderKeepsSteadyFollowingAndRejectsBadInput)
   EXPECT_FALSE(planner.observeLeader(1.0, Eigen::Vector2d(nan, 0.0)));
 }
 
+TEST(PathPlanner, InputsBeyondAnyRealRangeAreRejectedLikeNonFinite)
+{
+  // found by fuzz_planner: a crumb 2e307 m away was accepted and gave an infinite speed and a NaN
+  // path angle rate; such crumbs, positions and times are now refused like NaN
+  PathPlanner planner;
+  planner.reset(0.0);
+  const Eigen::Vector2d f(0.0, 0.0);
+  ASSERT_EQ(planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);
+  planner.propagate(1.5);
+  const PathPlanner::Output before = planner.output();
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(-2e307, -2e307), f, 0.0).result, Result::NonFinite);
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), Eigen::Vector2d(1e7, 0.0), 0.0).result,
+            Result::NonFinite);
+  EXPECT_EQ(planner.addCrumb(1e300, Eigen::Vector2d(1.6, 0.0), f, 0.0).result, Result::NonFinite);
+  EXPECT_FALSE(planner.observeLeader(1e300, Eigen::Vector2d(1.6, 0.0)));
+  const PathPlanner::Output after = planner.propagate(1e300);
+  EXPECT_EQ(after.t, before.t) << "a cycle at 1e300 s changes nothing";
+  EXPECT_FALSE(after.time_reset);
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), f, 0.0).result, Result::Accepted)
+      << "the state is untouched: the next real crumb is taken";
+  const PathPlanner::Output o = planner.propagate(2.1);
+  EXPECT_TRUE(std::isfinite(o.speed) && std::isfinite(o.path_angle_rate) && o.position.allFinite());
+}
+
 TEST(PathPlanner, PathAngleOfADegenerateFillIsWrapped)
 {
   // found by fuzz_planner: a first crumb on the follower with a vanishing forget distance lays the

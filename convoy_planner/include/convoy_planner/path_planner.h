@@ -32,7 +32,7 @@ public:
     Initialized,  ///< first crumb: artificial fill laid, cubic fitted
     Accepted,     ///< unique crumb: added, old ones forgotten, refitted, speed updated
     NotUnique,    ///< within uniqueness_radius_m of the last accepted crumb: dropped, speed input 0 (Eq 4.8)
-    NonFinite,    ///< NaN / inf in time or position: rejected, state untouched
+    NonFinite,    ///< NaN / inf in time or position, or beyond kMaxAbsTimeS / kMaxAbsPositionM: rejected, state untouched
     OutOfOrder    ///< not newer than the last crumb: rejected, state untouched
   };
 
@@ -65,6 +65,11 @@ public:
   /// Forgotten crumbs kept for display (the newest ones).
   static constexpr std::size_t kForgottenKept = 256;
 
+  /// Inputs beyond these count as non-finite (no odometry frame or clock reaches them; beyond, squared
+  /// distances and time steps overflow: a crumb 1e307 m away gave an infinite speed). s, m.
+  static constexpr double kMaxAbsTimeS = 1e12;
+  static constexpr double kMaxAbsPositionM = 1e6;
+
   explicit PathPlanner(const PlannerParams& params = PlannerParams());
 
   /// Validates (throws std::invalid_argument) and applies; the state is kept (a capacity change
@@ -88,7 +93,8 @@ public:
   bool observeLeader(double t, const Eigen::Vector2d& position);
 
   /// One planner cycle at time t (Sec 4.2): staleness, the low-pass of Eq 4.7, propagation of the
-  /// desired point by v_f dt of arc length (Eq 4.13). Time before the previous cycle resets.
+  /// desired point by v_f dt of arc length (Eq 4.13). Time before the previous cycle resets; a
+  /// non-finite t (or beyond kMaxAbsTimeS) returns the last output unchanged.
   Output propagate(double t);
 
   /// The state of the last cycle (or of the last crumb, if none since).
