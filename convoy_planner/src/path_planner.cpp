@@ -11,6 +11,10 @@ namespace
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// Eq 4.6 over less time than this is no speed measurement (crumbs 1e-322 s apart gave an infinite
+/// speed: found by fuzz_planner); ROS stamps resolve 1 ns. s.
+constexpr double kMinSpeedDtS = 1e-6;
+
 /// Finite and within the range any real clock / odometry frame stays in (found by fuzz_planner).
 bool usableTime(double t)
 {
@@ -265,7 +269,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   // crumb: measured from there, not from the last accepted crumb (which may be long before)
   const double since = params_.restart_speed_after_stop && stopped_ ? std::max(prev_closest_t_, prev_rx_t) : prev_closest_t_;
   const double dt = t - since;
-  v_stat_ = dt > 0.0 ? (closest - prev_closest_).norm() / dt : 0.0;
+  v_stat_ = dt > kMinSpeedDtS ? (closest - prev_closest_).norm() / dt : 0.0;
   stopped_ = false;
   // a braking leader: the cap moves on at no more than the speed just measured (v_f lags it)
   cap_speed_ = v_stat_;

@@ -831,6 +831,20 @@ TEST(PathPlanner, InputsBeyondAnyRealRangeAreRejectedLikeNonFinite)
   EXPECT_TRUE(std::isfinite(o.speed) && std::isfinite(o.path_angle_rate) && o.position.allFinite());
 }
 
+TEST(PathPlanner, CrumbsADenormalApartGiveAFiniteSpeed)
+{
+  // found by fuzz_planner: a crumb 7e-322 s after the previous one, 140 m away, gave v = inf
+  PathPlanner planner;
+  planner.reset(-20.0);
+  const Eigen::Vector2d f(0.0, 0.0);
+  ASSERT_EQ(planner.addCrumb(0.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);
+  ASSERT_EQ(planner.addCrumb(7.2627649938663242e-322, Eigen::Vector2d(-100.0, -100.0), f, 0.0).result,
+            Result::Accepted);
+  EXPECT_TRUE(std::isfinite(planner.output().statistical_speed)) << planner.output().statistical_speed;
+  const PathPlanner::Output o = planner.propagate(0.1);
+  EXPECT_TRUE(std::isfinite(o.filtered_speed) && std::isfinite(o.speed) && std::isfinite(o.path_angle_rate));
+}
+
 TEST(PathPlanner, PathAngleOfADegenerateFillIsWrapped)
 {
   // found by fuzz_planner: a first crumb on the follower with a vanishing forget distance lays the
