@@ -31,4 +31,6 @@ if(CATKIN_ENABLE_TESTING)
     catkin_run_tests_target("fuzz" "smoke" "fuzz-smoke.xml"
       COMMAND "${_convoy_root}/convoy fuzz --smoke --total-seconds 60 --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/fuzz-smoke.xml")
   endif()
+  # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
+  add_rostest(test/lockstep.test)
 endif()

@@ -30,11 +30,15 @@ BENCHES = {
                          "--out", os.path.join(ROOT, ".runs", "leaderpos")]),
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
-    "camera": ("simulated camera: render time per 640x480 frame, moving and still follower (convoy_sim)",
+    "camera": ("simulated camera: CPU time per 640x480 frame, moving and still follower, the first renderer "
+               "(ReferenceRenderer) and the new one side by side on the same frames, images compared (convoy_sim; "
+               "other scenes: --scenario FILE [--follower NAME])",
                ["devel:convoy_sim/render_frame", "--scenario", os.path.join(ROOT, "scenarios", "corner_obstacle.yaml"),
                 "--bench", "200"]),
-    "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080 "
-                 "-> docs/tracking_bench.csv, docs/images/tracking_bench.png (convoy_tracking)",
+    "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080, the snake "
+                 "in every encoding, and the tracker's CPU per frame through the nodelet (each encoding, image_publisher) "
+                 "-> docs/tracking_bench.csv, docs/tracking_bench_nodelet.csv, docs/images/tracking_bench.png "
+                 "(convoy_tracking; ~5 minutes)",
                  ["tool:bench_tracking.py"]),
     "tracking-accuracy": ("snake accuracy and robustness on rendered sequences vs ground truth "
                           "-> docs/tracking_accuracy.csv (convoy_tracking)", ["tool:bench_tracking_accuracy.py"]),

@@ -31,6 +31,7 @@ COLUMNS = [("max_moving_error_m", "max err, leader moving [cm]", 100.0),
            ("rms_gap_error_m", "RMS gap err [cm]", 100.0),
            ("final_gap_error_m", "final gap err [cm]", 100.0),
            ("min_gap_error_m", "min gap err [cm]", 100.0),
+           ("omega_ripple_radps", "turn-rate ripple [mrad/s]", 1000.0),
            ("settle_time_s", "settle [s]", 1.0),
            ("target_lost_s", "target lost [s]", 1.0),
            ("breadcrumbs_accepted", "crumbs", 1.0)]
@@ -82,7 +83,7 @@ def plot_gap(runs, png):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--rate-factor", type=float, default=1.5)  # as the rostests; above ~1.5 the camera starves 2 cores
+    ap.add_argument("--rate-factor", default="max", help="max (lock-step, as fast as the machine allows) or a number")
     ap.add_argument("--scenarios", default=",".join(DEFAULT_SCENARIOS))
     ap.add_argument("--laws", default=",".join(DEFAULT_LAWS))
     ap.add_argument("--out", default=os.path.join(ROOT, ".runs", "compare"))
@@ -118,7 +119,8 @@ def main():
         trace = trace_metrics.load(os.path.join(out_dir, "trace.csv"))
         mx, rms = trace_metrics.moving_desired_error(trace, m["name"])
         m.update({"max_moving_error_m": mx, "rms_moving_error_m": rms,
-                  "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"])})
+                  "min_gap_error_m": trace_metrics.min_gap_error(trace, m["name"]),
+                  "omega_ripple_radps": trace_metrics.omega_ripple(trace, m["name"])})
         rows.append(m)
     keys = ["scenario", "law", "crumb_hz"] + [c[0] for c in COLUMNS]
     with open(os.path.join(opts.out, "compare.csv"), "w", newline="") as f:
@@ -148,7 +150,7 @@ def main():
         s = open(doc).read()
         b, e = "<!-- %s:begin -->" % opts.markers, "<!-- %s:end -->" % opts.markers
         if b in s and e in s:
-            stamp = "Measured by `./convoy bench %s` (rate factor %g%s), %s.\n\n" % (
+            stamp = "Measured by `./convoy bench %s` (lock-step, rate factor %s%s), %s.\n\n" % (
                 opts.bench_name, opts.rate_factor,
                 ", leader_position %s" % opts.leader_position if opts.leader_position else "", time.strftime("%Y-%m-%d"))
             s = s[:s.index(b) + len(b)] + "\n" + stamp + text + s[s.index(e):]

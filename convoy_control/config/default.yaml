@@ -3,7 +3,7 @@
 # law, lambda_*, k_*, epsilon, cutoff_hz, cross_track_gain and max_heading_offset_rad also live
 # through dynamic_reconfigure.
 
-# control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md)
+# control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md) | pursuit (baseline)
 law: path_frame_smc   # the default since the closed-loop comparison (docs/closed_loop.md); sliding_mode is the thesis verbatim
 
 # --- integral sliding mode (Eq 5.3, 5.9), Table 6.1 ---
@@ -32,6 +32,11 @@ cross_track_gain: 3.0          # heading offset per cross-track error (small err
 max_heading_offset_rad: 0.2    # bound of that offset, rad (keeps the target in the camera's ~21 deg half field of view)
 offset_speed_scale_mps: 0.02   # the offset fades in with |v| up to this speed, m/s (no turning on the spot)
 
+# --- pursuit (law: pursuit, the baseline that steers at the leader, no path; docs/control.md) ---
+pursuit_distance_m: 1.0        # range kept to the leader's plate, m (the planner's follow distance)
+pursuit_speed_gain: 0.8        # v = gain * (range - distance), 1/s
+pursuit_turn_gain: 2.0         # omega = gain * bearing, 1/s
+
 # --- desired state ---
 extrapolate_desired: true   # advance the desired point by v_d * (now - stamp) along the path angle
 max_extrapolation_s: 0.5    # at most this far, s
@@ -49,5 +54,9 @@ max_angular_accel_radps2: 1.7    # |domega/dt|, rad/s^2 (just under ARIA RotAcce
 preserve_curvature: true         # a clipped speed or turn rate scales both (same path curvature)
 
 # --- loop and watchdog ---
-rate_hz: 30.0      # cmd_vel and controller_state rate on ROS (sim) time, Hz, >= 10
+cycle: timer       # timer: a cycle at rate_hz; desired_state: one cycle per desired state at its stamp (one command
+                   #   per camera frame; the lock-step simulation sets it), the timer then only brakes when they stop
+rate_hz: 30.0      # cmd_vel and controller_state rate on ROS (sim) time, Hz, >= 10 (cycle: desired_state: watchdog rate)
 timeout_s: 0.5     # zero command when desired_state or odom is older than this, s
+cmd_vel_stamped: false  # publish geometry_msgs/TwistStamped (stamp: the camera image behind the command) instead of Twist
+                   #   (p2os and RosAria take Twist; the simulator takes either, lock-step needs the stamp)

@@ -1,7 +1,9 @@
 #include "convoy_control/controller_ros.h"
 
 #include <convoy_msgs/ControllerState.h>
+#include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -38,7 +40,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   std::string law = lawName(params_.law), rate_source = headingRateSourceName(params_.heading_rate_source);
   readParam(pnh_, "law", law);
   if (!parseLaw(law, &params_.law))
-    throw std::invalid_argument("~law = '" + law + "': allowed sliding_mode, path_frame_smc");
+    throw std::invalid_argument("~law = '" + law + "': allowed sliding_mode, path_frame_smc, pursuit");
   readParam(pnh_, "heading_rate_source", rate_source);
   if (!parseHeadingRateSource(rate_source, &params_.heading_rate_source))
     throw std::invalid_argument("~heading_rate_source = '" + rate_source + "': allowed finite_difference, planner");
@@ -49,6 +51,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "anti_windup", params_.anti_windup);
   readVector(pnh_, "max_integral_term", params_.max_integral_term);
   readParam(pnh_, "path_lambda_theta", params_.path_lambda_theta);
+  readParam(pnh_, "pursuit_distance_m", params_.pursuit_distance_m);
+  readParam(pnh_, "pursuit_speed_gain", params_.pursuit_speed_gain);
+  readParam(pnh_, "pursuit_turn_gain", params_.pursuit_turn_gain);
   readParam(pnh_, "path_k_theta", params_.path_k_theta);
   readParam(pnh_, "cross_track_gain", params_.cross_track_gain);
   readParam(pnh_, "max_heading_offset_rad", params_.max_heading_offset_rad);
@@ -65,6 +70,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "preserve_curvature", params_.preserve_curvature);
   readParam(pnh_, "rate_hz", ros_params_.rate_hz);
   readParam(pnh_, "timeout_s", ros_params_.timeout_s);
+  readParam(pnh_, "cycle", ros_params_.cycle);
+  readParam(pnh_, "cmd_vel_stamped", ros_params_.cmd_vel_stamped);
 
   std::string problems = params_.validate();
   if (!(ros_params_.rate_hz >= 10.0 && ros_params_.rate_hz <= 1000.0))
@@ -73,15 +80,24 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   if (!(ros_params_.timeout_s > 0.0 && ros_params_.timeout_s <= 10.0))
     problems += (problems.empty() ? "" : "; ") + std::string("timeout_s = ") + std::to_string(ros_params_.timeout_s) +
                 ": allowed (0, 10] s";
+  if (ros_params_.cycle != "timer" && ros_params_.cycle != "desired_state")
+    problems += (problems.empty() ? "" : "; ") + std::string("cycle = '") + ros_params_.cycle +
+                "': allowed timer, desired_state";
   if (!problems.empty())
     throw std::invalid_argument(name_ + ": invalid parameters: " + problems);
+  input_cycles_ = ros_params_.cycle == "desired_state";
   controller_ = std::make_unique<SlidingModeController>(params_);
-  ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\nrate_hz: " << ros_params_.rate_hz
-                        << " Hz, timeout_s: " << ros_params_.timeout_s << " s");
+  ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\ncycle: " << ros_params_.cycle << ", rate_hz: "
+                        << ros_params_.rate_hz << " Hz, timeout_s: " << ros_params_.timeout_s << " s, cmd_vel "
+                        << (ros_params_.cmd_vel_stamped ? "TwistStamped" : "Twist"));
 
   // --- outputs first, and brake on start ---
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  if (ros_params_.cmd_vel_stamped)
+    cmd_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("cmd_vel", 10);
+  else
+    cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = nh_.advertise<convoy_msgs::ControllerState>("controller_state", 10);
+  timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
   publishZero();
 
   // --- diagnostics ---
@@ -117,6 +133,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   desired_sub_ = nh_.subscribe("desired_state", 5, &ControllerRos::desiredCallback, this, hints);
   odom_sub_ = nh_.subscribe("odom", 5, &ControllerRos::odomCallback, this, hints);
   snake_sub_ = nh_.subscribe("snake_state", 5, &ControllerRos::snakeCallback, this, hints);
+  // the pursuit baseline's input: the leader's relative position of every frame (convoy_tracking's interface)
+  leader_sub_ = nh_.subscribe("leader_position", 5, &ControllerRos::leaderCallback, this, hints);
   timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &ControllerRos::timerCallback, this);
 }
 
@@ -128,7 +146,15 @@ ControllerRos::~ControllerRos()
 
 void ControllerRos::publishZero()
 {
-  if (cmd_pub_)
+  if (!cmd_pub_)
+    return;
+  if (ros_params_.cmd_vel_stamped)
+  {
+    auto cmd = boost::make_shared<geometry_msgs::TwistStamped>();
+    cmd->header.stamp = ros::Time::now();
+    cmd_pub_.publish(cmd);
+  }
+  else
     cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>());
 }
 
@@ -139,20 +165,31 @@ void ControllerRos::resetInputs()
   controller_->reset();
 }
 
-// runs on a manager thread
+// runs on the nodelet's queue
 void ControllerRos::desiredCallback(const convoy_msgs::DesiredState::ConstPtr& msg)
 {
+  const convoy_common::StageClock clock;
+  // input cycles run at the desired state's stamp, so nothing depends on when it arrived
+  const ros::Time now = input_cycles_ && !msg->header.stamp.isZero() ? msg->header.stamp : ros::Time::now();
+  storeDesired(*msg, now);
+  if (input_cycles_)
+    cycle(now, &clock);
+}
+
+void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros::Time& now)
+{
   std::lock_guard<std::mutex> lock(state_mutex_);
+  desired_source_ = !msg.source_stamp.isZero() ? msg.source_stamp : msg.header.stamp;
   const char* bad = nullptr;
-  if (!std::isfinite(msg->x))
+  if (!std::isfinite(msg.x))
     bad = "x";
-  else if (!std::isfinite(msg->y))
+  else if (!std::isfinite(msg.y))
     bad = "y";
-  else if (!std::isfinite(msg->path_angle))
+  else if (!std::isfinite(msg.path_angle))
     bad = "path_angle";
-  else if (!std::isfinite(msg->speed))
+  else if (!std::isfinite(msg.speed))
     bad = "speed";
-  else if (!std::isfinite(msg->path_angle_rate))
+  else if (!std::isfinite(msg.path_angle_rate))
     bad = "path_angle_rate";
   if (bad)
   {
@@ -161,27 +198,26 @@ void ControllerRos::desiredCallback(const convoy_msgs::DesiredState::ConstPtr& m
     desired_invalid_ = true;
     return;
   }
-  const ros::Time now = ros::Time::now();
   DesiredPoint d;
-  d.stamp_s = msg->header.stamp.isZero() ? now.toSec() : msg->header.stamp.toSec();
-  d.x = msg->x;
-  d.y = msg->y;
-  d.path_angle = msg->path_angle;
-  d.speed = msg->speed;
-  d.path_angle_rate = msg->path_angle_rate;
+  d.stamp_s = msg.header.stamp.isZero() ? now.toSec() : msg.header.stamp.toSec();
+  d.x = msg.x;
+  d.y = msg.y;
+  d.path_angle = msg.path_angle;
+  d.speed = msg.speed;
+  d.path_angle_rate = msg.path_angle_rate;
   if (!controller_->setDesired(d))
   {
-    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards ("
-                                                 << msg->header.stamp << "): controller reset");
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards (" << msg.header.stamp
+                                                 << "): controller reset");
     controller_->reset();
     controller_->setDesired(d);
   }
   desired_invalid_ = false;
   have_desired_ = true;
   desired_arrival_ = now;
-  planner_status_ = msg->status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg->status)
-                                                                           : PlannerStatus::IDLE;
-  desired_frame_ = msg->header.frame_id;
+  planner_status_ = msg.status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg.status)
+                                                                          : PlannerStatus::IDLE;
+  desired_frame_ = msg.header.frame_id;
 }
 
 // runs on a manager thread
@@ -201,8 +237,20 @@ void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
   pose_ = Pose2D{p.position.x, p.position.y, yawOf(p.orientation)};
   odom_invalid_ = false;
   have_odom_ = true;
-  odom_arrival_ = ros::Time::now();
+  // input cycles age it by its stamp (repeatable); timer cycles by its arrival
+  odom_arrival_ = input_cycles_ && !msg->header.stamp.isZero() ? msg->header.stamp : ros::Time::now();
   odom_frame_ = msg->header.frame_id;
+}
+
+// runs on the nodelet's queue
+void ControllerRos::leaderCallback(const convoy_msgs::Breadcrumb::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  if (!msg->valid || !std::isfinite(msg->position.x) || !std::isfinite(msg->position.y))
+    return;  // no measurement: the pursuit's input goes stale (and the snake says lost)
+  have_leader_ = true;
+  leader_ = Eigen::Vector2d(msg->position.x, msg->position.y);
+  leader_stamp_ = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
 }
 
 // runs on a manager thread
@@ -210,7 +258,9 @@ void ControllerRos::snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
   have_snake_ = true;
-  snake_lost_ = msg->status == convoy_msgs::SnakeState::STATUS_LOST;
+  // a candidate being confirmed is not the target: no measurement, like lost
+  snake_lost_ = msg->status == convoy_msgs::SnakeState::STATUS_LOST ||
+                msg->status == convoy_msgs::SnakeState::STATUS_ACQUIRING;
 }
 
 // runs on a manager thread
@@ -246,11 +296,30 @@ void ControllerRos::reconfigureCallback(ControllerConfig& config, uint32_t /*lev
 // runs on a manager thread, at rate_hz of ROS time
 void ControllerRos::timerCallback(const ros::TimerEvent&)
 {
+  const ros::Time now = ros::Time::now();
+  if (input_cycles_)
+  {
+    // the watchdog of input cycles: no desired state for timeout_s -> a cycle now (it brakes: stale)
+    std::unique_lock<std::mutex> lock(state_mutex_);
+    const bool silent = last_cycle_.isZero() ? now.toSec() > ros_params_.timeout_s
+                                             : (now - last_cycle_).toSec() > ros_params_.timeout_s;
+    if (!silent || now.isZero())
+      return;
+    lock.unlock();
+    cycle(now, nullptr);
+    return;
+  }
+  const convoy_common::StageClock clock;
+  cycle(now, &clock);
+}
+
+void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock* clock)
+{
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
   auto state = boost::make_shared<convoy_msgs::ControllerState>();
+  ros::Time source;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
-    const ros::Time now = ros::Time::now();
     if (!last_cycle_.isZero() && now < last_cycle_)
     {
       ROS_WARN_STREAM(name_ << ": time went backwards (" << last_cycle_ << " -> " << now
@@ -269,6 +338,16 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
     in.planner_status = planner_status_;
     in.have_snake = have_snake_;
     in.snake_lost = snake_lost_;
+    const bool pursuit = params_.law == ControlLaw::PURSUIT;
+    if (pursuit)
+    {
+      // the baseline steers at the leader's relative position, not at the planner's point: it runs
+      // on a fresh leader position whatever the planner says
+      in.have_desired = have_leader_;
+      in.desired_age_s = have_leader_ ? (now - leader_stamp_).toSec() : 0.0;
+      in.desired_invalid = false;
+      in.planner_status = PlannerStatus::TRACKING;
+    }
     ControlStatus status = supervise(in, ros_params_.timeout_s);
 
     if (!desired_frame_.empty() && !odom_frame_.empty() && desired_frame_ != odom_frame_)
@@ -278,7 +357,7 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
     ControlOutput out;
     if (status == ControlStatus::RUNNING)
     {
-      out = controller_->update(now.toSec(), pose_);
+      out = pursuit ? controller_->pursue(now.toSec(), leader_) : controller_->update(now.toSec(), pose_);
       if (!out.valid)
       {
         status = ControlStatus::STOPPED_INVALID;
@@ -299,7 +378,11 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
 
     cmd->linear.x = out.v;
     cmd->angular.z = out.omega;
+    // the command answers the newest camera image behind the desired state (the cycle's time if none)
+    source = have_desired_ && !desired_source_.isZero() && status != ControlStatus::STOPPED_STALE ? desired_source_
+                                                                                                   : now;
     state->header.stamp = now;
+    state->source_stamp = source;
     state->header.frame_id = !desired_frame_.empty() ? desired_frame_ : odom_frame_;
     state->law = lawName(params_.law);
     state->status = static_cast<uint8_t>(status);
@@ -319,8 +402,27 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
     state->omega = out.omega;
     state->saturated = out.saturated;
   }
-  cmd_pub_.publish(cmd);
+  if (ros_params_.cmd_vel_stamped)
+  {
+    auto stamped = boost::make_shared<geometry_msgs::TwistStamped>();
+    stamped->header.stamp = source;
+    stamped->header.frame_id = odom_frame_.empty() ? std::string() : odom_frame_;
+    stamped->twist = *cmd;
+    cmd_pub_.publish(stamped);
+  }
+  else
+    cmd_pub_.publish(cmd);
   state_pub_.publish(state);
+  if (clock && timing_pub_.getNumSubscribers() > 0)
+  {
+    auto timing = boost::make_shared<convoy_msgs::StageTiming>();
+    timing->header.stamp = source;
+    timing->stage = "controller";
+    timing->cpu_ms = clock->cpuMs();
+    timing->start_mono_s = clock->startMonoS();
+    timing->end_mono_s = convoy_common::StageClock::monoS();
+    timing_pub_.publish(timing);
+  }
   cmd_freq_->tick();
   diagnostics_.update();
 }

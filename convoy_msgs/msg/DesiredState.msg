@@ -5,6 +5,8 @@
 # header.frame_id: the follower's odometry frame (inertial frame N, REP-105 odom)
 
 std_msgs/Header header
+time source_stamp            # stamp of the newest camera image that went into this state (breadcrumb or
+                             # leader position); zero before the first (latency: image -> command)
 
 uint8 STATUS_IDLE=0          # no breadcrumb yet: hold still (speed 0)
 uint8 STATUS_INITIALIZING=1  # only the first crumb and the artificial fill: speed 0 (Sec 4.1.5)
@@ -24,3 +26,8 @@ float64 tau                  # normalised time of the desired point on the cubic
 
 uint32 crumbs_in_buffer      # breadcrumbs the cubic is fitted to (artificial included)
 uint32 crumbs_accepted       # real breadcrumbs accepted since start (unique, finite, transformed)
+uint32 crumbs_refused        # breadcrumbs refused since start: not where the vehicle ahead can be (identity gate)
+uint32 positions_refused     # leader positions (every frame) refused since start by the same gate
+
+float64 leader_speed         # the vehicle ahead's speed, filtered from its measured positions, m/s (0 before any)
+float64 leader_accel         # its acceleration along its heading, m/s^2 (negative: braking)

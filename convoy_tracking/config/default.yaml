@@ -30,8 +30,17 @@ snake_tracker:
   max_colour_mismatch: 0.5  # lost when over this fraction of the interior samples do not match
   partial_area_drop: 0.15   # flag partial when the area falls this fraction below its recent mean
   partial_rectangularity: 0.88  # flag partial when A / (4 l h) is below this
+  overlay_rate_hz: 10.0     # camera/image_overlay (debug, only while subscribed) at most this often, Hz of image time
   search_step_px: 6         # grid step of the coarse colour search (re-acquisition), px
   min_search_cells: 4       # smallest colour blob (grid cells) the search accepts
+  # --- target identity (a confident track never jumps to another blob, e.g. the plate of the vehicle
+  #     beyond the one ahead; docs/tracking.md "Identity") ---
+  max_area_change: 0.5      # a frame whose area is > (1 + this) x or < 1 / (1 + this) of the last frame's: not the target, per frame
+  max_centroid_jump_px: 40.0  # ... nor one whose centroid jumped more than this beyond the predicted motion, px per frame
+  reacquire_area_ratio: 2.0 # after a loss a candidate is the target again at once only within this factor of the last area ...
+  reacquire_radius_px: 60.0 #   ... and this far from the last centroid, px ...
+  reacquire_radius_growth_px: 10.0  #   ... plus this per frame lost, px/frame
+  confirm_frames: 5         # any other candidate is followed this many frames (status ACQUIRING, no breadcrumbs) first, frames
 
 interface:
   # depth_gain and focal_length_px come from config/calibration.yaml (loaded after this file)
@@ -44,3 +53,18 @@ interface:
   camera_y: 0.0
   camera_z: 0.3
   calibration_timeout_s: 30.0  # the calibrate service gives up after this, s (wall time)
+  # --- intrinsics you can trust (docs/tracking.md) ---
+  # A CameraInfo is refused (breadcrumbs invalid, diagnostic ERROR) when it is a placeholder (fx = fy = 1),
+  # zero or non-finite, has its principal point outside the image, or an fx more than this fraction away
+  # from focal_length_px (the f the depth gain was calibrated with: gamma = L f).
+  focal_tolerance: 0.2
+  # Intrinsics from a calibration file instead of camera/camera_info (camera_info_manager URL: file://,
+  # package://, ${ROS_HOME}; e.g. the ost.yaml of Debian's camera_calibration). Empty: the topic.
+  camera_info_url: ""
+  # No CameraInfo yet: no breadcrumbs for this long (image time) after the first snake state, then the
+  # calibrated focal length and the image centre (a camera that publishes none), s.
+  camera_info_wait_s: 1.0
+  # The calibrate service writes user_calibration_file (default ${ROS_HOME}/convoy/<namespace>/calibration.yaml,
+  # ROS_HOME defaulting to ~/.ros), never into the package; when the file exists it overrides
+  # depth_gain / focal_length_px at start-up (load_user_calibration: false to ignore it).
+  load_user_calibration: true

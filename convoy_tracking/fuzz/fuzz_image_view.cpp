@@ -1,9 +1,10 @@
-// libFuzzer harness: the sensor_msgs/Image -> vpImage<vpRGBa> conversion the tracker runs on every
-// frame (ImageView::set, image_view.h), with arbitrary buffers, sizes, steps and encodings.
-// Invariants: set() either fails with an error and an empty view, or gives a width x height view
-// whose every pixel is the encoding's conversion of the source bytes (rgba8 with step == 4 width:
-// the caller's own buffer, no copy); it never reads outside the buffer (AddressSanitizer).
-// Two conversions in a row through one view (its storage is reused) must both hold.
+// libFuzzer harness: the sensor_msgs/Image view the tracker reads every frame through (ImageView::set,
+// image_view.h), with arbitrary buffers, sizes, steps and encodings.
+// Invariants: set() either fails with an error and an empty view, or gives a width x height view on
+// the caller's own buffer (no copy) whose every pixel reads as the encoding's conversion of the
+// source bytes; it never reads outside the buffer (AddressSanitizer). The last row may be shorter
+// than the step (step * (height - 1) + width * bpp bytes suffice). Two views in a row through one
+// object must both hold.
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -29,9 +30,14 @@ vpRGBa expected(const std::uint8_t* px, const std::string& e)
   return vpRGBa(px[0], px[0], px[0], 255);  // mono8, 8UC1
 }
 
+bool isYuv(const std::string& e)
+{
+  return e == "yuv422" || e == "yuv422_yuy2";
+}
+
 void convertOnce(FuzzedDataProvider& in, ImageView& view)
 {
-  static const char* kEncodings[] = { "rgba8", "bgra8", "rgb8", "bgr8", "mono8", "8UC1", "rgb16", "" };
+  static const char* kEncodings[] = { "rgba8", "bgra8", "rgb8", "bgr8", "mono8", "8UC1", "yuv422", "yuv422_yuy2", "rgb16", "bayer_rggb8", "" };
   std::string enc = in.PickValueInArray(kEncodings);
   if (in.ConsumeIntegralInRange<int>(0, 31) == 0)
     enc = in.ConsumeRandomLengthString(10);
@@ -62,31 +68,49 @@ void convertOnce(FuzzedDataProvider& in, ImageView& view)
   const std::uint8_t* data = buf.empty() && in.ConsumeBool() ? nullptr : exact.get();
 
   const bool ok = view.set(data, buf.size(), width, height, step, enc);
-  const bool should =
-      width > 0 && height > 0 && data != nullptr && !buf.empty() && bpp > 0 &&
-      step >= static_cast<std::size_t>(width) * bpp &&
-      static_cast<unsigned __int128>(step) * height <= static_cast<unsigned __int128>(buf.size());
+  const unsigned __int128 need =
+      height > 0 ? static_cast<unsigned __int128>(step) * (height - 1) + static_cast<unsigned __int128>(width) * bpp : 0;
+  const bool should = width > 0 && height > 0 && data != nullptr && !buf.empty() && bpp > 0 &&
+                      step >= static_cast<std::size_t>(width) * bpp && need <= buf.size() &&
+                      !(isYuv(enc) && width % 2 != 0);
   FUZZ_CHECK(ok == should, "set(%zu bytes, %u x %u, step %zu, '%s') returned %d (error '%s')", buf.size(), width, height,
              step, enc.c_str(), ok, view.error().c_str());
   if (!ok)
   {
     FUZZ_CHECK(!view.error().empty(), "failed set() without an error");
-    FUZZ_CHECK(view.image().getWidth() == 0 || view.image().getHeight() == 0, "failed set() left a view");
+    FUZZ_CHECK(!view.valid() && view.width() == 0 && view.height() == 0, "failed set() left a view");
+    FUZZ_CHECK(view.rgbaImage() == nullptr && view.monoImage() == nullptr, "failed set() left a vpImage");
     return;
   }
   FUZZ_CHECK(view.error().empty(), "successful set() with error '%s'", view.error().c_str());
-  const vpImage<vpRGBa>& img = view.image();
-  FUZZ_CHECK(img.getWidth() == width && img.getHeight() == height, "view %ux%u for %ux%u", img.getWidth(),
-             img.getHeight(), width, height);
-  const bool zero_copy = enc == "rgba8" && step == static_cast<std::size_t>(width) * 4;
-  FUZZ_CHECK(view.zeroCopy() == zero_copy, "zeroCopy %d", view.zeroCopy());
-  FUZZ_CHECK(!zero_copy || view.pixelAddress() == data, "zero copy view not on the caller's buffer");
+  FUZZ_CHECK(view.width() == width && view.height() == height, "view %ux%u for %ux%u", view.width(), view.height(), width,
+             height);
+  FUZZ_CHECK(view.zeroCopy() && view.pixelAddress() == data, "view not on the caller's buffer");
+  if (const vpImage<vpRGBa>* img = view.rgbaImage())
+    FUZZ_CHECK(img->bitmap == reinterpret_cast<const vpRGBa*>(data) && img->getWidth() == width &&
+                   img->getHeight() == height,
+               "vpImage<vpRGBa> not a %ux%u wrap of the buffer", width, height);
+  if (isYuv(enc))
+  {
+    // chroma is shared by pixel pairs: only check every read stays in range (ASan checks the bounds)
+    for (unsigned y = 0; y < height; ++y)
+      for (unsigned x = 0; x < width; ++x)
+      {
+        double rgb[3];
+        view.rgbAt(x, y, rgb);
+        for (double c : rgb)
+          FUZZ_CHECK(c >= 0.0 && c <= 255.0, "yuv pixel (%u, %u) channel %g", x, y, c);
+      }
+    return;
+  }
   for (unsigned y = 0; y < height; ++y)
     for (unsigned x = 0; x < width; ++x)
     {
       const vpRGBa want_px = expected(data + y * step + x * bpp, enc);
-      vpRGBa got = img[y][x];  // (vpRGBa::operator== is not const)
-      FUZZ_CHECK(got == want_px, "pixel (%u, %u) of '%s'", x, y, enc.c_str());
+      double rgb[3];
+      view.rgbAt(x, y, rgb);
+      FUZZ_CHECK(rgb[0] == want_px.R && rgb[1] == want_px.G && rgb[2] == want_px.B, "pixel (%u, %u) of '%s'", x, y,
+                 enc.c_str());
     }
 }
 }  // namespace

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <deque>
 
+#include "convoy_tracking/pixel_access.h"
+
 namespace convoy_tracking
 {
 const char* statusName(SnakeStatus s)
@@ -17,6 +19,8 @@ const char* statusName(SnakeStatus s)
       return "tracking";
     case SnakeStatus::Lost:
       return "lost";
+    case SnakeStatus::Acquiring:
+      return "acquiring";
   }
   return "?";
 }
@@ -39,30 +43,36 @@ const char* reasonName(LostReason r)
       return "bad image";
     case LostReason::NoModel:
       return "no colour model";
+    case LostReason::Identity:
+      return "identity (the contour jumped)";
+    case LostReason::Unconfirmed:
+      return "unconfirmed candidate";
   }
   return "?";
 }
 
 namespace
 {
-/// Bilinear RGB sample at (x, y) (pixel centres at integers), clamped to the image.
-inline void sampleRgb(const vpImage<vpRGBa>& img, double x, double y, double* rgb)
+/// Bilinear RGB sample at (x, y) (pixel centres at integers), clamped to the image; reads the four
+/// neighbouring pixels through the layout's reader.
+template <class Px>
+inline void sampleRgb(const Px& img, double x, double y, double* rgb)
 {
-  const int w = static_cast<int>(img.getWidth()), h = static_cast<int>(img.getHeight());
+  const int w = img.width(), h = img.height();
   x = std::min(std::max(x, 0.0), w - 1.0);
   y = std::min(std::max(y, 0.0), h - 1.0);
   const int x0 = std::min(static_cast<int>(x), w - 2 < 0 ? 0 : w - 2);
   const int y0 = std::min(static_cast<int>(y), h - 2 < 0 ? 0 : h - 2);
   const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
   const double fx = x - x0, fy = y - y0;
-  const vpRGBa& a = img[y0][x0];
-  const vpRGBa& b = img[y0][x1];
-  const vpRGBa& c = img[y1][x0];
-  const vpRGBa& d = img[y1][x1];
+  double a[3], b[3], c[3], d[3];
+  img.rgb(x0, y0, a);
+  img.rgb(x1, y0, b);
+  img.rgb(x0, y1, c);
+  img.rgb(x1, y1, d);
   const double wa = (1 - fx) * (1 - fy), wb = fx * (1 - fy), wc = (1 - fx) * fy, wd = fx * fy;
-  rgb[0] = wa * a.R + wb * b.R + wc * c.R + wd * d.R;
-  rgb[1] = wa * a.G + wb * b.G + wc * c.G + wd * d.G;
-  rgb[2] = wa * a.B + wb * b.B + wc * c.B + wd * d.B;
+  for (int k = 0; k < 3; ++k)
+    rgb[k] = wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
 }
 
 bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d)
@@ -103,13 +113,30 @@ void Snake::setColourModel(const ColourModel& model)
   contour_.clear();
 }
 
+bool Snake::initFromRoi(const ImageView& image, const Roi& roi, std::string* error)
+{
+  if (!image.valid())
+  {
+    if (error)
+      *error = image.error().empty() ? "empty image" : image.error();
+    return false;
+  }
+  return pixels::visit(image, [&](const auto& px) { return initFromRoiPixels(px, roi, error); });
+}
+
 bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::string* error)
+{
+  return initFromRoiPixels(pixels::VispRgba<false>{ &image }, roi, error);
+}
+
+template <class Px>
+bool Snake::initFromRoiPixels(const Px& image, const Roi& roi, std::string* error)
 {
   ColourModel m;
   m.min_saturation = params_.min_saturation;
   // the ROI is checked (inside the image) before any arithmetic on it: x + w / 10 of a ROI at
   // x = INT_MAX overflowed (found by fuzz_snake)
-  if (!learnColourModel(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
+  if (!learnColourModelFrom(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
     return false;
   // learn from the ROI shrunk a little, so a hand-drawn box that grazes the background still works
   Roi inner = roi;
@@ -118,7 +145,7 @@ bool Snake::initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::strin
   inner.y += sy;
   inner.w -= 2 * sx;
   inner.h -= 2 * sy;
-  learnColourModel(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
+  learnColourModelFrom(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
   model_ = m;
   Roi start = roi;
   const int shrink = std::min(2, std::min(roi.w, roi.h) / 4);
@@ -154,7 +181,8 @@ void Snake::startContour(const Roi& box)
   last_sign_.assign(contour_.size(), 0);
 }
 
-double Snake::sampleEps(const vpImage<vpRGBa>& image, double x, double y) const
+template <class Px>
+double Snake::sampleEps(const Px& image, double x, double y) const
 {
   double rgb[3];
   sampleRgb(image, x, y, rgb);
@@ -216,9 +244,10 @@ void Snake::respace()
   last_sign_.swap(signs);
 }
 
-int Snake::iterate(const vpImage<vpRGBa>& image, int max_iterations)
+template <class Px>
+int Snake::iterate(const Px& image, int max_iterations)
 {
-  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  const double w = image.width() - 1.0, h = image.height() - 1.0;
   int it = 0;
   for (; it < max_iterations; ++it)
   {
@@ -277,7 +306,8 @@ int Snake::iterate(const vpImage<vpRGBa>& image, int max_iterations)
   return it;
 }
 
-double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv* matched_mean) const
+template <class Px>
+double Snake::interiorMatch(const Px& image, double* mean_eps, Hsv* matched_mean) const
 {
   double ms = 0.0, mv = 0.0;
   const size_t n = contour_.size();
@@ -327,7 +357,8 @@ double Snake::interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv*
   return static_cast<double>(matched) / total;
 }
 
-std::vector<Eigen::Vector2d> Snake::refinedContour(const vpImage<vpRGBa>& image) const
+template <class Px>
+std::vector<Eigen::Vector2d> Snake::refinedContour(const Px& image) const
 {
   const size_t n = contour_.size();
   std::vector<Eigen::Vector2d> out(contour_);
@@ -389,17 +420,30 @@ bool Snake::selfIntersects() const
   return false;
 }
 
+bool Snake::coarseSearch(const ImageView& image, const Roi& area, Roi* found) const
+{
+  if (!image.valid())
+    return false;
+  return pixels::visit(image, [&](const auto& px) { return coarseSearchPixels(px, area, found); });
+}
+
 bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* found) const
 {
-  if (!model_.valid || image.getWidth() == 0 || image.getHeight() == 0)
+  return coarseSearchPixels(pixels::VispRgba<false>{ &image }, area, found);
+}
+
+template <class Px>
+bool Snake::coarseSearchPixels(const Px& image, const Roi& area, Roi* found) const
+{
+  if (!model_.valid || image.width() == 0 || image.height() == 0)
     return false;
   Roi a = area;
   if (a.w <= 0 || a.h <= 0)
-    a = Roi{ 0, 0, static_cast<int>(image.getWidth()), static_cast<int>(image.getHeight()) };
+    a = Roi{ 0, 0, image.width(), image.height() };
   a.x = std::max(0, a.x);
   a.y = std::max(0, a.y);
-  a.w = std::min(a.w, static_cast<int>(image.getWidth()) - a.x);
-  a.h = std::min(a.h, static_cast<int>(image.getHeight()) - a.y);
+  a.w = std::min(a.w, image.width() - a.x);
+  a.h = std::min(a.h, image.height() - a.y);
   if (a.w <= 0 || a.h <= 0)
     return false;
   const int step = params_.search_step_px;
@@ -410,8 +454,9 @@ bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* fou
     for (int gx = 0; gx < gw; ++gx)
     {
       const int x = std::min(a.x + gx * step + off, a.x + a.w - 1), y = std::min(a.y + gy * step + off, a.y + a.h - 1);
-      const vpRGBa& c = image[y][x];
-      match[gy * gw + gx] = model_.eps(c.R, c.G, c.B) < 1.0 ? 1 : 0;
+      double c[3];
+      image.rgb(x, y, c);
+      match[gy * gw + gx] = model_.eps(c[0], c[1], c[2]) < 1.0 ? 1 : 0;
     }
   // largest 4-connected blob
   std::vector<int> label(match.size(), 0);
@@ -468,7 +513,8 @@ bool Snake::coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* fou
   return true;
 }
 
-bool Snake::reacquire(const vpImage<vpRGBa>& image)
+template <class Px>
+bool Snake::reacquire(const Px& image, bool whole_image)
 {
   Roi box;
   bool ok = false;
@@ -479,14 +525,34 @@ bool Snake::reacquire(const vpImage<vpRGBa>& image)
     near.y -= near.h / 2;
     near.w *= 2;
     near.h *= 2;
-    ok = coarseSearch(image, near, &box);
+    ok = coarseSearchPixels(image, near, &box);
   }
-  if (!ok)
-    ok = coarseSearch(image, Roi(), &box);
+  if (!ok && (whole_image || !have_good_))
+    ok = coarseSearchPixels(image, Roi(), &box);
   if (!ok)
     return false;
   startContour(box);
   return true;
+}
+
+bool Snake::matchesLastTarget(const ContourMoments& m) const
+{
+  if (!have_good_ || !m.valid || !last_good_.valid || last_good_.m00 <= 0.0)
+    return false;
+  const double ratio = m.m00 / last_good_.m00;
+  const double radius = params_.reacquire_radius_px + params_.reacquire_radius_growth_px * frames_lost_;
+  return ratio <= params_.reacquire_area_ratio && ratio >= 1.0 / params_.reacquire_area_ratio &&
+         std::hypot(m.xc - last_good_.xc, m.yc - last_good_.yc) <= radius;
+}
+
+bool Snake::sameBlob(const ContourMoments& previous, const ContourMoments& m, const Eigen::Vector2d& motion) const
+{
+  if (!previous.valid || !m.valid || previous.m00 <= 0.0)
+    return true;  // nothing to compare with
+  const double ratio = m.m00 / previous.m00;
+  const double grow = 1.0 + params_.max_area_change;
+  const double jump = std::hypot(m.xc - previous.xc - motion.x(), m.yc - previous.yc - motion.y());
+  return ratio <= grow && ratio >= 1.0 / grow && jump <= params_.max_centroid_jump_px;
 }
 
 SnakeResult Snake::lostResult(LostReason reason) const
@@ -506,7 +572,20 @@ SnakeResult Snake::reportBadImage()
   return lostResult(LostReason::BadImage);
 }
 
+SnakeResult Snake::track(const ImageView& image)
+{
+  if (!image.valid())
+    return reportBadImage();
+  return pixels::visit(image, [&](const auto& px) { return trackPixels(px); });
+}
+
 SnakeResult Snake::track(const vpImage<vpRGBa>& image)
+{
+  return trackPixels(pixels::VispRgba<false>{ &image });
+}
+
+template <class Px>
+SnakeResult Snake::trackPixels(const Px& image)
 {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](SnakeResult r) {
@@ -520,23 +599,25 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
     r.reason = LostReason::NoModel;
     return finish(r);
   }
-  if (image.getWidth() < 2 || image.getHeight() < 2)
+  if (image.width() < 2 || image.height() < 2)
     return finish(reportBadImage());
 
   const double match_needed = 1.0 - params_.max_colour_mismatch;
   const bool was_tracking = tracking_;
-  bool reacquired = false;
+  const bool was_acquiring = acquiring_;
+  bool searched = false;
   double mean_eps = 0.0;
   // a new frame: every control point may move at the full step again
   std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
   std::fill(last_sign_.begin(), last_sign_.end(), 0);
   // constant-velocity prediction of the contour from the last two tracked frames
+  const Eigen::Vector2d motion = tracking_ && have_velocity_ ? velocity_ : Eigen::Vector2d::Zero();
   if (tracking_ && have_velocity_)
   {
     Eigen::Vector2d v = velocity_;
     if (v.norm() > params_.max_prediction_px)
       v *= params_.max_prediction_px / v.norm();
-    const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+    const double w = image.width() - 1.0, h = image.height() - 1.0;
     for (auto& p : contour_)
     {
       p += v;
@@ -544,15 +625,16 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
       p.y() = std::min(std::max(p.y(), 0.0), h);
     }
   }
-  if (tracking_ && interiorMatch(image, &mean_eps) < match_needed)
-    tracking_ = false;  // the target is no longer under the contour: look for it again right away
+  bool on_target = tracking_ || acquiring_;  // the contour starts on the target or on a candidate
+  if (on_target && interiorMatch(image, &mean_eps) < match_needed)
+    on_target = false;  // the colour is no longer under the contour: look for it again right away
   int iterations = 0;
   std::vector<Eigen::Vector2d> refined;
   ContourMoments m;
   LostReason reason = LostReason::None;
   size_t on_border = 0;
   Hsv interior = model_.mean;
-  const double w = image.getWidth() - 1.0, h = image.getHeight() - 1.0;
+  const double w = image.width() - 1.0, h = image.height() - 1.0;
   // iterate, measure and check; returns the reason the contour is no good (None if it is)
   auto attempt = [&](int max_iterations) {
     iterations += iterate(image, max_iterations);
@@ -574,43 +656,93 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
       return LostReason::LeftImage;
     return LostReason::None;
   };
-  if (tracking_)
+  if (on_target)
   {
     reason = attempt(params_.max_iterations);
     // a contour that could not follow (it crossed itself or collapsed): restart it from the colour search
     if (reason == LostReason::SelfIntersection || reason == LostReason::AreaCollapse)
-      tracking_ = false;
+      on_target = false;
+    // identity: in one frame the target's area and position change only so much; a contour that
+    // jumped (onto another plate, say) is not the target, whatever its colour
+    else if (reason == LostReason::None && !sameBlob(was_tracking ? last_good_ : candidate_, m, motion))
+    {
+      reason = LostReason::Identity;
+      on_target = false;
+    }
   }
-  if (!tracking_)
+  if (!on_target)
   {
-    if (!reacquire(image))
+    // the search: near the last target on the frame the track fails; over the whole image only once
+    // it has been declared lost (a confident track never jumps to another blob in the same frame)
+    const bool whole_image = !was_tracking;
+    if (!reacquire(image, whole_image))
     {
       const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
-                                                last_good_box_.x + last_good_box_.w >= static_cast<int>(image.getWidth()) - 2 ||
-                                                last_good_box_.y + last_good_box_.h >= static_cast<int>(image.getHeight()) - 2);
+                                                last_good_box_.x + last_good_box_.w >= image.width() - 2 ||
+                                                last_good_box_.y + last_good_box_.h >= image.height() - 2);
       if (reason == LostReason::None)
         reason = was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch;
-      tracking_ = false;
+      tracking_ = acquiring_ = false;
+      if (have_good_)
+        ++frames_lost_;
       SnakeResult lost = lostResult(reason);
       lost.iterations = iterations;
       return finish(lost);
     }
-    reacquired = true;
+    searched = true;
     std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
+    const LostReason why_lost = reason;
     reason = attempt(params_.reacquire_iterations);
+    if (reason == LostReason::None && was_tracking && !matchesLastTarget(m))
+      reason = why_lost != LostReason::None ? why_lost : LostReason::Identity;  // not the target: lost this frame
   }
 
-  SnakeResult r;
-  r.iterations = iterations;
   if (reason != LostReason::None)
   {
-    tracking_ = false;
+    tracking_ = acquiring_ = false;
+    if (have_good_)
+      ++frames_lost_;
     SnakeResult lost = lostResult(reason);
     lost.iterations = iterations;
     lost.colour_match = mean_eps;
     return finish(lost);
   }
+
+  // a good contour: the target, or a candidate that must still prove it is
+  bool confirmed = true;
+  if (have_good_ && !was_tracking)
+  {
+    if (searched && matchesLastTarget(m))
+      confirmed = true;  // the last known target again, where and as large as it was
+    else
+    {
+      // a new candidate, or one followed from the last frame: confirmed after confirm_frames frames
+      confirm_count_ = searched ? 1 : (was_acquiring ? confirm_count_ + 1 : 1);
+      confirmed = confirm_count_ >= params_.confirm_frames;
+    }
+  }
+  if (!confirmed)
+  {
+    acquiring_ = true;
+    tracking_ = false;
+    candidate_ = m;
+    ++frames_lost_;
+    SnakeResult r;
+    r.status = SnakeStatus::Acquiring;
+    r.reason = LostReason::Unconfirmed;
+    r.iterations = iterations;
+    r.contour.swap(refined);
+    r.moments = m;
+    r.colour_match = mean_eps;
+    return finish(r);
+  }
+  const bool reacquired = !was_tracking;
   tracking_ = true;
+  acquiring_ = false;
+  confirm_count_ = 0;
+  frames_lost_ = 0;
+  SnakeResult r;
+  r.iterations = iterations;
   r.status = SnakeStatus::Tracking;
   r.reason = LostReason::None;
   r.contour.swap(refined);
@@ -622,10 +754,10 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
   if (rect < params_.partial_rectangularity ||
       (mean_area_ > 0 && was_tracking && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
     r.flags |= kFlagPartial;
-  if (reacquired && have_good_ && !was_tracking)
+  if (reacquired && have_good_)
     r.flags |= kFlagReacquired;
   // velocity for the next frame's prediction (only between consecutive tracked frames)
-  have_velocity_ = have_good_ && was_tracking && !reacquired;
+  have_velocity_ = have_good_ && was_tracking && !searched;
   velocity_ = have_velocity_ ? Eigen::Vector2d(m.xc - last_good_.xc, m.yc - last_good_.yc) : Eigen::Vector2d::Zero();
   // follow slow lighting changes: the model's S and V means drift towards the matched interior
   // colour (never the hue: it names the target), only on clean frames

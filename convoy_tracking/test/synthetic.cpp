@@ -1,5 +1,7 @@
 #include "synthetic.h"
 
+#include "convoy_tracking/image_encode.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -140,6 +142,13 @@ vpImage<vpRGBa> targetImage(unsigned w, unsigned h, const Eigen::Vector2d& c, do
   if (gain != 1.0 || noise > 0)
     applyGainNoise(img, gain, noise, seed);
   return img;
+}
+
+std::vector<std::uint8_t> encodeAs(const vpImage<vpRGBa>& img, const std::string& e, std::size_t padding,
+                                   std::size_t* step)
+{
+  return convoy_tracking::encodeRgba8(reinterpret_cast<const std::uint8_t*>(img.bitmap), img.getWidth(),
+                                      img.getHeight(), img.getWidth() * 4, e, padding, step);
 }
 
 }  // namespace convoy_tracking_test

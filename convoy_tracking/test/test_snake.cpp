@@ -1,8 +1,13 @@
 // The statistical pressure snake on synthetic images (anti-aliased filled polygons).
 #include <cmath>
 #include <limits>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "convoy_tracking/snake.h"
 #include "synthetic.h"
@@ -15,6 +20,33 @@ namespace
 const double kCentroidTolPx = 0.5;
 const double kAreaTol = 0.03;  // relative (the corners are rounded by a finite number of points)
 const double kAngleTolRad = 0.5 * M_PI / 180.0;
+
+/// Centroid difference allowed between yuv422 and rgba8 tracking of the same scene: the pair-shared
+/// chroma moves a vertical edge by at most half a pair (1 px) on one side, so the centroid by 0.5 px.
+const double kYuvCentroidTolPx = 0.5;
+/// Vertically yuv422 has full resolution: only the YUV quantisation (measured: 0.03 px).
+const double kYuvCentroidYTolPx = 0.1;
+
+/// A plate moving right and down, rotating, with noise: the frames every layout test tracks.
+std::vector<vpImage<vpRGBa>> movingPlate(int n)
+{
+  std::vector<vpImage<vpRGBa>> frames;
+  for (int f = 0; f < n; ++f)
+    frames.push_back(targetImage(640, 480, Eigen::Vector2d(300 + 1.3 * f, 220 + 0.6 * f), 100, 67, 0.01 * f, 16.0,
+                                 1.0, 2.0, 300 + f));
+  return frames;
+}
+
+ColourModel pinkModel(const SnakeParams& p)
+{
+  Hsv sigma;
+  sigma.h = 3.0;
+  sigma.s = 0.05;
+  sigma.v = 0.05;
+  ColourModel m = makeColourModel(rgbToHsv(kPink[0], kPink[1], kPink[2]), sigma, p.mode, p.gains, p.sigma_floor);
+  m.min_saturation = p.min_saturation;
+  return m;
+}
 
 Roi roiAround(const Eigen::Vector2d& c, double w, double h, double shrink)
 {
@@ -135,14 +167,146 @@ TEST(Snake, LostWithinOneFrameWhenRemovedAndReacquired)
   EXPECT_NE(r.reason, LostReason::None);
   EXPECT_NEAR(r.moments.xc, c.x(), 1.0) << "lost results keep the last good moments";
   EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
-  // comes back elsewhere
-  const Eigen::Vector2d c2(150, 330);
-  auto back = targetImage(640, 480, c2, 90, 60, 0.0, 15.0, 1.0, 2.0, 8);
+  // comes back where it was: the last known target, at once
+  auto back = targetImage(640, 480, c, 90, 60, 0.0, 15.0, 1.0, 2.0, 8);
   r = snake.track(back);
   ASSERT_EQ(r.status, SnakeStatus::Tracking) << reasonName(r.reason);
   EXPECT_TRUE(r.flags & kFlagReacquired);
-  EXPECT_NEAR(r.moments.xc, c2.x(), 1.0);
-  EXPECT_NEAR(r.moments.yc, c2.y(), 1.0);
+  EXPECT_NEAR(r.moments.xc, c.x(), 1.0);
+  EXPECT_NEAR(r.moments.yc, c.y(), 1.0);
+}
+
+// ---- target identity ------------------------------------------------------------------------
+namespace
+{
+/// Two identical plates: the tracked one at `a`, another at `b` (either may be absent).
+vpImage<vpRGBa> twoPlates(const Eigen::Vector2d* a, const Eigen::Vector2d* b, double wa, double wb, unsigned seed)
+{
+  auto img = plainImage(640, 480, kGrey);
+  for (const auto& [c, w] : { std::make_pair(a, wa), std::make_pair(b, wb) })
+    if (c)
+    {
+      fillPolygon(img, rectangle(*c, w + 30, w * 2.0 / 3.0 + 30, 0.0), kGreen);
+      fillPolygon(img, rectangle(*c, w, w * 2.0 / 3.0, 0.0), kPink);
+    }
+  applyGainNoise(img, 1.0, 2.0, seed);
+  return img;
+}
+}  // namespace
+
+TEST(SnakeIdentity, ATrackNeverJumpsToAnotherPlateInOneFrame)
+{
+  // the vehicle ahead's plate (large, centre) is tracked; the identical plate of the vehicle beyond
+  // it stands aside (small). Then the tracked plate is hidden: the snake must not take the other.
+  SnakeParams p;
+  Snake snake(p);
+  const Eigen::Vector2d a(320, 240), b(520, 200);
+  auto both = twoPlates(&a, &b, 90, 30, 3);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(both, roiAround(a, 90, 60, 10), &err)) << err;
+  for (int i = 0; i < 5; ++i)
+  {
+    const SnakeResult r = snake.track(both);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking);
+    ASSERT_NEAR(r.moments.xc, a.x(), 2.0) << "on the near plate";
+  }
+  auto other = twoPlates(nullptr, &b, 90, 30, 4);
+  SnakeResult r = snake.track(other);
+  EXPECT_EQ(r.status, SnakeStatus::Lost) << "the frame the track fails is lost, not the other plate: "
+                                        << statusName(r.status);
+  // the other plate is a candidate, never the target before confirm_frames frames of it
+  int tracking_on_b = 0, acquiring = 0;
+  for (int f = 0; f < p.confirm_frames + 3; ++f)
+  {
+    r = snake.track(other);
+    if (r.status == SnakeStatus::Acquiring)
+    {
+      ++acquiring;
+      EXPECT_EQ(tracking_on_b, 0) << "acquiring after tracking";
+    }
+    if (r.status == SnakeStatus::Tracking)
+    {
+      EXPECT_NEAR(r.moments.xc, b.x(), 2.0);
+      EXPECT_EQ(static_cast<bool>(r.flags & kFlagReacquired), tracking_on_b == 0) << "flagged on the first frame only";
+      ++tracking_on_b;
+    }
+  }
+  EXPECT_EQ(acquiring, p.confirm_frames - 1) << "confirmed on its confirm_frames-th frame";
+  EXPECT_EQ(tracking_on_b, 3 + 1);
+}
+
+TEST(SnakeIdentity, AnAreaJumpIsNotTheSameTarget)
+{
+  // the contour's plate is replaced in one frame by a much smaller one at the same place (the
+  // issue's 4950 -> 156 px^2): not the same target
+  Snake snake;
+  const Eigen::Vector2d a(320, 240);
+  auto big = twoPlates(&a, nullptr, 90, 0, 5);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(big, roiAround(a, 90, 60, 10), &err)) << err;
+  for (int i = 0; i < 4; ++i)
+    ASSERT_EQ(snake.track(big).status, SnakeStatus::Tracking);
+  auto small = twoPlates(&a, nullptr, 18, 0, 6);
+  const SnakeResult r = snake.track(small);
+  EXPECT_NE(r.status, SnakeStatus::Tracking) << "area " << r.moments.m00 << " px^2 after ~5400: a jump";
+}
+
+TEST(SnakeIdentity, SmallFramesToFrameChangesKeepTracking)
+{
+  // approach and turn: the area grows 3 % and the centroid moves 8 px a frame: the same target throughout
+  Snake snake;
+  Eigen::Vector2d c(300, 240);
+  double w = 60;
+  auto img = twoPlates(&c, nullptr, w, 0, 7);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(c, w, w * 2 / 3, 8), &err)) << err;
+  for (int f = 0; f < 20; ++f)
+  {
+    c.x() += 8.0;
+    w *= 1.015;
+    img = twoPlates(&c, nullptr, w, 0, 100 + f);
+    const SnakeResult r = snake.track(img);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking) << "frame " << f << ": " << reasonName(r.reason);
+  }
+}
+
+TEST(SnakeIdentity, ACandidateElsewhereIsConfirmedBeforeItCounts)
+{
+  SnakeParams p;
+  p.confirm_frames = 3;
+  Snake snake(p);
+  const Eigen::Vector2d a(320, 240), far(120, 380);
+  auto img = twoPlates(&a, nullptr, 90, 0, 8);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(a, 90, 60, 10), &err)) << err;
+  snake.track(img);
+  auto empty = twoPlates(nullptr, nullptr, 0, 0, 9);
+  EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
+  auto there = twoPlates(&far, nullptr, 90, 0, 10);
+  EXPECT_EQ(snake.track(there).status, SnakeStatus::Acquiring) << "230 px from where it was lost";
+  EXPECT_EQ(snake.track(there).status, SnakeStatus::Acquiring);
+  const SnakeResult r = snake.track(there);
+  EXPECT_EQ(r.status, SnakeStatus::Tracking);
+  EXPECT_NEAR(r.moments.xc, far.x(), 2.0);
+}
+
+TEST(SnakeIdentity, TheReacquireRadiusGrowsWithTheFramesLost)
+{
+  SnakeParams p;
+  p.reacquire_radius_px = 20.0;
+  p.reacquire_radius_growth_px = 10.0;
+  Snake snake(p);
+  const Eigen::Vector2d a(320, 240), moved(370, 240);  // 50 px away
+  auto img = twoPlates(&a, nullptr, 60, 0, 11);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(a, 60, 40, 8), &err)) << err;
+  snake.track(img);
+  auto empty = twoPlates(nullptr, nullptr, 0, 0, 12);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
+  // after 3 frames lost the radius is 20 + 3 x 10 = 50 px: the plate 50 px away is the target again
+  const SnakeResult r = snake.track(twoPlates(&moved, nullptr, 60, 0, 13));
+  EXPECT_EQ(r.status, SnakeStatus::Tracking) << statusName(r.status);
 }
 
 TEST(Snake, LeavingTheFrameIsReportedLost)
@@ -268,6 +432,131 @@ TEST(Snake, CoarseSearchBoxStaysInsideTheImage)
     EXPECT_LE(found.x + found.w, static_cast<int>(img.getWidth())) << size;
     EXPECT_LE(found.y + found.h, static_cast<int>(img.getHeight())) << size;
   }
+}
+
+TEST(SnakeEncodings, EveryRgbLayoutAndStepGivesTheSameContourAsTheViSPImage)
+{
+  const std::vector<vpImage<vpRGBa>> frames = movingPlate(12);
+  SnakeParams p;
+  Snake reference(p);
+  reference.setColourModel(pinkModel(p));
+  std::vector<SnakeResult> expected;
+  for (const auto& f : frames)
+    expected.push_back(reference.track(f));
+  ASSERT_EQ(expected.back().status, SnakeStatus::Tracking);
+  for (const std::string e : { "rgba8", "bgra8", "rgb8", "bgr8" })
+    for (const std::size_t padding : { 0u, 12u })
+    {
+      Snake snake(p);
+      snake.setColourModel(pinkModel(p));
+      for (size_t k = 0; k < frames.size(); ++k)
+      {
+        std::size_t step = 0;
+        const std::vector<std::uint8_t> buf = encodeAs(frames[k], e, padding, &step);
+        ImageView v;
+        ASSERT_TRUE(v.set(buf.data(), buf.size(), 640, 480, step, e)) << v.error();
+        const SnakeResult r = snake.track(v);
+        // the same pixel values through another reader: the same arithmetic, the same contour
+        ASSERT_EQ(r.status, expected[k].status) << e << " padding " << padding << " frame " << k;
+        ASSERT_EQ(r.contour.size(), expected[k].contour.size()) << e << " padding " << padding << " frame " << k;
+        EXPECT_NEAR(r.moments.xc, expected[k].moments.xc, 1e-9) << e << " padding " << padding << " frame " << k;
+        EXPECT_NEAR(r.moments.yc, expected[k].moments.yc, 1e-9) << e << " padding " << padding << " frame " << k;
+        EXPECT_NEAR(r.moments.m00, expected[k].moments.m00, 1e-6) << e << " padding " << padding << " frame " << k;
+        EXPECT_EQ(r.iterations, expected[k].iterations) << e << " padding " << padding << " frame " << k;
+      }
+    }
+}
+
+TEST(SnakeEncodings, Yuv422TracksTheSamePlate)
+{
+  const std::vector<vpImage<vpRGBa>> frames = movingPlate(12);
+  SnakeParams p;
+  for (const std::string e : { "yuv422", "yuv422_yuy2" })
+  {
+    Snake reference(p), snake(p);
+    reference.setColourModel(pinkModel(p));
+    snake.setColourModel(pinkModel(p));
+    for (size_t k = 0; k < frames.size(); ++k)
+    {
+      std::size_t step = 0;
+      const std::vector<std::uint8_t> buf = encodeAs(frames[k], e, 4, &step);
+      ImageView v;
+      ASSERT_TRUE(v.set(buf.data(), buf.size(), 640, 480, step, e)) << v.error();
+      const SnakeResult want = reference.track(frames[k]), r = snake.track(v);
+      ASSERT_EQ(r.status, SnakeStatus::Tracking) << e << " frame " << k << ": " << reasonName(r.reason);
+      EXPECT_NEAR(r.moments.xc, want.moments.xc, kYuvCentroidTolPx) << e << " frame " << k;
+      EXPECT_NEAR(r.moments.yc, want.moments.yc, kYuvCentroidYTolPx) << e << " frame " << k;
+      EXPECT_NEAR(r.moments.h, want.moments.h, 0.02 * want.moments.h) << e << " frame " << k;
+      EXPECT_NEAR(r.moments.l, want.moments.l, 0.02 * want.moments.l) << e << " frame " << k;
+    }
+  }
+}
+
+TEST(SnakeEncodings, Mono8InValueModeFromAnRoi)
+{
+  const std::vector<vpImage<vpRGBa>> frames = movingPlate(12);
+  SnakeParams p;
+  p.mode = ColourMode::ValueOnly;
+  Snake snake(p);
+  for (size_t k = 0; k < frames.size(); ++k)
+  {
+    std::size_t step = 0;
+    const std::vector<std::uint8_t> buf = encodeAs(frames[k], "mono8", 0, &step);
+    ImageView v;
+    ASSERT_TRUE(v.set(buf.data(), buf.size(), 640, 480, step, "mono8")) << v.error();
+    ASSERT_NE(v.monoImage(), nullptr) << "mono8 rows without padding are a vpImage<unsigned char>";
+    std::string err;
+    if (k == 0)
+    {
+      ASSERT_TRUE(snake.initFromRoi(v, roiAround(Eigen::Vector2d(300, 220), 100, 67, 15), &err)) << err;
+    }
+    const SnakeResult r = snake.track(v);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking) << "frame " << k << ": " << reasonName(r.reason);
+    if (k + 1 == frames.size())
+    {
+      EXPECT_NEAR(r.moments.xc, 300 + 1.3 * k, kCentroidTolPx);
+      EXPECT_NEAR(r.moments.yc, 220 + 0.6 * k, kCentroidTolPx);
+    }
+  }
+}
+
+// The snake reads only pixels near its contour: with every row of a bgr8 frame on its own page and
+// every page farther than 60 px from the plate made unreadable (PROT_NONE), a tracking frame still
+// runs (a read of any other row would kill the test with SIGSEGV). The acquisition frame (the coarse
+// search reads a grid over the whole image) runs before the pages are protected.
+TEST(SnakeEncodings, ATrackingFrameReadsOnlyRowsNearTheContour)
+{
+  const long page = sysconf(_SC_PAGESIZE);
+  ASSERT_GE(page, 640 * 3) << "needs a page of at least one bgr8 row";
+  const std::size_t step = static_cast<std::size_t>(page);
+  const std::size_t bytes = step * 480;
+  void* mem = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(mem, MAP_FAILED);
+  std::uint8_t* buf = static_cast<std::uint8_t*>(mem);
+  const Eigen::Vector2d c(320, 240);
+  const double w = 100, h = 67;
+  const auto frame = targetImage(640, 480, c, w, h, 0.0, 16.0, 1.0, 2.0, 9);
+  std::size_t packed_step = 0;
+  const std::vector<std::uint8_t> bgr = encodeAs(frame, "bgr8", 0, &packed_step);
+  for (int y = 0; y < 480; ++y)
+    std::memcpy(buf + y * step, bgr.data() + y * packed_step, packed_step);
+  SnakeParams p;
+  Snake snake(p);
+  snake.setColourModel(pinkModel(p));
+  ImageView v;
+  ASSERT_TRUE(v.set(buf, bytes, 640, 480, step, "bgr8")) << v.error();
+  ASSERT_EQ(snake.track(v).status, SnakeStatus::Tracking) << "acquisition";
+  ASSERT_EQ(snake.track(v).status, SnakeStatus::Tracking);
+  const int margin = 60, y0 = static_cast<int>(c.y() - h / 2 - 16 - margin), y1 = static_cast<int>(c.y() + h / 2 + 16 + margin);
+  ASSERT_EQ(mprotect(buf, y0 * step, PROT_NONE), 0);
+  ASSERT_EQ(mprotect(buf + (y1 + 1) * step, (479 - y1) * step, PROT_NONE), 0);
+  SnakeResult r;
+  for (int k = 0; k < 5; ++k)
+    r = snake.track(v);
+  EXPECT_EQ(r.status, SnakeStatus::Tracking);
+  EXPECT_NEAR(r.moments.yc, c.y(), kCentroidTolPx);
+  mprotect(buf, bytes, PROT_READ | PROT_WRITE);
+  munmap(mem, bytes);
 }
 
 TEST(Snake, ParamsValidateNamesTheParameter)

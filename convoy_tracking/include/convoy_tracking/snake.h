@@ -3,7 +3,8 @@
 // that keeps a constant third derivative (Perrin & Smith, thesis Ref 15). ROS-free.
 //
 // Only the pixels the contour needs are read (bilinear local averages at the control points,
-// converted to HSV one sample at a time): the frame is never converted as a whole.
+// converted to HSV one sample at a time), in the layout the frame arrived in (ImageView + the
+// per-layout readers of pixel_access.h): the frame is never converted or copied as a whole.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <visp3/core/vpRGBa.h>
 
 #include "convoy_tracking/colour_model.h"
+#include "convoy_tracking/image_view.h"
 #include "convoy_tracking/moments.h"
 #include "convoy_tracking/snake_params.h"
 
@@ -25,7 +27,8 @@ enum class SnakeStatus : std::uint8_t
 {
   Idle = 0,
   Tracking = 1,
-  Lost = 2
+  Lost = 2,
+  Acquiring = 3  ///< a candidate found after a loss is being confirmed: not the target yet, no measurement
 };
 enum class LostReason : std::uint8_t
 {
@@ -35,7 +38,9 @@ enum class LostReason : std::uint8_t
   LeftImage = 3,
   SelfIntersection = 4,
   BadImage = 5,
-  NoModel = 6
+  NoModel = 6,
+  Identity = 7,     ///< the contour jumped (area or centroid changed more in a frame than the target can)
+  Unconfirmed = 8   ///< (Acquiring) the candidate does not match the last known target yet
 };
 enum SnakeFlags : std::uint8_t
 {
@@ -72,7 +77,9 @@ public:
   const SnakeParams& params() const { return params_; }
 
   /// Learns the colour model from `roi` of `image` and starts the contour on the ROI's border
-  /// (shrunk by 2 px). Returns false with *error on an empty / out-of-image / zero-area ROI.
+  /// (shrunk by 2 px). Returns false with *error on an invalid image or an empty / out-of-image /
+  /// zero-area ROI.
+  bool initFromRoi(const ImageView& image, const Roi& roi, std::string* error);
   bool initFromRoi(const vpImage<vpRGBa>& image, const Roi& roi, std::string* error);
   /// Uses a given colour model; the target is found by the coarse colour search on the next frame.
   void setColourModel(const ColourModel& model);
@@ -80,10 +87,13 @@ public:
   bool hasModel() const { return model_.valid; }
 
   /// One frame: iterate the contour (bounded), decide the status, re-acquire when lost.
+  /// The image in any layout ImageView reads, read in place (an invalid view: Lost / BadImage).
+  SnakeResult track(const ImageView& image);
   SnakeResult track(const vpImage<vpRGBa>& image);
 
   /// Coarse colour search on a grid of search_step_px over the whole image (or `area` if non-empty):
   /// the bounding box of the largest 4-connected blob of matching grid cells. False if none.
+  bool coarseSearch(const ImageView& image, const Roi& area, Roi* found) const;
   bool coarseSearch(const vpImage<vpRGBa>& image, const Roi& area, Roi* found) const;
 
   /// Reports the image as unusable (e.g. a bad encoding) and returns the Lost / BadImage result.
@@ -91,20 +101,43 @@ public:
 
   const std::vector<Eigen::Vector2d>& contour() const { return contour_; }
   bool tracking() const { return tracking_; }
+  /// A candidate found after a loss is being confirmed (status Acquiring).
+  bool acquiring() const { return acquiring_; }
 
 private:
+  // The per-frame work is a template on the pixel reader Px (pixel_access.h); instantiated in
+  // snake.cpp for every layout.
+  template <class Px>
+  SnakeResult trackPixels(const Px& px);
+  template <class Px>
+  bool initFromRoiPixels(const Px& px, const Roi& roi, std::string* error);
+  template <class Px>
+  bool coarseSearchPixels(const Px& px, const Roi& area, Roi* found) const;
   void startContour(const Roi& box);
-  int iterate(const vpImage<vpRGBa>& image, int max_iterations);
+  template <class Px>
+  int iterate(const Px& px, int max_iterations);
   void respace();
-  double sampleEps(const vpImage<vpRGBa>& image, double x, double y) const;
+  template <class Px>
+  double sampleEps(const Px& px, double x, double y) const;
   /// Fraction of interior samples that match the colour; *mean_eps gets their mean eps.
-  double interiorMatch(const vpImage<vpRGBa>& image, double* mean_eps, Hsv* matched_mean = nullptr) const;
+  template <class Px>
+  double interiorMatch(const Px& px, double* mean_eps, Hsv* matched_mean = nullptr) const;
   bool selfIntersects() const;
   /// The contour moved, along each control point's normal, onto the 50 % transition between the
   /// colour inside and outside (sub-pixel; the snake's own state is left as it is).
-  std::vector<Eigen::Vector2d> refinedContour(const vpImage<vpRGBa>& image) const;
+  template <class Px>
+  std::vector<Eigen::Vector2d> refinedContour(const Px& px) const;
   SnakeResult lostResult(LostReason reason) const;
-  bool reacquire(const vpImage<vpRGBa>& image);
+  /// Searches the colour near the last target (and, when `whole_image`, everywhere after that) and
+  /// starts the contour on the blob found; false if none.
+  template <class Px>
+  bool reacquire(const Px& px, bool whole_image);
+  /// The candidate `m` is the last known target again: its area within reacquire_area_ratio and its
+  /// centroid within the reacquire radius (grown by the frames lost) of the last good ones.
+  bool matchesLastTarget(const ContourMoments& m) const;
+  /// `m` can be the same blob as `previous` one frame later (area change and centroid jump beyond
+  /// `predicted_motion` within max_area_change / max_centroid_jump_px).
+  bool sameBlob(const ContourMoments& previous, const ContourMoments& m, const Eigen::Vector2d& predicted_motion) const;
 
   SnakeParams params_;
   ColourModel model_;
@@ -114,7 +147,11 @@ private:
   std::vector<int> last_sign_;  // per-point sign of the last pressure
   std::vector<double> scratch_steps_;
   std::vector<int> scratch_signs_;
-  bool tracking_ = false;
+  bool tracking_ = false;    // the contour is on the confirmed target
+  bool acquiring_ = false;   // the contour is on a candidate being confirmed
+  int confirm_count_ = 0;    // frames the candidate has been tracked
+  ContourMoments candidate_; // the candidate's moments in the last frame
+  int frames_lost_ = 0;      // frames since the last Tracking frame
   bool have_good_ = false;
   ContourMoments last_good_;
   Roi last_good_box_;
