@@ -305,7 +305,9 @@ def main():
     duration = info["duration_s"]
     # at max the run still takes time: assume at least real time on a slow machine
     paced = 1.0 if rate == float("inf") else rate  # at max, allow for a machine that only manages real time
-    timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / paced + 60.0
+    # ./convoy test --sanitize runs everything several times slower (tools/sanitize/sitecustomize.py)
+    sim_scale = float(os.environ.get("CONVOY_SIM_RATE_SCALE", "1") or 1)
+    timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / (paced * sim_scale) + 60.0
     ros_home = os.path.join(out_dir, "ros_home")
     os.makedirs(os.path.join(ros_home, "log"), exist_ok=True)
     port = opts.port if opts.port else free_port()

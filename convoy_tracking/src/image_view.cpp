@@ -64,9 +64,10 @@ bool ImageView::set(const std::uint8_t* data, std::size_t data_size, unsigned wi
   }
   else if (step < row_bytes)
     err << "row step " << step << " is smaller than width * bytes per pixel = " << row_bytes << " (" << encoding << ")";
-  else if (data_size < step * (height - 1) + row_bytes)
+  else if (data_size < row_bytes || (height > 1 && step > (data_size - row_bytes) / (height - 1)))
+    // (not data_size < step * (height - 1) + row_bytes: the product wraps around size_t, found by fuzz_image_view)
     err << "buffer of " << data_size << " bytes is shorter than step * (height - 1) + width * bytes per pixel = "
-        << step * (height - 1) + row_bytes;
+        << step << " * " << height - 1 << " + " << row_bytes;
   else if ((format == PixelFormat::Uyvy || format == PixelFormat::Yuyv) && width % 2 != 0)
     err << encoding << " needs an even width (pixel pairs share their chroma); width is " << width;
   if (!err.str().empty())

@@ -134,6 +134,10 @@ bool Snake::initFromRoiPixels(const Px& image, const Roi& roi, std::string* erro
 {
   ColourModel m;
   m.min_saturation = params_.min_saturation;
+  // the ROI is checked (inside the image) before any arithmetic on it: x + w / 10 of a ROI at
+  // x = INT_MAX overflowed (found by fuzz_snake)
+  if (!learnColourModelFrom(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
+    return false;
   // learn from the ROI shrunk a little, so a hand-drawn box that grazes the background still works
   Roi inner = roi;
   const int sx = roi.w >= 10 ? roi.w / 10 : 0, sy = roi.h >= 10 ? roi.h / 10 : 0;
@@ -141,8 +145,6 @@ bool Snake::initFromRoiPixels(const Px& image, const Roi& roi, std::string* erro
   inner.y += sy;
   inner.w -= 2 * sx;
   inner.h -= 2 * sy;
-  if (!learnColourModelFrom(image, roi, params_.mode, params_.gains, params_.sigma_floor, &m, error))
-    return false;
   learnColourModelFrom(image, inner, params_.mode, params_.gains, params_.sigma_floor, &m, error);
   model_ = m;
   Roi start = roi;
@@ -496,11 +498,13 @@ bool Snake::coarseSearchPixels(const Px& image, const Roi& area, Roi* found) con
     }
     if (count > best_count)
     {
+      // the box of the blob's sample points, which the last row / column clamps to the area
+      // (it used to reach past the image by up to a step: fuzz_snake)
       best_count = count;
-      best.x = a.x + minx * step + off;
-      best.y = a.y + miny * step + off;
-      best.w = (maxx - minx) * step + 1;
-      best.h = (maxy - miny) * step + 1;
+      best.x = std::min(a.x + minx * step + off, a.x + a.w - 1);
+      best.y = std::min(a.y + miny * step + off, a.y + a.h - 1);
+      best.w = std::min(a.x + maxx * step + off, a.x + a.w - 1) - best.x + 1;
+      best.h = std::min(a.y + maxy * step + off, a.y + a.h - 1) - best.y + 1;
     }
   }
   if (best_count < params_.min_search_cells)

@@ -100,7 +100,8 @@ bool learnColourModelFrom(const Px& image, const Roi& roi, ColourMode mode, cons
     err << "empty image";
   else if (roi.w <= 0 || roi.h <= 0)
     err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] has zero area";
-  else if (roi.x < 0 || roi.y < 0 || roi.x + roi.w > image.width() || roi.y + roi.h > image.height())
+  else if (roi.x < 0 || roi.y < 0 || static_cast<long long>(roi.x) + roi.w > static_cast<long long>(image.width()) ||
+           static_cast<long long>(roi.y) + roi.h > static_cast<long long>(image.height()))  // (int + int overflowed: fuzz_colour_model)
     err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] is not inside the " << image.width()
         << "x" << image.height() << " image";
   if (!err.str().empty())
