@@ -4,7 +4,7 @@
   <version>0.1.0</version>
   <description>ROS-free helpers shared by the convoy packages (header-only, std only): the stage
     clock that times one pipeline stage's work on a camera frame.</description>
-  <maintainer email="convoy@example.com">convoy developers</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.convoy.example">Convoy maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
 </package>

@@ -60,6 +60,4 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(controller_ros_test ${catkin_LIBRARIES})
   add_dependencies(controller_ros_test convoy_control_nodelet controller_node)
   add_rostest(test/controller_ros_node.test DEPENDENCIES controller_ros_test)
-  # script test of tools/plot_run.py (./convoy plot DIR) on synthetic traces
-  add_rostest(test/plot_run.test)
 endif()

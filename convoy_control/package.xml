@@ -6,8 +6,8 @@
     (sliding_mode) and an improved path-frame sliding mode law (path_frame_smc), with speed,
     turn-rate and acceleration limits, anti-windup and a watchdog; ROS-free core library plus a
     nodelet (convoy_control/ControllerNodelet) and a node.</description>
-  <maintainer email="convoy@example.com">convoy developers</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.convoy.example">Convoy maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>

@@ -4,8 +4,8 @@
   <version>0.1.0</version>
   <description>Messages and services of the convoy visual-following stack: snake state, breadcrumbs,
     desired state of the path planner, sliding-mode controller state.</description>
-  <maintainer email="convoy@example.com">convoy developers</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.convoy.example">Convoy maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
   <depend>std_msgs</depend>

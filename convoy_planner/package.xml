@@ -6,8 +6,8 @@
     initial fill, FIFO forgetting, least-squares cubic, desired point one follow distance behind
     the leader, low-pass desired speed, propagation along arc length. ROS-free core library plus a
     nodelet (convoy_planner/PlannerNodelet) and a node.</description>
-  <maintainer email="convoy@example.com">convoy developers</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.convoy.example">Convoy maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>

@@ -36,9 +36,11 @@ add_library(convoy_tracking_core
   src/relative_position.cpp src/breadcrumb_schedule.cpp)
 target_link_libraries(convoy_tracking_core ${VISP_LIBRARIES})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_moments test/test_moments.cpp)

@@ -4,8 +4,8 @@
   <version>0.1.0</version>
   <description>Statistical pressure snake tracker, contour moments and the relative-position interface
     (thesis Ch. 3) as a ROS-free core plus nodelets.</description>
-  <maintainer email="convoy@example.com">convoy</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.convoy.example">Convoy maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
@@ -25,14 +25,13 @@
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <!-- placeholder_camera_info.test: Debian's image_publisher and the rest of the follower chain -->
   <test_depend>image_publisher</test_depend>
   <test_depend>nav_msgs</test_depend>
   <test_depend>convoy_planner</test_depend>
   <test_depend>convoy_control</test_depend>
   <test_depend>rosunit</test_depend>
-  <!-- only for the evaluation tools and rendered-image tests (convoy_sim_render), built when present -->
-  <build_depend>convoy_sim</build_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 # The package that holds the stack's shared launch files (see docs/architecture.md for why the
 # top-level launch/ directory is a package: `roslaunch convoy <file>` then works from any shell).
+# Its tests need no simulator; the closed-loop rostests that do are in convoy_eval (src/convoy_eval).
 project(convoy)
 find_package(catkin REQUIRED COMPONENTS roslaunch)
 catkin_package()
@@ -8,21 +9,17 @@ catkin_package()
 file(GLOB _launch_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.launch)
 install(FILES ${_launch_files} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/enable_motors.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/enable_motors.py scripts/rviz_follower.py scripts/leader_path.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/leader_path_core.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(_f ${_launch_files})
     roslaunch_add_file_check(${_f} USE_TEST_DEPENDENCIES)
   endforeach()
-  # closed-loop scenarios of thesis Ch. 6, one .test per scenario over test/closed_loop.launch
-  add_rostest(test/fixed_target.test)
-  add_rostest(test/circle_slow.test)
-  add_rostest(test/circle_fast.test)
-  # bag record (with images) and replay of the pipeline on it
-  add_rostest(test/replay.test)
-  # a convoy of three: the second follower tracks the first
-  add_rostest(test/convoy.test)
-  # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
-  add_rostest(test/lockstep.test)
+  # follower.launch's arguments: every base and camera source resolves, unknown ones fail clearly
+  add_rostest(test/follower_launch.test)
+  # the leader's open-loop path driver: its schedule (ROS-free) and the node's commands integrated
+  add_rostest(test/leader_path.test)
 endif()

@@ -1,21 +1,47 @@
 <?xml version="1.0"?>
 <!-- One follower: snake tracker, interface, planner and controller as nodelets in one manager per
      vehicle, so the camera image travels by shared pointer (no copy) from the camera nodelet (sim)
-     or enters the manager once from a real camera driver.
+     or enters the manager once from the camera nodelet loaded into it (device, video).
 
-       roslaunch convoy follower.launch name:=follower0 base:=p2os camera:=real image:=/camera/image_raw
+       roslaunch convoy follower.launch name:=follower0 base:=p2os camera:=device device:=/dev/video0 \
+           camera_info_url:=file:///home/pioneer/.ros/camera_info/p3dx1.yaml camera_mount:="0.1 0 0.3 0 0 0"
 
      base:=sim      stage-style topics: cmd_vel, odom             (convoy_sim base, stage_ros)
      base:=p2os     p2os_driver: cmd_vel, pose; motors enabled by a cmd_motor_state message (1)
      base:=rosaria  RosAria: RosAria/cmd_vel, RosAria/pose
-     Every topic and frame is in the follower's namespace: <name>/odom, <name>/base_link, ...
--->
+     camera:=sim    the simulated camera (convoy_sim's vehicle_sim nodelet, started by sim_follower.launch)
+     camera:=device a V4L2 camera: Debian's image_publisher nodelet in this manager (device:=, camera_info_url:=)
+     camera:=video  a video file played in a loop by the same nodelet (video:=, camera_info_url:=)
+     camera:=topic  another driver's topics (image:=, camera_info:=), e.g. a camera on its own process
+     Topics are in the follower's namespace: <name>/camera/image_raw, <name>/cmd_vel, ...; frames are
+     the frame arguments (docs/bases.md: sim prefixes them with the name, p2os and RosAria publish
+     odom -> base_link unless their frame parameters say otherwise). -->
 <launch>
-  <arg name="name" default="follower0" doc="the follower's namespace and frame prefix"/>
+  <arg name="name" default="follower0" doc="the follower's namespace (and frame prefix in simulation)"/>
   <arg name="base" default="sim" doc="sim | p2os | rosaria"/>
-  <arg name="camera" default="sim" doc="sim: convoy_sim's camera nodelet in this manager; real: a driver's topics"/>
-  <arg name="image" default="camera/image_raw" doc="camera:=real: the driver's image topic"/>
-  <arg name="camera_info" default="camera/camera_info" doc="camera:=real: the driver's camera_info topic"/>
+  <arg name="camera" default="sim" doc="sim | device | video | topic (see above)"/>
+  <!-- unknown values stop roslaunch here, naming the argument (an undefined arg is roslaunch's only parse-time error) -->
+  <arg name="odom_topic" value="$(eval {'sim': 'odom', 'p2os': 'pose', 'rosaria': 'RosAria/pose'}.get(base) or arg('ERROR: base:=' + base + ' is not a known base (sim | p2os | rosaria)'))"/>
+  <arg name="cmd_vel_topic" value="$(eval {'sim': 'cmd_vel', 'p2os': 'cmd_vel', 'rosaria': 'RosAria/cmd_vel'}[base])"/>
+  <arg name="camera_nodelet" value="$(eval camera in ('device', 'video') if camera in ('sim', 'device', 'video', 'topic') else arg('ERROR: camera:=' + camera + ' is not a known camera source (sim | device | video | topic)'))"/>
+
+  <!-- frames: the simulator names them <name>/...; p2os and RosAria default to odom and base_link -->
+  <arg name="frame_prefix" default="$(eval name + '/' if base == 'sim' else '')" doc="prefix of the default frame names"/>
+  <arg name="odom_frame" default="$(arg frame_prefix)odom" doc="the base's odometry frame (p2os odom_frame_id, RosAria odom_frame)"/>
+  <arg name="base_frame" default="$(arg frame_prefix)base_link" doc="the body frame (p2os base_link_frame_id, RosAria base_link_frame)"/>
+  <arg name="camera_link_frame" default="$(arg frame_prefix)camera_link" doc="the camera body, x forward (camera_mount)"/>
+  <arg name="camera_frame" default="$(arg frame_prefix)camera_optical_frame" doc="the image's frame_id: z forward, x right, y down (device, video)"/>
+  <arg name="camera_mount" default="" doc="&quot;x y z yaw pitch roll&quot; of camera_link in base_frame (m, rad): publish the mount tf (device, video, topic); empty: none (the interface then uses its camera_x/y/z)"/>
+
+  <!-- camera:=device | video: Debian's image_publisher nodelet, loaded into this manager -->
+  <arg name="device" default="/dev/video0" doc="camera:=device: the V4L2 device (or its index, 0)"/>
+  <arg name="video" default="" doc="camera:=video: a video file (played in a loop)"/>
+  <arg name="camera_info_url" default="" doc="device, video: the calibration (camera_info_manager URL, e.g. file:///path/ost.yaml); empty: image_publisher's placeholder, which the interface refuses"/>
+  <arg name="camera_rate_hz" default="30" doc="device, video: frames per second"/>
+  <!-- camera:=topic -->
+  <arg name="image" default="camera/image_raw" doc="camera:=topic: the driver's image topic"/>
+  <arg name="camera_info" default="camera/camera_info" doc="camera:=topic: the driver's camera_info topic"/>
+  <arg name="rviz" default="false" doc="true: rviz on this follower (its topics and frames)"/>
   <arg name="start_manager" default="true" doc="false when another launch file (the sim) started the manager"/>
   <arg name="manager" default="/$(arg name)/manager" doc="the vehicle's nodelet manager"/>
   <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis)"/>
@@ -31,18 +57,28 @@
   <arg name="planner_config" default="$(find convoy_planner)/config/default.yaml"/>
   <arg name="control_config" default="$(find convoy_control)/config/default.yaml"/>
 
-  <arg if="$(eval base == 'sim')" name="odom_topic" value="odom"/>
-  <arg if="$(eval base == 'sim')" name="cmd_vel_topic" value="cmd_vel"/>
-  <arg if="$(eval base == 'p2os')" name="odom_topic" value="pose"/>
-  <arg if="$(eval base == 'p2os')" name="cmd_vel_topic" value="cmd_vel"/>
-  <arg if="$(eval base == 'rosaria')" name="odom_topic" value="RosAria/pose"/>
-  <arg if="$(eval base == 'rosaria')" name="cmd_vel_topic" value="RosAria/cmd_vel"/>
-
   <node if="$(arg start_manager)" ns="$(arg name)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
 
-  <!-- a real camera's topics, for the tracker and interface in this follower's namespace -->
-  <remap unless="$(eval camera == 'sim')" from="/$(arg name)/camera/image_raw" to="$(arg image)"/>
-  <remap unless="$(eval camera == 'sim')" from="/$(arg name)/camera/camera_info" to="$(arg camera_info)"/>
+  <group if="$(arg camera_nodelet)" ns="$(arg name)">
+    <!-- publishes ~image_raw and ~camera_info: /<name>/camera/image_raw, /<name>/camera/camera_info -->
+    <node pkg="nodelet" type="nodelet" name="camera" args="load image_publisher/image_publisher $(arg manager)" output="screen">
+      <param if="$(eval camera == 'device')" name="filename" value="$(arg device)"/>
+      <param if="$(eval camera == 'video')" name="filename" value="$(eval video or arg('ERROR: camera:=video needs video:=FILE'))"/>
+      <param name="frame_id" value="$(arg camera_frame)"/>
+      <param name="publish_rate" value="$(arg camera_rate_hz)"/>
+      <param name="camera_info_url" value="$(arg camera_info_url)"/>
+    </node>
+  </group>
+  <!-- another driver's topics, for the tracker and interface in this follower's namespace -->
+  <remap if="$(eval camera == 'topic')" from="/$(arg name)/camera/image_raw" to="$(arg image)"/>
+  <remap if="$(eval camera == 'topic')" from="/$(arg name)/camera/camera_info" to="$(arg camera_info)"/>
+  <!-- the camera mount: base_frame -> camera_link (camera_mount) -> camera_frame (optical: z forward) -->
+  <group if="$(eval camera_mount != '')" ns="$(arg name)">
+    <node pkg="tf2_ros" type="static_transform_publisher" name="camera_mount_tf"
+          args="$(arg camera_mount) $(arg base_frame) $(arg camera_link_frame)"/>
+    <node pkg="tf2_ros" type="static_transform_publisher" name="camera_optical_tf"
+          args="0 0 0 -1.5707963267948966 0 -1.5707963267948966 $(arg camera_link_frame) $(arg camera_frame)"/>
+  </group>
   <!-- the planner follows the base's odometry topic -->
   <remap from="/$(arg name)/odom" to="/$(arg name)/$(arg odom_topic)"/>
 
@@ -54,11 +90,14 @@
     <arg name="calibration_file" value="$(arg calibration_file)"/>
   </include>
   <param name="/$(arg name)/interface/breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
+  <param name="/$(arg name)/interface/base_frame" value="$(arg base_frame)"/>
   <param name="/$(arg name)/planner/use_leader_position" value="$(arg leader_position)"/>
   <include file="$(find convoy_planner)/launch/planner.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="config" value="$(arg planner_config)"/>
+    <arg name="odom_frame" value="$(arg odom_frame)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="follow_distance" value="$(arg follow_distance)"/>
     <arg name="forget_distance" value="$(arg forget_distance)"/>
   </include>
@@ -80,4 +119,10 @@
   <!-- p2os starts with its motors disabled: enable them once (p2os_msgs/MotorState where
        installed, else std_msgs/Int32 for the simulated p2os contract; see docs/bases.md) -->
   <node if="$(eval base == 'p2os')" ns="$(arg name)" pkg="convoy" type="enable_motors.py" name="enable_motors"/>
+
+  <include if="$(arg rviz)" file="$(find convoy)/rviz.launch">
+    <arg name="name" value="$(arg name)"/>
+    <arg name="odom_frame" value="$(arg odom_frame)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
+  </include>
 </launch>

@@ -4,7 +4,9 @@
      record-images options.
 
        roslaunch convoy replay.launch bag:=/path/run.bag [name:=follower0] [rate:=1.0]
-         [scenario:=/path/scenario.yaml out_dir:=/tmp/replay]   (with both: trace.csv and metrics.json again)
+
+     The metrics of a simulated run again (trace.csv, metrics.json: the recorder is the simulator's):
+       roslaunch convoy_eval replay_metrics.launch bag:=/path/run.bag scenario:=/path/scenario.yaml out_dir:=/tmp/replay
 
      rosbag play publishes /clock from the bag's time (use_sim_time). Only the pipeline's inputs are
      played (image, camera_info, odometry, tf, and ground truth and /world/state when present), so the pipeline's
@@ -16,8 +18,6 @@
   <arg name="law" default="path_frame_smc"/>
   <arg name="cycle" default="frame" doc="frame: planner and controller cycle once per camera frame, as in the lock-step simulation that recorded the bag; timer: at their rates (a bag recorded so)"/>
   <arg name="odom_topic" default="odom" doc="the recorded base's odometry (p2os: pose)"/>
-  <arg name="scenario" default="" doc="the scenario of a simulated run: with out_dir, run the recorder too"/>
-  <arg name="out_dir" default=""/>
   <arg name="quiet" default="false" doc="true: rosbag play without its progress line"/>
   <arg if="$(arg quiet)" name="play_quiet" value="-q"/>
   <arg unless="$(arg quiet)" name="play_quiet" value=""/>
@@ -29,14 +29,9 @@
 
   <include file="$(find convoy)/follower.launch">
     <arg name="name" value="$(arg name)"/>
-    <arg name="camera" value="real"/>
+    <arg name="camera" value="topic"/>
     <arg name="base" value="$(eval 'p2os' if odom_topic == 'pose' else 'sim')"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="cycle" value="$(arg cycle)"/>
   </include>
-
-  <node if="$(eval scenario != '' and out_dir != '')" pkg="convoy_sim" type="recorder" name="recorder" output="screen">
-    <param name="scenario_file" value="$(arg scenario)"/>
-    <param name="out_dir" value="$(arg out_dir)"/>
-  </node>
 </launch>

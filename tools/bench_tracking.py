@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bench_tracking.py [--frames N] [--nodelet-frames N] [--no-nodelet]: `./convoy bench tracking`.
 
-1. convoy_tracking's tracking_eval bench: the snake, OpenCV inRange + findContours + moments, and a hue
+1. convoy_eval's tracking_eval bench: the snake, OpenCV inRange + findContours + moments, and a hue
    mask + vpDot2 on the same rendered frames at 320x240 ... 1920x1080; the snake at 640x480 in every
    encoding it reads (rgba8, bgra8, rgb8, bgr8, mono8, yuv422, yuv422_yuy2, bgr8 with padded rows).
 2. Through the nodelet (tools/bench_tracking_nodelet.py): a manager with an image source and the
@@ -20,7 +20,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
-EXE = os.path.join(BUILD, "devel", "lib", "convoy_tracking", "tracking_eval")
+EXE = os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval")
 CSV = os.path.join(ROOT, "docs", "tracking_bench.csv")
 NODELET_CSV = os.path.join(ROOT, "docs", "tracking_bench_nodelet.csv")
 PNG = os.path.join(ROOT, "docs", "images", "tracking_bench.png")

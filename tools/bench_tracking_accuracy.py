@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bench_tracking_accuracy.py: `./convoy bench tracking-accuracy`.
 
-Runs convoy_tracking's tracking_eval accuracy on rendered sequences with ground truth (moving,
+Runs convoy_eval's tracking_eval accuracy on rendered sequences with ground truth (moving,
 rotating, yawing plate over distractors with noise; plate at 1.0 m; yaw 0-80-0; hue-only under a
 brightness ramp; 30 % occlusion; leaving and re-entering the image) and writes
 docs/tracking_accuracy.csv. Exit status 1 when a metric misses its goal.
@@ -12,7 +12,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
-EXE = os.path.join(BUILD, "devel", "lib", "convoy_tracking", "tracking_eval")
+EXE = os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval")
 
 if __name__ == "__main__":
     if not os.access(EXE, os.X_OK):

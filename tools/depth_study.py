@@ -17,7 +17,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
-EXE = os.path.join(BUILD, "devel", "lib", "convoy_tracking", "tracking_eval")
+EXE = os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval")
 OUT = os.path.join(ROOT, "docs", "depth_study")
 
 

@@ -11,7 +11,7 @@
 3. runs roslaunch on its own master (a free port) with ROS_HOME / ROS_LOG_DIR inside DIR, printing a
    progress line every ~10 % of sim time;
 4. exits non-zero when the recorder did not write DIR/metrics.json; --summary prints the metrics;
-5. then runs tools/plot_run.py DIR when that tool exists (--no-plot skips it).
+5. then runs plot_run.py DIR (beside this script) when that tool exists (--no-plot skips it).
 """
 import argparse
 import json
@@ -26,7 +26,7 @@ from xml.sax.saxutils import quoteattr
 
 import trace_metrics  # tools/, beside this script
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))  # tools/ (source tree) or lib/convoy_tools (install)
 
 # Topics in the bag with --record (camera images are left out: 37 MB/s each; add --record-images).
 LEADER_TOPICS = ["/clock", "/tf", "/tf_static", "/world/state", "/leader/base_pose_ground_truth", "/leader/odom"]
@@ -146,7 +146,7 @@ def write_launch(opts, scenario_file, info, out_dir):
               "    <param name=\"rate_hz\" value=\"%g\"/>" % opts.rate_hz,
               "  </node>"]
     if opts.rviz:
-        lines.append('  <node pkg="rviz" type="rviz" name="rviz" args="-d $(find convoy)/rviz/convoy.rviz"/>')
+        lines += include("$(find convoy)/rviz.launch", {"name": names[0]}, {"name"})
     if opts.record:
         topics = list(LEADER_TOPICS)
         for n in names:
@@ -385,7 +385,7 @@ def main():
     if opts.summary:
         print_summary(metrics, os.path.join(out_dir, "trace.csv"))
 
-    plot = os.path.join(ROOT, "tools", "plot_run.py")
+    plot = os.path.join(HERE, "plot_run.py")
     if os.path.exists(plot) and not opts.no_plot:
         rc = subprocess.call(["/usr/bin/python3", plot, out_dir])
         if rc != 0:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Take an rviz screenshot of a running scenario under Xvfb (headless machines).
-#   tools/rviz_screenshot.sh SCENARIO.yaml OUT.png [SIM_SECONDS_BEFORE_SHOT] [extra run_scenario args...]
+#   bash tools/rviz_screenshot.sh SCENARIO.yaml OUT.png [SIM_SECONDS_BEFORE_SHOT] [extra run_scenario args...]
 # Starts Xvfb on a free display, runs the scenario with --rviz, waits until the given sim time
 # (default 40 s), grabs the rviz window with ImageMagick's `import`, and lets the run finish.
 set -euo pipefail

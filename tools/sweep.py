@@ -30,6 +30,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+# default output: the repository's .runs/ (source tree), else ./convoy-runs (an install's share is read-only)
+RUNS = os.path.join(ROOT, ".runs") if os.path.exists(os.path.join(ROOT, "convoy")) else os.path.abspath("convoy-runs")
 sys.path.insert(0, HERE)
 import same_metrics  # noqa: E402
 import trace_metrics  # noqa: E402
@@ -123,7 +125,7 @@ def main():
     opts = ap.parse_args(argv)
     if opts.seeds < 1 or opts.jobs < 1 or opts.repeat < 1:
         sys.exit("sweep: --seeds, --jobs and --repeat must be >= 1")
-    out_root = os.path.abspath(opts.out or os.path.join(ROOT, ".runs", "sweep-" + time.strftime("%Y%m%d-%H%M%S")))
+    out_root = os.path.abspath(opts.out or os.path.join(RUNS, "sweep-" + time.strftime("%Y%m%d-%H%M%S")))
     os.makedirs(out_root, exist_ok=True)
     scenarios = [os.path.abspath(s) for s in opts.scenarios]
     for s in scenarios:

@@ -22,17 +22,23 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES convoy_sim_scenario convoy_sim_metrics convoy_sim_kinematics convoy_sim_render
-  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros convoy_msgs message_runtime
+  CATKIN_DEPENDS roscpp nodelet std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs visualization_msgs
+                 tf2 tf2_ros topic_tools convoy_msgs convoy_common message_runtime
   DEPENDS EIGEN3 OpenCV)
 
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+endif()
 foreach(_part scenario base camera)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_part}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_part}.cmake)
-  endif()
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_part}.cmake)
 endforeach()
 
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# scenarios/: the example scenario files ($(find convoy_sim)/scenarios/NAME.yaml; the repository's
+# top-level scenarios is a link to it, so ./convoy scenario scenarios/NAME.yaml works in the source tree)
+install(DIRECTORY launch config scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins_base.xml nodelet_plugins_vehicle.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

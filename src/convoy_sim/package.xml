@@ -6,8 +6,8 @@
     (stage_ros and p2os topic contracts), a leader driven along scenario path primitives carrying the
     coloured target plate, a rendered pinhole camera per follower, /clock at a rate factor, scenario files,
     and the metrics recorder.</description>
-  <maintainer email="convoy@example.com">convoy developers</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.convoy.example">Convoy maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
@@ -30,7 +30,11 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <!-- sim_follower.launch runs the follower pipeline (convoy follower.launch); sim.launch rviz -->
+  <exec_depend>convoy</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins_base.xml"/>

@@ -35,8 +35,6 @@ install(TARGETS convoy_sim_kinematics convoy_sim_base base_sim world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
-  find_package(roslaunch REQUIRED)
   add_rostest_gtest(test_world_contract test/test_world_contract.test test/test_world_contract.cpp)
   target_link_libraries(test_world_contract convoy_sim_kinematics convoy_sim_scenario ${catkin_LIBRARIES})
   add_dependencies(test_world_contract world base_sim convoy_sim_base)

@@ -26,10 +26,9 @@ install(TARGETS scenario_check recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN
 
 # --- tests ------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
   # the example scenarios and the bad-file fixtures are read from the source tree
   set(_convoy_scenario_defs
-    CONVOY_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios"
+    CONVOY_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
     CONVOY_SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
 
   catkin_add_gtest(test_scenario_parse test/test_scenario_parse.cpp)
@@ -48,8 +47,6 @@ if(CATKIN_ENABLE_TESTING)
   # the recorder against fake publishers (its own master)
   add_rostest(test/test_scenario_recorder.test DEPENDENCIES recorder)
 
-  # ./convoy scenario end to end with the simulated world and bases (once their launch files exist)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launch/world.launch AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launch/sim_follower.launch)
-    add_rostest(test/test_scenario_runner.test DEPENDENCIES recorder scenario_check)
-  endif()
+  # ./convoy scenario end to end with the simulated world and bases
+  add_rostest(test/test_scenario_runner.test DEPENDENCIES recorder scenario_check)
 endif()

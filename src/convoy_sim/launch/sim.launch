@@ -1,6 +1,6 @@
 <launch>
   <!-- The simulated world with one follower (roslaunch convoy_sim sim.launch scenario:=...). docs/simulation.md -->
-  <arg name="scenario" default="$(find convoy_sim)/../../scenarios/circle_2p75.yaml" doc="scenario YAML"/>
+  <arg name="scenario" default="$(find convoy_sim)/scenarios/circle_2p75.yaml" doc="scenario YAML"/>
   <arg name="rate_factor" default="-1" doc="sim s per wall s (lock-step: a cap), max, or -1: the scenario's"/>
   <arg name="lockstep" default="true" doc="lock-step (true) or free-running (false)"/>
   <arg name="name" default="follower0"/>
@@ -20,5 +20,7 @@
     <arg name="pipeline" value="$(arg pipeline)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find convoy)/rviz/convoy.rviz"/>
+  <include if="$(arg rviz)" file="$(find convoy)/rviz.launch">
+    <arg name="name" value="$(arg name)"/>
+  </include>
 </launch>

@@ -2,7 +2,7 @@
   <!-- One simulated follower: a nodelet manager in ns <name> with the vehicle's simulated devices
        (odometry and camera from the world's /world/state) and, with pipeline:=true, the follower
        pipeline. Needs the world (world.launch), which simulates every base. docs/simulation.md -->
-  <arg name="scenario" default="$(find convoy_sim)/../../scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
+  <arg name="scenario" default="$(find convoy_sim)/scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
   <arg name="name" default="follower0" doc="the follower's name in the scenario = its namespace"/>
   <arg name="manager" default="/$(arg name)/manager" doc="nodelet manager (absolute name)"/>
   <arg name="camera" default="true" doc="render the camera (false: odometry only)"/>

@@ -2,7 +2,7 @@
   <!-- The simulated world: /clock, every vehicle's base (the leader driven along the scenario's path
        primitives), /world/state, static frames and markers; lock-step or free-running. Sets
        /use_sim_time. docs/simulation.md -->
-  <arg name="scenario" default="$(find convoy_sim)/../../scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
+  <arg name="scenario" default="$(find convoy_sim)/scenarios/circle_2p75.yaml" doc="scenario YAML (docs/scenarios.md)"/>
   <arg name="rate_factor" default="-1" doc="sim s per wall s (lock-step: a cap), max (lock-step only), or -1: the scenario's"/>
   <arg name="lockstep" default="-1" doc="1: lock-step, 0: free-running, -1: the scenario's (the followers' pipelines must match: sim_follower.launch lockstep)"/>
   <arg name="pipeline_latency" default="-1" doc="image -> command at the wheels in lock-step, s; -1: the scenario's"/>

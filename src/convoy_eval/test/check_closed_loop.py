@@ -28,7 +28,8 @@ import unittest
 import rospy
 import rostest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import rospkg  # noqa: E402
+sys.path.insert(0, rospkg.RosPack().get_path("convoy_tools"))  # tools/ (devel) or share/convoy_tools (install)
 import trace_metrics  # noqa: E402  (tools/trace_metrics.py: metrics of the trace beyond metrics.json)
 from trace_metrics import load as load_trace, num  # noqa: E402  (one reader of trace.csv)
 

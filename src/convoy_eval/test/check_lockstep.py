@@ -16,8 +16,10 @@ import tempfile
 import time
 import unittest
 
+import rospkg
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOOLS = os.path.join(HERE, "..", "..", "tools")
+TOOLS = rospkg.RosPack().get_path("convoy_tools")  # tools/ (devel) or share/convoy_tools (install)
 sys.path.insert(0, TOOLS)
 import same_metrics  # noqa: E402
 

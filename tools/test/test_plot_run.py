@@ -11,7 +11,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOOL = os.path.normpath(os.path.join(HERE, "..", "..", "tools", "plot_run.py"))
+TOOL = os.path.normpath(os.path.join(HERE, "..", "plot_run.py"))
 FIGS = ["fig_path", "fig_position", "fig_velocity", "fig_heading", "fig_phi", "fig_sliding"]
 FIELDS = [
     "x", "y", "yaw", "odom_x", "odom_y", "odom_yaw", "odom_v", "odom_omega", "des_status", "des_x", "des_y",
@@ -104,4 +104,4 @@ class PlotRunTest(unittest.TestCase):
 if __name__ == "__main__":
     import rostest
 
-    rostest.rosrun("convoy_control", "plot_run", PlotRunTest)
+    rostest.rosrun("convoy_tools", "plot_run", PlotRunTest)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Bag record and replay end to end (issue 5 "Bags"): a short scenario is run with
-`tools/run_scenario.py --record --record-images --compress`, then `replay.launch` runs the pipeline
-again on that bag (use_sim_time, rosbag play --clock) with the recorder. The replay must see the
+`tools/run_scenario.py --record --record-images --compress`, then `replay_metrics.launch` (convoy's replay.launch and the
+recorder) runs the pipeline again on that bag (use_sim_time, rosbag play --clock) with the recorder. The replay must see the
 same breadcrumbs (the same images give the same snake), plan the same desired point and command
 the base the same way, and the bag's own pipeline outputs must not leak into the replay.
 
@@ -15,8 +15,10 @@ import sys
 import tempfile
 import unittest
 
+import rospkg
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOOLS = os.path.join(HERE, "..", "..", "tools")
+TOOLS = rospkg.RosPack().get_path("convoy_tools")  # tools/ (devel) or share/convoy_tools (install)
 sys.path.insert(0, TOOLS)
 import trace_metrics as tm  # noqa: E402
 from run_scenario import free_port  # noqa: E402
@@ -45,7 +47,7 @@ class ReplayTest(unittest.TestCase):
         cls.replay = None
         if cls.record.returncode == 0:
             cls.replay = subprocess.run(
-                ["roslaunch", "-p", str(port), "convoy", "replay.launch", "bag:=" + cls.bag, "quiet:=true",
+                ["roslaunch", "-p", str(port), "convoy_eval", "replay_metrics.launch", "bag:=" + cls.bag, "quiet:=true",
                  "scenario:=" + SCENARIO, "out_dir:=" + cls.rep],
                 capture_output=True, text=True, timeout=180, env=env)
 

@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""follower.launch's arguments, resolved by roslaunch's own loader (no process is started): every
+base and camera source maps onto the expected topics, frames, nodelets and parameters, and an
+unknown base or camera source stops roslaunch with a message that names it."""
+import os
+import unittest
+
+import rospkg
+import rostest
+from roslaunch.config import ROSLaunchConfig
+from roslaunch.xmlloader import XmlLoader
+
+LAUNCH = os.path.join(rospkg.RosPack().get_path("convoy"), "follower.launch")
+
+
+def load(**args):
+    """(nodes by namespace+name, params by key) of follower.launch with these args."""
+    config = ROSLaunchConfig()
+    XmlLoader().load(LAUNCH, config, argv=["follower.launch"] + ["%s:=%s" % kv for kv in args.items()], verbose=False)
+    nodes = {n.namespace + n.name: n for n in config.nodes}
+    params = {k: p.value for k, p in config.params.items()}
+    return nodes, params
+
+
+def load_error(**args):
+    try:
+        load(**args)
+    except Exception as e:  # roslaunch raises its own exception types; the message is what counts
+        return str(e)
+    raise AssertionError("follower.launch accepted %s" % args)
+
+
+class FollowerLaunch(unittest.TestCase):
+    def assertRemap(self, node, src, dst):
+        self.assertIn((src, dst), node.remap_args, "%s%s remaps %s" % (node.namespace, node.name, node.remap_args))
+
+    def test_sim_defaults(self):
+        nodes, params = load()
+        self.assertRemap(nodes["/follower0/controller"], "cmd_vel", "cmd_vel")
+        self.assertRemap(nodes["/follower0/controller"], "odom", "odom")
+        self.assertEqual(params["/follower0/planner/odom_frame"], "follower0/odom")
+        self.assertEqual(params["/follower0/planner/base_frame"], "follower0/base_link")
+        self.assertEqual(params["/follower0/interface/base_frame"], "follower0/base_link")
+        self.assertNotIn("/follower0/camera", nodes, "camera:=sim: the simulator's vehicle_sim is the camera")
+        self.assertNotIn("/follower0/enable_motors", nodes)
+
+    def test_p2os_topics_frames_and_motors(self):
+        nodes, params = load(base="p2os", name="r1")
+        self.assertRemap(nodes["/r1/controller"], "cmd_vel", "cmd_vel")
+        self.assertRemap(nodes["/r1/controller"], "odom", "pose")
+        self.assertRemap(nodes["/r1/planner"], "/r1/odom", "/r1/pose")
+        # p2os_driver's own defaults: odom_frame_id odom, base_link_frame_id base_link
+        self.assertEqual(params["/r1/planner/odom_frame"], "odom")
+        self.assertEqual(params["/r1/planner/base_frame"], "base_link")
+        self.assertEqual(params["/r1/interface/base_frame"], "base_link")
+        self.assertIn("/r1/enable_motors", nodes)
+
+    def test_rosaria_topics(self):
+        nodes, params = load(base="rosaria")
+        self.assertRemap(nodes["/follower0/controller"], "cmd_vel", "RosAria/cmd_vel")
+        self.assertRemap(nodes["/follower0/controller"], "odom", "RosAria/pose")
+        self.assertEqual(params["/follower0/planner/odom_frame"], "odom")
+
+    def test_frame_arguments_win(self):
+        _, params = load(base="p2os", name="r2", odom_frame="r2/odom", base_frame="r2/base_link")
+        self.assertEqual(params["/r2/planner/odom_frame"], "r2/odom")
+        self.assertEqual(params["/r2/planner/base_frame"], "r2/base_link")
+        self.assertEqual(params["/r2/interface/base_frame"], "r2/base_link")
+
+    def test_unknown_base_is_named(self):
+        msg = load_error(base="husky")
+        self.assertIn("base:=husky is not a known base (sim | p2os | rosaria)", msg)
+        self.assertNotIn("ignore_unset_args", msg)
+
+    def test_device_camera_is_a_nodelet_in_the_manager(self):
+        nodes, params = load(base="p2os", camera="device", camera_info_url="file:///tmp/ost.yaml", name="r1")
+        cam = nodes["/r1/camera"]
+        self.assertEqual((cam.package, cam.type), ("nodelet", "nodelet"))
+        self.assertEqual(cam.args, "load image_publisher/image_publisher /r1/manager")
+        self.assertEqual(params["/r1/camera/filename"], "/dev/video0")
+        self.assertEqual(params["/r1/camera/camera_info_url"], "file:///tmp/ost.yaml")
+        self.assertEqual(params["/r1/camera/frame_id"], "camera_optical_frame")
+        self.assertEqual(params["/r1/camera/publish_rate"], 30)
+        # the tracker reads the nodelet's own topics: no remap onto another driver
+        self.assertFalse([r for r in nodes["/r1/snake_tracker"].remap_args if "camera" in r[0]])
+
+    def test_video_camera(self):
+        nodes, params = load(camera="video", video="/data/run.avi", camera_rate_hz="15")
+        self.assertEqual(params["/follower0/camera/filename"], "/data/run.avi")
+        self.assertEqual(params["/follower0/camera/publish_rate"], 15)
+        self.assertEqual(params["/follower0/camera/frame_id"], "follower0/camera_optical_frame")
+        self.assertIn("/follower0/camera", nodes)
+
+    def test_video_needs_a_file(self):
+        self.assertIn("camera:=video needs video:=FILE", load_error(camera="video"))
+
+    def test_unknown_camera_is_named(self):
+        self.assertIn("camera:=usb is not a known camera source (sim | device | video | topic)", load_error(camera="usb"))
+
+    def test_topic_camera_remaps_onto_the_driver(self):
+        nodes, _ = load(camera="topic", image="/cam/image_raw", camera_info="/cam/camera_info")
+        self.assertRemap(nodes["/follower0/snake_tracker"], "/follower0/camera/image_raw", "/cam/image_raw")
+        self.assertRemap(nodes["/follower0/interface"], "/follower0/camera/camera_info", "/cam/camera_info")
+        self.assertNotIn("/follower0/camera", nodes)
+
+    def test_camera_mount_tf(self):
+        nodes, _ = load(base="rosaria", camera="device", camera_mount="0.12 0 0.35 0 0.05 0")
+        mount = nodes["/follower0/camera_mount_tf"]
+        self.assertEqual(mount.args, "0.12 0 0.35 0 0.05 0 base_link camera_link")
+        optical = nodes["/follower0/camera_optical_tf"]
+        self.assertTrue(optical.args.endswith(" camera_link camera_optical_frame"), optical.args)
+        nodes, _ = load()
+        self.assertNotIn("/follower0/camera_mount_tf", nodes, "no camera_mount: no tf (the sim publishes its own)")
+
+    def test_rviz_takes_the_follower(self):
+        nodes, _ = load(name="r3", base="p2os", rviz="true")
+        rviz = nodes["/rviz_r3"]
+        self.assertEqual(rviz.args, "--name r3 --odom-frame odom --base-frame base_link")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("convoy", "follower_launch", FollowerLaunch)

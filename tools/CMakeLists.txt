@@ -1,0 +1,23 @@
+cmake_minimum_required(VERSION 3.0.2)
+# tools/ is package convoy_tools: the `convoy` command of an install (bin/convoy) and the Python
+# tools it runs, installed together into lib/convoy_tools (they import each other from there;
+# rosrun convoy_tools TOOL works too); the example fleet files into share/convoy_tools/fleets.
+# The repository's ./convoy runs the same tools from this directory (docs/install.md).
+project(convoy_tools)
+find_package(catkin REQUIRED)
+catkin_package()
+
+install(PROGRAMS bin/convoy DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(PROGRAMS run_scenario.py plot_run.py sweep.py same_metrics.py calibrate.py fleet.py fleet_env.sh
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES trace_metrics.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES apt-packages.txt DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY fleets DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # tools/plot_run.py (convoy plot DIR) on synthetic traces
+  add_rostest(test/plot_run.test)
+  # convoy fleet FLEET.yaml --dry-run: the launch file it writes, and its errors
+  add_rostest(test/fleet_dry_run.test)
+endif()
