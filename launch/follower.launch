@@ -38,6 +38,7 @@
   <arg name="video" default="" doc="camera:=video: a video file (played in a loop)"/>
   <arg name="camera_info_url" default="" doc="device, video: the calibration (camera_info_manager URL, e.g. file:///path/ost.yaml); empty: image_publisher's placeholder, which the interface refuses"/>
   <arg name="camera_rate_hz" default="30" doc="device, video: frames per second"/>
+  <arg name="video_file" value="$(eval video if camera != 'video' or video else arg('ERROR: camera:=video needs video:=FILE'))"/>
   <!-- camera:=topic -->
   <arg name="image" default="camera/image_raw" doc="camera:=topic: the driver's image topic"/>
   <arg name="camera_info" default="camera/camera_info" doc="camera:=topic: the driver's camera_info topic"/>
@@ -63,7 +64,7 @@
     <!-- publishes ~image_raw and ~camera_info: /<name>/camera/image_raw, /<name>/camera/camera_info -->
     <node pkg="nodelet" type="nodelet" name="camera" args="load image_publisher/image_publisher $(arg manager)" output="screen">
       <param if="$(eval camera == 'device')" name="filename" value="$(arg device)"/>
-      <param if="$(eval camera == 'video')" name="filename" value="$(eval video or arg('ERROR: camera:=video needs video:=FILE'))"/>
+      <param if="$(eval camera == 'video')" name="filename" value="$(arg video_file)"/>
       <param name="frame_id" value="$(arg camera_frame)"/>
       <param name="publish_rate" value="$(arg camera_rate_hz)"/>
       <param name="camera_info_url" value="$(arg camera_info_url)"/>

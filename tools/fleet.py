@@ -126,10 +126,12 @@ def load_yaml(path):
     return doc
 
 
-def scenario_info(ref):
-    """A scenario of the simulated world, by file or convoy_sim name, checked by scenario_check."""
+def scenario_info(ref, base_dir="."):
+    """A scenario of the simulated world, by file (relative: to the fleet file) or convoy_sim name,
+    checked by scenario_check."""
     import json
-    path = ref if os.path.isfile(ref) else None
+    rel = os.path.join(base_dir, ref)
+    path = rel if os.path.isfile(rel) else None
     if path is None:
         try:
             sim = subprocess.run(["rospack", "find", "convoy_sim"], capture_output=True, text=True, timeout=30).stdout.strip()
@@ -495,7 +497,8 @@ def main(argv=None):
     ap.add_argument("--port", type=int, default=None, help="roslaunch -p: the master's port (default ROS_MASTER_URI's)")
     opts = ap.parse_args(argv)
     try:
-        fleet = parse(load_yaml(opts.fleet))
+        base_dir = os.path.dirname(os.path.abspath(opts.fleet))
+        fleet = parse(load_yaml(opts.fleet), scenario_lookup=lambda ref: scenario_info(ref, base_dir))
     except FleetError as e:
         print("fleet: %s: %s" % (opts.fleet, e), file=sys.stderr)
         return 2

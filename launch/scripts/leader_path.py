@@ -6,7 +6,9 @@ RosAria/cmd_vel, the simulator /leader/cmd_vel) at ~rate_hz on ROS time (sim tim
 zero for ~start_delay_s, each segment's (v, omega) for its duration, then zero; zero on shutdown.
 
 Parameters: ~path (list, docs/scenarios.md leader.path format), ~start_delay_s (5), ~rate_hz (20),
-~wait_for_subscriber (true: the clock of the path starts once the base subscribes).
+~accel_mps2 (0.25, the simulated leader's ramp) and ~yaw_accel_radps2 (1.0): the commands change at
+most this fast (0: steps), ~wait_for_subscriber (true: the clock of the path starts once the base
+subscribes).
 """
 import os
 import sys
@@ -37,6 +39,8 @@ def main():
     if not rate_hz > 0:
         rospy.logfatal("leader_path: ~rate_hz must be > 0, got %g" % rate_hz)
         sys.exit(2)
+    accel = float(rospy.get_param("~accel_mps2", 0.25))
+    yaw_accel = float(rospy.get_param("~yaw_accel_radps2", 1.0))
     pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
     rospy.on_shutdown(lambda: pub.publish(twist(0.0, 0.0)))
     rate = rospy.Rate(rate_hz)
@@ -49,8 +53,14 @@ def main():
     rospy.loginfo("leader_path: %d segments, %.1f s, starting in %.1f s on %s" % (
         len(sched), core.duration(sched), delay, pub.resolved_name))
     announced = False
+    v, w, last = 0.0, 0.0, rospy.Time.now()
     while not rospy.is_shutdown():
-        v, w, done = core.command_at(sched, (rospy.Time.now() - start).to_sec())
+        now = rospy.Time.now()
+        dt = max(0.0, (now - last).to_sec())
+        last = now
+        v_target, w_target, done = core.command_at(sched, (now - start).to_sec())
+        v = core.slew(v, v_target, accel * dt)
+        w = core.slew(w, w_target, yaw_accel * dt)
         pub.publish(twist(v, w))
         if done and not announced:
             rospy.loginfo("leader_path: path done, holding zero")

@@ -75,3 +75,12 @@ def command_at(sched, t):
 
 def duration(sched):
     return sum(d for d, _, _ in sched)
+
+
+def slew(previous, target, max_step):
+    """target, approached from previous by at most max_step (<= 0: at once). The node ramps the
+    commands at the leader's acceleration limits, so that a stop is not a step even on a base that
+    has none (the simulator's kinematic leader), and the followers behind see a drivable motion."""
+    if max_step <= 0:
+        return target
+    return previous + max(-max_step, min(max_step, target - previous))

@@ -32,7 +32,8 @@ def load_error(**args):
 
 class FollowerLaunch(unittest.TestCase):
     def assertRemap(self, node, src, dst):
-        self.assertIn((src, dst), node.remap_args, "%s%s remaps %s" % (node.namespace, node.name, node.remap_args))
+        remaps = [tuple(r) for r in node.remap_args]
+        self.assertIn((src, dst), remaps, "%s%s remaps %s" % (node.namespace, node.name, remaps))
 
     def test_sim_defaults(self):
         nodes, params = load()

@@ -40,6 +40,12 @@ class LeaderPath(unittest.TestCase):
         self.assertEqual(core.command_at(s, 4.0), (0.0, 0.0, True))
         self.assertAlmostEqual(core.duration(s), 4.0, delta=TOL)
 
+    def test_slew(self):
+        self.assertEqual(core.slew(0.0, 0.3, 0.0125), 0.0125)
+        self.assertEqual(core.slew(0.3, 0.0, 0.0125), 0.3 - 0.0125)
+        self.assertEqual(core.slew(0.1, 0.105, 0.0125), 0.105)
+        self.assertEqual(core.slew(0.1, -0.2, 0.0), -0.2, "max_step 0: at once")
+
     def test_errors_name_the_segment(self):
         cases = [([{"straight": 1.0}], "path[0].speed: required"),
                  ([{"stop": 1}, {"arc": 1.0, "radius": -1, "speed": 1}], "path[1].radius: must be > 0, got -1"),

@@ -50,4 +50,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/convoy.test)
   # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
   add_rostest(test/lockstep.test)
+  # convoy fleet: a simulated fleet of three on machines addressed as localhost
+  add_rostest(test/fleet.test)
 endif()

@@ -85,7 +85,7 @@ class Fleet(unittest.TestCase):
         self.assertEqual(names[("/follower0/", "p2os_driver")].machine_name, "follower0")
         teleop = names[("/", "teleop")]
         self.assertIsNone(teleop.machine_name, "the teleop reads the station's keyboard")
-        self.assertIn(("cmd_vel", "/leader/cmd_vel"), teleop.remap_args)
+        self.assertIn(["cmd_vel", "/leader/cmd_vel"], [list(r) for r in teleop.remap_args])
 
     def test_frames_drivers_and_follows(self):
         p = {k: v.value for k, v in self.config.params.items()}
@@ -108,7 +108,7 @@ class Fleet(unittest.TestCase):
         config = load_launch(f.name)
         node = [n for n in config.nodes if n.name == "leader_path"][0]
         self.assertEqual(node.machine_name, "leader")
-        self.assertIn(("cmd_vel", "/leader/cmd_vel"), node.remap_args)
+        self.assertIn(["cmd_vel", "/leader/cmd_vel"], [list(r) for r in node.remap_args])
         self.assertEqual(config.params["/leader/leader_path/path"].value, [{"stop": 2}, {"straight": 1.0, "speed": 0.2}])
 
     def test_simulated_fleet_on_local_machines(self):
