@@ -39,7 +39,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rendered test/test_rendered.cpp)
   target_link_libraries(test_rendered convoy_eval_common)
 
-  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+  roslaunch_add_file_check(launch/replay_metrics.launch USE_TEST_DEPENDENCIES bag:=run.bag scenario:=scenario.yaml out_dir:=out)
   # closed-loop scenarios of thesis Ch. 6, one .test per scenario over test/closed_loop.launch
   add_rostest(test/fixed_target.test)
   add_rostest(test/circle_slow.test)
