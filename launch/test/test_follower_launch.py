@@ -3,6 +3,8 @@
 base and camera source maps onto the expected topics, frames, nodelets and parameters, and an
 unknown base or camera source stops roslaunch with a message that names it."""
 import os
+import subprocess
+import tempfile
 import unittest
 
 import rospkg
@@ -117,6 +119,18 @@ class FollowerLaunch(unittest.TestCase):
         nodes, _ = load(name="r3", base="p2os", rviz="true")
         rviz = nodes["/rviz_r3"]
         self.assertEqual(rviz.args, "--name r3 --odom-frame odom --base-frame base_link")
+        # the config rviz then gets: follower0's topics and frames renamed
+        with tempfile.TemporaryDirectory() as home:
+            script = os.path.join(rospkg.RosPack().get_path("convoy"), "scripts", "rviz_follower.py")
+            out = subprocess.run(["/usr/bin/python3", script, "--write-only"] + rviz.args.split(),
+                                 capture_output=True, text=True, env=dict(os.environ, ROS_HOME=home), timeout=30)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            with open(out.stdout.strip()) as f:
+                text = f.read()
+        self.assertNotIn("follower0", text)
+        self.assertIn("Fixed Frame: odom", text)
+        for topic in ("/r3/planned_path", "/r3/desired_pose", "/r3/breadcrumb_markers", "/r3/camera/image_overlay"):
+            self.assertIn(topic, text)
 
 
 if __name__ == "__main__":
