@@ -63,8 +63,7 @@
   <group if="$(arg camera_nodelet)" ns="$(arg name)">
     <!-- publishes ~image_raw and ~camera_info: /<name>/camera/image_raw, /<name>/camera/camera_info -->
     <node pkg="nodelet" type="nodelet" name="camera" args="load image_publisher/image_publisher $(arg manager)" output="screen">
-      <param if="$(eval camera == 'device')" name="filename" value="$(arg device)"/>
-      <param if="$(eval camera == 'video')" name="filename" value="$(arg video_file)"/>
+      <param name="filename" value="$(eval video_file if camera == 'video' else device)"/>
       <param name="frame_id" value="$(arg camera_frame)"/>
       <param name="publish_rate" value="$(arg camera_rate_hz)"/>
       <param name="camera_info_url" value="$(arg camera_info_url)"/>
