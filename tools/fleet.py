@@ -18,6 +18,9 @@ import subprocess
 import sys
 from xml.sax.saxutils import escape as xml_escape, quoteattr
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # tools/ or <prefix>/lib/convoy_tools
+from run_scenario import find_in_prefixes, rospack_find  # noqa: E402  (beside this script)
+
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 BASES = ("sim", "p2os", "rosaria")
 SOURCES = ("sim", "device", "video", "topic")
@@ -132,22 +135,13 @@ def scenario_info(ref, base_dir="."):
     import json
     rel = os.path.join(base_dir, ref)
     path = rel if os.path.isfile(rel) else None
-    if path is None:
-        try:
-            sim = subprocess.run(["rospack", "find", "convoy_sim"], capture_output=True, text=True, timeout=30).stdout.strip()
-        except (OSError, subprocess.TimeoutExpired):
-            sim = ""
-        for cand in (os.path.join(sim, "scenarios", ref), os.path.join(sim, "scenarios", ref + ".yaml")):
-            if sim and os.path.isfile(cand):
-                path = cand
-                break
+    sim = rospack_find("convoy_sim") if path is None else None
+    if sim:
+        names = (os.path.join(sim, "scenarios", ref), os.path.join(sim, "scenarios", ref + ".yaml"))
+        path = next((c for c in names if os.path.isfile(c)), None)
     if path is None:
         fail("simulation.scenario", "'%s': no such file, nor a scenario of convoy_sim" % ref)
-    exe = None
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        if prefix and os.path.exists(os.path.join(prefix, "lib/convoy_sim/scenario_check")):
-            exe = os.path.join(prefix, "lib/convoy_sim/scenario_check")
-            break
+    exe = find_in_prefixes("lib/convoy_sim/scenario_check")
     if not exe:
         fail("simulation", "convoy_sim's scenario_check is not in this workspace (the simulator is not installed)")
     out = subprocess.run([exe, path, "--json"], capture_output=True, text=True)
