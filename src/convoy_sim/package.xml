@@ -35,6 +35,8 @@
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <!-- test_scenario_runner: the scenario runner of convoy_tools against the world -->
+  <test_depend>convoy_tools</test_depend>
   <test_depend>gtest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins_base.xml"/>

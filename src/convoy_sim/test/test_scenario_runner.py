@@ -12,8 +12,10 @@ import sys
 import tempfile
 import unittest
 
+import rospkg
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-RUNNER = os.path.join(HERE, "..", "..", "..", "tools", "run_scenario.py")
+RUNNER = os.path.join(rospkg.RosPack().get_path("convoy_tools"), "run_scenario.py")  # tools/ (devel)
 
 
 class RunnerTest(unittest.TestCase):
