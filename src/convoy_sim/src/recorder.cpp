@@ -20,6 +20,7 @@ namespace convoy_sim
 {
 static_assert(int(convoy_msgs::SnakeState::STATUS_TRACKING) == int(SNAKE_TRACKING), "SnakeState constants changed");
 static_assert(int(convoy_msgs::SnakeState::STATUS_LOST) == int(SNAKE_LOST), "SnakeState constants changed");
+static_assert(int(convoy_msgs::SnakeState::STATUS_ACQUIRING) == int(SNAKE_ACQUIRING), "SnakeState constants changed");
 
 namespace
 {
@@ -28,7 +29,8 @@ const char* const kFollowerColumns[] = {
   "des_path_angle", "des_speed", "des_path_angle_rate", "desired_error", "path_deviation", "gap_error", "clearance",
   "snake_status", "snake_phi", "snake_area", "crumb_new", "crumb_valid", "crumb_x", "crumb_y", "crumb_odom_x",
   "crumb_odom_y", "cmd_v", "cmd_omega", "ctrl_status", "ctrl_err_x", "ctrl_err_y", "ctrl_err_th", "ctrl_s_x",
-  "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl"
+  "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl", "snake_x", "snake_y", "tracked_ahead",
+  "vehicle_gap", "leader_path_deviation"
 };
 
 void require(bool ok, const char* name, double value, const char* range)
@@ -180,6 +182,9 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
     for (const auto& ahead : followers_)
       if (ahead->name == fs.follows)
         f->reference = &ahead->path;  // a convoy: gap and path deviation against the vehicle ahead
+    f->follows = fs.follows;
+    f->metrics->setConvoy(fs.follows, scenario_.camera,
+                          0.5 * scenario_.leader.target.width_m + scenario_.leader.target.border_m);
     const std::string ns = "/" + fs.name + "/";
     f->subs.push_back(nh.subscribe<convoy_msgs::DesiredState>(
         ns + "desired_state", kQueue,
@@ -452,19 +457,36 @@ void Recorder::writeRow(double t, double previous_t)
     FollowerSample sample;
     sample.t_s = t;
     if (truth_opt)
+    {
       sample.truth = Eigen::Vector2d(truth.x, truth.y);
+      sample.truth_yaw = truth.yaw;
+    }
+    // every other vehicle's true pose: contacts, and whose plate the tracker is on
+    const convoy_sim::WorldStateConstPtr* st = states_.at(t);
+    if (st)
+      for (std::size_t i = 0; i < (*st)->vehicles.size(); ++i)
+        if (i != f.vehicle)
+          if (const std::optional<Pose> o = vehicleAt(i, t, false))
+            sample.others.emplace_back((*st)->vehicles[i].name, Pose2D{ o->x, o->y, o->yaw });
+    if (snake && snake->status == convoy_msgs::SnakeState::STATUS_TRACKING && std::isfinite(snake->xc_px) &&
+        std::isfinite(snake->yc_px))
+      sample.snake_centroid_px = Eigen::Vector2d(snake->xc_px, snake->yc_px);
+    sample.leader_moving = leader && std::abs(leader->v) > 1e-3;
     if (odom_opt)
       sample.odom = Eigen::Vector2d(odom.x, odom.y);
     const bool des_ok = desired && desired->status != convoy_msgs::DesiredState::STATUS_IDLE;
     if (des_ok && std::isfinite(des_x) && std::isfinite(des_y))
       sample.desired = Eigen::Vector2d(des_x, des_y);
     if (desired)
+    {
       sample.crumbs_accepted = desired->crumbs_accepted;
+      sample.crumbs_refused = desired->crumbs_refused;
+    }
     if (snake)
       sample.snake_status = snake->status;
     if (truth_opt)
       f.path.add(Eigen::Vector2d(truth.x, truth.y), truth.yaw);
-    const FollowerRowMetrics m = f.metrics->update(sample, *f.reference);
+    const FollowerRowMetrics m = f.metrics->update(sample, *f.reference, &leader_path_);
 
     field(line, truth.x);
     field(line, truth.y);
@@ -504,6 +526,11 @@ void Recorder::writeRow(double t, double previous_t)
       field(line, ctrl ? ctrl->u_eq[i] : NAN);
     for (int i = 0; i < 2; ++i)
       field(line, ctrl ? ctrl->wheel_rates[i] : NAN);
+    field(line, sample.snake_centroid_px ? sample.snake_centroid_px->x() : NAN);
+    field(line, sample.snake_centroid_px ? sample.snake_centroid_px->y() : NAN);
+    field(line, m.tracked_vehicle ? (*m.tracked_vehicle == f.follows ? 1.0 : 0.0) : NAN);
+    field(line, opt(m.vehicle_gap));
+    field(line, opt(m.leader_path_deviation));
     // what later rows can no longer ask for
     f.desired.prune(t);
     f.snake.prune(t);
@@ -550,6 +577,15 @@ void Recorder::finish(double t)
     FollowerSummary s = f->metrics->summary();
     s.pipeline_ms = f->timing.latencyMs();
     s.stage_cpu_ms = f->timing.stageCpuMs();
+    // string stability: this follower's gap-error norms against the vehicle ahead's (a follower of a follower)
+    for (const FollowerSummary& ahead : run.followers)
+      if (ahead.name == f->follows)
+      {
+        if (s.gap_error_l2 && ahead.gap_error_l2 && *ahead.gap_error_l2 > 0.0)
+          s.gap_error_ratio_l2 = *s.gap_error_l2 / *ahead.gap_error_l2;
+        if (s.gap_error_peak_m && ahead.gap_error_peak_m && *ahead.gap_error_peak_m > 0.0)
+          s.gap_error_ratio_peak = *s.gap_error_peak_m / *ahead.gap_error_peak_m;
+      }
     run.followers.push_back(s);
   }
   const std::string path = params_.out_dir + "/metrics.json";
