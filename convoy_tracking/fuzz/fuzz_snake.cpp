@@ -180,6 +180,11 @@ void checkResult(const SnakeResult& r, const Snake& snake, const SnakeParams& p,
                  reasonName(r.reason));
       FUZZ_CHECK(!snake.tracking(), "lost but still tracking");
       break;
+    case SnakeStatus::Acquiring:
+      // a candidate after a loss, not the target yet: no measurement flows, the snake is not tracking
+      FUZZ_CHECK(r.reason == LostReason::Unconfirmed, "acquiring for reason %s", reasonName(r.reason));
+      FUZZ_CHECK(!snake.tracking() && snake.hasModel(), "acquiring but tracking, or without a model");
+      break;
     case SnakeStatus::Tracking:
     {
       FUZZ_CHECK(r.reason == LostReason::None, "tracking with reason %s", reasonName(r.reason));

@@ -26,7 +26,11 @@ bool fin(double v)
 void checkScenario(const Scenario& s)
 {
   FUZZ_CHECK(fin(s.duration_s) && s.duration_s > 0.0, "duration %g", s.duration_s);
-  FUZZ_CHECK(fin(s.rate_factor) && s.rate_factor > 0.0 && s.rate_factor <= 1000.0, "rate factor %g", s.rate_factor);
+  // a rate factor in (0, 1000], or `max` (inf: as fast as the machine allows), which only lock-step has
+  FUZZ_CHECK((fin(s.rate_factor) && s.rate_factor > 0.0 && s.rate_factor <= 1000.0) ||
+                 (std::isinf(s.rate_factor) && s.rate_factor > 0.0 && s.lockstep),
+             "rate factor %g (lockstep %d)", s.rate_factor, s.lockstep);
+  FUZZ_CHECK(fin(s.pipeline_latency_s) && s.pipeline_latency_s >= 0.0, "pipeline latency %g", s.pipeline_latency_s);
   const Leader& l = s.leader;
   FUZZ_CHECK(fin(l.start.x) && fin(l.start.y) && fin(l.start.yaw), "leader start not finite");
   FUZZ_CHECK(l.mode == "path" || l.mode == "cmd_vel", "leader mode '%s'", l.mode.c_str());
