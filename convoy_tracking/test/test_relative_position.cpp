@@ -173,6 +173,8 @@ TEST(RelativePosition, OverflowingResultIsInvalid)
   // and underflow: a side of 1e308 px puts the target at depth 0 (found by fuzz_relative_position)
   const RelativePosition r0 = computeRelativePosition(SnakeMeasurement{ 320.0, 240.0, 1e308, 1e308, 0.0 }, Intrinsics(), p);
   EXPECT_FALSE(r0.valid) << "depth " << r0.depth_m;
+}
+
 namespace
 {
 /// The intrinsics of the calibrated 640x480 camera (Table 6.1's f, the image centre).

@@ -139,11 +139,25 @@ class ClosedLoop(unittest.TestCase):
         """The identity test only tests something if another plate was in view."""
         self.check_metric("min_other_plate_in_view_s", "other_plate_in_view_s", minimum=True)
 
+    def check_ratio(self, param, key):
+        """String stability: only a follower behind another follower has a ratio (the leader has no
+        gap error), so nulls are skipped, but at least one follower must have one."""
+        limit = self.threshold(param)
+        if limit is None:
+            self.skipTest("%s not asked for" % param)
+        have = [n for n in self.names if self.followers.get(n, {}).get(key) is not None]
+        self.assertTrue(have, "no follower has %s (a convoy of one?)" % key)
+        for name in have:
+            value = self.followers[name][key]
+            print("[closed loop] %s %s = %s (limit < %s)" % (name, key, value, limit))
+            with self.subTest(follower=name):
+                self.assertLess(value, limit, "%s = %.3f, expected < %.3f" % (key, value, limit))
+
     def test_gap_ratio_l2(self):
-        self.check_metric("max_gap_error_ratio_l2", "gap_error_ratio_l2")
+        self.check_ratio("max_gap_error_ratio_l2", "gap_error_ratio_l2")
 
     def test_gap_ratio_peak(self):
-        self.check_metric("max_gap_error_ratio_peak", "gap_error_ratio_peak")
+        self.check_ratio("max_gap_error_ratio_peak", "gap_error_ratio_peak")
 
     def test_breadcrumbs(self):
         self.check_metric("min_breadcrumbs", "breadcrumbs_accepted", minimum=True)
