@@ -22,12 +22,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/follower_launch.test)
   # the leader's open-loop path driver: its schedule (ROS-free) and the node's commands integrated
   add_rostest(test/leader_path.test)
-  # fuzz smoke run: every libFuzzer harness of the ROS-free cores, 60 s in all, fixed seed, fails on
-  # any finding (./convoy fuzz builds the harnesses in .build-fuzz with clang; docs/robustness.md)
-  option(CONVOY_FUZZ_SMOKE "run the 60 s fuzz smoke test in run_tests" ON)
+  # fuzz smoke run: every libFuzzer harness of the ROS-free cores, 20000 inputs each from the committed
+  # seeds with a fixed seed (the same inputs every run; 60 s each at most), fails on any finding
+  # (./convoy fuzz builds the harnesses in .build-fuzz with clang; docs/robustness.md)
+  option(CONVOY_FUZZ_SMOKE "run the fuzz smoke test in run_tests" ON)
   if(CONVOY_FUZZ_SMOKE)
     get_filename_component(_convoy_root ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
     catkin_run_tests_target("fuzz" "smoke" "fuzz-smoke.xml"
-      COMMAND "${_convoy_root}/convoy fuzz --smoke --total-seconds 60 --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/fuzz-smoke.xml")
+      COMMAND "${_convoy_root}/convoy fuzz --smoke --runs 20000 --seconds 60 --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/fuzz-smoke.xml")
   endif()
 endif()

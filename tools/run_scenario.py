@@ -138,6 +138,9 @@ def write_launch(opts, scenario_file, info, out_dir):
             args["leader_position"] = "true" if opts.leader_position == "on" else "false"
         if opts.law or f.get("controller"):
             args["law"] = opts.law or f.get("controller")
+        # in a convoy no follower backs up: the vehicle behind cannot see it coming (issue 16)
+        reverse = opts.reverse if opts.reverse is not None else ("off" if len(info["followers"]) > 1 else "on")
+        args["reverse"] = "true" if reverse == "on" else "false"
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
                          {k: v for k, v in args.items() if v is not None}, declared)
     lines += ['  <node pkg="convoy_sim" type="recorder" name="recorder" required="true" output="screen">',
@@ -265,6 +268,9 @@ def main():
     ap.add_argument("--timeout", type=float, default=None,
                     help="wall seconds before giving up (default 3 x duration / rate factor + 60)")
     ap.add_argument("--no-plot", action="store_true", help="do not run tools/plot_run.py afterwards")
+    ap.add_argument("--reverse", choices=["on", "off"], default=None,
+                    help="may the followers back up to restore the follow distance; default: on for a lone "
+                         "follower (the thesis), off in a convoy")
     ap.add_argument("--law", default=None,
                     help="control law of every follower (sliding_mode | path_frame_smc | pursuit); default: the scenario's")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,

@@ -196,6 +196,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                          planner.crumbsAccepted() == accepted_before,
                      "rejected crumb changed the state");
         }
+        else if (rep.result == PathPlanner::CrumbResult::Refused)
+        {
+          // the leader gate: not where the vehicle ahead can be. The path, the buffer and the time of
+          // the last crumb stay as they were (only the refusal count moves)
+          FUZZ_CHECK(planner.params().gate_leader, "a crumb refused with the leader gate off");
+          FUZZ_CHECK(planner.buffer().size() == buffer_before && planner.crumbsAccepted() == accepted_before,
+                     "a refused crumb changed the buffer");
+          FUZZ_CHECK(planner.output().crumbs_refused == before.crumbs_refused + 1, "refusal not counted");
+        }
         else
         {
           g_output_predates_params = false;

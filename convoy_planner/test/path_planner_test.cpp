@@ -833,8 +833,21 @@ TEST(PathPlanner, InputsBeyondAnyRealRangeAreRejectedLikeNonFinite)
 
 TEST(PathPlanner, CrumbsADenormalApartGiveAFiniteSpeed)
 {
-  // found by fuzz_planner: a crumb 7e-322 s after the previous one, 140 m away, gave v = inf
-  PathPlanner planner;
+  // found by fuzz_planner: a crumb 7e-322 s after the previous one, 140 m away, gave v = inf.
+  // The leader gate (the default) refuses such a crumb outright:
+  {
+    PathPlanner gated;
+    gated.reset(-20.0);
+    ASSERT_EQ(gated.addCrumb(0.0, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d(0.0, 0.0), 0.0).result,
+              Result::Initialized);
+    EXPECT_EQ(gated.addCrumb(7.2627649938663242e-322, Eigen::Vector2d(-100.0, -100.0), Eigen::Vector2d(0.0, 0.0), 0.0)
+                  .result,
+              Result::Refused);
+  }
+  // without it (gate_leader false) the crumb is accepted, and the statistical speed stays finite
+  PlannerParams p;
+  p.gate_leader = false;
+  PathPlanner planner(p);
   planner.reset(-20.0);
   const Eigen::Vector2d f(0.0, 0.0);
   ASSERT_EQ(planner.addCrumb(0.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);

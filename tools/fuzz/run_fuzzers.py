@@ -66,7 +66,7 @@ def stat(log, name):
     return int(m[-1]) if m else None
 
 
-def run_one(name, exe, desc, seconds, build, smoke, seed):
+def run_one(name, exe, desc, seconds, build, smoke, seed, runs=None):
     # the smoke run (the test suite) keeps its logs and findings apart: it may run beside a long run
     out = os.path.join(build, "smoke") if smoke else build
     findings = os.path.join(out, "findings", name)
@@ -83,6 +83,10 @@ def run_one(name, exe, desc, seconds, build, smoke, seed):
             "-artifact_prefix=%s/" % findings]
     if smoke:
         args.append("-seed=%d" % seed)
+    if runs:
+        # a fixed number of inputs (with a fixed seed and corpus: the same inputs every run, so the
+        # test suite's smoke run cannot find something one day and not the next); the seconds stay a cap
+        args.append("-runs=%d" % runs)
     if desc["dict"]:
         args.append("-dict=%s" % desc["dict"])
     args.append(corpus)
@@ -147,6 +151,7 @@ def main():
     ap.add_argument("--total-seconds", type=float, help="seconds for all harnesses, split evenly (overrides --seconds)")
     ap.add_argument("--smoke", action="store_true", help="fixed seed, fresh corpus from the committed seeds")
     ap.add_argument("--seed", type=int, default=1, help="libFuzzer seed of --smoke runs")
+    ap.add_argument("--runs", type=int, help="inputs per harness (with --smoke: a reproducible run); --seconds caps it")
     ap.add_argument("--junit", help="also write a JUnit XML result here (the test suite)")
     ap.add_argument("harness", nargs="*", help="harness names (default: all)")
     a = ap.parse_args()
@@ -165,7 +170,7 @@ def main():
     for n in names:
         print("[fuzz] %s: %.0f s" % (n, seconds), file=sys.stderr, flush=True)
         desc = read_description(os.path.join(bindir, n + ".fuzz"))
-        results.append(run_one(n, os.path.join(bindir, n), desc, seconds, a.build, a.smoke, a.seed))
+        results.append(run_one(n, os.path.join(bindir, n), desc, seconds, a.build, a.smoke, a.seed, a.runs))
 
     print("%-24s %12s %9s %8s %7s  %s" % ("harness", "executions", "exec/s", "corpus", "seconds", "finding"))
     for r in results:
