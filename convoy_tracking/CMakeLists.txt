@@ -18,6 +18,10 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+if(CONVOY_FUZZ)
+  # ViSP's config appends -fopenmp; clang has no omp.h without libomp, and the core uses no OpenMP
+  string(REPLACE "-fopenmp" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
+endif()
 
 generate_dynamic_reconfigure_options(cfg/SnakeTracker.cfg cfg/Interface.cfg)
 
@@ -36,9 +40,11 @@ add_library(convoy_tracking_core
   src/relative_position.cpp src/breadcrumb_schedule.cpp)
 target_link_libraries(convoy_tracking_core ${VISP_LIBRARIES})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ros.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_moments test/test_moments.cpp)
@@ -53,4 +59,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_relative_position convoy_tracking_core)
   catkin_add_gtest(test_breadcrumb_schedule test/test_breadcrumb_schedule.cpp)
   target_link_libraries(test_breadcrumb_schedule convoy_tracking_core)
+endif()
+
+# libFuzzer harnesses of the core (fuzz/): only with -DCONVOY_FUZZ=ON and clang++ (./convoy fuzz)
+option(CONVOY_FUZZ "build the libFuzzer harnesses of the ROS-free core (clang++, ./convoy fuzz)" OFF)
+if(CONVOY_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -17,7 +17,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
-EVAL = os.path.join(BUILD, "devel", "lib", "convoy_tracking", "tracking_eval")
+EVAL = os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval")
 RENDER = os.path.join(BUILD, "devel", "lib", "convoy_sim", "render_frame")
 # the order of convoy_sim::sensingEffects() (scenario.h)
 EFFECTS = ["motion_blur", "mount_jitter", "vibration", "latency", "distortion", "sensor_noise", "auto_exposure",

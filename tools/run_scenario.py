@@ -11,7 +11,7 @@
 3. runs roslaunch on its own master (a free port) with ROS_HOME / ROS_LOG_DIR inside DIR, printing a
    progress line every ~10 % of sim time;
 4. exits non-zero when the recorder did not write DIR/metrics.json; --summary prints the metrics;
-5. then runs tools/plot_run.py DIR when that tool exists (--no-plot skips it).
+5. then runs plot_run.py DIR (beside this script) when that tool exists (--no-plot skips it).
 """
 import argparse
 import json
@@ -26,7 +26,7 @@ from xml.sax.saxutils import quoteattr
 
 import trace_metrics  # tools/, beside this script
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))  # tools/ (source tree) or lib/convoy_tools (install)
 
 # Topics in the bag with --record (camera images are left out: 37 MB/s each; add --record-images).
 LEADER_TOPICS = ["/clock", "/tf", "/tf_static", "/world/state", "/leader/base_pose_ground_truth", "/leader/odom"]
@@ -138,6 +138,9 @@ def write_launch(opts, scenario_file, info, out_dir):
             args["leader_position"] = "true" if opts.leader_position == "on" else "false"
         if opts.law or f.get("controller"):
             args["law"] = opts.law or f.get("controller")
+        # in a convoy no follower backs up: the vehicle behind cannot see it coming (issue 16)
+        reverse = opts.reverse if opts.reverse is not None else ("off" if len(info["followers"]) > 1 else "on")
+        args["reverse"] = "true" if reverse == "on" else "false"
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
                          {k: v for k, v in args.items() if v is not None}, declared)
     lines += ['  <node pkg="convoy_sim" type="recorder" name="recorder" required="true" output="screen">',
@@ -146,7 +149,7 @@ def write_launch(opts, scenario_file, info, out_dir):
               "    <param name=\"rate_hz\" value=\"%g\"/>" % opts.rate_hz,
               "  </node>"]
     if opts.rviz:
-        lines.append('  <node pkg="rviz" type="rviz" name="rviz" args="-d $(find convoy)/rviz/convoy.rviz"/>')
+        lines += include("$(find convoy)/rviz.launch", {"name": names[0]}, {"name"})
     if opts.record:
         topics = list(LEADER_TOPICS)
         for n in names:
@@ -265,8 +268,11 @@ def main():
     ap.add_argument("--timeout", type=float, default=None,
                     help="wall seconds before giving up (default 3 x duration / rate factor + 60)")
     ap.add_argument("--no-plot", action="store_true", help="do not run tools/plot_run.py afterwards")
+    ap.add_argument("--reverse", choices=["on", "off"], default=None,
+                    help="may the followers back up to restore the follow distance; default: on for a lone "
+                         "follower (the thesis), off in a convoy")
     ap.add_argument("--law", default=None,
-                    help="control law of every follower (sliding_mode | path_frame_smc); default: the scenario's")
+                    help="control law of every follower (sliding_mode | path_frame_smc | pursuit); default: the scenario's")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,
                     help="the planner's cap on the tracker's every-frame relative position (default on; off = the "
                          "thesis's cap from the breadcrumbs only; docs/planner.md)")
@@ -305,7 +311,9 @@ def main():
     duration = info["duration_s"]
     # at max the run still takes time: assume at least real time on a slow machine
     paced = 1.0 if rate == float("inf") else rate  # at max, allow for a machine that only manages real time
-    timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / paced + 60.0
+    # ./convoy test --sanitize runs everything several times slower (tools/sanitize/sitecustomize.py)
+    sim_scale = float(os.environ.get("CONVOY_SIM_RATE_SCALE", "1") or 1)
+    timeout = opts.timeout if opts.timeout is not None else 3.0 * duration / (paced * sim_scale) + 60.0
     ros_home = os.path.join(out_dir, "ros_home")
     os.makedirs(os.path.join(ros_home, "log"), exist_ok=True)
     port = opts.port if opts.port else free_port()
@@ -385,7 +393,7 @@ def main():
     if opts.summary:
         print_summary(metrics, os.path.join(out_dir, "trace.csv"))
 
-    plot = os.path.join(ROOT, "tools", "plot_run.py")
+    plot = os.path.join(HERE, "plot_run.py")
     if os.path.exists(plot) and not opts.no_plot:
         rc = subprocess.call(["/usr/bin/python3", plot, out_dir])
         if rc != 0:

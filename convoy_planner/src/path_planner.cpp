@@ -10,10 +10,25 @@ namespace
 {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Eq 4.6 over less time than this is no speed measurement (crumbs 1e-322 s apart gave an infinite
+/// speed: found by fuzz_planner); ROS stamps resolve 1 ns. s.
+constexpr double kMinSpeedDtS = 1e-6;
+
+/// Finite and within the range any real clock / odometry frame stays in (found by fuzz_planner).
+bool usableTime(double t)
+{
+  return std::isfinite(t) && std::abs(t) <= PathPlanner::kMaxAbsTimeS;
+}
+bool usablePosition(const Eigen::Vector2d& p)
+{
+  return p.allFinite() && p.cwiseAbs().maxCoeff() <= PathPlanner::kMaxAbsPositionM;
+}
 }
 
 PathPlanner::PathPlanner(const PlannerParams& params)
   : params_(params), buffer_(static_cast<std::size_t>(params.capacity)), t_start_(kNaN), last_cycle_t_(kNaN)
+  , track_(params.leader)
 {
   params_.validate();
 }
@@ -23,6 +38,7 @@ void PathPlanner::setParams(const PlannerParams& params)
   params.validate();
   params_ = params;
   buffer_.setCapacity(static_cast<std::size_t>(params_.capacity));
+  track_.setParams(params_.leader);
 }
 
 void PathPlanner::reset(double t_start)
@@ -38,6 +54,9 @@ void PathPlanner::reset(double t_start)
   last_accepted_t_ = 0.0;
   time_offset_ = 0.0;
   accepted_ = 0;
+  track_.setParams(params_.leader);
+  track_.reset();
+  crumbs_refused_ = positions_refused_ = 0;
   prev_closest_.setZero();
   prev_closest_t_ = 0.0;
   v_stat_ = v_stat_prev_ = v_f_ = 0.0;
@@ -116,7 +135,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
                                                double follower_yaw)
 {
   CrumbReport report;
-  if (!std::isfinite(t) || !crumb.allFinite() || !follower.allFinite() || !std::isfinite(follower_yaw))
+  if (!usableTime(t) || !usablePosition(crumb) || !usablePosition(follower) || !std::isfinite(follower_yaw))
   {
     report.result = CrumbResult::NonFinite;
     return report;
@@ -129,6 +148,15 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   if (!std::isfinite(t_start_))
   {
     t_start_ = t;
+  }
+  // identity: the crumb must lie where the vehicle ahead can be (the same frame's leader position
+  // was offered already when that stream runs: one measurement, one decision)
+  if (params_.gate_leader && !track_.update(t, crumb))
+  {
+    ++crumbs_refused_;
+    out_.crumbs_refused = crumbs_refused_;
+    report.result = CrumbResult::Refused;
+    return report;
   }
 
   if (status_ == Status::Idle)
@@ -150,7 +178,9 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     tau_out_ = tau_follow_;
     tau_cap_ = tau_follow_;
     cap_t_ = t;
-    path_angle_ = path_.pathAngle(tau_desired_, follower_yaw);
+    // (the fallback where the fill is one point: the follower's heading, wrapped like every published
+    // angle; an odometry yaw of 7 rad came out as the path angle: found by fuzz_planner)
+    path_angle_ = path_.pathAngle(tau_desired_, std::remainder(follower_yaw, 2.0 * M_PI));
     prev_closest_ = path_.position(tau_closest_);
     prev_closest_t_ = t;
     v_stat_ = v_stat_prev_ = v_f_ = 0.0;
@@ -253,7 +283,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   // crumb: measured from there, not from the last accepted crumb (which may be long before)
   const double since = params_.restart_speed_after_stop && stopped_ ? std::max(prev_closest_t_, prev_rx_t) : prev_closest_t_;
   const double dt = t - since;
-  v_stat_ = dt > 0.0 ? (closest - prev_closest_).norm() / dt : 0.0;
+  v_stat_ = dt > kMinSpeedDtS ? (closest - prev_closest_).norm() / dt : 0.0;
   stopped_ = false;
   // a braking leader: the cap moves on at no more than the speed just measured (v_f lags it)
   cap_speed_ = v_stat_;
@@ -271,8 +301,14 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
 
 bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
 {
-  if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !std::isfinite(t) ||
-      !position.allFinite() || t < cap_t_)
+  if (params_.gate_leader && usableTime(t) && usablePosition(position) && !track_.update(t, position))
+  {
+    ++positions_refused_;
+    out_.positions_refused = positions_refused_;
+    return false;
+  }
+  if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !usableTime(t) ||
+      !usablePosition(position) || t < cap_t_)
     return false;
   const Eigen::Vector2d d = path_.derivative(tau_closest_);
   if (!(d.norm() > 1e-9))
@@ -287,7 +323,7 @@ bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
 PathPlanner::Output PathPlanner::propagate(double t)
 {
   bool time_reset = false;
-  if (!std::isfinite(t))
+  if (!usableTime(t))
   {
     out_.time_reset = false;
     return out_;  // nothing defined to do: the last output again
@@ -391,6 +427,10 @@ void PathPlanner::fillOutput(double t)
   out_.t = t;
   out_.crumbs_in_buffer = buffer_.size();
   out_.crumbs_accepted = accepted_;
+  out_.crumbs_refused = crumbs_refused_;
+  out_.positions_refused = positions_refused_;
+  out_.leader_speed = track_.initialized() ? track_.speed() : 0.0;
+  out_.leader_accel = track_.initialized() ? track_.accelAlong() : 0.0;
   out_.statistical_speed = v_stat_;
   out_.filtered_speed = status_ == Status::Initializing ? 0.0 : v_f_;
   out_.speed = status_ == Status::Idle ? 0.0 : point_speed_;

@@ -807,6 +807,74 @@ TEST(PathPlanner, ObserveLeaderKeepsSteadyFollowingAndRejectsBadInput)
   EXPECT_FALSE(planner.observeLeader(1.0, Eigen::Vector2d(nan, 0.0)));
 }
 
+TEST(PathPlanner, InputsBeyondAnyRealRangeAreRejectedLikeNonFinite)
+{
+  // found by fuzz_planner: a crumb 2e307 m away was accepted and gave an infinite speed and a NaN
+  // path angle rate; such crumbs, positions and times are now refused like NaN
+  PathPlanner planner;
+  planner.reset(0.0);
+  const Eigen::Vector2d f(0.0, 0.0);
+  ASSERT_EQ(planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);
+  planner.propagate(1.5);
+  const PathPlanner::Output before = planner.output();
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(-2e307, -2e307), f, 0.0).result, Result::NonFinite);
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), Eigen::Vector2d(1e7, 0.0), 0.0).result,
+            Result::NonFinite);
+  EXPECT_EQ(planner.addCrumb(1e300, Eigen::Vector2d(1.6, 0.0), f, 0.0).result, Result::NonFinite);
+  EXPECT_FALSE(planner.observeLeader(1e300, Eigen::Vector2d(1.6, 0.0)));
+  const PathPlanner::Output after = planner.propagate(1e300);
+  EXPECT_EQ(after.t, before.t) << "a cycle at 1e300 s changes nothing";
+  EXPECT_FALSE(after.time_reset);
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), f, 0.0).result, Result::Accepted)
+      << "the state is untouched: the next real crumb is taken";
+  const PathPlanner::Output o = planner.propagate(2.1);
+  EXPECT_TRUE(std::isfinite(o.speed) && std::isfinite(o.path_angle_rate) && o.position.allFinite());
+}
+
+TEST(PathPlanner, CrumbsADenormalApartGiveAFiniteSpeed)
+{
+  // found by fuzz_planner: a crumb 7e-322 s after the previous one, 140 m away, gave v = inf.
+  // The leader gate (the default) refuses such a crumb outright:
+  {
+    PathPlanner gated;
+    gated.reset(-20.0);
+    ASSERT_EQ(gated.addCrumb(0.0, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d(0.0, 0.0), 0.0).result,
+              Result::Initialized);
+    EXPECT_EQ(gated.addCrumb(7.2627649938663242e-322, Eigen::Vector2d(-100.0, -100.0), Eigen::Vector2d(0.0, 0.0), 0.0)
+                  .result,
+              Result::Refused);
+  }
+  // without it (gate_leader false) the crumb is accepted, and the statistical speed stays finite
+  PlannerParams p;
+  p.gate_leader = false;
+  PathPlanner planner(p);
+  planner.reset(-20.0);
+  const Eigen::Vector2d f(0.0, 0.0);
+  ASSERT_EQ(planner.addCrumb(0.0, Eigen::Vector2d(1.5, 0.0), f, 0.0).result, Result::Initialized);
+  ASSERT_EQ(planner.addCrumb(7.2627649938663242e-322, Eigen::Vector2d(-100.0, -100.0), f, 0.0).result,
+            Result::Accepted);
+  EXPECT_TRUE(std::isfinite(planner.output().statistical_speed)) << planner.output().statistical_speed;
+  const PathPlanner::Output o = planner.propagate(0.1);
+  EXPECT_TRUE(std::isfinite(o.filtered_speed) && std::isfinite(o.speed) && std::isfinite(o.path_angle_rate));
+}
+
+TEST(PathPlanner, PathAngleOfADegenerateFillIsWrapped)
+{
+  // found by fuzz_planner: a first crumb on the follower with a vanishing forget distance lays the
+  // whole fill on one point; the path angle fell back to the follower's yaw unwrapped (7 rad)
+  PlannerParams p;
+  p.forget_distance_m = 1e-13;
+  PathPlanner planner(p);
+  planner.reset(0.0);
+  const double yaw = 7.0;
+  ASSERT_EQ(planner.addCrumb(1.0, Eigen::Vector2d(2.0, 1.0), Eigen::Vector2d(2.0, 1.0), yaw).result,
+            Result::Initialized);
+  const double angle = planner.output().path_angle;
+  EXPECT_LE(std::abs(angle), M_PI) << angle;
+  EXPECT_NEAR(std::cos(angle), std::cos(yaw), 1e-9);
+  EXPECT_NEAR(std::sin(angle), std::sin(yaw), 1e-9);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -21,8 +21,6 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
-  find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
   add_rostest_gtest(test_zero_copy test/zero_copy.test test/test_zero_copy.cpp)
   target_link_libraries(test_zero_copy ${catkin_LIBRARIES})
@@ -44,22 +42,8 @@ add_executable(convoy_track src/convoy_track.cpp)
 target_link_libraries(convoy_track convoy_tracking_core ${OpenCV_LIBRARIES})
 install(TARGETS convoy_track RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-# evaluation tools and rendered-image tests: need the sim's renderer (convoy_sim_render)
-if(TARGET convoy_sim_render AND TARGET convoy_sim_camera_core)
-  add_library(convoy_tracking_eval tools/eval_common.cpp)
-  target_include_directories(convoy_tracking_eval SYSTEM PUBLIC ${convoy_sim_SOURCE_DIR}/include)
-  target_link_libraries(convoy_tracking_eval convoy_tracking_core convoy_sim_render)
-  add_executable(tracking_eval tools/tracking_eval.cpp tools/sensing_eval.cpp)
-  target_link_libraries(tracking_eval convoy_tracking_eval convoy_tracking_ros convoy_sim_camera_core convoy_sim_scenario
-                        ${OpenCV_LIBRARIES} ${VISP_LIBRARIES})
-  if(CATKIN_ENABLE_TESTING)
-    catkin_add_gtest(test_rendered test/test_rendered.cpp)
-    target_include_directories(test_rendered PRIVATE tools)
-    target_link_libraries(test_rendered convoy_tracking_eval)
-  endif()
-else()
-  message(STATUS "convoy_tracking: convoy_sim_render not in this build: tracking_eval and test_rendered skipped")
-endif()
+# the evaluation tool tracking_eval and the rendered-image gtest need the simulator's renderer: they
+# are in convoy_eval (src/convoy_eval), so this package builds and tests without convoy_sim
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_convoy_track test/test_convoy_track.cpp)

@@ -31,6 +31,8 @@ Hsv rgbToHsv(double r, double g, double b)
   h *= 60.0;
   if (h < 0.0)
     h += 360.0;
+  if (h >= 360.0)
+    h -= 360.0;  // -tiny + 360 rounds to 360 (found by fuzz_colour_model): hue stays in [0, 360)
   out.h = h;
   return out;
 }

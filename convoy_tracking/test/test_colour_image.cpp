@@ -67,6 +67,14 @@ TEST(ColourModel, SigmaFloorOnUniformPatchAndModes)
   EXPECT_LT(m.eps(same_value_other_hue), 1.0);
 }
 
+TEST(Hsv, HueStaysBelow360)
+{
+  // found by fuzz_colour_model: a hue just below 0 wrapped to exactly 360
+  const Hsv c = rgbToHsv(254.96109014726244, 0.0, 3.5250123132934963e-15);
+  EXPECT_GE(c.h, 0.0);
+  EXPECT_LT(c.h, 360.0);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -149,6 +149,37 @@ TEST(ImageView, RejectsWhatItCannotRead)
   EXPECT_TRUE(v.set(buf.data(), buf.size(), 4, 4, 16, "rgba8")) << v.error();
 }
 
+TEST(ImageView, RejectsAStepTimesHeightThatWrapsAround)
+{
+  // found by fuzz_image_view: step * height overflowed size_t, the check passed, and the rows were
+  // read 2^62 bytes past the buffer
+  std::vector<std::uint8_t> buf(64, 0);
+  ImageView v;
+  EXPECT_FALSE(v.set(buf.data(), buf.size(), 4, 4, std::size_t{ 1 } << 62, "rgba8"));
+  EXPECT_NE(v.error().find("shorter"), std::string::npos) << v.error();
+  EXPECT_FALSE(v.set(buf.data(), buf.size(), 4, 5, (~std::size_t{ 0 }) / 4 + 2, "rgba8"));
+  EXPECT_NE(v.error().find("shorter"), std::string::npos) << v.error();
+  EXPECT_FALSE(v.valid());
+  EXPECT_EQ(v.width(), 0u);
+  EXPECT_EQ(v.rgbaImage(), nullptr);
+}
+
+TEST(ImageView, RejectedFrameAfterAGoodOneLeavesAnEmptyView)
+{
+  std::vector<std::uint8_t> buf(4 * 6 * 4, 7);
+  ImageView v;
+  ASSERT_TRUE(v.set(buf.data(), buf.size(), 6, 4, 24, "rgba8")) << v.error();
+  ASSERT_NE(v.rgbaImage(), nullptr);
+  EXPECT_FALSE(v.set(buf.data(), buf.size(), 6, 4, 24, "bayer_rggb8"));
+  EXPECT_EQ(v.width(), 0u);
+  EXPECT_EQ(v.height(), 0u);
+  EXPECT_EQ(v.rgbaImage(), nullptr);
+  EXPECT_EQ(v.monoImage(), nullptr);
+  ASSERT_TRUE(v.set(buf.data(), buf.size(), 6, 4, 24, "rgba8")) << v.error();  // and usable again
+  ASSERT_NE(v.rgbaImage(), nullptr);
+  EXPECT_EQ((*v.rgbaImage())[3][5].R, 7);
+}
+
 TEST(ImageView, BytesPerPixel)
 {
   EXPECT_EQ(ImageView::bytesPerPixel("rgba8"), 4u);
