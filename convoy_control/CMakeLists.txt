@@ -24,6 +24,7 @@ add_library(convoy_control_core
   src/diff_drive_kinematics.cpp
   src/tustin_low_pass.cpp
   src/command_limiter.cpp
+  src/braking_governor.cpp
   src/controller_params.cpp
   src/control_supervisor.cpp
   src/sliding_mode_controller.cpp
@@ -55,6 +56,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   catkin_add_gtest(sliding_mode_controller_test test/sliding_mode_controller_test.cpp)
   target_link_libraries(sliding_mode_controller_test convoy_control_core)
+  catkin_add_gtest(braking_governor_test test/braking_governor_test.cpp)
+  target_link_libraries(braking_governor_test convoy_control_core)
   roslaunch_add_file_check(launch/control.launch USE_TEST_DEPENDENCIES)
   add_rostest_gtest(controller_ros_test test/controller_ros.test test/controller_ros_test.cpp)
   target_link_libraries(controller_ros_test ${catkin_LIBRARIES})

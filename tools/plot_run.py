@@ -13,7 +13,8 @@ convoy_sim's recorder) and DIR/metrics.json if present, and writes PNGs into DIR
   fig_phi.png       snake principal angle (Fig 6.5/6.11)
   fig_sliding.png   sliding surfaces and control inputs (Fig 6.6/6.12)
 
-With several followers the first one's figures are fig_*.png and the others' fig_*_<f>.png.
+With several followers the first one's figures are fig_*.png and the others' fig_*_<f>.png, and
+  fig_convoy.png    every vehicle's true path (world) and every follower's gap error against time
 Columns that are missing or all-nan are skipped; each figure says what it could not show.
 Run with /usr/bin/python3 (matplotlib, Agg backend). Exit status 0 on success, 2 on bad input.
 """
@@ -82,6 +83,7 @@ class Figure:
         self.axes = axes.ravel()
         self.fig.suptitle(title)
         self.missing = []
+        self.bottom = 0.03  # room under the axes (for a note)
 
     def line(self, ax, t, y, label, name, **kw):
         if t is None or y is None or not np.any(np.isfinite(y)):
@@ -98,7 +100,7 @@ class Figure:
         if self.missing:
             self.fig.text(0.01, 0.005, "missing (no finite data): " + ", ".join(sorted(set(self.missing))),
                           fontsize=7, color="firebrick")
-        self.fig.tight_layout(rect=(0, 0.03, 1, 0.95))
+        self.fig.tight_layout(rect=(0, self.bottom, 1, 0.95))
         self.fig.savefig(path, dpi=110)
         plt.close(self.fig)
         return sorted(set(self.missing))
@@ -275,6 +277,45 @@ def plot_follower(cols, f, out_dir, suffix, metrics):
     return written
 
 
+def plot_convoy(cols, followers, out_dir, metrics):
+    """fig_convoy.png: every vehicle's true path in the world frame, and every follower's gap error
+    (distance to the vehicle it follows minus the follow distance) and body gap against time."""
+    t = cols["t"]
+    fig = Figure("convoy of %d: paths (world) and gap errors" % (len(followers) + 1), 1, 2, (14, 6))
+    ax, ag = fig.axes
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    fig.line(ax, cols.get("leader_x"), cols.get("leader_y"), "leader", "leader_x/y", color="k", lw=2.0)
+    for i, f in enumerate(followers):
+        c = colours[i % len(colours)]
+        fig.line(ax, cols.get(f + "_x"), cols.get(f + "_y"), f, f + "_x/y", color=c, lw=1.0)
+        fig.line(ag, t, cols.get(f + "_gap_error"), "%s gap error" % f, f + "_gap_error", color=c)
+        fig.line(ag, t, cols.get(f + "_vehicle_gap"), "%s closest body" % f, f + "_vehicle_gap", color=c, ls=":",
+                 lw=0.8)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m] (world)")
+    ax.set_ylabel("y [m]")
+    ax.set_title("true paths: each follower retraces the leader's")
+    ag.axhline(0.0, color="grey", lw=0.5)
+    ag.set_xlabel("t [s]")
+    ag.set_ylabel("[m]")
+    ag.set_title("gap error (solid) and closest body-to-body gap (dotted)")
+    if isinstance(metrics, dict):
+        by = {m.get("name"): m for m in metrics.get("followers", []) if isinstance(m, dict)}
+        lines = []
+        for f in followers:
+            m = by.get(f, {})
+
+            def num(k, scale=1.0, fmt="%.2f"):
+                v = m.get(k)
+                return fmt % (v * scale) if isinstance(v, (int, float)) else "-"
+            lines.append("%s: leader path dev max %s cm, gap ratio L2 %s / peak %s, min gap %s cm, swaps %s" % (
+                f, num("max_leader_path_deviation_m", 100.0), num("gap_error_ratio_l2"), num("gap_error_ratio_peak"),
+                num("min_vehicle_gap_m", 100.0), num("identity_swaps", 1.0, "%d")))
+        fig.bottom = 0.03 + 0.028 * len(lines)
+        fig.fig.text(0.01, 0.03, "\n".join(lines), fontsize=8, va="bottom", family="monospace")
+    return {"fig_convoy": fig.save(os.path.join(out_dir, "fig_convoy.png"))}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dir", help="run directory holding trace.csv (and metrics.json)")
@@ -309,6 +350,10 @@ def main(argv=None):
         for name, missing in written.items():
             note = ("  (missing: %s)" % ", ".join(missing)) if missing else ""
             print("%s%s.png%s" % (os.path.join(args.dir, name), suffix, note))
+    if len(followers) > 1:
+        for name, missing in plot_convoy(cols, followers, args.dir, metrics).items():
+            note = ("  (missing: %s)" % ", ".join(missing)) if missing else ""
+            print("%s.png%s" % (os.path.join(args.dir, name), note))
     return 0
 
 

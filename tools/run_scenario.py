@@ -141,6 +141,9 @@ def write_launch(opts, scenario_file, info, out_dir):
         # in a convoy no follower backs up: the vehicle behind cannot see it coming (issue 16)
         reverse = opts.reverse if opts.reverse is not None else ("off" if len(info["followers"]) > 1 else "on")
         args["reverse"] = "true" if reverse == "on" else "false"
+        # and each follower can always stop short of the vehicle ahead (issue 16's braking governor)
+        governor = opts.governor if opts.governor is not None else ("on" if len(info["followers"]) > 1 else "off")
+        args["governor"] = "true" if governor == "on" else "false"
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
                          {k: v for k, v in args.items() if v is not None}, declared)
     lines += ['  <node pkg="convoy_sim" type="recorder" name="recorder" required="true" output="screen">',
@@ -271,6 +274,9 @@ def main():
     ap.add_argument("--reverse", choices=["on", "off"], default=None,
                     help="may the followers back up to restore the follow distance; default: on for a lone "
                          "follower (the thesis), off in a convoy")
+    ap.add_argument("--governor", choices=["on", "off"], default=None,
+                    help="the braking governor (stop short of the vehicle ahead from every frame's range); "
+                         "default: off for a lone follower (the thesis), on in a convoy")
     ap.add_argument("--law", default=None,
                     help="control law of every follower (sliding_mode | path_frame_smc | pursuit); default: the scenario's")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,

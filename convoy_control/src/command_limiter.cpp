@@ -5,11 +5,12 @@
 
 namespace convoy_control
 {
-bool CommandLimiter::apply(double* v, double* omega, double dt)
+bool CommandLimiter::apply(double* v, double* omega, double dt, double speed_cap)
 {
   bool clipped = false;
-  // 1. velocity limits (optionally keeping the commanded curvature omega / v)
-  const double v_hi = limits_.max_speed_mps;
+  // 1. velocity limits (optionally keeping the commanded curvature omega / v: a governed follower
+  // slows down on its path rather than cutting the curve)
+  const double v_hi = std::isnan(speed_cap) ? 0.0 : std::clamp(speed_cap, 0.0, limits_.max_speed_mps);
   const double v_lo = -limits_.max_reverse_speed_mps;
   double scale = 1.0;
   if (*v > v_hi)

@@ -95,6 +95,9 @@ std::string ControllerParams::validate() const
   c.range("axle_track_m", axle_track_m, 0.0, 10.0, true, "m");
   c.range("max_speed_mps", max_speed_mps, 0.0, 10.0, true, "m/s");
   c.range("max_reverse_speed_mps", max_reverse_speed_mps, 0.0, 10.0, false, "m/s");
+  c.range("governor_min_range_m", governor_min_range_m, 0.0, 100.0, false, "m");
+  c.range("governor_leader_decel_mps2", governor_leader_decel_mps2, 0.0, 1e9, true, "m/s^2");
+  c.range("governor_latency_s", governor_latency_s, 0.0, 5.0, false, "s");
   c.range("max_turn_rate_radps", max_turn_rate_radps, 0.0, 20.0, true, "rad/s");
   c.range("max_accel_mps2", max_accel_mps2, 0.0, 100.0, true, "m/s^2");
   c.range("max_angular_accel_radps2", max_angular_accel_radps2, 0.0, 100.0, true, "rad/s^2");

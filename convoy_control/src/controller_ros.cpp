@@ -1,5 +1,7 @@
 #include "convoy_control/controller_ros.h"
 
+#include "convoy_control/braking_governor.h"
+
 #include <convoy_msgs/ControllerState.h>
 #include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/Twist.h>
@@ -64,6 +66,10 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "axle_track_m", params_.axle_track_m);
   readParam(pnh_, "max_speed_mps", params_.max_speed_mps);
   readParam(pnh_, "max_reverse_speed_mps", params_.max_reverse_speed_mps);
+  readParam(pnh_, "governor", params_.governor);
+  readParam(pnh_, "governor_min_range_m", params_.governor_min_range_m);
+  readParam(pnh_, "governor_leader_decel_mps2", params_.governor_leader_decel_mps2);
+  readParam(pnh_, "governor_latency_s", params_.governor_latency_s);
   readParam(pnh_, "max_turn_rate_radps", params_.max_turn_rate_radps);
   readParam(pnh_, "max_accel_mps2", params_.max_accel_mps2);
   readParam(pnh_, "max_angular_accel_radps2", params_.max_angular_accel_radps2);
@@ -218,6 +224,7 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   planner_status_ = msg.status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg.status)
                                                                           : PlannerStatus::IDLE;
   desired_frame_ = msg.header.frame_id;
+  leader_speed_ = std::isfinite(msg.leader_speed) ? msg.leader_speed : 0.0;
 }
 
 // runs on a manager thread
@@ -362,7 +369,20 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     ControlOutput out;
     if (status == ControlStatus::RUNNING)
     {
-      out = pursuit ? controller_->pursue(now.toSec(), leader_) : controller_->update(now.toSec(), pose_);
+      // the braking governor: from this frame's range to the vehicle ahead (a range older than the
+      // watchdog's timeout is none: stop)
+      double cap = std::numeric_limits<double>::infinity();
+      if (params_.governor)
+      {
+        const bool fresh = have_leader_ && std::abs((now - leader_stamp_).toSec()) <= ros_params_.timeout_s;
+        GovernorParams g;
+        g.min_range_m = params_.governor_min_range_m;
+        g.decel_mps2 = params_.max_accel_mps2;
+        g.leader_decel_mps2 = params_.governor_leader_decel_mps2;
+        g.latency_s = params_.governor_latency_s;
+        cap = fresh ? governedSpeed(leader_.norm(), leader_speed_, g) : 0.0;
+      }
+      out = pursuit ? controller_->pursue(now.toSec(), leader_) : controller_->update(now.toSec(), pose_, cap);
       if (!out.valid)
       {
         status = ControlStatus::STOPPED_INVALID;

@@ -121,7 +121,7 @@ void SlidingModeController::integrate(Eigen::Vector3d* integral, const Eigen::Ve
   }
 }
 
-ControlOutput SlidingModeController::update(double t, const Pose2D& pose)
+ControlOutput SlidingModeController::update(double t, const Pose2D& pose, double speed_cap)
 {
   if (!have_desired_ || !std::isfinite(t) || !std::isfinite(pose.x) || !std::isfinite(pose.y) ||
       !std::isfinite(pose.theta))
@@ -171,7 +171,7 @@ ControlOutput SlidingModeController::update(double t, const Pose2D& pose)
     bad.valid = false;
     return bad;
   }
-  out.saturated = limiter_.apply(&out.v, &out.omega, dt);
+  out.saturated = limiter_.apply(&out.v, &out.omega, dt, speed_cap);
   last_saturated_ = out.saturated;
   out.wheel_rates = kin_.twistToWheelRates(out.v, out.omega);
   return out;

@@ -48,6 +48,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/replay.test)
   # a convoy of three: the second follower tracks the first
   add_rostest(test/convoy.test)
+  # convoys of five (issue 10): the urban corner (identity with other plates in view, leader path,
+  # contacts) and stop-and-go (contacts, string stability), every follower checked
+  add_rostest(test/convoy_5.test)
+  add_rostest(test/convoy_5_stop_go.test)
   # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
   add_rostest(test/lockstep.test)
   # convoy fleet: a simulated fleet of three on machines addressed as localhost

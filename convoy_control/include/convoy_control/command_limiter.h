@@ -3,6 +3,8 @@
 #ifndef CONVOY_CONTROL_COMMAND_LIMITER_H
 #define CONVOY_CONTROL_COMMAND_LIMITER_H
 
+#include <limits>
+
 namespace convoy_control
 {
 struct CommandLimits
@@ -23,7 +25,9 @@ public:
   /// Limits (v, omega) in place against the velocity limits and, over dt_s since the last
   /// command, the acceleration limits. Returns true when anything was clipped.
   /// The first command after reset() ramps up from (0, 0): braking on start.
-  bool apply(double* v_mps, double* omega_radps, double dt_s);
+  /// speed_cap_mps lowers the forward speed limit for this command only (the braking governor).
+  bool apply(double* v_mps, double* omega_radps, double dt_s,
+             double speed_cap_mps = std::numeric_limits<double>::infinity());
 
   /// Forget the last command: the next one ramps from zero (call whenever the robot was stopped).
   void reset() { last_v_ = 0.0; last_omega_ = 0.0; }

@@ -75,6 +75,12 @@ struct ControllerParams
   double max_angular_accel_radps2 = 2.0;///< |domega/dt| limit, rad/s^2
   bool preserve_curvature = true;       ///< scale v and omega together when a speed limit clips
 
+  // --- braking governor (braking_governor.h; the leader_position range of every frame) ---
+  bool governor = false;                   ///< cap the speed so the follower can always stop short of the vehicle ahead
+  double governor_min_range_m = 0.8;       ///< range to the plate ahead to stand at, m
+  double governor_leader_decel_mps2 = 1.0; ///< worst braking assumed of the vehicle ahead, m/s^2
+  double governor_latency_s = 0.1;         ///< frame to wheels, s
+
   /// Empty when every field is in range, else "name = value: allowed range" for each bad one, '; '-separated.
   std::string validate() const;
   /// One line per parameter with units (echoed at start-up).

@@ -95,6 +95,7 @@ private:
   ros::Subscriber desired_sub_, odom_sub_, snake_sub_, leader_sub_;
   bool have_leader_ = false;  // pursuit: the latest valid leader position (base_link) and its stamp
   Eigen::Vector2d leader_ = Eigen::Vector2d::Zero();
+  double leader_speed_ = 0.0;  ///< the vehicle ahead's speed estimate (DesiredState.leader_speed), m/s
   ros::Time leader_stamp_;
   ros::Publisher cmd_pub_, state_pub_, timing_pub_;
   ros::Timer timer_;

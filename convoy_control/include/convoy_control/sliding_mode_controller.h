@@ -28,6 +28,7 @@
 #ifndef CONVOY_CONTROL_SLIDING_MODE_CONTROLLER_H
 #define CONVOY_CONTROL_SLIDING_MODE_CONTROLLER_H
 
+#include <limits>
 #include <Eigen/Dense>
 
 #include "convoy_control/command_limiter.h"
@@ -96,7 +97,8 @@ public:
 
   /// One control cycle at time t_s (the same clock as the desired stamps) with the follower's pose.
   /// A non-finite pose, or no desired state yet, gives a zero command with valid = false.
-  ControlOutput update(double t_s, const Pose2D& pose);
+  /// speed_cap_mps: a forward speed limit for this cycle only (the braking governor), m/s.
+  ControlOutput update(double t_s, const Pose2D& pose, double speed_cap_mps = std::numeric_limits<double>::infinity());
 
   /// One cycle of the pursuit law at t_s: `leader` the leader's plate in base_link (x forward, y
   /// left), m. Non-finite input gives a zero command with valid = false. Limits as for update().

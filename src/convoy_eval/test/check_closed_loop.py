@@ -136,8 +136,17 @@ class ClosedLoop(unittest.TestCase):
         self.check_metric("max_leader_path_deviation_m", "max_leader_path_deviation_m")
 
     def test_other_plate_in_view(self):
-        """The identity test only tests something if another plate was in view."""
-        self.check_metric("min_other_plate_in_view_s", "other_plate_in_view_s", minimum=True)
+        """The identity test only tests something if another plate of the same colour was in view
+        beside the one tracked (~other_plate_followers: whose; default every follower)."""
+        limit = self.threshold("min_other_plate_in_view_s")
+        if limit is None:
+            self.skipTest("min_other_plate_in_view_s not asked for")
+        for name in rospy.get_param("~other_plate_followers", self.names):
+            value = self.followers.get(name, {}).get("other_plate_in_view_s")
+            print("[closed loop] %s other_plate_in_view_s = %s (limit >= %s)" % (name, value, limit))
+            with self.subTest(follower=name):
+                self.assertIsNotNone(value, "no other_plate_in_view_s for %s" % name)
+                self.assertGreaterEqual(value, limit, "another plate was in view of %s for only %.2f s" % (name, value))
 
     def check_ratio(self, param, key):
         """String stability: only a follower behind another follower has a ratio (the leader has no

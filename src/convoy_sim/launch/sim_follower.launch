@@ -30,6 +30,7 @@
   <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
   <arg name="leader_position" default="true" doc="planner: cap on the tracker's every-frame relative position too (false = the thesis)"/>
   <arg name="reverse" default="true" doc="false: the follower never backs up (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
+  <arg name="governor" default="false" doc="true: the braking governor (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
   <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
   <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
@@ -46,5 +47,6 @@
     <arg name="cycle" value="$(eval 'frame' if lockstep else 'timer')"/>
     <arg name="cmd_vel_stamped" value="true"/>
     <arg name="reverse" value="$(arg reverse)"/>
+    <arg name="governor" value="$(arg governor)"/>
   </include>
 </launch>

@@ -1,0 +1,28 @@
+// Braking governor (issue 16): the fastest forward speed that still lets the follower stop short of
+// the vehicle ahead, from the range measured in this camera frame.
+//
+// With range r to the vehicle ahead (its plate, from the follower's base_link), the follower's own
+// deceleration a, the loop latency tau and a leader that may brake at b_L from its speed v_L (its
+// stopping distance v_L^2 / (2 b_L)), the free distance is D = r - r_min + v_L^2 / (2 b_L); a follower
+// at v covers v tau + v^2 / (2 a) before it stands, so the governor allows
+//   v <= a (sqrt(tau^2 + 2 D / a) - tau)       (0 when D <= 0)
+// The same rule whether the leader brakes gently or stops dead (b_L -> inf). ROS-free.
+#ifndef CONVOY_CONTROL_BRAKING_GOVERNOR_H
+#define CONVOY_CONTROL_BRAKING_GOVERNOR_H
+
+namespace convoy_control
+{
+struct GovernorParams
+{
+  double min_range_m = 0.8;         ///< range to the plate ahead it must stand at, m (0.8: ~0.29 m between Pioneer bodies)
+  double decel_mps2 = 0.3;          ///< the follower's own braking, m/s^2 (> 0: its max_accel_mps2)
+  double leader_decel_mps2 = 1.0;   ///< the worst braking assumed of the vehicle ahead, m/s^2 (> 0; inf: it stops dead)
+  double latency_s = 0.1;           ///< frame to command at the wheels, s (>= 0)
+};
+
+/// The speed limit, m/s (>= 0). range_m: measured range (non-finite: 0, stop); leader_speed_mps:
+/// the vehicle ahead's speed estimate (non-finite or < 0: 0, no credit).
+double governedSpeed(double range_m, double leader_speed_mps, const GovernorParams& p);
+
+}  // namespace convoy_control
+#endif
