@@ -41,7 +41,7 @@ BENCHES = {
                ["devel:convoy_sim/render_frame", "--scenario", os.path.join(ROOT, "scenarios", "corner_obstacle.yaml"),
                 "--bench", "200"]),
     "sensing": ("breadcrumb std of the standing target and the 0-80 deg yaw study: clean vs thesis_hardware vs the "
-                "thesis, and each effect alone; then each effect's render cost -> docs/sensing.md (~5 minutes)",
+                "thesis, and each effect alone; then each effect's render cost -> docs/sensing.md (~6 minutes)",
                 ["tool:bench_sensing.py"]),
     "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080, the snake "
                  "in every encoding, and the tracker's CPU per frame through the nodelet (each encoding, image_publisher) "
