@@ -37,6 +37,7 @@ FOLLOWER_FIELDS = [
     "clearance", "snake_status", "snake_phi", "snake_area", "crumb_new", "crumb_valid", "crumb_x", "crumb_y",
     "crumb_odom_x", "crumb_odom_y", "cmd_v", "cmd_omega", "ctrl_status", "ctrl_err_x", "ctrl_err_y",
     "ctrl_err_th", "ctrl_s_x", "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl",
+    "snake_x", "snake_y", "tracked_ahead", "vehicle_gap", "leader_path_deviation",
 ]
 
 

@@ -19,6 +19,7 @@ FIELDS = [
     "clearance", "snake_status", "snake_phi", "snake_area", "crumb_new", "crumb_valid", "crumb_x", "crumb_y",
     "crumb_odom_x", "crumb_odom_y", "cmd_v", "cmd_omega", "ctrl_status", "ctrl_err_x", "ctrl_err_y",
     "ctrl_err_th", "ctrl_s_x", "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl",
+    "snake_x", "snake_y", "tracked_ahead", "vehicle_gap", "leader_path_deviation",
 ]
 
 
@@ -48,7 +49,9 @@ def synthetic(path, followers=("follower0",), nan_fields=(), drop_fields=(), row
                             crumb_x=1.0, crumb_y=0.0, crumb_odom_x=r * math.sin(a + 0.5),
                             crumb_odom_y=r * (1 - math.cos(a + 0.5)), cmd_v=v, cmd_omega=v / r, ctrl_status=0,
                             ctrl_err_x=e, ctrl_err_y=0.0, ctrl_err_th=0.0, ctrl_s_x=e, ctrl_s_y=0.0,
-                            ctrl_s_th=0.0, ctrl_ueq_r=0.6, ctrl_ueq_l=0.5, ctrl_wr=0.6, ctrl_wl=0.5)
+                            ctrl_s_th=0.0, ctrl_ueq_r=0.6, ctrl_ueq_l=0.5, ctrl_wr=0.6, ctrl_wl=0.5,
+                            snake_x=320.0, snake_y=240.0, tracked_ahead=1, vehicle_gap=0.49,
+                            leader_path_deviation=0.005)
                 for k in FIELDS:
                     if k in drop_fields:
                         continue
@@ -76,6 +79,8 @@ class PlotRunTest(unittest.TestCase):
                     with open(png, "rb") as fh:
                         self.assertEqual(fh.read(8), b"\x89PNG\r\n\x1a\n")
             self.assertNotIn("missing", p.stdout, "a complete trace reports nothing missing")
+            convoy = os.path.join(d, "fig_convoy.png")  # several followers: the convoy figure too
+            self.assertTrue(os.path.isfile(convoy) and os.path.getsize(convoy) > 5000, p.stdout)
 
     def test_all_nan_and_missing_columns(self):
         with tempfile.TemporaryDirectory() as d:
