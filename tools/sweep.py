@@ -44,6 +44,10 @@ WORSE = {
     "rms_path_deviation_m": +1, "max_path_deviation_m": +1, "rms_gap_error_m": +1, "min_gap_error_m": -1,
     "final_gap_error_m": +1, "min_clearance_m": -1, "collisions": +1, "target_lost_s": +1,
     "breadcrumbs_accepted": -1, "settle_time_s": +1,
+    # convoys (docs/metrics.md)
+    "vehicle_collisions": +1, "min_vehicle_gap_m": -1, "identity_swaps": +1, "other_plate_in_view_s": -1,
+    "max_leader_path_deviation_m": +1, "gap_error_ratio_l2": +1, "gap_error_ratio_peak": +1,
+    "breadcrumbs_rejected": +1,
 }
 LOG_LOCK = threading.Lock()
 
