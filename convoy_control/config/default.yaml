@@ -58,5 +58,6 @@ cycle: timer       # timer: a cycle at rate_hz; desired_state: one cycle per des
                    #   per camera frame; the lock-step simulation sets it), the timer then only brakes when they stop
 rate_hz: 30.0      # cmd_vel and controller_state rate on ROS (sim) time, Hz, >= 10 (cycle: desired_state: watchdog rate)
 timeout_s: 0.5     # zero command when desired_state or odom is older than this, s
+camera_timeout_s: 0.3   # zero command (ERROR diagnostic) when snake_state, once seen, is older than this: camera or tracker silent, s
 cmd_vel_stamped: false  # publish geometry_msgs/TwistStamped (stamp: the camera image behind the command) instead of Twist
                    #   (p2os and RosAria take Twist; the simulator takes either, lock-step needs the stamp)

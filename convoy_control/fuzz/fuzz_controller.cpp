@@ -102,10 +102,13 @@ void checkSupervisor(FuzzedDataProvider& in)
   s.have_snake = in.ConsumeBool();
   s.snake_lost = in.ConsumeBool();
   const double timeout = pickInRange(in, 1e-3, 10.0);
-  const ControlStatus st = supervise(s, timeout);
+  s.snake_age_s = pickDouble(in, -1.0, 2.0);
+  const double camera_timeout = pickInRange(in, 1e-3, 10.0);
+  const ControlStatus st = supervise(s, timeout, camera_timeout);
   const bool fresh = s.have_desired && s.have_odom && s.desired_age_s >= 0.0 && s.desired_age_s <= timeout &&
                      s.odom_age_s >= 0.0 && s.odom_age_s <= timeout;
-  const bool run = !s.desired_invalid && !s.odom_invalid && fresh && !(s.have_snake && s.snake_lost) &&
+  const bool camera = !s.have_snake || (s.snake_age_s >= 0.0 && s.snake_age_s <= camera_timeout);
+  const bool run = !s.desired_invalid && !s.odom_invalid && fresh && camera && !(s.have_snake && s.snake_lost) &&
                    s.planner_status != PlannerStatus::IDLE;
   FUZZ_CHECK((st == ControlStatus::RUNNING) == run, "supervisor says %s", statusName(st));
 }

@@ -13,12 +13,14 @@ bool fresh(double age, double timeout)
 }
 }  // namespace
 
-ControlStatus supervise(const SupervisorInput& in, double timeout_s)
+ControlStatus supervise(const SupervisorInput& in, double timeout_s, double camera_timeout_s)
 {
   if (in.desired_invalid || in.odom_invalid)
     return ControlStatus::STOPPED_INVALID;
   if (!in.have_desired || !in.have_odom || !fresh(in.desired_age_s, timeout_s) || !fresh(in.odom_age_s, timeout_s))
     return ControlStatus::STOPPED_STALE;
+  if (in.have_snake && !fresh(in.snake_age_s, camera_timeout_s))
+    return ControlStatus::STOPPED_CAMERA;
   if (in.have_snake && in.snake_lost)
     return ControlStatus::STOPPED_LOST;
   if (in.planner_status == PlannerStatus::IDLE)
@@ -40,6 +42,8 @@ const char* statusName(ControlStatus s)
       return "stopped: planner idle";
     case ControlStatus::STOPPED_INVALID:
       return "stopped: non-finite input";
+    case ControlStatus::STOPPED_CAMERA:
+      return "stopped: no snake_state (camera or tracker silent)";
   }
   return "unknown";
 }

@@ -76,6 +76,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "preserve_curvature", params_.preserve_curvature);
   readParam(pnh_, "rate_hz", ros_params_.rate_hz);
   readParam(pnh_, "timeout_s", ros_params_.timeout_s);
+  readParam(pnh_, "camera_timeout_s", ros_params_.camera_timeout_s);
   readParam(pnh_, "cycle", ros_params_.cycle);
   readParam(pnh_, "cmd_vel_stamped", ros_params_.cmd_vel_stamped);
 
@@ -86,6 +87,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   if (!(ros_params_.timeout_s > 0.0 && ros_params_.timeout_s <= 10.0))
     problems += (problems.empty() ? "" : "; ") + std::string("timeout_s = ") + std::to_string(ros_params_.timeout_s) +
                 ": allowed (0, 10] s";
+  if (!(ros_params_.camera_timeout_s > 0.0 && ros_params_.camera_timeout_s <= 10.0))
+    problems += (problems.empty() ? "" : "; ") + std::string("camera_timeout_s = ") +
+                std::to_string(ros_params_.camera_timeout_s) + ": allowed (0, 10] s";
   if (ros_params_.cycle != "timer" && ros_params_.cycle != "desired_state")
     problems += (problems.empty() ? "" : "; ") + std::string("cycle = '") + ros_params_.cycle +
                 "': allowed timer, desired_state";
@@ -265,6 +269,8 @@ void ControllerRos::snakeCallback(const convoy_msgs::SnakeState::ConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
   have_snake_ = true;
+  // input cycles age it by its stamp (repeatable, the frame's own); timer cycles by its arrival
+  snake_arrival_ = input_cycles_ && !msg->header.stamp.isZero() ? msg->header.stamp : ros::Time::now();
   // a candidate being confirmed is not the target: no measurement, like lost
   snake_lost_ = msg->status == convoy_msgs::SnakeState::STATUS_LOST ||
                 msg->status == convoy_msgs::SnakeState::STATUS_ACQUIRING;
@@ -350,6 +356,9 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     in.planner_status = planner_status_;
     in.have_snake = have_snake_;
     in.snake_lost = snake_lost_;
+    in.snake_age_s = have_snake_ ? (now - snake_arrival_).toSec() : 0.0;
+    if (input_cycles_ && in.snake_age_s < 0.0 && in.snake_age_s >= -ros_params_.camera_timeout_s)
+      in.snake_age_s = 0.0;  // (as odometry: stamped after the frame the cycle runs on is fresh)
     const bool pursuit = params_.law == ControlLaw::PURSUIT;
     if (pursuit)
     {
@@ -360,7 +369,7 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
       in.desired_invalid = false;
       in.planner_status = PlannerStatus::TRACKING;
     }
-    ControlStatus status = supervise(in, ros_params_.timeout_s);
+    ControlStatus status = supervise(in, ros_params_.timeout_s, ros_params_.camera_timeout_s);
 
     if (!desired_frame_.empty() && !odom_frame_.empty() && desired_frame_ != odom_frame_)
       ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state is in '" << desired_frame_
@@ -456,9 +465,10 @@ void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
   using diagnostic_msgs::DiagnosticStatus;
-  const unsigned char level = status_ == ControlStatus::RUNNING         ? DiagnosticStatus::OK
-                              : status_ == ControlStatus::STOPPED_IDLE ? DiagnosticStatus::OK
-                                                                        : DiagnosticStatus::WARN;
+  const unsigned char level = status_ == ControlStatus::RUNNING          ? DiagnosticStatus::OK
+                              : status_ == ControlStatus::STOPPED_IDLE   ? DiagnosticStatus::OK
+                              : status_ == ControlStatus::STOPPED_CAMERA ? DiagnosticStatus::ERROR
+                                                                          : DiagnosticStatus::WARN;
   stat.summary(level, statusName(status_));
   stat.add("law", lawName(params_.law));
   stat.add("error x (m)", last_output_.error.x());

@@ -20,6 +20,7 @@ namespace
 {
 constexpr double kRateHz = 30.0;       // the controller's ~rate_hz in the .test files
 constexpr double kTimeoutS = 0.5;      // its ~timeout_s
+constexpr double kCameraTimeoutS = 0.3;  // its ~camera_timeout_s (config/default.yaml)
 constexpr double kRateTolerance = 0.25;  // measured cmd_vel rate within 25 % of rate_hz
 constexpr double kStopMarginS = 0.25;  // zero command no later than timeout + this
 
@@ -67,13 +68,15 @@ public:
   std::atomic<uint8_t> planner_status{ convoy_msgs::DesiredState::STATUS_TRACKING };
   std::atomic<double> last_desired_wall{ 0.0 };
 
+  /// From now on the feeder publishes a snake_state of this status every cycle, as a tracker does
+  /// (the controller's camera watchdog stops it when they stop: send_snake = false).
   void sendSnake(uint8_t status)
   {
-    convoy_msgs::SnakeState s;
-    s.header.stamp = ros::Time::now();
-    s.status = status;
-    snake_pub_.publish(s);
+    snake_status = status;
+    send_snake = true;
   }
+  std::atomic<bool> send_snake{ false };
+  std::atomic<uint8_t> snake_status{ convoy_msgs::SnakeState::STATUS_TRACKING };
 
   geometry_msgs::Twist lastCmd()
   {
@@ -122,6 +125,13 @@ private:
         o.child_frame_id = "follower0/base_link";
         o.pose.pose.orientation.w = 1.0;
         odom_pub_.publish(o);
+      }
+      if (send_snake)
+      {
+        convoy_msgs::SnakeState st;
+        st.header.stamp = now;
+        st.status = snake_status;
+        snake_pub_.publish(st);
       }
       if (send_desired)
       {
@@ -240,6 +250,25 @@ TEST(ControllerRos, LostTargetGivesZero)
   EXPECT_EQ(h->lastCmd().linear.x, 0.0);
   h->sendSnake(convoy_msgs::SnakeState::STATUS_TRACKING);
   EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes when the tracker has the target again";
+}
+
+TEST(ControllerRos, SilentCameraGivesZeroWithinItsTimeout)
+{
+  // the camera (or the tracker) stops: no snake_state for camera_timeout_s -> zero, STOPPED_CAMERA
+  h->sendSnake(convoy_msgs::SnakeState::STATUS_TRACKING);
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  h->armZeroWatch();
+  h->send_snake = false;
+  const double t0 = ros::WallTime::now().toSec();
+  ASSERT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_CAMERA; },
+                         kCameraTimeoutS + 1.0));
+  const double zero_at = h->firstZeroAfter(t0);
+  ASSERT_GT(zero_at, 0.0) << "no zero cmd_vel after the camera went silent";
+  EXPECT_LT(zero_at - t0, kCameraTimeoutS + kStopMarginS) << "zero command later than camera_timeout_s";
+  EXPECT_GT(zero_at - t0, 0.5 * kCameraTimeoutS) << "stopped long before the timeout";
+  EXPECT_EQ(h->lastCmd().linear.x, 0.0);
+  h->sendSnake(convoy_msgs::SnakeState::STATUS_TRACKING);
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes when the camera is back";
 }
 
 TEST(ControllerRos, NonFiniteDesiredStateGivesZero)

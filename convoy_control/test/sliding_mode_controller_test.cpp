@@ -367,27 +367,42 @@ TEST(AntiWindup, NoIntegrationWhileSaturated)
 TEST(Supervisor, WatchdogPolicy)
 {
   SupervisorInput in;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_STALE) << "nothing received";
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE) << "nothing received";
   in.have_desired = in.have_odom = true;
   in.planner_status = PlannerStatus::TRACKING;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::RUNNING);
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING);
   in.desired_age_s = 0.6;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_STALE);
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE);
   in.desired_age_s = 0.1;
   in.odom_age_s = 0.51;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_STALE);
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE);
   in.odom_age_s = -1.0;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_STALE) << "clock went backwards";
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE) << "clock went backwards";
   in.odom_age_s = 0.0;
   in.have_snake = in.snake_lost = true;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_LOST);
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_LOST);
   in.snake_lost = false;
   in.planner_status = PlannerStatus::IDLE;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_IDLE);
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_IDLE);
   in.planner_status = PlannerStatus::INITIALIZING;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::RUNNING) << "INITIALIZING still drives onto the desired point";
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING) << "INITIALIZING still drives onto the desired point";
   in.odom_invalid = true;
-  EXPECT_EQ(supervise(in, 0.5), ControlStatus::STOPPED_INVALID);
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_INVALID);
+  in.odom_invalid = false;
+  // the camera watchdog: a snake_state older than its own (shorter) timeout stops, before LOST
+  in.planner_status = PlannerStatus::TRACKING;
+  in.snake_age_s = 0.29;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING);
+  in.snake_age_s = 0.31;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA) << "camera or tracker silent";
+  in.snake_lost = true;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA) << "silent beats lost: the more urgent cause";
+  in.snake_age_s = 0.0;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_LOST);
+  in.have_snake = false;
+  in.snake_lost = false;
+  in.snake_age_s = 99.0;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING) << "no tracker on snake_state at all: not watched";
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -15,6 +15,7 @@ uint8 STATUS_STOPPED_STALE=1 # desired state or odometry older than the timeout:
 uint8 STATUS_STOPPED_LOST=2  # tracker reports the target lost: zero command
 uint8 STATUS_STOPPED_IDLE=3  # planner has no path yet: zero command
 uint8 STATUS_STOPPED_INVALID=4 # non-finite input rejected: zero command
+uint8 STATUS_STOPPED_CAMERA=5  # no snake_state for camera_timeout_s (camera or tracker silent): zero command
 uint8 status
 
 float64[3] error             # x~ = x - x_d (Eq 5.11): m, m, rad (heading wrapped to (-pi, pi])

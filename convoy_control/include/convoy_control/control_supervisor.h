@@ -4,6 +4,8 @@
 // Policy (docs/control.md):
 //   non-finite latest desired state or odometry     -> STOPPED_INVALID
 //   no desired state / odometry yet, or older than timeout_s -> STOPPED_STALE
+//   snake_state seen once, then none for camera_timeout_s (the camera or the tracker went silent:
+//     the last breadcrumbs describe a world that may have changed) -> STOPPED_CAMERA
 //   tracker's latest SnakeState is LOST (however old: a tracker that went silent after a loss
 //     has not found the target again)               -> STOPPED_LOST
 //   planner IDLE (no breadcrumb yet)                -> STOPPED_IDLE
@@ -27,6 +29,7 @@ enum class ControlStatus : uint8_t
   STOPPED_LOST = 2,
   STOPPED_IDLE = 3,
   STOPPED_INVALID = 4,
+  STOPPED_CAMERA = 5,
 };
 
 /// Values equal to convoy_msgs/DesiredState's STATUS_* constants.
@@ -49,10 +52,12 @@ struct SupervisorInput
   PlannerStatus planner_status = PlannerStatus::IDLE;
   bool have_snake = false;
   bool snake_lost = false;     ///< latest SnakeState.status is STATUS_LOST or STATUS_ACQUIRING
+  double snake_age_s = 0.0;    ///< now - arrival of the latest SnakeState, s (with have_snake)
 };
 
-/// @param timeout_s watchdog timeout (> 0), s.
-ControlStatus supervise(const SupervisorInput& in, double timeout_s);
+/// @param timeout_s watchdog timeout of desired state and odometry (> 0), s.
+/// @param camera_timeout_s the same for snake_state, once one was seen (> 0), s.
+ControlStatus supervise(const SupervisorInput& in, double timeout_s, double camera_timeout_s);
 
 const char* statusName(ControlStatus status);
 

@@ -45,6 +45,7 @@ struct RosParams
 {
   double rate_hz = 30.0;    ///< control (cmd_vel) rate, Hz, >= 10 (cycle "timer"; the watchdog's rate otherwise)
   double timeout_s = 0.5;   ///< watchdog: zero command when desired state or odometry is older, s
+  double camera_timeout_s = 0.3;  ///< watchdog: zero command when snake_state (once seen) is older, s
   std::string cycle = "timer";  ///< "timer" (rate_hz) | "desired_state" (one cycle per desired state)
   bool cmd_vel_stamped = false; ///< publish geometry_msgs/TwistStamped instead of Twist
 };
@@ -97,6 +98,7 @@ private:
   Eigen::Vector2d leader_ = Eigen::Vector2d::Zero();
   double leader_speed_ = 0.0;  ///< the vehicle ahead's speed estimate (DesiredState.leader_speed), m/s
   ros::Time leader_stamp_;
+  ros::Time snake_arrival_;  ///< of the latest snake_state (its stamp under input cycles)
   ros::Publisher cmd_pub_, state_pub_, timing_pub_;
   ros::Timer timer_;
 
