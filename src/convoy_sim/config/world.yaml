@@ -7,6 +7,6 @@ leader_cmd_rate_hz: 100.0    # Hz: the leader's command from its reference and i
 reference_step_s: 0.001      # s: the leader reference's integration step
 leader_feedback: true        # correct the leader onto the primitives from its true pose
 leader_accel_mps2: 0.25      # m/s^2: the reference's speed ramps (below the follower's 0.3)
-startup_timeout_s: 30.0      # s of wall time to wait for every node before the clock starts (lock-step: then fails)
+startup_timeout_s: 120.0     # s of wall time to wait for every node before the clock starts (lock-step: then fails; five vehicles on two loaded cores took over 30 s)
 world_frame: world
 leader_name: leader

@@ -50,7 +50,7 @@ struct WorldParams
   int lockstep = -1;               ///< -1: the scenario's; 0 free-running; 1 lock-step
   double pipeline_latency_s = -1;  ///< image -> command at the wheels, s; < 0: the scenario's
   double lockstep_timeout_s = 20.0;  ///< wall s a follower may take to answer one frame
-  double startup_timeout_s = 30.0;   ///< wall s to wait for every node before the clock starts
+  double startup_timeout_s = 120.0;  ///< wall s to wait for every node before the clock starts
   double state_rate_hz = 50.0;     ///< /world/state (odometry) rate between frames, Hz, [1, 1000]
   double leader_cmd_rate_hz = 100; ///< leader command rate, Hz, [10, 1000]
   double reference_step_s = 0.001; ///< the leader reference's integration step, s, (0, 0.01]
