@@ -558,7 +558,9 @@ std::string WorldRos::whoIsLate(const FollowerLink& f, std::int64_t t_ns) const
   std::ostringstream os;
   std::string first_silent;
   os << "the frame at " << toSec(t_ns) << " s got no command from /" << f.name << "/controller within "
-     << params_.lockstep_timeout_s << " s (wall); last frame each stage reported:";
+     << (frames_answered_ == 0 ? std::max(params_.lockstep_timeout_s, params_.startup_timeout_s)
+                               : params_.lockstep_timeout_s)
+     << " s (wall); last frame each stage reported:";
   for (const auto& [stage, node] : chainStages())
   {
     const auto it = f.stage_ns.find(stage);
@@ -578,7 +580,11 @@ std::string WorldRos::whoIsLate(const FollowerLink& f, std::int64_t t_ns) const
 bool WorldRos::waitForCommands(std::int64_t t_ns)
 {
   std::unique_lock<std::mutex> lock(mutex_);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(params_.lockstep_timeout_s);
+  // the first frame may meet nodes still setting up (tf listeners, first colour search) on a loaded
+  // machine: it gets the start-up timeout; every later frame the lock-step timeout
+  const double timeout_s =
+      frames_answered_ == 0 ? std::max(params_.lockstep_timeout_s, params_.startup_timeout_s) : params_.lockstep_timeout_s;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;)
   {
     bool all = true;
@@ -587,7 +593,10 @@ bool WorldRos::waitForCommands(std::int64_t t_ns)
     for (const Observer& o : observers_)
       all = all && o.acked_ns >= t_ns;
     if (all)
+    {
+      ++frames_answered_;
       return true;
+    }
     if (!ros::ok())
       return false;
     if (std::chrono::steady_clock::now() >= deadline)
@@ -601,7 +610,7 @@ bool WorldRos::waitForCommands(std::int64_t t_ns)
   for (const Observer& o : observers_)
     if (o.acked_ns < t_ns)
       why += (why.empty() ? "" : "; ") + std::string("the frame at ") + std::to_string(toSec(t_ns)) +
-             " s was not acknowledged on " + o.topic + " within " + std::to_string(params_.lockstep_timeout_s) +
+             " s was not acknowledged on " + o.topic + " within " + std::to_string(timeout_s) +
              " s (wall)";
   lock.unlock();
   fail("lock-step: " + why);

@@ -108,6 +108,7 @@ private:
   void driveLeader(double t);
   void publishState(std::int64_t t_ns, bool frame, std::uint64_t frame_index);
   bool waitForCommands(std::int64_t t_ns);
+  std::uint64_t frames_answered_ = 0;  ///< lock-step frames every follower and observer answered
   std::string whoIsLate(const FollowerLink& f, std::int64_t t_ns) const;
   void fail(const std::string& why);
   void writeLatency() const;
