@@ -18,4 +18,7 @@ endforeach()
 if(NOT _convoy_catkin_toplevel)
   message(FATAL_ERROR "catkin's toplevel.cmake not found: install Debian's 'catkin' package (./convoy setup does).")
 endif()
+# CONVOY_FUZZ=ON (./convoy fuzz): the harness helper every package's fuzz/ includes (tools/ is no part
+# of those packages, so they take its path from here rather than through ../..)
+set(CONVOY_FUZZ_CMAKE "${CMAKE_CURRENT_LIST_DIR}/tools/fuzz/convoy_fuzz.cmake")
 include("${_convoy_catkin_toplevel}")

@@ -19,6 +19,7 @@ import sys
 from xml.sax.saxutils import escape as xml_escape, quoteattr
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # tools/ or <prefix>/lib/convoy_tools
+sys.dont_write_bytecode = True  # an install's lib/convoy_tools (and lib/convoy) stay as installed
 from run_scenario import find_in_prefixes, rospack_find  # noqa: E402  (beside this script)
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")

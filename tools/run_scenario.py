@@ -24,7 +24,8 @@ import time
 import xml.etree.ElementTree as ET
 from xml.sax.saxutils import quoteattr
 
-import trace_metrics  # tools/, beside this script
+sys.dont_write_bytecode = True  # an install's lib/convoy_tools stays as installed (rosrun convoy_tools ...)
+import trace_metrics  # tools/, beside this script  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))  # tools/ (source tree) or lib/convoy_tools (install)
 

@@ -31,8 +31,11 @@ from concurrent.futures import ThreadPoolExecutor
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 # default output: the repository's .runs/ (source tree), else ./convoy-runs (an install's share is read-only)
-RUNS = os.path.join(ROOT, ".runs") if os.path.exists(os.path.join(ROOT, "convoy")) else os.path.abspath("convoy-runs")
+# the source tree (./convoy is a file there; in an install lib/convoy is a directory): .runs/ in it;
+# an install: ./convoy-runs/ where the user is, never into the install
+RUNS = os.path.join(ROOT, ".runs") if os.path.isfile(os.path.join(ROOT, "convoy")) else os.path.abspath("convoy-runs")
 sys.path.insert(0, HERE)
+sys.dont_write_bytecode = True  # an install's lib/convoy_tools stays as installed
 import same_metrics  # noqa: E402
 import trace_metrics  # noqa: E402
 

@@ -181,6 +181,18 @@ void ControllerRos::desiredCallback(const convoy_msgs::DesiredState::ConstPtr& m
   const convoy_common::StageClock clock;
   // input cycles run at the desired state's stamp, so nothing depends on when it arrived
   const ros::Time now = input_cycles_ && !msg->header.stamp.isZero() ? msg->header.stamp : ros::Time::now();
+  if (input_cycles_)
+  {
+    // a desired state older than the last cycle (out of order) is skipped, nothing reset: the
+    // command of the last cycle stands. Further back (> 1 s) is a restarted clock: cycle() resets.
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    if (!last_cycle_.isZero() && now < last_cycle_ && (last_cycle_ - now).toSec() < 1.0)
+    {
+      ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired state at " << now << " older than the last cycle ("
+                                                   << last_cycle_ << "): skipped");
+      return;
+    }
+  }
   storeDesired(*msg, now);
   if (input_cycles_)
     cycle(now, &clock);

@@ -16,6 +16,12 @@ namespace convoy_planner
 {
 namespace
 {
+/// input cycles: a frame at most this much older than the last cycle is skipped; further back, the
+/// clock was restarted (a new run, a bag looped) and the planner resets
+constexpr double kLateFrameS = 1.0;
+}  // namespace
+namespace
+{
 void check(const char* name, double v, double lo, double hi, bool lo_open)
 {
   if (!std::isfinite(v) || (lo_open ? v <= lo : v < lo) || v > hi)
@@ -407,6 +413,14 @@ void PlannerRos::timerCallback(const ros::TimerEvent& /*ev*/)
 
 void PlannerRos::cycle(const ros::Time& now, const ros::Time& source)
 {
+  if (input_cycles_ && now < last_cycle_ && (last_cycle_ - now).toSec() < kLateFrameS)
+  {
+    // a frame older than the last cycle (out of order, or a message without a stamp that ran at
+    // "now" before it): skipped, not a reason to forget the path. Further back is a restart.
+    ROS_WARN_THROTTLE(2.0, "%s: frame at %.3f s older than the last cycle (%.3f s): skipped", name_.c_str(),
+                      now.toSec(), last_cycle_.toSec());
+    return;
+  }
   if (now < last_cycle_)
   {
     ROS_WARN("%s: time went backwards (%.3f -> %.3f s): planner reset, tf buffer cleared", name_.c_str(),

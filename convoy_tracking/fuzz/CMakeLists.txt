@@ -1,5 +1,8 @@
 # libFuzzer harnesses of convoy_tracking's ROS-free core (only with -DCONVOY_FUZZ=ON: ./convoy fuzz).
-include(${CMAKE_CURRENT_SOURCE_DIR}/../../tools/fuzz/convoy_fuzz.cmake)
+if(NOT CONVOY_FUZZ_CMAKE)
+  message(FATAL_ERROR "CONVOY_FUZZ=ON needs the repository's top-level CMakeLists.txt: use ./convoy fuzz")
+endif()
+include(${CONVOY_FUZZ_CMAKE})
 convoy_add_fuzzer(fuzz_snake SOURCES fuzz_snake.cpp LIBRARIES convoy_tracking_core MAX_LEN 8192)
 convoy_add_fuzzer(fuzz_colour_model SOURCES fuzz_colour_model.cpp LIBRARIES convoy_tracking_core MAX_LEN 4096)
 convoy_add_fuzzer(fuzz_moments SOURCES fuzz_moments.cpp LIBRARIES convoy_tracking_core MAX_LEN 4096)

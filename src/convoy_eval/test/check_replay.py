@@ -98,6 +98,16 @@ class ReplayTest(unittest.TestCase):
                 n_cmd += 1
         print("[replay] desired point difference max %.4f m over %d rows; cmd_v difference max %.4f m/s over %d rows"
               % (max(des), len(des), max(cmd), len(cmd)))
+        if max(des) >= 0.02 or max(cmd) >= 0.05:  # what a failure needs to be understood
+            for r in a[:]:
+                s = b.get(r["t"])
+                if s is not None and any(r[F + k] != s[F + k] for k in ("_des_x", "_des_status", "_ctrl_status")):
+                    print("[replay] t %s recorded des (%s, %s) status %s ctrl %s | replayed des (%s, %s) status %s ctrl %s"
+                          % (r["t"], r[F + "_des_x"], r[F + "_des_y"], r[F + "_des_status"], r[F + "_ctrl_status"],
+                             s[F + "_des_x"], s[F + "_des_y"], s[F + "_des_status"], s[F + "_ctrl_status"]))
+                    break
+            warnings = [l for l in self.replay.stdout.splitlines() + self.replay.stderr.splitlines() if "WARN" in l]
+            print("[replay] the replay's warnings:\n" + "\n".join(warnings[:30]))
         self.assertGreater(len(des), 0.7 * len(a))
         self.assertLess(max(des), 0.02, "the same plan, up to the cycle timing")
         self.assertGreater(n_cmd, 0.7 * len(a), "the controller commands in the replay")
