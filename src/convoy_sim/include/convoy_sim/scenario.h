@@ -236,7 +236,7 @@ constexpr Realism kDefaultRealism = Realism::Clean;
 
 /// Default of Scenario::pipeline_latency_s: the median image stamp -> command at the base measured
 /// in the free-running simulation on the 2-core reference machine (docs/simulation.md "Lock-step").
-constexpr double kDefaultPipelineLatencyS = 0.05;
+constexpr double kDefaultPipelineLatencyS = 0.07;  // 69.9 ms median, p10 68 ms, p90 72 ms (circle_fast, 2026-12-15)
 
 struct Scenario
 {
