@@ -29,7 +29,7 @@ BENCHES = {
                          "on", "--markers", "leaderpos", "--bench-name", "leader-position",
                          "--out", os.path.join(ROOT, ".runs", "leaderpos")]),
     "convoy": ("convoys of three and five (corner, stop-and-go, figure eight), every follower, the thesis's law, "
-               "the improved law and the pursuit baseline -> docs/closed_loop.md (takes ~40 minutes)",
+               "the improved law and the pursuit baseline -> docs/closed_loop.md (takes ~11 minutes)",
                ["tool:compare_laws.py", "--convoy", "--laws", "sliding_mode,path_frame_smc,pursuit", "--scenarios",
                 "convoy_3.yaml,convoy_5.yaml,convoy_5_stop_go.yaml,convoy_5_figure8.yaml", "--markers", "convoy",
                 "--bench-name", "convoy", "--out", os.path.join(ROOT, ".runs", "convoy")]),
