@@ -338,6 +338,17 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
   cycle(now, &clock);
 }
 
+double ControllerRos::inputAge(const ros::Time& now, const ros::Time& stamp, double timeout_s) const
+{
+  const double age = (now - stamp).toSec();
+  // an input cycle runs at its camera frame's stamp, and an input stamped after it is normal (the
+  // frame's own latency; a bag replayed beside the pipeline): fresh, not a clock that went back.
+  // Newer than the frame by more than the timeout is not trusted (the supervisor calls it stale).
+  if (input_cycles_ && age < 0.0 && age >= -timeout_s)
+    return 0.0;
+  return age;
+}
+
 void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock* clock)
 {
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
@@ -357,20 +368,13 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     in.have_desired = have_desired_;
     in.have_odom = have_odom_;
     in.desired_age_s = have_desired_ ? (now - desired_arrival_).toSec() : 0.0;
-    in.odom_age_s = have_odom_ ? (now - odom_arrival_).toSec() : 0.0;
-    // an input cycle runs at its camera frame's stamp, and odometry stamped after it is normal (the
-    // frame's own latency; a bag replayed beside the pipeline): fresh, not a clock that went back.
-    // Odometry newer than the frame by more than the timeout is not trusted (stale).
-    if (input_cycles_ && in.odom_age_s < 0.0 && in.odom_age_s >= -ros_params_.timeout_s)
-      in.odom_age_s = 0.0;
+    in.odom_age_s = have_odom_ ? inputAge(now, odom_arrival_, ros_params_.timeout_s) : 0.0;
     in.desired_invalid = desired_invalid_;
     in.odom_invalid = odom_invalid_;
     in.planner_status = planner_status_;
     in.have_snake = have_snake_;
     in.snake_lost = snake_lost_;
-    in.snake_age_s = have_snake_ ? (now - snake_arrival_).toSec() : 0.0;
-    if (input_cycles_ && in.snake_age_s < 0.0 && in.snake_age_s >= -ros_params_.camera_timeout_s)
-      in.snake_age_s = 0.0;  // (as odometry: stamped after the frame the cycle runs on is fresh)
+    in.snake_age_s = have_snake_ ? inputAge(now, snake_arrival_, ros_params_.camera_timeout_s) : 0.0;
     const bool pursuit = params_.law == ControlLaw::PURSUIT;
     if (pursuit)
     {

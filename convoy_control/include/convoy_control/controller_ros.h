@@ -68,6 +68,8 @@ private:
   void timerCallback(const ros::TimerEvent& event);
   /// One control cycle at `now`: supervise, control, publish cmd_vel and controller_state; with a
   /// clock, also the stage's timing. Call unlocked.
+  /// now - stamp of an input, s; under input cycles an input up to timeout_s newer than the frame is 0.
+  double inputAge(const ros::Time& now, const ros::Time& stamp, double timeout_s) const;
   void cycle(const ros::Time& now, const convoy_common::StageClock* clock);
   void reconfigureCallback(ControllerConfig& config, uint32_t level);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);

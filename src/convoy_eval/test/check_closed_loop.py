@@ -61,9 +61,9 @@ class ClosedLoop(unittest.TestCase):
             print("[closed loop] %s: %s" % (cls.metrics.get("scenario"), json.dumps(cls.followers.get(name), sort_keys=True)))
         sys.stdout.flush()
 
-    def each(self, check):
-        """check(name) for every follower asked for, each failure reported with its follower."""
-        for name in self.names:
+    def each(self, check, names=None):
+        """check(name) for every follower asked for (or of names), each failure reported with its follower."""
+        for name in self.names if names is None else names:
             with self.subTest(follower=name):
                 self.assertIn(name, self.followers, "no %s in metrics.json" % name)
                 check(name)
@@ -71,7 +71,7 @@ class ClosedLoop(unittest.TestCase):
     def threshold(self, key):
         return rospy.get_param("~" + key, None)
 
-    def check_metric(self, param, key, minimum=False, at_most=False):
+    def check_metric(self, param, key, minimum=False, at_most=False, names=None):
         limit = self.threshold(param)
         if limit is None:
             self.skipTest("%s not asked for" % param)
@@ -87,7 +87,7 @@ class ClosedLoop(unittest.TestCase):
                 self.assertGreaterEqual(value, limit, "%s = %.4f, expected >= %.4f" % (key, value, limit))
             else:
                 self.assertLess(value, limit, "%s = %.4f m, expected < %.4f" % (key, value, limit))
-        self.each(check)
+        self.each(check, names)
 
     def test_max_desired_error(self):
         self.check_metric("max_desired_error_m", "max_desired_error_m")
@@ -138,29 +138,17 @@ class ClosedLoop(unittest.TestCase):
     def test_other_plate_in_view(self):
         """The identity test only tests something if another plate of the same colour was in view
         beside the one tracked (~other_plate_followers: whose; default every follower)."""
-        limit = self.threshold("min_other_plate_in_view_s")
-        if limit is None:
-            self.skipTest("min_other_plate_in_view_s not asked for")
-        for name in rospy.get_param("~other_plate_followers", self.names):
-            value = self.followers.get(name, {}).get("other_plate_in_view_s")
-            print("[closed loop] %s other_plate_in_view_s = %s (limit >= %s)" % (name, value, limit))
-            with self.subTest(follower=name):
-                self.assertIsNotNone(value, "no other_plate_in_view_s for %s" % name)
-                self.assertGreaterEqual(value, limit, "another plate was in view of %s for only %.2f s" % (name, value))
+        self.check_metric("min_other_plate_in_view_s", "other_plate_in_view_s", minimum=True,
+                          names=rospy.get_param("~other_plate_followers", self.names))
 
     def check_ratio(self, param, key):
         """String stability: only a follower behind another follower has a ratio (the leader has no
         gap error), so nulls are skipped, but at least one follower must have one."""
-        limit = self.threshold(param)
-        if limit is None:
+        if self.threshold(param) is None:
             self.skipTest("%s not asked for" % param)
         have = [n for n in self.names if self.followers.get(n, {}).get(key) is not None]
         self.assertTrue(have, "no follower has %s (a convoy of one?)" % key)
-        for name in have:
-            value = self.followers[name][key]
-            print("[closed loop] %s %s = %s (limit < %s)" % (name, key, value, limit))
-            with self.subTest(follower=name):
-                self.assertLess(value, limit, "%s = %.3f, expected < %.3f" % (key, value, limit))
+        self.check_metric(param, key, names=have)
 
     def test_gap_ratio_l2(self):
         self.check_ratio("max_gap_error_ratio_l2", "gap_error_ratio_l2")

@@ -1,5 +1,7 @@
 #include "convoy_sim/base_sim_ros.h"
 
+#include "odometry_msg.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -20,32 +22,12 @@ void require(bool ok, const std::string& name, const std::string& value, const s
     throw std::invalid_argument(name + " = '" + value + "': must be " + range);
 }
 
-geometry_msgs::Quaternion yawQuaternion(double yaw)
-{
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
+/// The base's odometry or ground truth, with the planar covariance
 void fillOdometry(nav_msgs::Odometry& m, const ros::Time& stamp, const std::string& frame, const std::string& child,
                   const Pose2D& pose, const BodyTwist& twist)
 {
-  m.header.stamp = stamp;
-  m.header.frame_id = frame;
-  m.child_frame_id = child;
-  m.pose.pose.position.x = pose.x;
-  m.pose.pose.position.y = pose.y;
-  m.pose.pose.orientation = yawQuaternion(pose.yaw);
-  m.twist.twist.linear.x = twist.v;
-  m.twist.twist.angular.z = twist.omega;
-  // planar robot: x, y, yaw known; z, roll, pitch fixed (large variance = "not estimated")
-  for (int i : { 0, 7 })
-    m.pose.covariance[i] = 1e-4;
-  for (int i : { 14, 21, 28 })
-    m.pose.covariance[i] = 1e6;
-  m.pose.covariance[35] = 1e-3;
-  m.twist.covariance = m.pose.covariance;
+  convoy_sim::fillOdometry(m, stamp, frame, child, pose.x, pose.y, pose.yaw, twist.v, twist.omega);
+  setPlanarCovariance(m);
 }
 }  // namespace
 

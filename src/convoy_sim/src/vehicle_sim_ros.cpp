@@ -1,5 +1,7 @@
 #include <convoy_sim/vehicle_sim_ros.h>
 
+#include "odometry_msg.h"
+
 #include <convoy_common/stage_clock.h>
 #include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -33,14 +35,6 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& T, const st
   t.transform.rotation.z = q.z();
   t.transform.rotation.w = q.w();
   return t;
-}
-
-geometry_msgs::Quaternion yawQuaternion(double yaw)
-{
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
 }
 
 PlanarPose planar(const geometry_msgs::Pose2D& p)
@@ -184,31 +178,13 @@ void VehicleSimRos::stateCallback(const convoy_sim::WorldState::ConstPtr& msg)
 void VehicleSimRos::publishOdometry(const convoy_sim::WorldState& s, const convoy_sim::VehicleState& v)
 {
   nav_msgs::OdometryPtr odom = boost::make_shared<nav_msgs::Odometry>();
-  odom->header.stamp = s.header.stamp;
-  odom->header.frame_id = params_.odom_frame;
-  odom->child_frame_id = params_.base_frame;
-  odom->pose.pose.position.x = v.odom.x;
-  odom->pose.pose.position.y = v.odom.y;
-  odom->pose.pose.orientation = yawQuaternion(v.odom.theta);
-  odom->twist.twist.linear.x = v.odom_v;
-  odom->twist.twist.angular.z = v.odom_omega;
-  // planar robot: x, y, yaw known; z, roll, pitch fixed (large variance = "not estimated")
-  for (int i : { 0, 7 })
-    odom->pose.covariance[i] = 1e-4;
-  for (int i : { 14, 21, 28 })
-    odom->pose.covariance[i] = 1e6;
-  odom->pose.covariance[35] = 1e-3;
-  odom->twist.covariance = odom->pose.covariance;
+  fillOdometry(*odom, s.header.stamp, params_.odom_frame, params_.base_frame, v.odom.x, v.odom.y, v.odom.theta,
+               v.odom_v, v.odom_omega);
+  setPlanarCovariance(*odom);
 
   nav_msgs::OdometryPtr truth = boost::make_shared<nav_msgs::Odometry>();
-  truth->header.stamp = s.header.stamp;
-  truth->header.frame_id = params_.world_frame;
-  truth->child_frame_id = params_.base_frame;
-  truth->pose.pose.position.x = v.truth.x;
-  truth->pose.pose.position.y = v.truth.y;
-  truth->pose.pose.orientation = yawQuaternion(v.truth.theta);
-  truth->twist.twist.linear.x = v.truth_v;
-  truth->twist.twist.angular.z = v.truth_omega;
+  fillOdometry(*truth, s.header.stamp, params_.world_frame, params_.base_frame, v.truth.x, v.truth.y, v.truth.theta,
+               v.truth_v, v.truth_omega);
 
   if (params_.publish_tf)
   {

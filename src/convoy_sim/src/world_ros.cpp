@@ -23,20 +23,13 @@
 
 #include "convoy_sim/base_sim_ros.h"
 #include "convoy_sim/metrics.h"
+#include "odometry_msg.h"
 
 namespace convoy_sim
 {
 namespace
 {
 constexpr std::int64_t kNsPerS = 1000000000LL;
-
-geometry_msgs::Quaternion yawQuaternion(double yaw)
-{
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
 
 void require(bool ok, const std::string& name, double value, const std::string& range)
 {
@@ -69,14 +62,7 @@ double toSec(std::int64_t ns)
 void fillOdometry(nav_msgs::Odometry& m, const ros::Time& stamp, const std::string& frame, const std::string& child,
                   const Pose2D& pose, const BodyTwist& twist)
 {
-  m.header.stamp = stamp;
-  m.header.frame_id = frame;
-  m.child_frame_id = child;
-  m.pose.pose.position.x = pose.x;
-  m.pose.pose.position.y = pose.y;
-  m.pose.pose.orientation = yawQuaternion(pose.yaw);
-  m.twist.twist.linear.x = twist.v;
-  m.twist.twist.angular.z = twist.omega;
+  convoy_sim::fillOdometry(m, stamp, frame, child, pose.x, pose.y, pose.yaw, twist.v, twist.omega);
 }
 
 /// The stages of a follower's chain in the order a frame passes them, with the nodelet that does each.
@@ -558,9 +544,7 @@ std::string WorldRos::whoIsLate(const FollowerLink& f, std::int64_t t_ns) const
   std::ostringstream os;
   std::string first_silent;
   os << "the frame at " << toSec(t_ns) << " s got no command from /" << f.name << "/controller within "
-     << (frames_answered_ == 0 ? std::max(params_.lockstep_timeout_s, params_.startup_timeout_s)
-                               : params_.lockstep_timeout_s)
-     << " s (wall); last frame each stage reported:";
+     << frameTimeoutS() << " s (wall); last frame each stage reported:";
   for (const auto& [stage, node] : chainStages())
   {
     const auto it = f.stage_ns.find(stage);
@@ -577,13 +561,18 @@ std::string WorldRos::whoIsLate(const FollowerLink& f, std::int64_t t_ns) const
   return os.str();
 }
 
+double WorldRos::frameTimeoutS() const
+{
+  // the first frame may meet nodes still setting up (tf listeners, first colour search) on a loaded
+  // machine: it gets the start-up timeout; every later frame the lock-step timeout
+  return frames_answered_ == 0 ? std::max(params_.lockstep_timeout_s, params_.startup_timeout_s)
+                               : params_.lockstep_timeout_s;
+}
+
 bool WorldRos::waitForCommands(std::int64_t t_ns)
 {
   std::unique_lock<std::mutex> lock(mutex_);
-  // the first frame may meet nodes still setting up (tf listeners, first colour search) on a loaded
-  // machine: it gets the start-up timeout; every later frame the lock-step timeout
-  const double timeout_s =
-      frames_answered_ == 0 ? std::max(params_.lockstep_timeout_s, params_.startup_timeout_s) : params_.lockstep_timeout_s;
+  const double timeout_s = frameTimeoutS();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;)
   {

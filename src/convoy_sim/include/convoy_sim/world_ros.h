@@ -108,6 +108,8 @@ private:
   void driveLeader(double t);
   void publishState(std::int64_t t_ns, bool frame, std::uint64_t frame_index);
   bool waitForCommands(std::int64_t t_ns);
+  /// Wall time a lock-step frame may take to be answered: the start-up timeout for the first one.
+  double frameTimeoutS() const;
   std::uint64_t frames_answered_ = 0;  ///< lock-step frames every follower and observer answered
   std::string whoIsLate(const FollowerLink& f, std::int64_t t_ns) const;
   void fail(const std::string& why);
