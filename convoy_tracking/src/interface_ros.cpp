@@ -115,19 +115,6 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
     tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, nh_, false));  // on this queue, in order
   crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
   position_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("leader_position", 10);
-  state_sub_ = nh_.subscribe("snake_state", 5, &InterfaceRos::stateCallback, this);
-  if (camera_info_url_.empty())
-    info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
-  else
-  {
-    // the intrinsics from a calibration file (e.g. camera_calibration's ost.yaml); the topic is not used.
-    // camera_info_manager also offers ~camera_info/set_camera_info, which stores into that URL.
-    info_manager_.reset(new camera_info_manager::CameraInfoManager(ros::NodeHandle(pnh_, "camera_info"), "camera"));
-    if (!info_manager_->validateURL(camera_info_url_) || !info_manager_->loadCameraInfo(camera_info_url_))
-      ROS_ERROR_STREAM("interface: parameter 'camera_info_url' = '" << camera_info_url_ << "' cannot be loaded");
-    url_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &InterfaceRos::urlTimerCallback, this);
-    urlTimerCallback(ros::WallTimerEvent());
-  }
   timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
   schedule_.reset(new BreadcrumbSchedule(p.breadcrumb_rate_hz));
 
@@ -147,6 +134,23 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   calibrate_srv_ = nh_.advertiseService(opts);
   service_spinner_.reset(new ros::AsyncSpinner(1, &service_queue_));
   service_spinner_->start();
+
+  // Subscriptions and timers last: in a nodelet manager their callbacks run on the worker threads at
+  // once, and must find every member built (subscribing before schedule_ existed crashed the manager
+  // when a snake_state arrived during a slow start-up).
+  if (camera_info_url_.empty())
+    info_sub_ = nh_.subscribe("camera/camera_info", 2, &InterfaceRos::infoCallback, this);
+  else
+  {
+    // the intrinsics from a calibration file (e.g. camera_calibration's ost.yaml); the topic is not used.
+    // camera_info_manager also offers ~camera_info/set_camera_info, which stores into that URL.
+    info_manager_.reset(new camera_info_manager::CameraInfoManager(ros::NodeHandle(pnh_, "camera_info"), "camera"));
+    if (!info_manager_->validateURL(camera_info_url_) || !info_manager_->loadCameraInfo(camera_info_url_))
+      ROS_ERROR_STREAM("interface: parameter 'camera_info_url' = '" << camera_info_url_ << "' cannot be loaded");
+    urlTimerCallback(ros::WallTimerEvent());
+    url_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &InterfaceRos::urlTimerCallback, this);
+  }
+  state_sub_ = nh_.subscribe("snake_state", 5, &InterfaceRos::stateCallback, this);
 }
 
 InterfaceRos::~InterfaceRos()

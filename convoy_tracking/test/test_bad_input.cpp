@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <set>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -94,10 +96,14 @@ protected:
 
 TEST_F(BadInput, EveryFollowerGivesADefinedResult)
 {
-  const bool ready = waitForCrumbs(3, 40.0);
+  const bool ready = waitForCrumbs(3, 60.0);  // generous: a loaded machine starts 20 nodelets slowly
   std::lock_guard<std::mutex> lock(mutex_);
-  ASSERT_TRUE(ready) << "not every follower published states, breadcrumbs (and an overlay); valid crumbs of follower6 "
-                     << f_["follower6"].valid_crumbs << ", follower7 " << f_["follower7"].valid_crumbs;
+  std::string counts;
+  for (const std::string& ns : kFollowers)
+    counts += " " + ns + ": " + std::to_string(f_[ns].states) + " states, " + std::to_string(f_[ns].crumbs) +
+              " crumbs (" + std::to_string(f_[ns].valid_crumbs) + " valid);";
+  ASSERT_TRUE(ready) << "not every follower published states, breadcrumbs (and an overlay):" << counts
+                     << " follower3 overlays " << f_["follower3"].overlays;
   // NaN CameraInfo: refused (not replaced by a guess): no valid breadcrumb while the plate is tracked
   EXPECT_EQ(f_["follower1"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING);
   EXPECT_EQ(f_["follower1"].valid_crumbs, 0);
@@ -152,35 +158,48 @@ TEST_F(BadInput, InterfaceSurvivesNaNAndTimeGoingBackwards)
     s->image_height = 480;
     return s;
   };
-  // publishes states for `seconds` (20 Hz) and returns the breadcrumbs that arrived meanwhile
-  auto phase = [&](double h_px, double stamp_offset_s, double seconds) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      phase_crumbs_.clear();
-    }
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  // Publishes states at 20 Hz until `done` holds for the breadcrumbs of this phase (those stamped with
+  // one of its states: a late crumb of an earlier phase is not counted here), or 30 s of wall time
+  // pass (a loaded machine delays the manager's callbacks; no fixed window decides the result).
+  using Crumbs = std::vector<convoy_msgs::Breadcrumb>;
+  auto phase = [&](double h_px, double stamp_offset_s, const std::function<bool(const Crumbs&)>& done, Crumbs* out) {
+    std::set<ros::Time> stamps;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (std::chrono::steady_clock::now() < end)
     {
-      pub.publish(state(h_px, ros::Time::now() - ros::Duration(stamp_offset_s)));
+      const ros::Time stamp = ros::Time::now() - ros::Duration(stamp_offset_s);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stamps.insert(stamp);
+        out->clear();
+        for (const convoy_msgs::Breadcrumb& b : phase_crumbs_)
+          if (stamps.count(b.header.stamp))
+            out->push_back(b);
+        if (done(*out))
+          return true;
+      }
+      pub.publish(state(h_px, stamp));
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    return phase_crumbs_;
+    return false;
+  };
+  auto allInvalid = [](const Crumbs& c) {
+    return std::none_of(c.begin(), c.end(), [](const convoy_msgs::Breadcrumb& b) { return b.valid; });
   };
   const double h_at_1m = 0.5 * 50.067;  // h = L f / 2 at 1.0 m
-  auto good = phase(h_at_1m, 0.0, 1.5);
-  ASSERT_GE(good.size(), 5u);
-  EXPECT_TRUE(good.back().valid);
+  Crumbs good, nan, back, again;
+  ASSERT_TRUE(phase(h_at_1m, 0.0, [](const Crumbs& c) { return c.size() >= 5 && c.back().valid; }, &good))
+      << "no valid breadcrumb from good states (" << good.size() << " crumbs)";
   EXPECT_NEAR(good.back().depth_m, 1.0, 1e-3);
-  auto nan = phase(std::nan(""), 0.0, 1.0);
-  ASSERT_GE(nan.size(), 3u) << "the interface keeps publishing";
-  EXPECT_FALSE(nan.back().valid) << "a NaN snake state gives an invalid breadcrumb";
-  auto back = phase(h_at_1m, 10.0, 1.0);  // stamps 10 s in the past: time went backwards
-  ASSERT_GE(back.size(), 3u);
-  EXPECT_FALSE(back.back().valid) << "a state older than max_state_age_s is not used";
-  auto again = phase(h_at_1m, 0.0, 1.0);
-  ASSERT_GE(again.size(), 3u);
-  EXPECT_TRUE(again.back().valid) << "recovers";
+  ASSERT_TRUE(phase(std::nan(""), 0.0, [](const Crumbs& c) { return c.size() >= 3; }, &nan))
+      << "the interface keeps publishing";
+  EXPECT_TRUE(allInvalid(nan)) << "a NaN snake state gives an invalid breadcrumb";
+  // stamps 10 s in the past: time went backwards
+  ASSERT_TRUE(phase(h_at_1m, 10.0, [](const Crumbs& c) { return c.size() >= 3; }, &back));
+  EXPECT_TRUE(allInvalid(back)) << "a state older than max_state_age_s is not used";
+  ASSERT_TRUE(phase(h_at_1m, 0.0,
+                    [](const Crumbs& c) { return c.size() >= 3 && c.back().valid && c[c.size() - 2].valid; }, &again))
+      << "recovers";
   const auto first_valid = std::find_if(again.begin(), again.end(), [](const convoy_msgs::Breadcrumb& b) { return b.valid; });
   ASSERT_NE(first_valid, again.end());
   EXPECT_TRUE(first_valid->flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "the first crumb after a loss is flagged";
