@@ -44,6 +44,8 @@ leader_sigma_m: 0.03       # noise of a measured leader position in odom, m (nev
 leader_jerk_sigma_mps3: 0.5  # the leader's white jerk (how fast its acceleration can change), m/s^3
 leader_gate_nis: 16.0      # the gate on the normalised innovation squared (2 dof; 16: 0.03 % of true measurements refused)
 leader_reinit_s: 5.0       # no accepted measurement for this long: the next one starts a new track, s
+leader_late_s: 1.0         # a measurement up to this much older than the newest (out of order: a breadcrumb waiting for tf)
+                           #   is gated against the track as it was at its time, s
 reproject_desired: false   # false (thesis): on each new crumb the desired point is one follow distance behind the leader's point;
                            #   true: the previous desired point is projected onto the new cubic (no jumps, may drift)
 

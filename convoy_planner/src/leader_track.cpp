@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,6 +30,7 @@ void LeaderTrackParams::validate() const
   check("leader_reinit_s", reinit_s, 0.0, 3600.0);
   check("leader_init_speed_sigma_mps", init_speed_sigma_mps, 0.0, 100.0);
   check("leader_init_accel_sigma_mps2", init_accel_sigma_mps2, 0.0, 100.0);
+  check("leader_late_s", late_s, 0.0, 60.0);
 }
 
 LeaderTrack::LeaderTrack(const LeaderTrackParams& params) : params_(params)
@@ -45,7 +47,8 @@ void LeaderTrack::setParams(const LeaderTrackParams& params)
 void LeaderTrack::reset()
 {
   initialized_ = false;
-  last_offer_t_.reset();
+  history_.clear();
+  decisions_.clear();
   accepted_ = refused_ = 0;
 }
 
@@ -93,27 +96,67 @@ void LeaderTrack::start(double t, const Eigen::Vector2d& p)
   }
   t_ = t;
   initialized_ = true;
+  history_.clear();
+  history_.push_back({ t_, x_, P_ });
+}
+
+double LeaderTrack::nis(double t0, const Vec6& x, const Mat6& P, double t, const Eigen::Vector2d& p) const
+{
+  const double dt = t - t0;
+  const Mat6 F = transition(dt);
+  const Mat6 Pp = F * P * F.transpose() + processNoise(dt);
+  const Eigen::Vector2d nu = p - (F * x).head<2>();
+  const Eigen::Matrix2d S = Pp.topLeftCorner<2, 2>() + params_.sigma_m * params_.sigma_m * Eigen::Matrix2d::Identity();
+  return nu.dot(S.ldlt().solve(nu));
+}
+
+bool LeaderTrack::remember(double t, bool decision)
+{
+  decisions_.emplace_back(t, decision);
+  while (decisions_.size() > 256)
+    decisions_.pop_front();
+  if (decision)
+    ++accepted_;
+  else
+    ++refused_;
+  return decision;
+}
+
+bool LeaderTrack::decideLate(double t, const Eigen::Vector2d& p)
+{
+  // the newest stored state at or before t (none: older than what is kept)
+  auto it = history_.rend();
+  if (t_ - t <= params_.late_s)
+    for (auto h = history_.rbegin(); h != history_.rend(); ++h)
+      if (h->t <= t)
+      {
+        it = h;
+        break;
+      }
+  if (it == history_.rend())
+  {
+    last_nis_ = std::numeric_limits<double>::infinity();
+    return remember(t, false);
+  }
+  last_nis_ = nis(it->t, it->x, it->P, t, p);
+  return remember(t, last_nis_ <= params_.gate_nis);
 }
 
 bool LeaderTrack::update(double t, const Eigen::Vector2d& p)
 {
-  if (last_offer_t_ && *last_offer_t_ == t)
-    return last_decision_;  // the same frame again (its breadcrumb after its leader position)
+  for (auto d = decisions_.rbegin(); d != decisions_.rend(); ++d)
+    if (d->first == t)
+      return d->second;  // the same frame again (its breadcrumb after its leader position)
   if (!std::isfinite(t) || !p.allFinite())
     return false;
-  last_offer_t_ = t;
   if (!initialized_ || t - t_ > params_.reinit_s || t < t_ - params_.reinit_s)
   {
     start(t, p);  // a new track (the first measurement, after a long silence, or time went far back)
     last_nis_ = 0.0;
-    ++accepted_;
-    return last_decision_ = true;
+    return remember(t, true);
   }
   if (t <= t_)
-  {
-    ++refused_;
-    return last_decision_ = false;
-  }
+    return decideLate(t, p);  // out of order: gated against the track at its time, the track unchanged
   const double dt = t - t_;
   const Mat6 F = transition(dt);
   const Vec6 xp = F * x_;
@@ -124,17 +167,17 @@ bool LeaderTrack::update(double t, const Eigen::Vector2d& p)
   const Eigen::Matrix2d S = Pp.topLeftCorner<2, 2>() + params_.sigma_m * params_.sigma_m * Eigen::Matrix2d::Identity();
   last_nis_ = nu.dot(S.ldlt().solve(nu));
   if (!(last_nis_ <= params_.gate_nis))
-  {
-    ++refused_;
-    return last_decision_ = false;
-  }
+    return remember(t, false);
   const Eigen::Matrix<double, 6, 2> K = Pp * H.transpose() * S.inverse();
   x_ = xp + K * nu;
   P_ = (Mat6::Identity() - K * H) * Pp;
   P_ = 0.5 * (P_ + P_.transpose());
   t_ = t;
-  ++accepted_;
-  return last_decision_ = true;
+  history_.push_back({ t_, x_, P_ });
+  // keep what a measurement up to late_s old needs: the newest state at or before t_ - late_s, and all after it
+  while (history_.size() > 1 && history_[1].t <= t_ - params_.late_s)
+    history_.pop_front();
+  return remember(t, true);
 }
 
 double LeaderTrack::accelAlong() const

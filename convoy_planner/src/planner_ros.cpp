@@ -100,6 +100,7 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("leader_jerk_sigma_mps3", p.leader.jerk_sigma_mps3, p.leader.jerk_sigma_mps3);
   pnh.param("leader_gate_nis", p.leader.gate_nis, p.leader.gate_nis);
   pnh.param("leader_reinit_s", p.leader.reinit_s, p.leader.reinit_s);
+  pnh.param("leader_late_s", p.leader.late_s, p.leader.late_s);
   p.validate();
   return p;
 }
@@ -387,7 +388,7 @@ void PlannerRos::processPending(const ros::Time& now)
         break;
       case PathPlanner::CrumbResult::Refused:
         ROS_WARN_THROTTLE(2.0, "%s: breadcrumb at %.3f s (%.2f, %.2f) refused: not where the vehicle ahead can be "
-                          "(NIS %.1f > %.1f): another vehicle's plate?", name_.c_str(), stamp.toSec(), crumb.x(),
+                          "(NIS %.1f > %.1f, or older than leader_late_s): another vehicle's plate?", name_.c_str(), stamp.toSec(), crumb.x(),
                           crumb.y(), planner_.leaderTrack().lastNis(), planner_.params().leader.gate_nis);
         break;
       default:

@@ -99,6 +99,46 @@ TEST(LeaderTrack, TheSameFrameTwiceIsOneMeasurement)
   EXPECT_NEAR(tr.position().x(), 0.01, 0.01);
 }
 
+TEST(LeaderTrack, ALateMeasurementIsGatedAtItsTimeAndChangesNothing)
+{
+  // 0.2 m/s along x; the frame at k = 60 arrives after the frames up to 65 (it waited for tf)
+  LeaderTrack tr;
+  auto truth = [](int k) { return Eigen::Vector2d(0.2 * k * kDt, 0.0); };
+  for (int k = 0; k <= 65; ++k)
+  {
+    if (k != 60)
+    {
+      ASSERT_TRUE(tr.update(k * kDt, truth(k)));
+    }
+  }
+  const Eigen::Vector2d pos = tr.position(), vel = tr.velocity();
+  const std::size_t accepted = tr.accepted();
+  EXPECT_TRUE(tr.update(60 * kDt, truth(60))) << "where the leader was then: accepted";
+  EXPECT_LT(tr.lastNis(), 1.0);
+  EXPECT_EQ(tr.accepted(), accepted + 1);
+  EXPECT_EQ((tr.position() - pos).norm(), 0.0) << "a late measurement does not move the track";
+  EXPECT_EQ((tr.velocity() - vel).norm(), 0.0);
+  // a late one that is not where the leader was (another plate, 1 m on) is refused
+  EXPECT_FALSE(tr.update(59.5 * kDt, truth(60) + Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_GT(tr.lastNis(), tr.params().gate_nis);
+  // the same stamps again: the same answers
+  EXPECT_TRUE(tr.update(60 * kDt, truth(60) + Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_FALSE(tr.update(59.5 * kDt, truth(60)));
+}
+
+TEST(LeaderTrack, AMeasurementOlderThanLateSIsRefused)
+{
+  LeaderTrackParams p;
+  p.late_s = 0.5;
+  LeaderTrack tr(p);
+  for (int k = 0; k <= 60; ++k)  // 2 s
+    ASSERT_TRUE(tr.update(k * kDt, Eigen::Vector2d(0.2 * k * kDt, 0.0)));
+  EXPECT_TRUE(tr.update(1.61, Eigen::Vector2d(0.322, 0.0))) << "0.39 s late, on the path (not a frame time: those are remembered)";
+  EXPECT_FALSE(tr.update(1.39, Eigen::Vector2d(0.278, 0.0))) << "0.61 s late: older than late_s";
+  p.late_s = 0.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
 TEST(LeaderTrack, ALongSilenceStartsANewTrack)
 {
   LeaderTrackParams p;

@@ -12,10 +12,16 @@
 // identity swap (a plate 1 m further on, one frame later) is refused, while the same leader
 // braking or turning is not. A refused measurement leaves the track as it was; after reinit_s
 // without an accepted one the next measurement starts a new track.
+//
+// Measurements may arrive out of order (a breadcrumb waits for tf while later frames' leader
+// positions are taken): one up to late_s older than the newest is gated against the track as it
+// was at its time (the newest stored state before it, predicted to it) and decided without
+// changing the track; the decision per stamp is remembered, so a frame offered twice gets one answer.
 #pragma once
 
 #include <Eigen/Core>
-#include <optional>
+#include <deque>
+#include <utility>
 
 namespace convoy_planner
 {
@@ -28,6 +34,8 @@ struct LeaderTrackParams
   double reinit_s = 5.0;          ///< no accepted measurement for this long: the next one starts a new track, s, (0, 3600]
   double init_speed_sigma_mps = 1.0;  ///< prior std of the leader's velocity at a new track, m/s, (0, 100]
   double init_accel_sigma_mps2 = 1.0; ///< prior std of its acceleration, m/s^2, (0, 100]
+  double late_s = 1.0;            ///< how much older than the newest accepted one a measurement may be and still be
+                                  ///< gated (out of order), s, (0, 60]; older ones are refused
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
@@ -44,8 +52,9 @@ public:
 
   /// One measured position p (odom, m) at time t (s). Returns whether it was accepted (a new track
   /// accepts its first measurement). The same t twice returns the first decision without a second
-  /// update (a breadcrumb and the leader position of one frame are one measurement). A time not
-  /// after the last accepted one (other than that) or a non-finite input is refused.
+  /// update (a breadcrumb and the leader position of one frame are one measurement). A time before
+  /// the last accepted one is gated against the track as it was then (params().late_s) and does
+  /// not change the track; a non-finite input is refused.
   bool update(double t, const Eigen::Vector2d& p);
 
   bool initialized() const { return initialized_; }
@@ -69,14 +78,25 @@ private:
   void start(double t, const Eigen::Vector2d& p);
   static Mat6 transition(double dt);
   Mat6 processNoise(double dt) const;
+  /// NIS of p at time t against the state (x, P) at time t0 <= t.
+  double nis(double t0, const Vec6& x, const Mat6& P, double t, const Eigen::Vector2d& p) const;
+  bool decideLate(double t, const Eigen::Vector2d& p);
+  bool remember(double t, bool decision);
+
+  struct Snapshot
+  {
+    double t;
+    Vec6 x;
+    Mat6 P;
+  };
 
   LeaderTrackParams params_;
   bool initialized_ = false;
   double t_ = 0.0;
   Vec6 x_ = Vec6::Zero();  // [px, py, vx, vy, ax, ay]
   Mat6 P_ = Mat6::Identity();
-  std::optional<double> last_offer_t_;
-  bool last_decision_ = false;
+  std::deque<Snapshot> history_;                  // the track after each accepted measurement, newest last
+  std::deque<std::pair<double, bool>> decisions_;  // recent stamps offered and what was decided
   double last_nis_ = 0.0;
   std::size_t accepted_ = 0, refused_ = 0;
 };

@@ -52,7 +52,7 @@ struct PlannerParams
   bool gate_leader = true;            ///< every breadcrumb and leader position must lie where the vehicle ahead can be
                                       ///< (LeaderTrack: its filtered position, speed and acceleration, the measurement
                                       ///< noise); refused ones are counted and not used; false = the thesis (all taken)
-  LeaderTrackParams leader;           ///< that filter and its gate (leader_sigma_m, leader_jerk_sigma_mps3, leader_gate_nis, leader_reinit_s)
+  LeaderTrackParams leader;           ///< that filter and its gate (leader_sigma_m, leader_jerk_sigma_mps3, leader_gate_nis, leader_reinit_s, leader_late_s)
 
   /// Angular cutoff omega_c, rad/s.
   double cutoffRadPerSec() const;

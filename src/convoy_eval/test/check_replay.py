@@ -46,9 +46,12 @@ class ReplayTest(unittest.TestCase):
         env["PATH"] = "/usr/bin:" + env.get("PATH", "")
         cls.replay = None
         if cls.record.returncode == 0:
+            # rosbag play runs free against the wall clock (not lock-step): at a quarter of real time the
+            # pipeline keeps up with the bag even on a loaded 2-core machine (at rate 1 and a load of ~13 the
+            # plan differed by up to 0.6 m: tf, odometry and breadcrumbs arrived in another order)
             cls.replay = subprocess.run(
                 ["roslaunch", "-p", str(port), "convoy_eval", "replay_metrics.launch", "bag:=" + cls.bag, "quiet:=true",
-                 "scenario:=" + SCENARIO, "out_dir:=" + cls.rep],
+                 "scenario:=" + SCENARIO, "out_dir:=" + cls.rep, "rate:=0.25"],
                 capture_output=True, text=True, timeout=180, env=env)
 
     @classmethod
