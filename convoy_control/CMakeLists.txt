@@ -27,6 +27,7 @@ add_library(convoy_control_core
   src/braking_governor.cpp
   src/controller_params.cpp
   src/control_supervisor.cpp
+  src/input_plausibility.cpp
   src/sliding_mode_controller.cpp
   src/closed_loop_sim.cpp)
 
@@ -58,6 +59,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(sliding_mode_controller_test convoy_control_core)
   catkin_add_gtest(braking_governor_test test/braking_governor_test.cpp)
   target_link_libraries(braking_governor_test convoy_control_core)
+  catkin_add_gtest(input_plausibility_test test/input_plausibility_test.cpp)
+  target_link_libraries(input_plausibility_test convoy_control_core)
   roslaunch_add_file_check(launch/control.launch USE_TEST_DEPENDENCIES)
   add_rostest_gtest(controller_ros_test test/controller_ros.test test/controller_ros_test.cpp)
   target_link_libraries(controller_ros_test ${catkin_LIBRARIES})

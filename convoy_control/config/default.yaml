@@ -53,6 +53,18 @@ max_accel_mps2: 0.3              # |dv/dt|, m/s^2 (the Pioneer 3-DX base: ARIA T
 max_angular_accel_radps2: 1.7    # |domega/dt|, rad/s^2 (just under ARIA RotAccel 100 deg/s^2: the base follows the command)
 preserve_curvature: true         # a clipped speed or turn rate scales both (same path curvature)
 
+# --- plausibility of the inputs (issue 14, input_plausibility.h): a finite but absurd input is refused,
+#     counted in the diagnostics, and the follower brakes at max_accel_mps2 / max_angular_accel_radps2 ---
+max_desired_distance_m: 5.0             # desired point at most this far from the follower, m
+max_desired_speed_mps: 2.0              # |desired_state.speed|, m/s (the Pioneer's ARIA ceiling 2.2 m/s)
+max_desired_path_angle_rate_radps: 5.0  # |desired_state.path_angle_rate|, rad/s (ARIA ceiling 500 deg/s = 8.7)
+desired_jump_m: 0.5                     # the point moves at most max_desired_speed_mps * elapsed + this, m
+max_odom_age_s: 0.5                     # |receive time - odom header.stamp| (cycle: timer), s
+max_odom_speed_mps: 2.5                 # odometry moves at most this * elapsed stamp time + odom_jump_m, m/s
+odom_jump_m: 0.2                        # m
+max_odom_turn_rate_radps: 10.0          # its yaw at most this * elapsed + odom_yaw_jump_rad, rad/s
+odom_yaw_jump_rad: 0.3                  # rad
+
 # --- loop and watchdog ---
 cycle: timer       # timer: a cycle at rate_hz; desired_state: one cycle per desired state at its stamp (one command
                    #   per camera frame; the lock-step simulation sets it), the timer then only brakes when they stop

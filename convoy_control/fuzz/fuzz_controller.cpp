@@ -10,10 +10,14 @@
 //     cycle's time step (dt = t - previous cycle; 0 after a stop, a reset, an invalid cycle, for
 //     repeated or backwards time or a pause over 1 s: no change allowed); the wheel rates give
 //     back the command through the kinematics;
-//   - stop() commands zero.
+//   - stop() commands zero;
+//   - the plausibility gates (input_plausibility.h) accept only states within every limit, refuse
+//     NaN, count each refusal once and name it; brakeStep never grows a command, never changes its
+//     sign, decelerates within the limits and reaches zero in the time they need.
 #include <algorithm>
 
 #include "convoy_control/control_supervisor.h"
+#include "convoy_control/input_plausibility.h"
 #include "convoy_control/sliding_mode_controller.h"
 #include "convoy_fuzz.h"
 
@@ -111,6 +115,86 @@ void checkSupervisor(FuzzedDataProvider& in)
   const bool run = !s.desired_invalid && !s.odom_invalid && fresh && camera && !(s.have_snake && s.snake_lost) &&
                    s.planner_status != PlannerStatus::IDLE;
   FUZZ_CHECK((st == ControlStatus::RUNNING) == run, "supervisor says %s", statusName(st));
+}
+void checkPlausibility(FuzzedDataProvider& in)
+{
+  PlausibilityParams p;
+  if (in.ConsumeBool())
+  {
+    p.max_desired_distance_m = pickInRange(in, 1e-6, 100.0);
+    p.max_desired_speed_mps = pickInRange(in, 1e-6, 100.0);
+    p.max_desired_path_angle_rate_radps = pickInRange(in, 1e-6, 100.0);
+    p.desired_jump_m = pickInRange(in, 1e-6, 100.0);
+  }
+  FUZZ_CHECK(p.validate().empty(), "harness built invalid plausibility limits: %s", p.validate().c_str());
+  DesiredStateGate gate(p);
+  OdometryGate odom(p);
+  double clock = pickInRange(in, -10.0, 1e4);
+  const int n = in.ConsumeIntegralInRange<int>(1, 20);
+  for (int i = 0; i < n && in.remaining_bytes() > 0; ++i)
+  {
+    DesiredPoint d;
+    d.stamp_s = nextTime(in, &clock);
+    d.x = pickDouble(in, -10.0, 10.0);
+    d.y = pickDouble(in, -10.0, 10.0);
+    d.speed = pickDouble(in, -5.0, 5.0);
+    d.path_angle = pickDouble(in, -4.0, 4.0);
+    d.path_angle_rate = pickDouble(in, -10.0, 10.0);
+    const Pose2D follower{ pickDouble(in, -10.0, 10.0), pickDouble(in, -10.0, 10.0), pickDouble(in, -4.0, 4.0) };
+    const bool with_follower = in.ConsumeBool();
+    const uint64_t before = gate.refused();
+    const Verdict v = gate.check(d, in.ConsumeBool(), with_follower ? &follower : nullptr);
+    FUZZ_CHECK(gate.refused() == before + (v.ok ? 0 : 1), "refusals counted %llu -> %llu",
+               static_cast<unsigned long long>(before), static_cast<unsigned long long>(gate.refused()));
+    FUZZ_CHECK(v.ok == v.reason.empty(), "verdict %d with reason '%s'", v.ok, v.reason.c_str());
+    if (v.ok)
+    {
+      FUZZ_CHECK(std::fabs(d.speed) <= p.max_desired_speed_mps, "accepted speed %g", d.speed);
+      FUZZ_CHECK(std::fabs(d.path_angle_rate) <= p.max_desired_path_angle_rate_radps, "accepted rate %g",
+                 d.path_angle_rate);
+      FUZZ_CHECK(std::fabs(d.path_angle) <= 3.2, "accepted path angle %g", d.path_angle);
+      if (with_follower)
+        FUZZ_CHECK(std::hypot(d.x - follower.x, d.y - follower.y) <= p.max_desired_distance_m,
+                   "accepted a point %g m away", std::hypot(d.x - follower.x, d.y - follower.y));
+    }
+    const double now = in.ConsumeBool() ? std::nan("") : pickDouble(in, d.stamp_s - 1.0, d.stamp_s + 1.0);
+    const uint64_t odom_before = odom.refused();
+    const Verdict vo = odom.check(d.stamp_s, now, follower);
+    FUZZ_CHECK(odom.refused() == odom_before + (vo.ok ? 0 : 1) && vo.ok == vo.reason.empty(), "odometry verdict %d",
+               vo.ok);
+    if (vo.ok && !std::isnan(now))
+      FUZZ_CHECK(std::fabs(now - d.stamp_s) <= p.max_odom_age_s, "accepted odometry %g s old", now - d.stamp_s);
+  }
+  // braking
+  CommandLimits l;
+  l.max_accel_mps2 = pickInRange(in, 1e-6, 100.0);
+  l.max_angular_accel_radps2 = pickInRange(in, 1e-6, 100.0);
+  double v = pickDouble(in, -10.0, 10.0), w = pickDouble(in, -20.0, 20.0);
+  const int steps = in.ConsumeIntegralInRange<int>(1, 50);
+  for (int i = 0; i < steps; ++i)
+  {
+    const double dt = pickDouble(in, -0.1, 1.0);
+    const double v0 = v, w0 = w;
+    brakeStep(&v, &w, dt, l);
+    FUZZ_CHECK(std::isfinite(v) && std::isfinite(w), "brakeStep gave (%g, %g)", v, w);
+    if (!std::isfinite(v0) || !std::isfinite(w0))
+    {
+      FUZZ_CHECK(v == 0.0 && w == 0.0, "non-finite command braked to (%g, %g)", v, w);
+      continue;
+    }
+    FUZZ_CHECK(std::fabs(v) <= std::fabs(v0) && std::fabs(w) <= std::fabs(w0) && v * v0 >= 0.0 && w * w0 >= 0.0,
+               "(%g, %g) -> (%g, %g): grew or changed sign", v0, w0, v, w);
+    if (dt > 0.0 && std::isfinite(dt))
+    {
+      FUZZ_CHECK(std::fabs(v0 - v) <= l.max_accel_mps2 * dt * (1 + 1e-12) + 1e-12, "v %g -> %g in %g s", v0, v, dt);
+      FUZZ_CHECK(std::fabs(w0 - w) <= l.max_angular_accel_radps2 * dt * (1 + 1e-12) + 1e-12, "w %g -> %g in %g s",
+                 w0, w, dt);
+      if (std::fabs(v0) <= l.max_accel_mps2 * dt && std::fabs(w0) <= l.max_angular_accel_radps2 * dt)
+        FUZZ_CHECK(v == 0.0 && w == 0.0, "(%g, %g) not stopped after %g s", v0, w0, dt);
+    }
+    else
+      FUZZ_CHECK(v == v0 && w == w0, "no elapsed time, yet (%g, %g) -> (%g, %g)", v0, w0, v, w);
+  }
 }
 }  // namespace
 
@@ -240,8 +324,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         params = pickParams(in);
         c.setParams(params);  // valid: must not throw
         break;
-      default:
+      case 14:
         checkSupervisor(in);
+        break;
+      default:
+        checkPlausibility(in);
         break;
     }
   }

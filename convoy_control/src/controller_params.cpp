@@ -64,8 +64,10 @@ public:
   }
   void vec(const std::string& name, const Eigen::Vector3d& v, double lo, double hi, bool lo_open, const std::string& unit)
   {
+    // named as the ROS parameters are (lambda_x, lambda_y, lambda_theta)
+    static const char* const kAxis[3] = { "_x", "_y", "_theta" };
     for (int i = 0; i < 3; ++i)
-      range(name + "[" + std::to_string(i) + "]", v(i), lo, hi, lo_open, unit);
+      range(name + kAxis[i], v(i), lo, hi, lo_open, unit);
   }
   std::string str() const { return out_.str(); }
 

@@ -81,6 +81,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "cmd_vel_stamped", ros_params_.cmd_vel_stamped);
 
   std::string problems = params_.validate();
+  const std::string plausibility_problems = readPlausibility();
+  if (!plausibility_problems.empty())
+    problems += (problems.empty() ? "" : "; ") + plausibility_problems;
   if (!(ros_params_.rate_hz >= 10.0 && ros_params_.rate_hz <= 1000.0))
     problems += (problems.empty() ? "" : "; ") + std::string("rate_hz = ") + std::to_string(ros_params_.rate_hz) +
                 ": allowed [10, 1000] Hz";
@@ -135,6 +138,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   config.cross_track_gain = params_.cross_track_gain;
   config.max_heading_offset_rad = params_.max_heading_offset_rad;
   reconfigure_->updateConfig(config);
+  last_config_ = config;
   reconfigure_->setCallback(
       [this](ControllerConfig& c, uint32_t level) { reconfigureCallback(c, level); });
 
@@ -146,6 +150,22 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   // the pursuit baseline's input: the leader's relative position of every frame (convoy_tracking's interface)
   leader_sub_ = nh_.subscribe("leader_position", 5, &ControllerRos::leaderCallback, this, hints);
   timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &ControllerRos::timerCallback, this);
+}
+
+std::string ControllerRos::readPlausibility()
+{
+  readParam(pnh_, "max_desired_distance_m", plausibility_.max_desired_distance_m);
+  readParam(pnh_, "max_desired_speed_mps", plausibility_.max_desired_speed_mps);
+  readParam(pnh_, "max_desired_path_angle_rate_radps", plausibility_.max_desired_path_angle_rate_radps);
+  readParam(pnh_, "desired_jump_m", plausibility_.desired_jump_m);
+  readParam(pnh_, "max_odom_age_s", plausibility_.max_odom_age_s);
+  readParam(pnh_, "max_odom_speed_mps", plausibility_.max_odom_speed_mps);
+  readParam(pnh_, "odom_jump_m", plausibility_.odom_jump_m);
+  readParam(pnh_, "max_odom_turn_rate_radps", plausibility_.max_odom_turn_rate_radps);
+  readParam(pnh_, "odom_yaw_jump_rad", plausibility_.odom_yaw_jump_rad);
+  desired_gate_ = DesiredStateGate(plausibility_);
+  odom_gate_ = OdometryGate(plausibility_);
+  return plausibility_.validate();
 }
 
 ControllerRos::~ControllerRos()
@@ -172,6 +192,8 @@ void ControllerRos::resetInputs()
 {
   have_desired_ = have_odom_ = have_snake_ = false;
   desired_invalid_ = odom_invalid_ = snake_lost_ = false;
+  desired_gate_.reset();
+  odom_gate_.reset();
   controller_->reset();
 }
 
@@ -216,8 +238,10 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   if (bad)
   {
     ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state." << bad
-                                                 << " is not finite: rejected, commanding zero until a finite one");
+                                                 << " is not finite: rejected, braking until a finite one");
     desired_invalid_ = true;
+    ++desired_nonfinite_;
+    last_refusal_ = std::string("desired_state.") + bad + " not finite";
     return;
   }
   DesiredPoint d;
@@ -227,6 +251,17 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   d.path_angle = msg.path_angle;
   d.speed = msg.speed;
   d.path_angle_rate = msg.path_angle_rate;
+  const bool has_path = msg.status != convoy_msgs::DesiredState::STATUS_IDLE;
+  const Verdict verdict = desired_gate_.check(d, has_path, have_odom_ && !odom_invalid_ ? &pose_ : nullptr);
+  if (!verdict.ok)
+  {
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state implausible: " << verdict.reason
+                                                 << ": refused (" << desired_gate_.refused()
+                                                 << " so far), braking until a plausible one");
+    desired_invalid_ = true;
+    last_refusal_ = "desired_state: " + verdict.reason;
+    return;
+  }
   if (!controller_->setDesired(d))
   {
     ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards (" << msg.header.stamp
@@ -253,11 +288,28 @@ void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
   if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(qn) || qn < 1e-6)
   {
     ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": odom.pose.pose has a non-finite position or an invalid "
-                                                    "orientation quaternion: rejected, commanding zero");
+                                                    "orientation quaternion: rejected, braking");
     odom_invalid_ = true;
+    ++odom_nonfinite_;
+    last_refusal_ = "odom.pose.pose not finite or no rotation";
     return;
   }
-  pose_ = Pose2D{p.position.x, p.position.y, yawOf(p.orientation)};
+  const Pose2D pose{ p.position.x, p.position.y, yawOf(p.orientation) };
+  // a zero stamp is "now"; timer cycles check the stamp's age here (input cycles age odometry by
+  // its stamp against the cycle's time, in the supervisor)
+  const ros::Time received = ros::Time::now();
+  const double stamp_s = msg->header.stamp.isZero() ? received.toSec() : msg->header.stamp.toSec();
+  const double now_s = input_cycles_ ? std::numeric_limits<double>::quiet_NaN() : received.toSec();
+  const Verdict verdict = odom_gate_.check(stamp_s, now_s, pose);
+  if (!verdict.ok)
+  {
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": odom implausible: " << verdict.reason << ": refused ("
+                                                 << odom_gate_.refused() << " so far), braking");
+    odom_invalid_ = true;
+    last_refusal_ = "odom: " + verdict.reason;
+    return;
+  }
+  pose_ = pose;
   odom_invalid_ = false;
   have_odom_ = true;
   // input cycles age it by its stamp (repeatable); timer cycles by its arrival
@@ -309,9 +361,13 @@ void ControllerRos::reconfigureCallback(ControllerConfig& config, uint32_t /*lev
   const std::string problems = p.validate();
   if (!problems.empty())
   {
-    ROS_WARN_STREAM(name_ << ": reconfigure rejected: " << problems);
+    // refused, never clamped: the server goes back to the last valid configuration (dynamic_reconfigure
+    // publishes and keeps what the callback leaves in `config`)
+    ROS_ERROR_STREAM(name_ << ": reconfigure refused: " << problems << "; kept the last valid configuration");
+    config = last_config_;
     return;
   }
+  last_config_ = config;
   params_ = p;
   controller_->setParams(params_);
   ROS_INFO_STREAM(name_ << ": reconfigured: law " << lawName(p.law) << ", lambda " << p.lambda.transpose() << ", k "
@@ -356,6 +412,7 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
   ros::Time source;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
+    const double dt = last_cycle_.isZero() ? 0.0 : (now - last_cycle_).toSec();
     if (!last_cycle_.isZero() && now < last_cycle_)
     {
       ROS_WARN_STREAM(name_ << ": time went backwards (" << last_cycle_ << " -> " << now
@@ -414,6 +471,8 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
         out = controller_->stop();
       }
     }
+    else if (status == ControlStatus::STOPPED_INVALID)
+      out = brake(dt);  // a refused input: decelerate to zero within the limits, not act on it
     else
       out = controller_->stop();
     if (status != status_)
@@ -421,7 +480,8 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
       if (status == ControlStatus::RUNNING)
         ROS_INFO_STREAM(name_ << ": " << statusName(status));
       else
-        ROS_WARN_STREAM(name_ << ": " << statusName(status) << ": zero command");
+        ROS_WARN_STREAM(name_ << ": " << statusName(status)
+                              << (status == ControlStatus::STOPPED_INVALID ? ": braking to zero" : ": zero command"));
     }
     status_ = status;
     last_output_ = out;
@@ -477,6 +537,18 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
   diagnostics_.update();
 }
 
+ControlOutput ControllerRos::brake(double dt_s)
+{
+  ControlOutput out = controller_->stop();
+  out.v = last_output_.v;
+  out.omega = last_output_.omega;
+  CommandLimits limits;
+  limits.max_accel_mps2 = params_.max_accel_mps2;
+  limits.max_angular_accel_radps2 = params_.max_angular_accel_radps2;
+  brakeStep(&out.v, &out.omega, dt_s, limits);
+  return out;
+}
+
 void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
@@ -493,6 +565,11 @@ void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("v (m/s)", last_output_.v);
   stat.add("omega (rad/s)", last_output_.omega);
   stat.add("saturated", last_output_.saturated);
+  stat.add("desired states refused (implausible)", desired_gate_.refused());
+  stat.add("desired states refused (non-finite)", desired_nonfinite_);
+  stat.add("odometry refused (implausible)", odom_gate_.refused());
+  stat.add("odometry refused (non-finite)", odom_nonfinite_);
+  stat.add("last refusal", last_refusal_.empty() ? std::string("none") : last_refusal_);
 }
 
 }  // namespace convoy_control

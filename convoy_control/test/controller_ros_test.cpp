@@ -1,9 +1,14 @@
 // rostest of convoy_control's topic contract (run against the nodelet and the node):
 // DesiredState + Odometry in -> cmd_vel and ControllerState at rate; stale desired state, lost
-// target, non-finite input and an idle planner -> zero cmd_vel within the timeout.
+// target, non-finite input and an idle planner -> zero cmd_vel within the timeout; implausible
+// input (an absurd desired state, odometry stamped 30 s ago) -> refused, counted in the diagnostics,
+// the follower brakes at its deceleration limit, and resumes; a refused reconfigure keeps the last
+// valid configuration (issue 14).
 #include <convoy_msgs/ControllerState.h>
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/SnakeState.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -23,6 +28,9 @@ constexpr double kTimeoutS = 0.5;      // its ~timeout_s
 constexpr double kCameraTimeoutS = 0.3;  // its ~camera_timeout_s (config/default.yaml)
 constexpr double kRateTolerance = 0.25;  // measured cmd_vel rate within 25 % of rate_hz
 constexpr double kStopMarginS = 0.25;  // zero command no later than timeout + this
+constexpr double kMaxAccelMps2 = 0.3;  // the controller's ~max_accel_mps2 (config/default.yaml): its braking
+constexpr double kMaxSpeedMps = 0.75;  // its ~max_speed_mps
+constexpr double kBrakeSlackMps = 1e-9;  // a braking command may not grow by more than rounding
 
 class Harness
 {
@@ -33,6 +41,7 @@ public:
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 5);
     snake_pub_ = nh_.advertise<convoy_msgs::SnakeState>("snake_state", 5, true);
     cmd_sub_ = nh_.subscribe("cmd_vel", 100, &Harness::cmdCallback, this);
+    diag_sub_ = nh_.subscribe("/diagnostics", 100, &Harness::diagCallback, this);
     state_sub_ = nh_.subscribe("controller_state", 100, &Harness::stateCallback, this);
     feeder_ = std::thread([this] { feed(); });
   }
@@ -65,6 +74,8 @@ public:
 
   // what the feeder publishes at 30 Hz
   std::atomic<bool> send_desired{ false }, send_odom{ false }, desired_nan{ false };
+  std::atomic<bool> desired_absurd{ false };  // issue 14's: x = 1e6 m, speed 50 m/s, path angle 3 rad
+  std::atomic<double> odom_age_s{ 0.0 };      // odometry stamped this long before now, s
   std::atomic<uint8_t> planner_status{ convoy_msgs::DesiredState::STATUS_TRACKING };
   std::atomic<double> last_desired_wall{ 0.0 };
 
@@ -109,6 +120,34 @@ public:
     std::lock_guard<std::mutex> l(mutex_);
     first_zero_after_ = 0.0;
   }
+  /// From now on, note whether any cmd_vel grows in |linear.x| or |angular.z| (a braking follower never does).
+  void armBrakeWatch()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    brake_watch_ = true;
+    grew_ = false;
+    brake_v_ = std::abs(last_cmd_.linear.x);
+    brake_w_ = std::abs(last_cmd_.angular.z);
+  }
+  bool commandGrewWhileBraking()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    brake_watch_ = false;
+    return grew_;
+  }
+  /// The controller's diagnostic status (name "...: controller"), the latest one; empty name if none.
+  diagnostic_msgs::DiagnosticStatus lastDiagnostic()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return last_diag_;
+  }
+  static std::string value(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key)
+  {
+    for (const auto& kv : s.values)
+      if (kv.key == key)
+        return kv.value;
+    return "";
+  }
 
 private:
   void feed()
@@ -120,7 +159,7 @@ private:
       if (send_odom)
       {
         nav_msgs::Odometry o;
-        o.header.stamp = now;
+        o.header.stamp = now - ros::Duration(odom_age_s);
         o.header.frame_id = "follower0/odom";
         o.child_frame_id = "follower0/base_link";
         o.pose.pose.orientation.w = 1.0;
@@ -143,6 +182,12 @@ private:
         d.y = 0.0;
         d.path_angle = 0.0;
         d.speed = 0.1;
+        if (desired_absurd)
+        {
+          d.x = 1e6;
+          d.speed = 50.0;
+          d.path_angle = 3.0;
+        }
         desired_pub_.publish(d);
         last_desired_wall = ros::WallTime::now().toSec();
       }
@@ -156,6 +201,23 @@ private:
     ++cmd_count_;
     if (msg->linear.x == 0.0 && msg->angular.z == 0.0 && first_zero_after_ == 0.0)
       first_zero_after_ = ros::WallTime::now().toSec();
+    if (brake_watch_)
+    {
+      const double v = std::abs(msg->linear.x), w = std::abs(msg->angular.z);
+      grew_ = grew_ || v > brake_v_ + kBrakeSlackMps || w > brake_w_ + kBrakeSlackMps;
+      brake_v_ = v;
+      brake_w_ = w;
+    }
+  }
+  void diagCallback(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg)
+  {
+    const std::string suffix = ": controller";
+    for (const auto& st : msg->status)
+      if (st.name.size() >= suffix.size() && st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        last_diag_ = st;
+      }
   }
   void stateCallback(const convoy_msgs::ControllerState::ConstPtr& msg)
   {
@@ -166,7 +228,10 @@ private:
 
   ros::NodeHandle nh_;
   ros::Publisher desired_pub_, odom_pub_, snake_pub_;
-  ros::Subscriber cmd_sub_, state_sub_;
+  ros::Subscriber cmd_sub_, state_sub_, diag_sub_;
+  diagnostic_msgs::DiagnosticStatus last_diag_;
+  bool brake_watch_ = false, grew_ = false;
+  double brake_v_ = 0.0, brake_w_ = 0.0;
   std::mutex mutex_;
   geometry_msgs::Twist last_cmd_;
   convoy_msgs::ControllerState last_state_;
@@ -300,6 +365,103 @@ TEST(ControllerRos, StaleOdometryGivesZero)
   EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_STALE &&
                                      h->lastCmd().linear.x == 0.0; },
                          kTimeoutS + kStopMarginS + 0.1));
+}
+
+/// Waits for the braking of a refused input: status STOPPED_INVALID, then zero within the time the
+/// deceleration limit needs from the top speed, never a growing command on the way.
+void expectBrakesToZero(double t0)
+{
+  ASSERT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_INVALID; },
+                         kStopMarginS + 0.5))
+      << "the refused input was not refused";
+  const double brake_s = kMaxSpeedMps / kMaxAccelMps2;
+  ASSERT_TRUE(h->waitFor([] { return h->lastCmd().linear.x == 0.0 && h->lastCmd().angular.z == 0.0; },
+                         brake_s + 1.0))
+      << "not stopped within " << brake_s << " s of braking at " << kMaxAccelMps2 << " m/s^2";
+  const double zero_at = h->firstZeroAfter(t0);
+  ASSERT_GT(zero_at, 0.0);
+  EXPECT_LT(zero_at - t0, brake_s + 1.0);
+  EXPECT_FALSE(h->commandGrewWhileBraking()) << "a command grew while braking on a refused input";
+  EXPECT_EQ(h->lastState().status, convoy_msgs::ControllerState::STATUS_STOPPED_INVALID);
+}
+
+bool diagnosticSays(const std::string& counter, const std::string& refusal)
+{
+  const diagnostic_msgs::DiagnosticStatus d = h->lastDiagnostic();
+  const std::string n = Harness::value(d, counter), last = Harness::value(d, "last refusal");
+  return d.level == diagnostic_msgs::DiagnosticStatus::WARN && !n.empty() && n != "0" &&
+         last.find(refusal) != std::string::npos;
+}
+
+TEST(ControllerRos, AbsurdDesiredStateIsRefusedCountedAndTheFollowerBrakes)
+{
+  // issue 14: x = 1e6 m, speed 50 m/s, path angle 3 rad was used as it came
+  h->send_odom = true;  // the test before stops it
+  h->send_desired = true;
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  const double t0 = ros::WallTime::now().toSec();
+  h->armZeroWatch();
+  h->armBrakeWatch();
+  h->desired_absurd = true;
+  expectBrakesToZero(t0);
+  EXPECT_TRUE(h->waitFor([] { return diagnosticSays("desired states refused (implausible)", "desired_state: speed = 50"); },
+                         3.0))
+      << "diagnostic: level " << int(h->lastDiagnostic().level) << ", last refusal '"
+      << Harness::value(h->lastDiagnostic(), "last refusal") << "'";
+  h->desired_absurd = false;
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes on plausible desired states";
+}
+
+TEST(ControllerRos, OldOdometryIsRefusedCountedAndTheFollowerBrakes)
+{
+  // issue 14: odometry stamped 30 s in the past was used silently
+  h->send_odom = true;
+  h->send_desired = true;
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  const double t0 = ros::WallTime::now().toSec();
+  h->armZeroWatch();
+  h->armBrakeWatch();
+  h->odom_age_s = 30.0;
+  expectBrakesToZero(t0);
+  EXPECT_TRUE(h->waitFor([] { return diagnosticSays("odometry refused (implausible)", "odom: age of header.stamp = 30"); },
+                         3.0))
+      << "diagnostic: last refusal '" << Harness::value(h->lastDiagnostic(), "last refusal") << "'";
+  h->odom_age_s = 0.0;
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes on fresh odometry";
+}
+
+/// Sets one double of the controller's dynamic_reconfigure server; returns the value the server holds after it.
+double reconfigure(const std::string& name, double value)
+{
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::DoubleParameter p;
+  p.name = name;
+  p.value = value;
+  srv.request.config.doubles.push_back(p);
+  EXPECT_TRUE(ros::service::waitForService("controller/set_parameters", ros::Duration(20.0)));
+  EXPECT_TRUE(ros::service::call("controller/set_parameters", srv)) << "set_parameters " << name;
+  for (const auto& d : srv.response.config.doubles)
+    if (d.name == name)
+      return d.value;
+  ADD_FAILURE() << name << " missing from the server's configuration";
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+TEST(ControllerRos, InvalidReconfigureIsRefusedAndTheServerKeepsTheLastValidConfiguration)
+{
+  // issue 14: k_x nan was kept by the server and every later valid change refused; -5 was clamped to 0
+  h->send_odom = true;
+  h->send_desired = true;
+  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  const double k_x = reconfigure("k_x", 0.1);
+  EXPECT_EQ(k_x, 0.1);
+  EXPECT_EQ(reconfigure("k_x", std::numeric_limits<double>::quiet_NaN()), 0.1) << "NaN refused, 0.1 kept";
+  EXPECT_EQ(reconfigure("path_lambda_theta", 1.5), 1.5) << "a valid change after a refused one is taken";
+  EXPECT_EQ(reconfigure("path_lambda_theta", -5.0), 1.5) << "-5 refused, not clamped to 0";
+  EXPECT_EQ(reconfigure("epsilon", 0.0), 0.2) << "epsilon is divided by: 0 refused";
+  EXPECT_EQ(reconfigure("max_heading_offset_rad", 1e9), 0.2) << "beyond the validated range: refused";
+  EXPECT_EQ(reconfigure("path_lambda_theta", 1.0), 1.0) << "back to the default";
+  EXPECT_TRUE(h->waitFor(moving, 5.0)) << "still driving: a refused change does not stop the follower";
 }
 
 int main(int argc, char** argv)

@@ -185,7 +185,7 @@ TEST(ControllerParams, DefaultsAreTable61AndValidateNamesTheField)
   p.lambda.z() = std::numeric_limits<double>::quiet_NaN();
   const std::string msg = p.validate();
   EXPECT_NE(msg.find("epsilon = 0"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("lambda[2] = nan"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lambda_theta = nan"), std::string::npos) << msg;
   EXPECT_THROW(SlidingModeController c(p), std::invalid_argument);
   ControlLaw law;
   EXPECT_TRUE(parseLaw("path_frame_smc", &law));

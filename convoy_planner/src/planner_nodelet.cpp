@@ -11,7 +11,12 @@ namespace convoy_planner
 class PlannerNodelet : public nodelet::Nodelet
 {
   // the single-threaded queue: tf, odometry and breadcrumbs handled one at a time in arrival order
-  void onInit() override { planner_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName()); }
+  // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
+  void onInit() override
+  {
+    try { planner_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName()); }
+    catch (const std::exception& e) { NODELET_FATAL("planner not started: %s", e.what()); throw; }
+  }
   std::unique_ptr<PlannerRos> planner_;
 };
 }  // namespace convoy_planner

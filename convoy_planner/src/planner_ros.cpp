@@ -175,7 +175,8 @@ void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
   }
   catch (const std::invalid_argument& e)
   {
-    ROS_WARN_STREAM(name_ << ": reconfigure refused: " << e.what());
+    // refused, never clamped: the server goes back to the values in use
+    ROS_ERROR_STREAM(name_ << ": reconfigure refused: " << e.what() << "; kept the last valid configuration");
     const PlannerParams& cur = planner_.params();
     config.follow_distance_m = cur.follow_distance_m;
     config.forget_distance_m = cur.forget_distance_m;

@@ -1,9 +1,13 @@
 // rostest of convoy_planner/PlannerNodelet: a simulated follower (tf + odom) drives forward at
 // 0.1 m/s while a leader 1.5 m ahead drives at 0.3 m/s along odom x; breadcrumbs at 5 Hz in the
 // follower's base_link, stamped 50 ms in the past. Checks DesiredState, Path, markers and rates,
-// then that NaN and unknown-frame crumbs are rejected and that the state goes STALE.
+// then that NaN and unknown-frame crumbs are rejected and that the state goes STALE; then faults
+// (issue 14): tf lost (crumbs dropped and counted, STALE, the desired speed decays to 0, recovery
+// when tf is back) and a reconfigure that refuses (-1 m, NaN: the server keeps the last valid value).
 #include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/DesiredState.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -36,6 +40,7 @@ protected:
     path_sub_ = nh_.subscribe("planned_path", 10, &PlannerRosTest::onPath, this);
     markers_sub_ = nh_.subscribe("breadcrumb_markers", 10, &PlannerRosTest::onMarkers, this);
     pose_sub_ = nh_.subscribe("desired_pose", 10, &PlannerRosTest::onPose, this);
+    diag_sub_ = nh_.subscribe("/diagnostics", 100, &PlannerRosTest::onDiagnostics, this);
     crumb_pub_ = nh_.advertise<convoy_msgs::Breadcrumb>("breadcrumb", 10);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
     spinner_.start();
@@ -67,7 +72,8 @@ protected:
       tf.child_frame_id = kBase;
       tf.transform.translation.x = followerX(now);
       tf.transform.rotation.w = 1.0;
-      tfb.sendTransform(tf);
+      if (tf_on_)
+        tfb.sendTransform(tf);
       nav_msgs::Odometry odom;
       odom.header = tf.header;
       odom.child_frame_id = kBase;
@@ -116,6 +122,32 @@ protected:
     }
     ++marker_msgs_;
   }
+  void onDiagnostics(const diagnostic_msgs::DiagnosticArrayConstPtr& m)
+  {
+    const std::string suffix = ": planner";
+    std::lock_guard<std::mutex> l(mutex_);
+    for (const auto& st : m->status)
+      if (st.name.size() >= suffix.size() && st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        for (const auto& kv : st.values)
+          if (kv.key == "dropped (tf)")
+            tf_dropped_ = std::stoul(kv.value);
+  }
+  /// Sets one double of the planner's dynamic_reconfigure server; returns the value it holds after.
+  double reconfigure(const std::string& name, double value)
+  {
+    dynamic_reconfigure::Reconfigure srv;
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+    EXPECT_TRUE(ros::service::waitForService("planner/set_parameters", ros::Duration(20.0)));
+    EXPECT_TRUE(ros::service::call("planner/set_parameters", srv)) << "set_parameters " << name;
+    for (const auto& d : srv.response.config.doubles)
+      if (d.name == name)
+        return d.value;
+    ADD_FAILURE() << name << " missing from the server's configuration";
+    return std::nan("");
+  }
   void onPose(const geometry_msgs::PoseStampedConstPtr& m)
   {
     std::lock_guard<std::mutex> l(mutex_);
@@ -143,10 +175,11 @@ protected:
 
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{ 2 };
-  ros::Subscriber state_sub_, path_sub_, markers_sub_, pose_sub_;
+  ros::Subscriber state_sub_, path_sub_, markers_sub_, pose_sub_, diag_sub_;
+  unsigned long tf_dropped_ = 0;  // the planner diagnostic's "dropped (tf)"
   ros::Publisher crumb_pub_, odom_pub_;
   std::thread world_;
-  std::atomic<bool> stop_{ false }, crumbs_on_{ true };
+  std::atomic<bool> stop_{ false }, crumbs_on_{ true }, tf_on_{ true };
   std::atomic<int> crumbs_sent_{ 0 };
   ros::Time start_;
 
@@ -245,6 +278,40 @@ TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
   ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_STALE; }, 6.0))
       << "status " << int(state_.status);
   ASSERT_TRUE(waitFor([&] { return state_.speed < 0.02; }, 8.0)) << "speed " << state_.speed;
+
+  // --- crumbs again: tracking again
+  crumbs_on_ = true;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING && state_.speed > 0.05; },
+                      10.0))
+      << "no recovery after the crumbs came back: status " << int(state_.status) << ", speed " << state_.speed;
+
+  // --- tf lost (issue 14): crumbs cannot be placed in odom: dropped after tf_wait_s and counted in the
+  // diagnostics, STALE after stale_timeout_s, the desired speed decays to 0 (the follower stops on it)
+  unsigned long dropped0 = 0, accepted_tf0 = 0;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    dropped0 = tf_dropped_;
+    accepted_tf0 = state_.crumbs_accepted;
+  }
+  tf_on_ = false;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_STALE; }, 8.0))
+      << "tf lost: status " << int(state_.status);
+  ASSERT_TRUE(waitFor([&] { return state_.speed < 0.02; }, 8.0)) << "tf lost: speed " << state_.speed;
+  EXPECT_TRUE(waitFor([&] { return tf_dropped_ > dropped0; }, 3.0)) << "tf drops not counted in the diagnostics";
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_LE(state_.crumbs_accepted, accepted_tf0 + 2) << "crumbs accepted without tf (at most the ones in flight)";
+  }
+  tf_on_ = true;
+  EXPECT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING; }, 10.0))
+      << "no recovery after tf came back: status " << int(state_.status);
+
+  // --- reconfigure that refuses (issue 14: follow_distance_m -1 was clamped to 0.05 m silently)
+  EXPECT_EQ(reconfigure("follow_distance_m", -1.0), 1.0) << "-1 m refused, 1 m kept";
+  EXPECT_EQ(reconfigure("follow_distance_m", std::nan("")), 1.0) << "NaN refused";
+  EXPECT_EQ(reconfigure("follow_distance_m", 1.2), 1.2) << "a valid value after refused ones is taken";
+  EXPECT_EQ(reconfigure("uniqueness_radius_m", -0.01), 0.05) << "a negative distance refused";
+  EXPECT_EQ(reconfigure("follow_distance_m", 1.0), 1.0);
 }
 }  // namespace
 

@@ -11,7 +11,8 @@ class InterfaceNodelet : public nodelet::Nodelet
   void onInit() override
   {
     try { interface_.reset(new InterfaceRos(getNodeHandle(), getPrivateNodeHandle())); }
-    catch (const std::exception& e) { NODELET_FATAL("interface not started: %s", e.what()); }
+    // a bad parameter: FATAL naming it, and the load fails (rethrown out of onInit: roslaunch shows it)
+    catch (const std::exception& e) { NODELET_FATAL("interface not started: %s", e.what()); throw; }
   }
   std::unique_ptr<InterfaceRos> interface_;
 };

@@ -11,7 +11,8 @@ class SnakeTrackerNodelet : public nodelet::Nodelet
   void onInit() override
   {
     try { tracker_.reset(new SnakeTrackerRos(getNodeHandle(), getPrivateNodeHandle())); }
-    catch (const std::exception& e) { NODELET_FATAL("snake tracker not started: %s", e.what()); }
+    // a bad parameter: FATAL naming it, and the load fails (rethrown out of onInit: roslaunch shows it)
+    catch (const std::exception& e) { NODELET_FATAL("snake tracker not started: %s", e.what()); throw; }
   }
   std::unique_ptr<SnakeTrackerRos> tracker_;
 };

@@ -143,6 +143,7 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   cfg.pressure_step_px = p.pressure_step_px;
   cfg.internal_weight = p.internal_weight;
   reconfigure_server_->updateConfig(cfg);
+  last_config_ = cfg;
   reconfigure_server_->setCallback([this](SnakeTrackerConfig& c, uint32_t level) { reconfigure(c, level); });
   // the tracking chain is never lazy: subscribe now
   timing_pub_ = nh_.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
@@ -175,12 +176,17 @@ void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
   p.max_iterations = c.max_iterations;
   p.pressure_step_px = c.pressure_step_px;
   p.internal_weight = c.internal_weight;
-  const std::string err = p.validate();
+  std::string err = p.validate();
+  if (!parseColourMode(c.mode, &mode))
+    err = "mode = '" + c.mode + "': allowed hsv, hue, value" + (err.empty() ? "" : "; " + err);
   if (!err.empty())
   {
-    ROS_WARN_STREAM("snake tracker: reconfigure rejected: " << err);
+    // refused, never clamped: the server goes back to the last valid configuration
+    ROS_ERROR_STREAM("snake tracker: reconfigure refused: " << err << "; kept the last valid configuration");
+    c = last_config_;
     return;
   }
+  last_config_ = c;
   params_ = p;
   snake_.setParams(p);
 }

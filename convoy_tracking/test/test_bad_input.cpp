@@ -1,6 +1,7 @@
 // rostest (bad_input.test): NaN CameraInfo, an unknown encoding, bgr8 through the node executables,
 // a padded rgba8 step, no CameraInfo, ~camera_info_url over a placeholder topic, a missing
-// camera_info_url; plus the lazy overlay image.
+// camera_info_url; plus the lazy overlay image; a tracker reconfigure that refuses, and nodelets with
+// bad start-up parameters whose load fails (issue 14).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,8 @@
 
 #include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/SnakeState.h>
+#include <dynamic_reconfigure/Reconfigure.h>
+#include <nodelet/NodeletList.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
@@ -185,6 +188,77 @@ TEST_F(BadInput, InterfaceSurvivesNaNAndTimeGoingBackwards)
   ASSERT_NE(first_valid, again.end());
   EXPECT_TRUE(first_valid->flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "the first crumb after a loss is flagged";
   EXPECT_FALSE(again.back().flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "later ones are not";
+}
+
+namespace
+{
+/// Sets one parameter of a dynamic_reconfigure server; returns the server's configuration after it.
+dynamic_reconfigure::Config setParameter(const std::string& server, const std::string& name, double value, bool as_int)
+{
+  dynamic_reconfigure::Reconfigure srv;
+  if (as_int)
+  {
+    dynamic_reconfigure::IntParameter p;
+    p.name = name;
+    p.value = static_cast<int>(value);
+    srv.request.config.ints.push_back(p);
+  }
+  else
+  {
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+  }
+  EXPECT_TRUE(ros::service::waitForService(server + "/set_parameters", ros::Duration(20.0)));
+  EXPECT_TRUE(ros::service::call(server + "/set_parameters", srv)) << server << " " << name;
+  return srv.response.config;
+}
+double doubleOf(const dynamic_reconfigure::Config& c, const std::string& name)
+{
+  for (const auto& d : c.doubles)
+    if (d.name == name)
+      return d.value;
+  ADD_FAILURE() << name << " missing";
+  return std::nan("");
+}
+int intOf(const dynamic_reconfigure::Config& c, const std::string& name)
+{
+  for (const auto& d : c.ints)
+    if (d.name == name)
+      return d.value;
+  ADD_FAILURE() << name << " missing";
+  return -1;
+}
+}  // namespace
+
+TEST_F(BadInput, TrackerReconfigureRefusesAndKeepsTheLastValidConfiguration)
+{
+  // issue 14: the tracker's server kept a rejected NaN
+  const std::string server = "/follower4/snake_tracker";
+  EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", std::nan(""), false), "gain_hue"), 3.0) << "NaN refused";
+  EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", -1.0, false), "gain_hue"), 3.0) << "-1 refused, not clamped";
+  EXPECT_EQ(intOf(setParameter(server, "max_iterations", 0, true), "max_iterations"), 40) << "0 iterations refused";
+  EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", 4.0, false), "gain_hue"), 4.0) << "a valid change is taken";
+  EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", 3.0, false), "gain_hue"), 3.0);
+  ASSERT_TRUE(waitForCrumbs(3, 30.0));
+  std::lock_guard<std::mutex> lock(mutex_);
+  EXPECT_EQ(f_["follower4"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING) << "still tracking";
+}
+
+TEST_F(BadInput, NodeletsWithBadStartUpParametersFailToLoad)
+{
+  // the good nodelets of the same manager are loaded (their breadcrumbs arrive); the bad ones are not listed
+  ASSERT_TRUE(waitForCrumbs(3, 30.0));
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::waitForService("/manager/list", ros::Duration(20.0)));
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto listed = [&](const std::string& n) {
+    return std::find(list.response.nodelets.begin(), list.response.nodelets.end(), n) != list.response.nodelets.end();
+  };
+  EXPECT_TRUE(listed("/follower1/snake_tracker")) << "the manager lists its nodelets";
+  EXPECT_FALSE(listed("/follower9/snake_tracker")) << "gain_hue -1: the tracker must not stay loaded";
+  EXPECT_FALSE(listed("/follower9/interface")) << "breadcrumb_rate_hz -1: the interface must not stay loaded";
 }
 
 int main(int argc, char** argv)

@@ -37,6 +37,7 @@
 
 #include "convoy_control/ControllerConfig.h"
 #include "convoy_control/control_supervisor.h"
+#include "convoy_control/input_plausibility.h"
 #include "convoy_control/sliding_mode_controller.h"
 
 namespace convoy_control
@@ -75,6 +76,10 @@ private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void publishZero();
   void resetInputs();
+  /// Reads the plausibility limits (~max_desired_distance_m, ...) into plausibility_; "" or the problems.
+  std::string readPlausibility();
+  /// The command of a cycle that refused its input: the last command one braking step closer to zero.
+  ControlOutput brake(double dt_s);
 
   ros::NodeHandle nh_, pnh_;
   std::string name_;
@@ -94,6 +99,12 @@ private:
   ControlStatus status_ = ControlStatus::STOPPED_STALE;
   ControlOutput last_output_;
   bool was_running_ = false;
+  // plausibility gates (issue 14): refused inputs are counted, reported, and the follower brakes
+  PlausibilityParams plausibility_;
+  DesiredStateGate desired_gate_;
+  OdometryGate odom_gate_;
+  uint64_t desired_nonfinite_ = 0, odom_nonfinite_ = 0;  // non-finite ones, refused before the gates
+  std::string last_refusal_;  // the latest refusal, with the topic, field, value and limit
 
   ros::Subscriber desired_sub_, odom_sub_, snake_sub_, leader_sub_;
   bool have_leader_ = false;  // pursuit: the latest valid leader position (base_link) and its stamp
@@ -106,6 +117,7 @@ private:
 
   boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server mutex
   std::unique_ptr<dynamic_reconfigure::Server<ControllerConfig>> reconfigure_;
+  ControllerConfig last_config_;  // the last valid configuration: a refused change goes back to it (state_mutex_)
 
   diagnostic_updater::Updater diagnostics_;
   double min_freq_ = 0.0, max_freq_ = 0.0;

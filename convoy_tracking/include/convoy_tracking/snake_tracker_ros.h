@@ -62,6 +62,7 @@ private:
   ros::Subscriber image_sub_, info_sub_;
   ros::Publisher state_pub_, overlay_pub_, address_pub_, timing_pub_;
   std::unique_ptr<dynamic_reconfigure::Server<SnakeTrackerConfig>> reconfigure_server_;
+  SnakeTrackerConfig last_config_;  // the last valid configuration: a refused change goes back to it (snake_mutex_)
   boost::recursive_mutex reconfigure_mutex_;  // dynamic_reconfigure's own server lock
   diagnostic_updater::Updater diagnostics_;
 

@@ -10,7 +10,12 @@ namespace convoy_sim
 {
 class BaseSimNodelet : public nodelet::Nodelet
 {
-  void onInit() override { base_ = std::make_unique<BaseSimRos>(getNodeHandle(), getPrivateNodeHandle()); }
+  // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
+  void onInit() override
+  {
+    try { base_ = std::make_unique<BaseSimRos>(getNodeHandle(), getPrivateNodeHandle()); }
+    catch (const std::exception& e) { NODELET_FATAL("base_sim not started: %s", e.what()); throw; }
+  }
   std::unique_ptr<BaseSimRos> base_;
 };
 }  // namespace convoy_sim

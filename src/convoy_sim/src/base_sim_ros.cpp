@@ -167,9 +167,15 @@ void BaseSimRos::cmdVelCallback(const geometry_msgs::Twist::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(core_mutex_);
   if (!syncTime(now))
     return;
+  const unsigned long clipped_before = core_->clippedCommands();
   if (!core_->setCommand(now.toSec(), msg->linear.x, msg->angular.z))
     ROS_WARN_STREAM_THROTTLE(1.0, "base_sim [" << nh_.getNamespace() << "]: ignoring cmd_vel with non-finite "
                                                << "linear.x = " << msg->linear.x << " / angular.z = " << msg->angular.z);
+  else if (core_->clippedCommands() != clipped_before)
+    ROS_WARN_STREAM_THROTTLE(1.0, "base_sim [" << nh_.getNamespace() << "]: cmd_vel linear.x = " << msg->linear.x
+                                               << " m/s / angular.z = " << msg->angular.z << " rad/s beyond the limits "
+                                               << core_->params().max_speed_mps << " m/s / " << core_->params().maxYawRate()
+                                               << " rad/s: clipped (" << core_->clippedCommands() << " so far)");
   if (msg->linear.y != 0.0 || msg->linear.z != 0.0 || msg->angular.x != 0.0 || msg->angular.y != 0.0)
     ROS_WARN_STREAM_THROTTLE(5.0, "base_sim [" << nh_.getNamespace()
                                                << "]: cmd_vel linear.y/z, angular.x/y ignored (differential drive)");

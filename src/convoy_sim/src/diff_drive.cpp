@@ -84,7 +84,9 @@ bool DiffDrive::setCommand(double t, double v, double omega)
     return false;
   if (!advance(t))
     return false;
-  cmd_.v = v;
+  if (std::abs(v) > params_.max_speed_mps || std::abs(omega) > params_.maxYawRate())
+    ++clipped_commands_;
+  cmd_.v = v;  // kept as commanded (command()); the motion is limited in substep()
   cmd_.omega = omega;
   has_cmd_ = true;
   cmd_deadline_ = t_ + params_.cmd_timeout_s;

@@ -10,7 +10,12 @@ namespace convoy_sim
 {
 class VehicleSimNodelet : public nodelet::Nodelet
 {
-  void onInit() override { vehicle_ = std::make_unique<VehicleSimRos>(getNodeHandle(), getPrivateNodeHandle()); }
+  // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
+  void onInit() override
+  {
+    try { vehicle_ = std::make_unique<VehicleSimRos>(getNodeHandle(), getPrivateNodeHandle()); }
+    catch (const std::exception& e) { NODELET_FATAL("vehicle_sim not started: %s", e.what()); throw; }
+  }
   std::unique_ptr<VehicleSimRos> vehicle_;
 };
 }  // namespace convoy_sim

@@ -119,6 +119,23 @@ TEST(DiffDrive, SpeedAndAccelerationLimits)
   EXPECT_NEAR(d.trueTwist().omega, -300.0 * M_PI / 180.0, 1e-12);
 }
 
+TEST(DiffDrive, CommandsBeyondTheLimitsAreCountedAndTheLimitsHold)
+{
+  DiffDriveParams p;
+  DiffDrive d(p);
+  d.start(0.0);
+  EXPECT_TRUE(d.setCommand(0.0, p.max_speed_mps, -p.maxYawRate()));
+  EXPECT_EQ(d.clippedCommands(), 0u) << "at the limits is within them";
+  EXPECT_TRUE(d.setCommand(0.0, 100.0, 0.0));  // issue 14: 100 m/s reached the base without a word
+  EXPECT_TRUE(d.setCommand(0.0, 0.0, -2.0 * p.maxYawRate()));
+  EXPECT_EQ(d.clippedCommands(), 2u);
+  EXPECT_TRUE(d.setCommand(0.0, 100.0, 0.0));
+  drive(d, 20.0, 100.0, 0.0);
+  EXPECT_NEAR(d.trueTwist().v, p.max_speed_mps, 1e-12) << "the speed limit holds";
+  EXPECT_GT(d.clippedCommands(), 3u);
+  EXPECT_FALSE(d.setCommand(20.0, std::nan(""), 0.0));
+}
+
 TEST(DiffDrive, NonFiniteCommandsRejected)
 {
   DiffDrive d(kinematic());

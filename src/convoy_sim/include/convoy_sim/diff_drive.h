@@ -44,8 +44,11 @@ public:
 
   /// Integrates to t, then takes (v, omega) as the new command and restarts the watchdog.
   /// Returns false (and ignores the command, no watchdog refresh) if v or omega is not finite
-  /// or t is before the current time.
+  /// or t is before the current time. A command beyond max_speed_mps / max_yaw_rate_dps is counted
+  /// (clippedCommands()); the motion is clipped to them (the base's limits hold).
   bool setCommand(double t, double v, double omega);
+  /// Accepted commands whose v or omega was beyond the base's limits (clipped), since construction.
+  unsigned long clippedCommands() const { return clipped_commands_; }
   /// Integrates to time t (s). Returns false (no change) if t is before the current time.
   bool advance(double t);
 
@@ -79,6 +82,7 @@ private:
   BodyTwist cmd_;
   bool has_cmd_ = false;
   double cmd_deadline_ = 0.0;
+  unsigned long clipped_commands_ = 0;
   double angle_right_ = 0.0;  // accumulated true wheel angles, rad (for tick quantisation)
   double angle_left_ = 0.0;
   std::mt19937 rng_;
