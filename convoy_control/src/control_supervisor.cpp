@@ -41,7 +41,7 @@ const char* statusName(ControlStatus s)
     case ControlStatus::STOPPED_IDLE:
       return "stopped: planner idle";
     case ControlStatus::STOPPED_INVALID:
-      return "stopped: input refused (non-finite or implausible), braking";
+      return "stopped: input refused (non-finite or implausible)";
     case ControlStatus::STOPPED_CAMERA:
       return "stopped: no snake_state (camera or tracker silent)";
   }

@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -31,6 +32,7 @@ constexpr double kStopMarginS = 0.25;  // zero command no later than timeout + t
 constexpr double kMaxAccelMps2 = 0.3;  // the controller's ~max_accel_mps2 (config/default.yaml): its braking
 constexpr double kMaxSpeedMps = 0.75;  // its ~max_speed_mps
 constexpr double kBrakeSlackMps = 1e-9;  // a braking command may not grow by more than rounding
+constexpr double kBrakeFromMps = 0.3;    // the faults hit a follower moving at least this fast, m/s
 
 class Harness
 {
@@ -128,6 +130,13 @@ public:
     grew_ = false;
     brake_v_ = std::abs(last_cmd_.linear.x);
     brake_w_ = std::abs(last_cmd_.angular.z);
+    brake_v0_ = brake_v_;
+  }
+  /// |linear.x| of the last command before armBrakeWatch, m/s
+  double brakeStartV()
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return brake_v0_;
   }
   bool commandGrewWhileBraking()
   {
@@ -231,7 +240,7 @@ private:
   ros::Subscriber cmd_sub_, state_sub_, diag_sub_;
   diagnostic_msgs::DiagnosticStatus last_diag_;
   bool brake_watch_ = false, grew_ = false;
-  double brake_v_ = 0.0, brake_w_ = 0.0;
+  double brake_v_ = 0.0, brake_w_ = 0.0, brake_v0_ = 0.0;
   std::mutex mutex_;
   geometry_msgs::Twist last_cmd_;
   convoy_msgs::ControllerState last_state_;
@@ -330,6 +339,7 @@ TEST(ControllerRos, SilentCameraGivesZeroWithinItsTimeout)
   const double zero_at = h->firstZeroAfter(t0);
   ASSERT_GT(zero_at, 0.0) << "no zero cmd_vel after the camera went silent";
   EXPECT_LT(zero_at - t0, kCameraTimeoutS + kStopMarginS) << "zero command later than camera_timeout_s";
+  std::printf("[fault] camera silent: zero cmd_vel %.3f s after the last snake_state\n", zero_at - t0);
   EXPECT_GT(zero_at - t0, 0.5 * kCameraTimeoutS) << "stopped long before the timeout";
   EXPECT_EQ(h->lastCmd().linear.x, 0.0);
   h->sendSnake(convoy_msgs::SnakeState::STATUS_TRACKING);
@@ -368,12 +378,15 @@ TEST(ControllerRos, StaleOdometryGivesZero)
 }
 
 /// Waits for the braking of a refused input: status STOPPED_INVALID, then zero within the time the
-/// deceleration limit needs from the top speed, never a growing command on the way.
-void expectBrakesToZero(double t0)
+/// deceleration limit needs from the top speed, never a growing command on the way, and not faster
+/// than that limit allows from the speed at the refusal.
+void expectBrakesToZero(const char* fault, double t0)
 {
   ASSERT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_INVALID; },
                          kStopMarginS + 0.5))
       << "the refused input was not refused";
+  const double refused_at = ros::WallTime::now().toSec();
+  h->armBrakeWatch();  // from the refusal on (before it the follower still accelerates: it is running)
   const double brake_s = kMaxSpeedMps / kMaxAccelMps2;
   ASSERT_TRUE(h->waitFor([] { return h->lastCmd().linear.x == 0.0 && h->lastCmd().angular.z == 0.0; },
                          brake_s + 1.0))
@@ -382,6 +395,11 @@ void expectBrakesToZero(double t0)
   ASSERT_GT(zero_at, 0.0);
   EXPECT_LT(zero_at - t0, brake_s + 1.0);
   EXPECT_FALSE(h->commandGrewWhileBraking()) << "a command grew while braking on a refused input";
+  EXPECT_GT(zero_at - t0, 0.5 * h->brakeStartV() / kMaxAccelMps2)
+      << "stopped from " << h->brakeStartV() << " m/s faster than braking at " << kMaxAccelMps2 << " m/s^2 allows";
+  // the fault table of docs/robustness.md quotes these lines (wall clock: reported, not asserted tighter)
+  std::printf("[fault] %s: STOPPED_INVALID within %.3f s, zero cmd_vel %.3f s after the fault, braking from %.3f m/s\n",
+              fault, refused_at - t0, zero_at - t0, h->brakeStartV());
   EXPECT_EQ(h->lastState().status, convoy_msgs::ControllerState::STATUS_STOPPED_INVALID);
 }
 
@@ -398,12 +416,12 @@ TEST(ControllerRos, AbsurdDesiredStateIsRefusedCountedAndTheFollowerBrakes)
   // issue 14: x = 1e6 m, speed 50 m/s, path angle 3 rad was used as it came
   h->send_odom = true;  // the test before stops it
   h->send_desired = true;
-  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  ASSERT_TRUE(h->waitFor([] { return moving() && h->lastCmd().linear.x > kBrakeFromMps; }, 10.0))
+      << "not up to " << kBrakeFromMps << " m/s";
   const double t0 = ros::WallTime::now().toSec();
   h->armZeroWatch();
-  h->armBrakeWatch();
   h->desired_absurd = true;
-  expectBrakesToZero(t0);
+  expectBrakesToZero("absurd desired state", t0);
   EXPECT_TRUE(h->waitFor([] { return diagnosticSays("desired states refused (implausible)", "desired_state: speed = 50"); },
                          3.0))
       << "diagnostic: level " << int(h->lastDiagnostic().level) << ", last refusal '"
@@ -417,12 +435,12 @@ TEST(ControllerRos, OldOdometryIsRefusedCountedAndTheFollowerBrakes)
   // issue 14: odometry stamped 30 s in the past was used silently
   h->send_odom = true;
   h->send_desired = true;
-  ASSERT_TRUE(h->waitFor(moving, 5.0));
+  ASSERT_TRUE(h->waitFor([] { return moving() && h->lastCmd().linear.x > kBrakeFromMps; }, 10.0))
+      << "not up to " << kBrakeFromMps << " m/s";
   const double t0 = ros::WallTime::now().toSec();
   h->armZeroWatch();
-  h->armBrakeWatch();
   h->odom_age_s = 30.0;
-  expectBrakesToZero(t0);
+  expectBrakesToZero("odometry 30 s old", t0);
   EXPECT_TRUE(h->waitFor([] { return diagnosticSays("odometry refused (implausible)", "odom: age of header.stamp = 30"); },
                          3.0))
       << "diagnostic: last refusal '" << Harness::value(h->lastDiagnostic(), "last refusal") << "'";
