@@ -137,6 +137,7 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   cfg.depth_axis = p.depth_axis;
   cfg.switch_angle_deg = switch_deg;
   reconfigure_server_->updateConfig(cfg);
+  last_config_ = cfg;
   reconfigure_server_->setCallback([this](InterfaceConfig& c, uint32_t level) { reconfigure(c, level); });
 
   ros::AdvertiseServiceOptions opts = ros::AdvertiseServiceOptions::create<convoy_msgs::Calibrate>(
@@ -165,9 +166,12 @@ void InterfaceRos::reconfigure(InterfaceConfig& c, uint32_t)
   const std::string err = p.validate();
   if (!err.empty())
   {
-    ROS_WARN_STREAM("interface: reconfigure rejected: " << err);
+    // refused, never clamped: the server goes back to the last valid configuration
+    ROS_ERROR_STREAM("interface: reconfigure refused: " << err << "; kept the last valid configuration");
+    c = last_config_;
     return;
   }
+  last_config_ = c;
   if (p.breadcrumb_rate_hz != params_.breadcrumb_rate_hz)
     schedule_->setRate(p.breadcrumb_rate_hz);
   params_ = p;

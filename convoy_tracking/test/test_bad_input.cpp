@@ -234,13 +234,18 @@ int intOf(const dynamic_reconfigure::Config& c, const std::string& name)
 
 TEST_F(BadInput, TrackerReconfigureRefusesAndKeepsTheLastValidConfiguration)
 {
-  // issue 14: the tracker's server kept a rejected NaN
+  // issue 14: the tracker's server kept a rejected NaN (the interface's likewise)
   const std::string server = "/follower4/snake_tracker";
   EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", std::nan(""), false), "gain_hue"), 3.0) << "NaN refused";
   EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", -1.0, false), "gain_hue"), 3.0) << "-1 refused, not clamped";
   EXPECT_EQ(intOf(setParameter(server, "max_iterations", 0, true), "max_iterations"), 40) << "0 iterations refused";
   EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", 4.0, false), "gain_hue"), 4.0) << "a valid change is taken";
   EXPECT_EQ(doubleOf(setParameter(server, "gain_hue", 3.0, false), "gain_hue"), 3.0);
+  const std::string interface = "/follower4/interface";
+  EXPECT_EQ(doubleOf(setParameter(interface, "breadcrumb_rate_hz", -1.0, false), "breadcrumb_rate_hz"), 5.0)
+      << "-1 Hz refused, not clamped";
+  EXPECT_EQ(doubleOf(setParameter(interface, "switch_angle_deg", 100.0, false), "switch_angle_deg"), 45.0)
+      << "100 deg refused";
   ASSERT_TRUE(waitForCrumbs(3, 30.0));
   std::lock_guard<std::mutex> lock(mutex_);
   EXPECT_EQ(f_["follower4"].state.status, convoy_msgs::SnakeState::STATUS_TRACKING) << "still tracking";

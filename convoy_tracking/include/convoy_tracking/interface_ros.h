@@ -88,6 +88,7 @@ private:
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
   ros::ServiceServer calibrate_srv_;
   std::unique_ptr<dynamic_reconfigure::Server<InterfaceConfig>> reconfigure_server_;
+  InterfaceConfig last_config_;  // the last valid configuration: a refused change goes back to it (state_mutex_)
   boost::recursive_mutex reconfigure_mutex_;
   diagnostic_updater::Updater diagnostics_;
   tf2_ros::Buffer tf_buffer_;
