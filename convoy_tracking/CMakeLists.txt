@@ -37,7 +37,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${VISP_
 # --- ROS-free core: snake, colour model, moments, image view, interface maths ---
 add_library(convoy_tracking_core
   src/colour_model.cpp src/moments.cpp src/image_view.cpp src/image_encode.cpp src/snake_params.cpp src/snake.cpp
-  src/relative_position.cpp src/breadcrumb_schedule.cpp)
+  src/relative_position.cpp src/breadcrumb_schedule.cpp src/pan_controller.cpp)
 target_link_libraries(convoy_tracking_core ${VISP_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
@@ -59,6 +59,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_relative_position convoy_tracking_core)
   catkin_add_gtest(test_breadcrumb_schedule test/test_breadcrumb_schedule.cpp)
   target_link_libraries(test_breadcrumb_schedule convoy_tracking_core)
+  catkin_add_gtest(test_pan_controller test/test_pan_controller.cpp)
+  target_link_libraries(test_pan_controller convoy_tracking_core)
 endif()
 
 # libFuzzer harnesses of the core (fuzz/): only with -DCONVOY_FUZZ=ON and clang++ (./convoy fuzz)

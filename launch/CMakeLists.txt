@@ -9,7 +9,7 @@ catkin_package()
 file(GLOB _launch_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.launch)
 install(FILES ${_launch_files} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/enable_motors.py scripts/rviz_follower.py scripts/leader_path.py
+catkin_install_python(PROGRAMS scripts/enable_motors.py scripts/ptz_bridge.py scripts/rviz_follower.py scripts/leader_path.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/leader_path_core.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -13,6 +13,7 @@
      camera:=device a V4L2 camera: Debian's image_publisher nodelet in this manager (device:=, camera_info_url:=)
      camera:=video  a video file played in a loop by the same nodelet (video:=, camera_info_url:=)
      camera:=topic  another driver's topics (image:=, camera_info:=), e.g. a camera on its own process
+     pan:=none|sim|p2os  a camera on a pan joint kept on the target (docs/pan.md; default none: fixed)
      Topics are in the follower's namespace: <name>/camera/image_raw, <name>/cmd_vel, ...; frames are
      the frame arguments (docs/bases.md: sim prefixes them with the name, p2os and RosAria publish
      odom -> base_link unless their frame parameters say otherwise). -->
@@ -20,6 +21,7 @@
   <arg name="name" default="follower0" doc="the follower's namespace (and frame prefix in simulation)"/>
   <arg name="base" default="sim" doc="sim | p2os | rosaria"/>
   <arg name="camera" default="sim" doc="sim | device | video | topic (see above)"/>
+  <arg name="pan" default="none" doc="none | sim | p2os: a camera on a pan joint kept on the target (docs/pan.md): sim = convoy_sim's joint (scenario camera.pan), p2os = a Canon VC-C4 through p2os_driver's ptz_control"/>
   <!-- unknown values stop roslaunch here, naming the argument (an undefined arg is roslaunch's only parse-time error) -->
   <arg name="odom_topic" value="$(eval {'sim': 'odom', 'p2os': 'pose', 'rosaria': 'RosAria/pose'}.get(base) or arg('ERROR: base:=' + base + ' is not a known base (sim | p2os | rosaria)'))"/>
   <arg name="cmd_vel_topic" value="$(eval {'sim': 'cmd_vel', 'p2os': 'cmd_vel', 'rosaria': 'RosAria/cmd_vel'}[base])"/>
@@ -31,6 +33,9 @@
   <arg name="base_frame" default="$(arg frame_prefix)base_link" doc="the body frame (p2os base_link_frame_id, RosAria base_link_frame)"/>
   <arg name="camera_link_frame" default="$(arg frame_prefix)camera_link" doc="the camera body, x forward (camera_mount)"/>
   <arg name="camera_frame" default="$(arg frame_prefix)camera_optical_frame" doc="the image's frame_id: z forward, x right, y down (device, video)"/>
+  <arg name="pan_known" value="$(eval pan in ('none', 'sim', 'p2os') or arg('ERROR: pan:=' + pan + ' is not a known pan unit (none | sim | p2os)'))"/>
+  <arg name="pan_frame" default="$(arg frame_prefix)camera_pan" doc="the pan joint's frame: base_frame -> pan_frame turns with the pan (pan:=sim: the simulator publishes it; pan:=p2os: ptz_bridge.py)"/>
+  <arg name="pan_axis" default="0.1 0 0.3" doc="pan:=p2os: &quot;x y z&quot; of the pan axis in base_frame, m (base_frame -> pan_frame); camera_mount is then camera_link in pan_frame"/>
   <arg name="camera_mount" default="" doc="&quot;x y z yaw pitch roll&quot; of camera_link in base_frame (m, rad): publish the mount tf (device, video, topic); empty: none (the interface then uses its camera_x/y/z)"/>
 
   <!-- camera:=device | video: Debian's image_publisher nodelet, loaded into this manager -->
@@ -77,7 +82,7 @@
   <!-- the camera mount: base_frame -> camera_link (camera_mount) -> camera_frame (optical: z forward) -->
   <group if="$(eval camera_mount != '')" ns="$(arg name)">
     <node pkg="tf2_ros" type="static_transform_publisher" name="camera_mount_tf"
-          args="$(arg camera_mount) $(arg base_frame) $(arg camera_link_frame)"/>
+          args="$(arg camera_mount) $(eval pan_frame if pan == 'p2os' else base_frame) $(arg camera_link_frame)"/>
     <node pkg="tf2_ros" type="static_transform_publisher" name="camera_optical_tf"
           args="0 0 0 -1.5707963267948966 0 -1.5707963267948966 $(arg camera_link_frame) $(arg camera_frame)"/>
   </group>
@@ -121,6 +126,21 @@
   <param name="/$(arg name)/controller/governor" value="$(arg governor)"/>
   <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
   <param name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
+
+  <!-- the pan unit (docs/pan.md): the pan controller keeps the snake's centroid centred; with p2os,
+       ptz_bridge.py turns its commands into p2os_msgs/PTZState on ptz_control (std_msgs/Int32 degrees
+       where p2os_msgs is not installed, as enable_motors.py does) and publishes the pan's tf -->
+  <group if="$(eval pan != 'none')" ns="$(arg name)">
+    <node pkg="nodelet" type="nodelet" name="pan_controller" args="load convoy_tracking/PanControllerNodelet $(arg manager)">
+      <rosparam command="load" file="$(find convoy_tracking)/config/pan.yaml"/>
+      <param name="base_frame" value="$(arg base_frame)"/>
+    </node>
+    <node if="$(eval pan == 'p2os')" pkg="convoy" type="ptz_bridge.py" name="ptz_bridge">
+      <param name="base_frame" value="$(arg base_frame)"/>
+      <param name="pan_frame" value="$(arg pan_frame)"/>
+      <param name="pan_axis" value="$(arg pan_axis)"/>
+    </node>
+  </group>
 
   <!-- p2os starts with its motors disabled: enable them once (p2os_msgs/MotorState where
        installed, else std_msgs/Int32 for the simulated p2os contract; see docs/bases.md) -->

@@ -145,6 +145,8 @@ def write_launch(opts, scenario_file, info, out_dir):
         # and each follower can always stop short of the vehicle ahead (issue 16's braking governor)
         governor = opts.governor if opts.governor is not None else ("on" if len(info["followers"]) > 1 else "off")
         args["governor"] = "true" if governor == "on" else "false"
+        # a camera on a pan joint (scenario camera.pan) needs the pan controller (docs/pan.md)
+        args["pan"] = "sim" if info.get("pan") else "none"
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
                          {k: v for k, v in args.items() if v is not None}, declared)
     lines += ['  <node pkg="convoy_sim" type="recorder" name="recorder" required="true" output="screen">',

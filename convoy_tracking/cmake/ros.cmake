@@ -1,10 +1,11 @@
 # ROS wrappers, nodelets, nodes, the convoy_track CLI (included from CMakeLists.txt).
-add_library(convoy_tracking_ros src/snake_tracker_ros.cpp src/interface_ros.cpp src/contour_rectifier.cpp)
+add_library(convoy_tracking_ros src/snake_tracker_ros.cpp src/interface_ros.cpp src/contour_rectifier.cpp
+  src/pan_controller_ros.cpp)
 target_link_libraries(convoy_tracking_ros convoy_tracking_core ${catkin_LIBRARIES})
 add_dependencies(convoy_tracking_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 add_library(convoy_tracking_nodelets src/snake_tracker_nodelet.cpp src/interface_nodelet.cpp
-  src/test_image_publisher_nodelet.cpp)
+  src/pan_controller_nodelet.cpp src/test_image_publisher_nodelet.cpp)
 target_link_libraries(convoy_tracking_nodelets convoy_tracking_ros ${catkin_LIBRARIES})
 
 add_executable(snake_tracker_node src/snake_tracker_node.cpp)

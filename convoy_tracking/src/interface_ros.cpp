@@ -400,27 +400,50 @@ void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Brea
 void InterfaceRos::toBase(convoy_msgs::Breadcrumb* crumb, const std::string& camera_frame,
                           const Eigen::Vector3d& camera_point)
 {
-  // the camera mount from tf when the camera's frame is known there (static transform, latest)
+  // the camera in the body through tf at the image's stamp: a camera on a pan joint (docs/pan.md)
+  // turns between frames, so the mount of another instant would put the crumb elsewhere
   if (!crumb->valid || !use_tf_ || camera_frame.empty())
     return;
+  geometry_msgs::TransformStamped t;
   try
   {
-    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(base_frame_, camera_frame, ros::Time(0));
-    const Eigen::Quaterniond q(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
-                               t.transform.rotation.z);
-    const Eigen::Vector3d tr(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
-    const Eigen::Vector3d b = q * camera_point + tr;
-    if (b.allFinite())
-    {
-      crumb->position.x = b.x();
-      crumb->position.y = b.y();
-      crumb->position.z = b.z();
-    }
+    t = tf_buffer_.lookupTransform(base_frame_, camera_frame, crumb->header.stamp);
   }
   catch (const tf2::TransformException& e)
   {
-    ROS_WARN_STREAM_THROTTLE(10.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " (" << e.what()
-                                                       << "); using the camera_x/y/z parameters");
+    // a fixed mount (static transforms only) is the same at every time; a moving one is not
+    bool fixed = false;
+    try
+    {
+      t = tf_buffer_.lookupTransform(base_frame_, camera_frame, ros::Time(0));
+      fixed = t.header.stamp.isZero();
+    }
+    catch (const tf2::TransformException&)
+    {
+      ROS_WARN_STREAM_THROTTLE(10.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " (" << e.what()
+                                                         << "); using the camera_x/y/z parameters");
+      return;
+    }
+    if (!fixed)
+    {
+      ROS_WARN_STREAM_THROTTLE(2.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " at the image stamp "
+                                                        << crumb->header.stamp << " (" << e.what()
+                                                        << ") and the camera moves: invalid breadcrumb");
+      crumb->valid = false;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      crumb->position.x = crumb->position.y = crumb->position.z = nan;
+      return;
+    }
+  }
+  const Eigen::Quaterniond q(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
+                             t.transform.rotation.z);
+  const Eigen::Vector3d tr(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
+  const Eigen::Vector3d b = q * camera_point + tr;
+  if (b.allFinite())
+  {
+    crumb->position.x = b.x();
+    crumb->position.y = b.y();
+    crumb->position.z = b.z();
   }
 }
 

@@ -44,6 +44,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/fixed_target.test)
   add_rostest(test/circle_slow.test)
   add_rostest(test/circle_fast.test)
+  # issue 11: the 0.8 m half circle at 1 m follow distance with the pan unit (no loss, deviation)
+  add_rostest(test/half_circle_pan.test)
   # bag record (with images) and replay of the pipeline on it
   add_rostest(test/replay.test)
   # a convoy of three: the second follower tracks the first

@@ -11,6 +11,11 @@
 //               wander 2 deg, the circle scenario's hand-held jitter; the thesis's Fig 3.10: 2.5 cm).
 // The scatter is sqrt(var x + var y) of the body-frame positions (the radius the uniqueness test
 // compares), of the 1 Hz breadcrumbs and of every frame's position.
+// --pan-amplitude-deg A (--pan-period-s T): the camera on the simulated pan joint (docs/pan.md) turns
+// A sin(2 pi t / T) meanwhile, and every position goes into the body through the pan at its image
+// stamp, as the interface does through tf; the mean error against the true target position then
+// says whether a moving camera still gives correct crumbs (the issue-11 "pan moving vs still" table),
+// and fixed_mount_error_cm what a fixed-mount assumption would have made of the same frames.
 #include "sensing_eval.h"
 
 #include <algorithm>
@@ -22,7 +27,9 @@
 
 #include <sensor_msgs/CameraInfo.h>
 
+#include <convoy_sim/camera_model.h>
 #include <convoy_sim/camera_scenario.h>
+#include <convoy_sim/pan_joint.h>
 #include <convoy_sim/scenario.h>
 #include <convoy_sim/sim_camera.h>
 
@@ -107,10 +114,19 @@ sensor_msgs::CameraInfo cameraInfo(const convoy_sim::PinholeCamera& c)
 struct Result
 {
   double crumb_scatter_m = NAN, crumb_robust_m = NAN, frame_scatter_m = NAN, mean_depth_error_m = NAN, mean_lateral_error_m = NAN;
+  double rms_error_m = NAN;          ///< every frame's position against the true target position
+  double fixed_mount_rms_error_m = NAN;  ///< the same frames through the fixed mount (ignoring the pan)
   int crumbs = 0, frames = 0, lost_frames = 0;
 };
 
-Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance_m, double seconds, bool trace)
+struct PanMotion
+{
+  double amplitude_rad = 0.0;  ///< 0: the camera stays still
+  double period_s = 4.0;
+};
+
+Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance_m, double seconds, bool trace,
+           const PanMotion& pan_motion)
 {
   convoy_sim::CameraSetup setup = convoy_sim::cameraSetupFromScenario(scenario, scenario.followers.front().name);
   // a plate on a stand (stationary) or held by hand (yaw: the circle scenario's wander, roll and pitch)
@@ -122,6 +138,13 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
     setup.jitter.period_s = 4.0;
   }
   convoy_sim::SimCamera cam(setup);
+  // the VC-C4's joint, commanded every frame to the sinusoid's value one frame on (its slew, 90 deg/s,
+  // is faster than the sinusoid's peak rate for the amplitudes used): angleAt is the pan at any instant
+  convoy_sim::PanJoint pan(convoy_sim::PanJoint::Limits{ 98.0 * M_PI / 180.0, 90.0 * M_PI / 180.0 });
+  if (pan_motion.amplitude_rad > 0.0)
+    cam.setPan(&pan);
+  Eigen::Isometry3d link_to_optical = Eigen::Isometry3d::Identity();
+  link_to_optical.linear() = convoy_sim::cameraLinkToOptical();
   const convoy_sim::PinholeCamera& c = cam.camera();
   ContourRectifier rectifier;
   std::string err;
@@ -148,10 +171,12 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
   const convoy_sim::VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.0, 0.0 };
   std::vector<Eigen::Vector2d> crumbs, frames;
   Result out;
-  double depth_err = 0.0, lateral_err = 0.0;
+  double depth_err = 0.0, lateral_err = 0.0, sq_err = 0.0, sq_fixed = 0.0;
   for (int f = 0; f <= n; ++f)
   {
     const double t = f / rate;
+    if (pan_motion.amplitude_rad > 0.0)
+      pan.command(t, pan_motion.amplitude_rad * std::sin(2.0 * M_PI * (t + 1.0 / rate) / pan_motion.period_s));
     convoy_sim::VehicleMotion target{ { distance_m, 0.0, 0.0 }, 0.0, 0.0 };
     if (yaw_study)
     {
@@ -179,10 +204,17 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
       ++out.lost_frames;
       continue;
     }
-    const Eigen::Vector2d p(rp.body.x(), rp.body.y());
+    // into the body through the pan at the image stamp (the interface: tf base_link <- optical at the stamp)
+    Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+    turn.linear() = Eigen::AngleAxisd(pan.angleAt(t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d body = convoy_sim::baseToCameraLink(setup.mount) * turn * link_to_optical * rp.camera;
+    const Eigen::Vector3d fixed = convoy_sim::baseToOptical(setup.mount) * rp.camera;
+    const Eigen::Vector2d p(body.x(), body.y()), truth(distance_m, 0.0);
     frames.push_back(p);
     depth_err += p.x() - distance_m;
     lateral_err += p.y();
+    sq_err += (p - truth).squaredNorm();
+    sq_fixed += (Eigen::Vector2d(fixed.x(), fixed.y()) - truth).squaredNorm();
     if (crumb_due)
     {
       crumbs.push_back(p);
@@ -199,6 +231,8 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
   {
     out.mean_depth_error_m = depth_err / static_cast<double>(frames.size());
     out.mean_lateral_error_m = lateral_err / static_cast<double>(frames.size());
+    out.rms_error_m = std::sqrt(sq_err / static_cast<double>(frames.size()));
+    out.fixed_mount_rms_error_m = std::sqrt(sq_fixed / static_cast<double>(frames.size()));
   }
   return out;
 }
@@ -215,10 +249,19 @@ int sensingEval(int argc, char** argv)
   const int seed = std::stoi(arg(argc, argv, "--seed", "1"));
   const bool csv = flag(argc, argv, "--csv");
   const bool trace = flag(argc, argv, "--trace");
+  PanMotion pan;
+  pan.amplitude_rad = std::stod(arg(argc, argv, "--pan-amplitude-deg", "0")) * M_PI / 180.0;
+  pan.period_s = std::stod(arg(argc, argv, "--pan-period-s", "4"));
+  if (!(pan.amplitude_rad >= 0.0 && pan.amplitude_rad <= 60.0 * M_PI / 180.0) || !(pan.period_s >= 1.0))
+  {
+    std::fprintf(stderr, "tracking_eval sensing: --pan-amplitude-deg must be in [0, 60] deg, --pan-period-s >= 1 s\n");
+    return 2;
+  }
   if (file.empty() || !(distance > 0.3) || !(seconds >= 5.0) || (study != "stationary" && study != "yaw" && study != "both"))
   {
     std::fprintf(stderr, "usage: tracking_eval sensing --scenario FILE [--realism clean|thesis_hardware] [--only EFFECT]\n"
-                         "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv] [--trace]\n");
+                         "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv] [--trace]\n"
+                         "       [--pan-amplitude-deg A (the camera pans A sin(2 pi t / T))] [--pan-period-s T]\n");
     return 2;
   }
   convoy_sim::Scenario s = convoy_sim::loadScenario(file, realism);
@@ -236,16 +279,20 @@ int sensingEval(int argc, char** argv)
   {
     if (study != "both" && study != st)
       continue;
-    const Result r = run(s, std::string(st) == "yaw", distance, seconds, trace && !csv);
+    const Result r = run(s, std::string(st) == "yaw", distance, seconds, trace && !csv, pan);
     if (csv)
-      std::printf("%s,%s,%d,%.4f,%.4f,%d,%d,%d,%.4f,%.4f,%.4f\n", st, config.c_str(), seed, 100.0 * r.crumb_scatter_m,
-                  100.0 * r.frame_scatter_m, r.crumbs, r.frames, r.lost_frames, 100.0 * r.mean_depth_error_m,
-                  100.0 * r.mean_lateral_error_m, 100.0 * r.crumb_robust_m);
+      std::printf("%s,%s,%d,%.4f,%.4f,%d,%d,%d,%.4f,%.4f,%.4f,%.1f,%.4f,%.4f\n", st, config.c_str(), seed,
+                  100.0 * r.crumb_scatter_m, 100.0 * r.frame_scatter_m, r.crumbs, r.frames, r.lost_frames,
+                  100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m, 100.0 * r.crumb_robust_m,
+                  pan.amplitude_rad * 180.0 / M_PI, 100.0 * r.rms_error_m, 100.0 * r.fixed_mount_rms_error_m);
     else
       std::printf("  %-10s breadcrumb scatter %.3f cm (robust %.3f cm; %d crumbs at 1 Hz), every frame %.3f cm (%d frames, %d lost), "
                   "mean error depth %+.2f cm lateral %+.2f cm\n",
                   st, 100.0 * r.crumb_scatter_m, 100.0 * r.crumb_robust_m, r.crumbs, 100.0 * r.frame_scatter_m, r.frames, r.lost_frames,
                   100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m);
+    if (!csv && pan.amplitude_rad > 0.0)
+      std::printf("  %-10s pan %.1f deg amplitude, %.1f s period: rms error %.3f cm (through the fixed mount %.3f cm)\n", st,
+                  pan.amplitude_rad * 180.0 / M_PI, pan.period_s, 100.0 * r.rms_error_m, 100.0 * r.fixed_mount_rms_error_m);
   }
   return 0;
 }

@@ -21,7 +21,8 @@ add_library(convoy_sim_render
   src/renderer.cpp
   src/reference_renderer.cpp
   src/plate_shot.cpp
-  src/camera_model.cpp)
+  src/camera_model.cpp
+  src/pan_joint.cpp)
 target_compile_options(convoy_sim_render PRIVATE -O3)
 find_package(JPEG REQUIRED)  # the optional compression artefacts (docs/sensing.md)
 target_include_directories(convoy_sim_render SYSTEM PRIVATE ${JPEG_INCLUDE_DIRS})
@@ -71,6 +72,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_render_reference convoy_sim_render)
   catkin_add_gtest(test_camera_model test/test_camera_model.cpp)
   target_link_libraries(test_camera_model convoy_sim_render)
+  catkin_add_gtest(test_pan_joint test/test_pan_joint.cpp)
+  target_link_libraries(test_pan_joint convoy_sim_render)
   catkin_add_gtest(test_image_filters test/test_image_filters.cpp)
   target_link_libraries(test_image_filters convoy_sim_render)
   if(TARGET convoy_sim_camera)

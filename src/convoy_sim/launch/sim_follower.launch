@@ -33,6 +33,7 @@
   <arg name="governor" default="false" doc="true: the braking governor (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
   <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
   <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
+  <arg name="pan" default="none" doc="none | sim: the pan controller for a camera on the scenario's pan joint (camera.pan; docs/pan.md)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
@@ -48,5 +49,6 @@
     <arg name="cmd_vel_stamped" value="true"/>
     <arg name="reverse" value="$(arg reverse)"/>
     <arg name="governor" value="$(arg governor)"/>
+    <arg name="pan" value="$(arg pan)"/>
   </include>
 </launch>

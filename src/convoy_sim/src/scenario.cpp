@@ -367,6 +367,15 @@ Camera readCamera(const YAML::Node& n, const std::string& path, const Camera& de
     c.mount_z = m.number("z", c.mount_z, positive, "> 0 (m above the ground)");
     m.finish();
   }
+  if (r.has("pan"))
+  {
+    MapReader m(r.get("pan"), r.keyPath("pan"));
+    c.pan.enabled = m.boolean("enabled", c.pan.enabled);
+    c.pan.limit_deg = m.number("limit_deg", c.pan.limit_deg, [](double v) { return v > 0.0 && v <= 180.0; },
+                               "in (0, 180] (deg)");
+    c.pan.max_rate_dps = m.number("max_rate_dps", c.pan.max_rate_dps, positive, "> 0 (deg/s)");
+    m.finish();
+  }
   r.finish();
   return c;
 }

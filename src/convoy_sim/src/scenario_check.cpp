@@ -63,7 +63,8 @@ int main(int argc, char** argv)
               << ", \"rate_factor\": " << (std::isinf(s.rate_factor) ? "\"max\"" : std::to_string(s.rate_factor))
               << ", \"lockstep\": " << (s.lockstep ? "true" : "false")
               << ", \"realism\": " << quoted(convoy_sim::realismName(s.realism))
-              << ", \"pipeline_latency_s\": " << s.pipeline_latency_s << ", \"seed\": " << s.seed << ", \"leader_mode\": "
+              << ", \"pipeline_latency_s\": " << s.pipeline_latency_s
+              << ", \"pan\": " << (s.camera.pan.enabled ? "true" : "false") << ", \"seed\": " << s.seed << ", \"leader_mode\": "
               << quoted(s.leader.mode) << ", \"obstacles\": " << s.obstacles.size() << ", \"followers\": [";
     for (std::size_t i = 0; i < s.followers.size(); ++i)
     {

@@ -95,6 +95,14 @@ FrameInput SimCamera::instant(const VehicleMotion& self, const VehicleMotion* ta
     others_tau.push_back(at(o));
   FrameInput in = frameInput(setup_, self_tau, target ? &target_tau : nullptr, others_tau, tau, index, bodies);
   *vibration = Eigen::Isometry3d::Identity();
+  if (pan_)
+  {
+    // world <- base <- camera_link turned by the pan at this instant <- optical
+    Eigen::Isometry3d link_to_optical = Eigen::Isometry3d::Identity(), turn = Eigen::Isometry3d::Identity();
+    link_to_optical.linear() = cameraLinkToOptical();
+    turn.linear() = Eigen::AngleAxisd(pan_->angleAt(tau), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    in.T_world_camera = in.T_world_camera * link_to_optical.inverse() * turn * link_to_optical;
+  }
   if (setup_.scenario.sensing.vibration.any())
   {
     // camera_link about the nominal mount: height, then yaw, pitch, roll (body axes: x forward, y left, z up)

@@ -36,7 +36,7 @@ void VehicleSimParams::validate() const
   requireName(state_topic, "state_topic");
   requireName(odom_topic, "odom_topic");
   for (const auto& f : { std::make_pair("odom_frame", odom_frame), std::make_pair("base_frame", base_frame),
-                         std::make_pair("camera_frame", camera_frame), std::make_pair("optical_frame", optical_frame),
+                         std::make_pair("camera_frame", camera_frame), std::make_pair("optical_frame", optical_frame), std::make_pair("pan_frame", pan_frame),
                          std::make_pair("world_frame", world_frame) })
     requireName(f.second, f.first);
   require(std::isfinite(setup.noise_std) && setup.noise_std >= 0.0 && setup.noise_std <= 100.0, "noise_std",

@@ -11,6 +11,8 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Header.h>
 
 #include <cmath>
 #include <vector>
@@ -90,10 +92,12 @@ VehicleSimParams loadVehicleSimParams(const ros::NodeHandle& pnh)
   p.base_frame = p.vehicle + "/base_link";
   p.camera_frame = p.vehicle + "/camera_link";
   p.optical_frame = p.vehicle + "/camera_optical_frame";
+  p.pan_frame = p.vehicle + "/camera_pan";
   pnh.param("odom_frame", p.odom_frame, p.odom_frame);
   pnh.param("base_frame", p.base_frame, p.base_frame);
   pnh.param("camera_frame", p.camera_frame, p.camera_frame);
   pnh.param("optical_frame", p.optical_frame, p.optical_frame);
+  pnh.param("pan_frame", p.pan_frame, p.pan_frame);
   pnh.param("world_frame", p.world_frame, p.world_frame);
   pnh.param("publish_tf", p.publish_tf, p.publish_tf);
   pnh.param("render_leader_body", p.render_leader_body, p.render_leader_body);
@@ -124,7 +128,19 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(
 {
   if (params_.camera)
     camera_ = std::make_unique<SimCamera>(params_.setup);
+  const CameraPan& pan = params_.setup.scenario.camera.pan;
+  if (params_.camera && pan.enabled)
+  {
+    pan_ = std::make_unique<PanJoint>(PanJoint::Limits{ pan.limit_deg * M_PI / 180.0, pan.max_rate_dps * M_PI / 180.0 });
+    camera_->setPan(pan_.get());
+  }
   ROS_INFO_STREAM(params_.describe());
+  if (pan_)
+    ROS_INFO_STREAM("vehicle_sim [" << params_.vehicle << "]: camera on a pan joint: +-" << pan.limit_deg << " deg, "
+                                    << pan.max_rate_dps << " deg/s; absolute commands on pan/command "
+                                    << "(sensor_msgs/JointState, rad) act " << params_.setup.scenario.pipeline_latency_s
+                                    << " s after their stamp; tf " << params_.base_frame << " -> " << params_.pan_frame
+                                    << " at every frame");
   odom_pub_ = nh.advertise<nav_msgs::Odometry>(params_.odom_topic, 10);
   tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
@@ -137,6 +153,12 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(
     if (params_.publish_tf)
       publishStaticTf();
   }
+  if (pan_)
+  {
+    pan_state_pub_ = nh.advertise<sensor_msgs::JointState>("pan/state", 10);
+    pan_ack_pub_ = nh.advertise<std_msgs::Header>("pan/ack", 100);
+    pan_sub_ = nh.subscribe("pan/command", 100, &VehicleSimRos::panCallback, this, ros::TransportHints().tcpNoDelay());
+  }
   // every state in order, none dropped (the pipeline behind depends on seeing each frame)
   state_sub_ = nh.subscribe(params_.state_topic, 1000, &VehicleSimRos::stateCallback, this,
                             ros::TransportHints().tcpNoDelay());
@@ -146,9 +168,52 @@ void VehicleSimRos::publishStaticTf()
 {
   Eigen::Isometry3d link_to_optical = Eigen::Isometry3d::Identity();
   link_to_optical.linear() = cameraLinkToOptical();
-  static_tf_.sendTransform(
-      { toTransform(baseToCameraLink(params_.setup.mount), params_.base_frame, params_.camera_frame, ros::Time(0)),
-        toTransform(link_to_optical, params_.camera_frame, params_.optical_frame, ros::Time(0)) });
+  if (pan_)
+    // base_link -> camera_pan moves (published at every frame); camera_link sits on the pan joint
+    static_tf_.sendTransform({ toTransform(Eigen::Isometry3d::Identity(), params_.pan_frame, params_.camera_frame, ros::Time(0)),
+                               toTransform(link_to_optical, params_.camera_frame, params_.optical_frame, ros::Time(0)) });
+  else
+    static_tf_.sendTransform(
+        { toTransform(baseToCameraLink(params_.setup.mount), params_.base_frame, params_.camera_frame, ros::Time(0)),
+          toTransform(link_to_optical, params_.camera_frame, params_.optical_frame, ros::Time(0)) });
+}
+
+void VehicleSimRos::panCallback(const sensor_msgs::JointState::ConstPtr& msg)
+{
+  // runs on the nodelet's queue, in order with the world's states. The pan controller sends one
+  // command per frame; the acknowledgement tells a lock-step world that the command is here.
+  std_msgs::HeaderPtr ack = boost::make_shared<std_msgs::Header>();
+  ack->stamp = msg->header.stamp;
+  if (msg->position.empty() || !std::isfinite(msg->position[0]) || msg->header.stamp.isZero())
+    ROS_WARN_THROTTLE(2.0, "vehicle_sim [%s]: pan/command needs a stamp and a finite position[0] (rad): ignored",
+                      params_.vehicle.c_str());
+  else
+  {
+    const double t = msg->header.stamp.toSec() + params_.setup.scenario.pipeline_latency_s;
+    if (!pan_->command(t, msg->position[0]))
+      ROS_WARN_THROTTLE(2.0, "vehicle_sim [%s]: pan/command stamped %.3f s is older than the last one: ignored",
+                        params_.vehicle.c_str(), msg->header.stamp.toSec());
+    pan_->forgetBefore(msg->header.stamp.toSec() - 1.0);  // frames render at most ~0.1 s in the past
+  }
+  pan_ack_pub_.publish(ack);
+}
+
+void VehicleSimRos::publishPan(const ros::Time& stamp)
+{
+  const double a = pan_->angleAt(stamp.toSec());
+  if (params_.publish_tf)
+  {
+    Eigen::Isometry3d T = baseToCameraLink(params_.setup.mount);
+    T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    tf2_msgs::TFMessagePtr tf = boost::make_shared<tf2_msgs::TFMessage>();
+    tf->transforms.push_back(toTransform(T, params_.base_frame, params_.pan_frame, stamp));
+    tf_pub_.publish(tf);
+  }
+  sensor_msgs::JointStatePtr js = boost::make_shared<sensor_msgs::JointState>();
+  js->header.stamp = stamp;
+  js->name = { "pan" };
+  js->position = { a };
+  pan_state_pub_.publish(js);
 }
 
 void VehicleSimRos::stateCallback(const convoy_sim::WorldState::ConstPtr& msg)
@@ -268,7 +333,10 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
   info->R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
   info->P = { cs.camera.fx, 0.0, cs.camera.cx, 0.0, 0.0, cs.camera.fy, cs.camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0 };
 
-  // camera_info before the image: the interface has the intrinsics before the frame's snake state
+  // the pan at the image stamp, then camera_info before the image: the interface has both before
+  // the frame's snake state
+  if (pan_)
+    publishPan(stamp);
   info_pub_.publish(info);
   image_pub_.publish(img);
   if (gt.present)

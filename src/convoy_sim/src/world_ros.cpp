@@ -197,10 +197,16 @@ WorldRos::WorldRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadWorldP
 
   if (lockstep_)
   {
-    observers_.resize(params_.lockstep_observers.size());
+    std::vector<std::string> observers = params_.lockstep_observers;
+    // a camera on a pan joint: each follower's vehicle_sim acknowledges that frame's pan command
+    // (docs/pan.md), so the command is in its queue before the next state
+    if (scenario_.camera.pan.enabled)
+      for (const Follower& f : scenario_.followers)
+        observers.push_back("/" + f.name + "/pan/ack");
+    observers_.resize(observers.size());
     for (std::size_t i = 0; i < observers_.size(); ++i)
     {
-      observers_[i].topic = params_.lockstep_observers[i];
+      observers_[i].topic = observers[i];
       observers_[i].sub = nh_.subscribe<std_msgs::Header>(
           observers_[i].topic, 100,
           boost::function<void(const std_msgs::Header::ConstPtr&)>([this, i](const std_msgs::Header::ConstPtr& m) {

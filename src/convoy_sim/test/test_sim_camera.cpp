@@ -47,6 +47,49 @@ TEST(SimCamera, CleanProfileRendersTheFrameOfTheSceneAtTheStamp)
   EXPECT_EQ(a.data, b.data) << "the clean device is the renderer at the stamp, byte for byte";
 }
 
+TEST(SimCamera, APanJointAtZeroIsTheFixedCameraByteForByte)
+{
+  // the scenario's pan off leaves SimCamera without a joint; a joint resting at 0 changes no pixel either
+  const CameraSetup setup = cameraSetupFromScenario(scenario(Realism::ThesisHardware), "follower0");
+  SimCamera fixed(setup), panned(setup);
+  PanJoint pan(PanJoint::Limits{ 98 * M_PI / 180, 90 * M_PI / 180 });
+  panned.setPan(&pan);
+  Image a, b;
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.3, 0.2 }, leader{ { 1.5, 0.1, 0.2 }, 0.3, 0.1 };
+  for (std::uint64_t k = 0; k < 3; ++k)
+  {
+    fixed.render(self, &leader, {}, 2.0 + k / 30.0, 60 + k, true, a.data.data(), 640, 480, 2560);
+    panned.render(self, &leader, {}, 2.0 + k / 30.0, 60 + k, true, b.data.data(), 640, 480, 2560);
+    EXPECT_EQ(a.data, b.data) << "frame " << k;
+  }
+}
+
+TEST(SimCamera, ThePanTurnsTheViewAtTheExposureInstant)
+{
+  // a plate 30 deg left of body x, outside the fixed camera's ~21 deg half field of view: with the
+  // pan at 30 deg it is on the optical axis
+  Scenario s = scenario(Realism::Clean);
+  s.sensing.latency_s = 0.05;  // the exposure's middle is 50 ms before the stamp
+  SimCamera cam(cameraSetupFromScenario(s, "follower0"));
+  PanJoint pan(PanJoint::Limits{ 98 * M_PI / 180, 90 * M_PI / 180 });
+  ASSERT_TRUE(pan.command(0.0, 30 * M_PI / 180));  // reaches 30 deg at 1/3 s
+  cam.setPan(&pan);
+  Image img;
+  const double bearing = 30 * M_PI / 180, range = 1.5, mount_x = 0.1;
+  const VehicleMotion self{ { 0.0, 0.0, 0.0 }, 0.0, 0.0 };
+  const VehicleMotion leader{ { mount_x + range * std::cos(bearing), range * std::sin(bearing), bearing }, 0.0, 0.0 };
+  SimCameraFrame f = cam.render(self, &leader, {}, 2.0, 60, true, img.data.data(), 640, 480, 2560);
+  ASSERT_TRUE(f.truth.present);
+  const Eigen::Vector3d p = f.truth.T_camera_plate.translation();
+  EXPECT_NEAR(std::atan2(p.x(), p.z()), 0.0, kAngleTol) << "the plate on the optical axis";
+  EXPECT_NEAR(p.norm(), range, 1e-9);
+  // at a stamp 0.2 s the exposure (0.15 s) saw the pan at 13.5 deg: the plate 16.5 deg left (optical x < 0)
+  f = cam.render(self, &leader, {}, 0.2, 6, true, img.data.data(), 640, 480, 2560);
+  EXPECT_NEAR(std::atan2(p.x(), p.z()), 0.0, kAngleTol);
+  const Eigen::Vector3d q = f.truth.T_camera_plate.translation();
+  EXPECT_NEAR(std::atan2(-q.x(), q.z()), 16.5 * M_PI / 180, kAngleTol) << "the pan of the exposure, not of the stamp";
+}
+
 TEST(SimCamera, LatencyShowsTheSceneOfTheExposureNotOfTheStamp)
 {
   Scenario s = scenario(Realism::Clean);

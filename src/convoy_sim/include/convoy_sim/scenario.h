@@ -79,6 +79,15 @@ struct Follower
   OdometryErrors odometry;
 };
 
+/// The camera's pan joint (docs/pan.md): camera_link turns about the mount's vertical axis, Canon
+/// VC-C4 figures by default. Off by default: the camera is fixed, looking along body x.
+struct CameraPan
+{
+  bool enabled = false;
+  double limit_deg = 98.0;     ///< deg: the pan stays within +-limit_deg of body x (VC-C4 +-98)
+  double max_rate_dps = 90.0;  ///< deg/s: the slew rate (VC-C4 up to 90)
+};
+
 /// Camera mounted on each follower (body frame: x forward, y left, z up; optical axis along body x).
 struct Camera
 {
@@ -94,6 +103,7 @@ struct Camera
   double mount_x = 0.1;      ///< m, in base_link
   double mount_y = 0.0;
   double mount_z = 0.3;
+  CameraPan pan;             ///< `camera: {pan: {...}}`
 };
 
 /// Piecewise-linear brightness gain over sim time (constant before the first and after the last key).

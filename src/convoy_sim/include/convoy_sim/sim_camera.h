@@ -24,6 +24,7 @@
 
 #include <convoy_sim/camera_model.h>
 #include <convoy_sim/camera_scenario.h>
+#include <convoy_sim/pan_joint.h>
 #include <convoy_sim/renderer.h>
 
 #include <array>
@@ -77,6 +78,10 @@ public:
   Eigen::Vector4d vibration(double t_s, double speed_mps) const;
   /// Forgets the auto-exposure and white balance state (the next frame starts from gain 1).
   void reset();
+  /// The camera on a pan joint (docs/pan.md): every instant of a frame is rendered with camera_link
+  /// turned about its vertical axis by pan->angleAt(instant). nullptr (the default): a fixed camera,
+  /// the frames exactly as without a pan unit. Not owned; must outlive the renders.
+  void setPan(const PanJoint* pan) { pan_ = pan; }
 
 private:
   /// The frame's geometry at instant tau, from the states at t.
@@ -92,6 +97,7 @@ private:
   std::array<double, 3> awb_{ { 1.0, 1.0, 1.0 } };           ///< automatic white balance (times the cast)
   double last_t_ = 0.0;
   std::vector<VehicleMotion> scratch_;
+  const PanJoint* pan_ = nullptr;
 };
 
 }  // namespace convoy_sim

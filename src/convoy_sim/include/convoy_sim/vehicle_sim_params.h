@@ -23,6 +23,7 @@ struct VehicleSimParams
   std::string base_frame;              ///< default "<vehicle>/base_link"
   std::string camera_frame;            ///< default "<vehicle>/camera_link"
   std::string optical_frame;           ///< default "<vehicle>/camera_optical_frame"
+  std::string pan_frame;               ///< default "<vehicle>/camera_pan": the pan joint's child (scenario camera.pan)
   std::string world_frame = "world";   ///< frame of base_pose_ground_truth
   bool publish_tf = true;              ///< tf odom -> base_link, static base_link -> camera_link -> optical
   bool render_leader_body = true;      ///< draw the plate carriers' bodies (red Pioneer-sized boxes) under the plates
