@@ -36,6 +36,7 @@
   <arg name="pan_known" value="$(eval pan in ('none', 'sim', 'p2os') or arg('ERROR: pan:=' + pan + ' is not a known pan unit (none | sim | p2os)'))"/>
   <arg name="pan_frame" default="$(arg frame_prefix)camera_pan" doc="the pan joint's frame: base_frame -> pan_frame turns with the pan (pan:=sim: the simulator publishes it; pan:=p2os: ptz_bridge.py)"/>
   <arg name="pan_axis" default="0.1 0 0.3" doc="pan:=p2os: &quot;x y z&quot; of the pan axis in base_frame, m (base_frame -> pan_frame); camera_mount is then camera_link in pan_frame"/>
+  <arg name="camera_mount_parent" value="$(eval pan_frame if pan == 'p2os' else base_frame)"/>
   <arg name="camera_mount" default="" doc="&quot;x y z yaw pitch roll&quot; of camera_link in base_frame (m, rad): publish the mount tf (device, video, topic); empty: none (the interface then uses its camera_x/y/z)"/>
 
   <!-- camera:=device | video: Debian's image_publisher nodelet, loaded into this manager -->
@@ -82,7 +83,7 @@
   <!-- the camera mount: base_frame -> camera_link (camera_mount) -> camera_frame (optical: z forward) -->
   <group if="$(eval camera_mount != '')" ns="$(arg name)">
     <node pkg="tf2_ros" type="static_transform_publisher" name="camera_mount_tf"
-          args="$(arg camera_mount) $(eval pan_frame if pan == 'p2os' else base_frame) $(arg camera_link_frame)"/>
+          args="$(arg camera_mount) $(arg camera_mount_parent) $(arg camera_link_frame)"/>
     <node pkg="tf2_ros" type="static_transform_publisher" name="camera_optical_tf"
           args="0 0 0 -1.5707963267948966 0 -1.5707963267948966 $(arg camera_link_frame) $(arg camera_frame)"/>
   </group>
