@@ -100,13 +100,14 @@ void PanControllerRos::stateCallback(const convoy_msgs::SnakeState::ConstPtr& ms
                                                            << msg->header.stamp << " (" << e.what()
                                                            << "): the pan holds");
   }
-  if (!have_pan)
-    in.tracking = false;  // no pan known: the controller holds (or sweeps) without a direction
-  const PanController::Output out = controller_->update(in);
+  // no pan known: the direction of the target is unknown; the command holds (a lost target would
+  // otherwise start a sweep away from one that is still in view)
+  if (have_pan)
+    command_rad_ = controller_->update(in).command_rad;
   sensor_msgs::JointStatePtr cmd(new sensor_msgs::JointState);
   cmd->header.stamp = msg->header.stamp;
   cmd->name = { "pan" };
-  cmd->position = { out.command_rad };
+  cmd->position = { command_rad_ };
   cmd->velocity = { controller_->params().max_rate_rps };
   command_pub_.publish(cmd);
 }

@@ -42,6 +42,7 @@ private:
   std::string base_frame_;
   double focal_length_px_ = 835.235;  ///< px: the calibrated focal length (Table 6.1) until a CameraInfo comes
   double fx_ = 0.0, cx_ = -1.0;       ///< from camera_info (fx 0: none yet)
+  double command_rad_ = 0.0;          ///< the last command (held while the pan is not known)
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber state_sub_, info_sub_;
