@@ -36,9 +36,11 @@ void VehicleSimParams::validate() const
   requireName(state_topic, "state_topic");
   requireName(odom_topic, "odom_topic");
   for (const auto& f : { std::make_pair("odom_frame", odom_frame), std::make_pair("base_frame", base_frame),
-                         std::make_pair("camera_frame", camera_frame), std::make_pair("optical_frame", optical_frame), std::make_pair("pan_frame", pan_frame),
+                         std::make_pair("camera_frame", camera_frame), std::make_pair("optical_frame", optical_frame),
                          std::make_pair("world_frame", world_frame) })
     requireName(f.second, f.first);
+  if (setup.scenario.camera.pan.enabled)
+    requireName(pan_frame, "pan_frame");  // only a camera on a pan joint has one
   require(std::isfinite(setup.noise_std) && setup.noise_std >= 0.0 && setup.noise_std <= 100.0, "noise_std",
           setup.noise_std, "in [0, 100] grey levels");
   require(std::isfinite(setup.mount.x) && std::isfinite(setup.mount.y), "mount_x/mount_y", setup.mount.x, "finite m");

@@ -102,6 +102,11 @@ TEST(VehicleSimParams, ValidateNamesTheParameter)
   q.optical_frame = "/follower0/camera_optical_frame";
   expectError(q, "optical_frame");
   q = p;
+  q.setup.scenario.camera.pan.enabled = true;  // a camera on a pan joint needs its frame
+  expectError(q, "pan_frame");
+  q.pan_frame = "follower0/camera_pan";
+  EXPECT_NO_THROW(q.validate());
+  q = p;
   q.setup.camera.fx = std::nan("");
   expectError(q, "camera.fx");
   q = p;
