@@ -39,6 +39,8 @@ void VehicleSimParams::validate() const
                          std::make_pair("camera_frame", camera_frame), std::make_pair("optical_frame", optical_frame),
                          std::make_pair("world_frame", world_frame) })
     requireName(f.second, f.first);
+  if (setup.scenario.camera.pan.enabled)
+    requireName(pan_frame, "pan_frame");  // only a camera on a pan joint has one
   require(std::isfinite(setup.noise_std) && setup.noise_std >= 0.0 && setup.noise_std <= 100.0, "noise_std",
           setup.noise_std, "in [0, 100] grey levels");
   require(std::isfinite(setup.mount.x) && std::isfinite(setup.mount.y), "mount_x/mount_y", setup.mount.x, "finite m");
