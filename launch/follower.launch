@@ -58,6 +58,7 @@
   <arg name="tracking_config" default="$(find convoy_tracking)/config/default.yaml"/>
   <arg name="calibration_file" default="$(find convoy_tracking)/config/calibration.yaml"/>
   <arg name="planner_config" default="$(find convoy_planner)/config/default.yaml"/>
+  <arg name="planner_noise_file" default="" doc="planner: the breadcrumb noise YAML of ./convoy calibrate --noise (uniqueness_radius_m), loaded after planner_config; empty: none"/>
   <arg name="control_config" default="$(find convoy_control)/config/default.yaml"/>
 
   <node if="$(arg start_manager)" ns="$(arg name)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
@@ -98,6 +99,7 @@
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="config" value="$(arg planner_config)"/>
+    <arg name="noise_file" value="$(arg planner_noise_file)"/>
     <arg name="odom_frame" value="$(arg odom_frame)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="follow_distance" value="$(arg follow_distance)"/>

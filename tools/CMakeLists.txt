@@ -20,4 +20,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/plot_run.test)
   # convoy fleet FLEET.yaml --dry-run: the launch file it writes, and its errors
   add_rostest(test/fleet_dry_run.test)
+  # convoy calibrate --noise: known-noise bags and short simulated recordings
+  add_rostest(test/calibrate_noise.test)
 endif()

@@ -43,6 +43,9 @@ BENCHES = {
     "sensing": ("breadcrumb std of the standing target and the 0-80 deg yaw study: clean vs thesis_hardware vs the "
                 "thesis, and each effect alone; then each effect's render cost -> docs/sensing.md (~6 minutes)",
                 ["tool:bench_sensing.py"]),
+    "realism": ("the Ch. 6 scenarios, the corner and the convoy of three, clean vs thesis_hardware camera, 3 seeds "
+                "each, median / worst, and the issue's goals -> docs/sensing.md (~25 minutes)",
+                ["tool:bench_realism.py"]),
     "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080, the snake "
                  "in every encoding, and the tracker's CPU per frame through the nodelet (each encoding, image_publisher) "
                  "-> docs/tracking_bench.csv, docs/tracking_bench_nodelet.csv, docs/images/tracking_bench.png "

@@ -11,11 +11,13 @@
   <arg name="config" default="$(find convoy_planner)/config/default.yaml"/>
   <arg name="follow_distance" default="1.0" doc="m, overrides the config's follow_distance_m"/>
   <arg name="forget_distance" default="0.5" doc="m, overrides the config's forget_distance_m"/>
+  <arg name="noise_file" default="" doc="YAML of ./convoy calibrate --noise (the measured uniqueness_radius_m), loaded after the config; empty: the config's"/>
 
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="planner" args="load convoy_planner/PlannerNodelet $(arg manager)"
           output="screen">
       <rosparam command="load" file="$(arg config)"/>
+      <rosparam if="$(eval noise_file != '')" command="load" file="$(arg noise_file)"/>
       <param name="odom_frame" value="$(arg odom_frame)"/>
       <param name="base_frame" value="$(arg base_frame)"/>
       <param name="follow_distance_m" value="$(arg follow_distance)"/>

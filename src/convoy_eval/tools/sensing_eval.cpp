@@ -168,7 +168,8 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
     if (r.status != SnakeStatus::Tracking)
     {
       if (trace)
-        std::printf("    lost  t %6.2f s  target yaw %5.1f deg\n", t, target.pose.yaw * 180.0 / M_PI);
+        std::printf("    lost  t %6.2f s  target yaw %5.1f deg  %s: %s  area %.0f px2\n", t, target.pose.yaw * 180.0 / M_PI,
+                    statusName(r.status), reasonName(r.reason), r.moments.m00);
       ++out.lost_frames;
       continue;
     }

@@ -9,6 +9,7 @@
   <arg name="pipeline" default="false" doc="also start the follower pipeline (convoy follower.launch)"/>
   <arg name="lockstep" default="true" doc="the world runs in lock-step: one planner and controller cycle per camera frame (must match the world)"/>
   <arg name="target" default="" doc="the vehicle whose plate the camera sees; empty: the scenario's follows"/>
+  <arg name="realism" default="" doc="the camera's profile, clean | thesis_hardware, instead of the scenario's realism (docs/sensing.md); empty: the scenario's"/>
 
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
@@ -22,6 +23,7 @@
       <param name="vehicle" value="$(arg name)"/>
       <param name="camera" value="$(arg camera)"/>
       <param if="$(eval target != '')" name="target" value="$(arg target)"/>
+      <param if="$(eval realism != '')" name="realism" value="$(arg realism)"/>
     </node>
   </group>
 
