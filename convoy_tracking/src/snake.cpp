@@ -520,11 +520,17 @@ bool Snake::reacquire(const Px& image, bool whole_image)
   bool ok = false;
   if (have_good_)
   {
+    // near the last target: as far as matchesLastTarget accepts a candidate (the reacquire radius)
+    // and at least half the box's size around it. A margin of half the box alone is a few pixels for
+    // a plate seen edge-on (9 px wide at 80 deg yaw), less than a shaking camera moves it in a frame:
+    // the frame was lost although the plate was within the radius (docs/sensing.md)
+    const int radius = static_cast<int>(std::ceil(reacquireRadiusPx()));
     Roi near = last_good_box_;
-    near.x -= near.w / 2;
-    near.y -= near.h / 2;
-    near.w *= 2;
-    near.h *= 2;
+    const int mx = std::max(near.w / 2, radius), my = std::max(near.h / 2, radius);
+    near.x -= mx;
+    near.y -= my;
+    near.w += 2 * mx;
+    near.h += 2 * my;
     ok = coarseSearchPixels(image, near, &box);
   }
   if (!ok && (whole_image || !have_good_))
@@ -540,9 +546,13 @@ bool Snake::matchesLastTarget(const ContourMoments& m) const
   if (!have_good_ || !m.valid || !last_good_.valid || last_good_.m00 <= 0.0)
     return false;
   const double ratio = m.m00 / last_good_.m00;
-  const double radius = params_.reacquire_radius_px + params_.reacquire_radius_growth_px * frames_lost_;
   return ratio <= params_.reacquire_area_ratio && ratio >= 1.0 / params_.reacquire_area_ratio &&
-         std::hypot(m.xc - last_good_.xc, m.yc - last_good_.yc) <= radius;
+         std::hypot(m.xc - last_good_.xc, m.yc - last_good_.yc) <= reacquireRadiusPx();
+}
+
+double Snake::reacquireRadiusPx() const
+{
+  return params_.reacquire_radius_px + params_.reacquire_radius_growth_px * frames_lost_;
 }
 
 bool Snake::sameBlob(const ContourMoments& previous, const ContourMoments& m, const Eigen::Vector2d& motion) const

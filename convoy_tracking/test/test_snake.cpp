@@ -296,7 +296,9 @@ TEST(SnakeIdentity, TheReacquireRadiusGrowsWithTheFramesLost)
   p.reacquire_radius_px = 20.0;
   p.reacquire_radius_growth_px = 10.0;
   Snake snake(p);
-  const Eigen::Vector2d a(320, 240), moved(370, 240);  // 50 px away
+  // 45 px away: beyond the radius of 2 frames lost (40 px), within that of 3 (50 px); exactly 50 px was
+  // a coin toss on the converged centroids (it passed while the reacquired contour had not converged)
+  const Eigen::Vector2d a(320, 240), moved(365, 240);
   auto img = twoPlates(&a, nullptr, 60, 0, 11);
   std::string err;
   ASSERT_TRUE(snake.initFromRoi(img, roiAround(a, 60, 40, 8), &err)) << err;
@@ -304,9 +306,45 @@ TEST(SnakeIdentity, TheReacquireRadiusGrowsWithTheFramesLost)
   auto empty = twoPlates(nullptr, nullptr, 0, 0, 12);
   for (int i = 0; i < 3; ++i)
     EXPECT_EQ(snake.track(empty).status, SnakeStatus::Lost);
-  // after 3 frames lost the radius is 20 + 3 x 10 = 50 px: the plate 50 px away is the target again
+  // after 3 frames lost the radius is 20 + 3 x 10 = 50 px: the plate 45 px away is the target again
   const SnakeResult r = snake.track(twoPlates(&moved, nullptr, 60, 0, 13));
-  EXPECT_EQ(r.status, SnakeStatus::Tracking) << statusName(r.status);
+  EXPECT_EQ(r.status, SnakeStatus::Tracking) << statusName(r.status) << ", centroid x " << r.moments.xc;
+}
+
+TEST(SnakeIdentity, AnEdgeOnPlateThatShakesIsSearchedAsFarAsTheReacquireRadius)
+{
+  // the plate seen almost edge-on (80 deg yaw: 10 x 34 px) jumps sideways in one frame by more than
+  // its width (a shaking camera: 0.9 deg in a frame is 13 px), so the contour loses it; it is still
+  // within the reacquire radius, where a candidate is the target again at once. The search on that
+  // frame must reach it: it used to cover only half the box around it (5 px) and the frame was lost.
+  SnakeParams p;
+  Snake snake(p);
+  const double w = 10.0, h = 34.0, jump_px = 16.0;
+  ASSERT_LT(jump_px + w, p.reacquire_radius_px) << "the test's jump is inside the radius";
+  ASSERT_LT(jump_px, p.max_centroid_jump_px);
+  auto thin = [&](const Eigen::Vector2d& c, unsigned seed) {
+    auto img = plainImage(640, 480, kGrey);
+    fillPolygon(img, rectangle(c, w + 30, h + 30, 0.0), kGreen);
+    fillPolygon(img, rectangle(c, w, h, 0.0), kPink);
+    applyGainNoise(img, 1.0, 2.0, seed);
+    return img;
+  };
+  Eigen::Vector2d c(320, 240);
+  auto img = thin(c, 21);
+  std::string err;
+  ASSERT_TRUE(snake.initFromRoi(img, roiAround(c, w, h, 2), &err)) << err;
+  for (int i = 0; i < 5; ++i)
+    ASSERT_EQ(snake.track(img).status, SnakeStatus::Tracking) << "the thin plate itself is tracked";
+  for (int k = 0; k < 6; ++k)
+  {
+    c.x() += (k % 2 ? -jump_px : jump_px);  // right, back, right...
+    const SnakeResult r = snake.track(thin(c, 22 + k));
+    ASSERT_EQ(r.status, SnakeStatus::Tracking) << "jump " << k << ": " << statusName(r.status) << ", " << reasonName(r.reason);
+    EXPECT_NEAR(r.moments.xc, c.x(), 1.0);
+  }
+  // the other side of the rule: a plate beyond the radius is not taken on that frame
+  c.x() += p.reacquire_radius_px + 20.0;
+  EXPECT_NE(snake.track(thin(c, 40)).status, SnakeStatus::Tracking) << "80 px away: not the same target at once";
 }
 
 TEST(Snake, LeavingTheFrameIsReportedLost)

@@ -128,10 +128,14 @@ private:
   template <class Px>
   std::vector<Eigen::Vector2d> refinedContour(const Px& px) const;
   SnakeResult lostResult(LostReason reason) const;
-  /// Searches the colour near the last target (and, when `whole_image`, everywhere after that) and
+  /// Searches the colour near the last target (its box grown by the reacquire radius; and, when
+  /// `whole_image`, everywhere after that) and
   /// starts the contour on the blob found; false if none.
   template <class Px>
   bool reacquire(const Px& px, bool whole_image);
+  /// How far from the last good centroid a candidate is the last target again, px: reacquire_radius_px
+  /// plus reacquire_radius_growth_px per frame lost.
+  double reacquireRadiusPx() const;
   /// The candidate `m` is the last known target again: its area within reacquire_area_ratio and its
   /// centroid within the reacquire radius (grown by the frames lost) of the last good ones.
   bool matchesLastTarget(const ContourMoments& m) const;
