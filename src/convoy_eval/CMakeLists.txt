@@ -40,14 +40,18 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_rendered convoy_eval_common)
 
   roslaunch_add_file_check(launch/replay_metrics.launch USE_TEST_DEPENDENCIES bag:=run.bag scenario:=scenario.yaml out_dir:=out)
-  # closed-loop scenarios of thesis Ch. 6, one .test per scenario over test/closed_loop.launch
-  add_rostest(test/fixed_target.test)
-  add_rostest(test/circle_slow.test)
-  add_rostest(test/circle_fast.test)
+  # closed-loop scenarios of thesis Ch. 6, one .test per scenario over test/closed_loop.launch, each
+  # with the clean camera and with the thesis_hardware one (issue 12: thresholds per camera in the .test)
+  foreach(_realism clean thesis_hardware)
+    add_rostest(test/fixed_target.test ARGS realism:=${_realism})
+    add_rostest(test/circle_slow.test ARGS realism:=${_realism})
+    add_rostest(test/circle_fast.test ARGS realism:=${_realism})
+  endforeach()
   # bag record (with images) and replay of the pipeline on it
   add_rostest(test/replay.test)
-  # a convoy of three: the second follower tracks the first
-  add_rostest(test/convoy.test)
+  # a convoy of three: the second follower tracks the first (both cameras)
+  add_rostest(test/convoy.test ARGS realism:=clean)
+  add_rostest(test/convoy.test ARGS realism:=thesis_hardware)
   # convoys of five (issue 10): the urban corner (identity with other plates in view, leader path,
   # contacts) and stop-and-go (contacts, string stability), every follower checked
   add_rostest(test/convoy_5.test)

@@ -9,6 +9,7 @@
   <arg name="lockstep" default="true"/>
   <arg name="law" default="path_frame_smc"/>
   <arg name="name" default="follower0"/>
+  <arg name="realism" default="" doc="the camera: clean | thesis_hardware; empty: the scenario's realism (docs/sensing.md)"/>
 
   <include file="$(find convoy_sim)/launch/world.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -23,6 +24,7 @@
     <arg name="pipeline" value="true"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="realism" value="$(arg realism)"/>
   </include>
   <node pkg="convoy_sim" type="recorder" name="recorder" output="screen">
     <param name="scenario_file" value="$(arg scenario)"/>
