@@ -46,6 +46,9 @@ BENCHES = {
     "pan": ("the pan unit (issue 11): the half circle at 0.15 m/s over radii 0.5-2 m, fixed camera vs pan unit "
             "(lost time, path deviation, the smallest radius without loss), and breadcrumb accuracy with the pan "
             "moving vs still -> docs/pan.md (~15 minutes)", ["tool:bench_pan.py"]),
+    "realism": ("the Ch. 6 scenarios, the corner and the convoy of three, clean vs thesis_hardware camera, 3 seeds "
+                "each, median / worst, and the issue's goals -> docs/sensing.md (~25 minutes)",
+                ["tool:bench_realism.py"]),
     "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080, the snake "
                  "in every encoding, and the tracker's CPU per frame through the nodelet (each encoding, image_publisher) "
                  "-> docs/tracking_bench.csv, docs/tracking_bench_nodelet.csv, docs/images/tracking_bench.png "

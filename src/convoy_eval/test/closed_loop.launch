@@ -10,6 +10,7 @@
   <arg name="law" default="path_frame_smc"/>
   <arg name="name" default="follower0"/>
   <arg name="pan" default="none" doc="none | sim: the pan controller (a scenario with camera.pan)"/>
+  <arg name="realism" default="" doc="the camera: clean | thesis_hardware; empty: the scenario's realism (docs/sensing.md)"/>
 
   <include file="$(find convoy_sim)/launch/world.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -25,6 +26,7 @@
     <arg name="law" value="$(arg law)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="pan" value="$(arg pan)"/>
+    <arg name="realism" value="$(arg realism)"/>
   </include>
   <node pkg="convoy_sim" type="recorder" name="recorder" output="screen">
     <param name="scenario_file" value="$(arg scenario)"/>
