@@ -22,10 +22,21 @@ ControlStatus supervise(const SupervisorInput& in, double timeout_s, double came
   if (in.have_snake && !fresh(in.snake_age_s, camera_timeout_s))
     return ControlStatus::STOPPED_CAMERA;
   if (in.have_snake && in.snake_lost)
+  {
+    if (in.planner_status == PlannerStatus::LOST_FOLLOWING_PATH)
+      return ControlStatus::LOST_FOLLOWING_PATH;
+    if (in.planner_status == PlannerStatus::LOST_STOPPED)
+      return ControlStatus::LOST_STOPPED;
     return ControlStatus::STOPPED_LOST;
+  }
   if (in.planner_status == PlannerStatus::IDLE)
     return ControlStatus::STOPPED_IDLE;
   return ControlStatus::RUNNING;
+}
+
+bool commands(ControlStatus s)
+{
+  return s == ControlStatus::RUNNING || s == ControlStatus::LOST_FOLLOWING_PATH;
 }
 
 const char* statusName(ControlStatus s)
@@ -44,6 +55,10 @@ const char* statusName(ControlStatus s)
       return "stopped: non-finite input";
     case ControlStatus::STOPPED_CAMERA:
       return "stopped: no snake_state (camera or tracker silent)";
+    case ControlStatus::LOST_FOLLOWING_PATH:
+      return "target lost: following the remembered path to the last seen position";
+    case ControlStatus::LOST_STOPPED:
+      return "target lost: stopped on the remembered path";
   }
   return "unknown";
 }

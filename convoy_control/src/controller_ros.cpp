@@ -237,8 +237,9 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   desired_invalid_ = false;
   have_desired_ = true;
   desired_arrival_ = now;
-  planner_status_ = msg.status <= convoy_msgs::DesiredState::STATUS_STALE ? static_cast<PlannerStatus>(msg.status)
-                                                                          : PlannerStatus::IDLE;
+  planner_status_ = msg.status <= convoy_msgs::DesiredState::STATUS_LOST_STOPPED
+                        ? static_cast<PlannerStatus>(msg.status)
+                        : PlannerStatus::IDLE;
   desired_frame_ = msg.header.frame_id;
   leader_speed_ = std::isfinite(msg.leader_speed) ? msg.leader_speed : 0.0;
 }
@@ -392,7 +393,7 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
                                                    << "' but odom in '" << odom_frame_
                                                    << "': both must be the odometry frame");
     ControlOutput out;
-    if (status == ControlStatus::RUNNING)
+    if (commands(status))
     {
       // the braking governor: from this frame's range to the vehicle ahead (a range older than the
       // watchdog's timeout is none: stop)
@@ -418,7 +419,7 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
       out = controller_->stop();
     if (status != status_)
     {
-      if (status == ControlStatus::RUNNING)
+      if (commands(status))
         ROS_INFO_STREAM(name_ << ": " << statusName(status));
       else
         ROS_WARN_STREAM(name_ << ": " << statusName(status) << ": zero command");
@@ -482,6 +483,7 @@ void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   std::lock_guard<std::mutex> lock(state_mutex_);
   using diagnostic_msgs::DiagnosticStatus;
   const unsigned char level = status_ == ControlStatus::RUNNING          ? DiagnosticStatus::OK
+                              : status_ == ControlStatus::LOST_FOLLOWING_PATH ? DiagnosticStatus::WARN
                               : status_ == ControlStatus::STOPPED_IDLE   ? DiagnosticStatus::OK
                               : status_ == ControlStatus::STOPPED_CAMERA ? DiagnosticStatus::ERROR
                                                                           : DiagnosticStatus::WARN;

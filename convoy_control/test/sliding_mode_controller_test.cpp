@@ -405,6 +405,44 @@ TEST(Supervisor, WatchdogPolicy)
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING) << "no tracker on snake_state at all: not watched";
 }
 
+// Path memory on loss: the tracker says lost, the planner decides whether its point still moves.
+TEST(Supervisor, LostFollowsThePlannersRememberedPath)
+{
+  SupervisorInput in;
+  in.have_desired = in.have_odom = in.have_snake = true;
+  in.snake_lost = true;
+  in.planner_status = PlannerStatus::LOST_FOLLOWING_PATH;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::LOST_FOLLOWING_PATH);
+  EXPECT_TRUE(commands(ControlStatus::LOST_FOLLOWING_PATH));
+  in.planner_status = PlannerStatus::LOST_STOPPED;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::LOST_STOPPED);
+  EXPECT_FALSE(commands(ControlStatus::LOST_STOPPED)) << "at rest on the path: zero command";
+  for (PlannerStatus p : { PlannerStatus::TRACKING, PlannerStatus::STALE, PlannerStatus::INITIALIZING })
+  {
+    in.planner_status = p;
+    EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_LOST)
+        << "a planner that has not seen the loss is not followed blind (status " << static_cast<int>(p) << ")";
+  }
+  // the watchdogs still come first
+  in.planner_status = PlannerStatus::LOST_FOLLOWING_PATH;
+  in.snake_age_s = 0.31;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA);
+  in.snake_age_s = 0.0;
+  in.desired_age_s = 0.6;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE);
+  in.desired_age_s = 0.0;
+  in.desired_invalid = true;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_INVALID);
+  in.desired_invalid = false;
+  // re-acquired by the tracker before the planner's next state: its remembered point is driven onto
+  in.snake_lost = false;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING);
+  EXPECT_TRUE(commands(ControlStatus::RUNNING));
+  for (ControlStatus s : { ControlStatus::STOPPED_STALE, ControlStatus::STOPPED_LOST, ControlStatus::STOPPED_IDLE,
+                           ControlStatus::STOPPED_INVALID, ControlStatus::STOPPED_CAMERA })
+    EXPECT_FALSE(commands(s)) << statusName(s);
+}
+
 // ---------------------------------------------------------------------------------------------
 // kinematic closed loops (unicycle, no ROS)
 // ---------------------------------------------------------------------------------------------

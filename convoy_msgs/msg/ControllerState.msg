@@ -16,6 +16,8 @@ uint8 STATUS_STOPPED_LOST=2  # tracker reports the target lost: zero command
 uint8 STATUS_STOPPED_IDLE=3  # planner has no path yet: zero command
 uint8 STATUS_STOPPED_INVALID=4 # non-finite input rejected: zero command
 uint8 STATUS_STOPPED_CAMERA=5  # no snake_state for camera_timeout_s (camera or tracker silent): zero command
+uint8 STATUS_LOST_FOLLOWING_PATH=6  # target lost, the planner's point goes on along the remembered path: commanding
+uint8 STATUS_LOST_STOPPED=7  # target lost, the planner's point at rest (stop point or memory limit): zero command
 uint8 status
 
 float64[3] error             # x~ = x - x_d (Eq 5.11): m, m, rad (heading wrapped to (-pi, pi])

@@ -12,6 +12,9 @@ uint8 STATUS_IDLE=0          # no breadcrumb yet: hold still (speed 0)
 uint8 STATUS_INITIALIZING=1  # only the first crumb and the artificial fill: speed 0 (Sec 4.1.5)
 uint8 STATUS_TRACKING=2      # fitted on real crumbs
 uint8 STATUS_STALE=3         # no crumb for longer than the timeout: speed decaying to 0
+uint8 STATUS_LOST_FOLLOWING_PATH=4  # target lost: the point goes on along the remembered path to one follow distance
+                             # behind where the leader was last seen (never past the newest crumb), braking to rest there
+uint8 STATUS_LOST_STOPPED=5  # target lost, the point at rest (there, or a memory limit reached): speed 0
 uint8 status
 
 float64 x                    # desired position, m, in header.frame_id

@@ -44,6 +44,13 @@ leader_sigma_m: 0.03       # noise of a measured leader position in odom, m (nev
 leader_jerk_sigma_mps3: 0.5  # the leader's white jerk (how fast its acceleration can change), m/s^3
 leader_gate_nis: 16.0      # the gate on the normalised innovation squared (2 dof; 16: 0.03 % of true measurements refused)
 leader_reinit_s: 5.0       # no accepted measurement for this long: the next one starts a new track, s
+lost_max_time_s: 20.0      # path memory on loss: with the target lost the desired point goes on along the remembered cubic
+                           #   to one follow distance behind where the leader was last seen (never past the newest crumb)
+                           #   and brakes to rest there (status LOST_FOLLOWING_PATH, then LOST_STOPPED); after this long
+                           #   lost it brakes where it is, s; 0 = no memory (brakes at once)
+lost_max_distance_m: 3.0   # ... or after the desired point moved this far since the loss, m
+lost_max_leader_speed_mps: 1.2  # re-acquisition: a measurement after a loss must lie within this speed times the time
+                           #   lost (+ 4 leader_sigma_m) of where the leader was last seen, m/s; else refused
 reproject_desired: false   # false (thesis): on each new crumb the desired point is one follow distance behind the leader's point;
                            #   true: the previous desired point is projected onto the new cubic (no jumps, may drift)
 

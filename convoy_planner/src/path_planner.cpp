@@ -69,6 +69,9 @@ void PathPlanner::reset(double t_start)
   tau_follow_ = tau_desired_ = tau_cap_ = tau_out_ = 0.0;
   cap_t_ = 0.0;
   path_angle_ = 0.0;
+  lost_ = lost_limit_ = have_seen_ = false;
+  lost_t0_ = lost_moved_ = tau_stop_ = last_seen_t_ = 0.0;
+  last_seen_.setZero();
   out_ = Output();
 }
 
@@ -151,13 +154,14 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   }
   // identity: the crumb must lie where the vehicle ahead can be (the same frame's leader position
   // was offered already when that stream runs: one measurement, one decision)
-  if (params_.gate_leader && !track_.update(t, crumb))
+  if (!reacquirable(t, crumb) || (params_.gate_leader && !track_.update(t, crumb)))
   {
     ++crumbs_refused_;
     out_.crumbs_refused = crumbs_refused_;
     report.result = CrumbResult::Refused;
     return report;
   }
+  seen(t, crumb);
 
   if (status_ == Status::Idle)
   {
@@ -299,13 +303,84 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   return report;
 }
 
+bool PathPlanner::reacquirable(double t, const Eigen::Vector2d& p) const
+{
+  if (!lost_ || !have_seen_ || t < lost_t0_)
+    return true;
+  // where the leader can have driven since it was last seen, plus the gate's measurement noise
+  const double reach = params_.lost_max_leader_speed_mps * std::max(0.0, t - last_seen_t_) + 4.0 * params_.leader.sigma_m;
+  return (p - last_seen_).norm() <= reach;
+}
+
+void PathPlanner::seen(double t, const Eigen::Vector2d& p)
+{
+  if (!have_seen_ || t >= last_seen_t_)
+  {
+    have_seen_ = true;
+    last_seen_ = p;
+    last_seen_t_ = t;
+  }
+  if (!lost_ || t < lost_t0_)
+    return;  // (a crumb of a frame before the loss, processed late, does not end it)
+  lost_ = lost_limit_ = false;
+  if (status_ == Status::LostFollowingPath || status_ == Status::LostStopped)
+    status_ = accepted_ >= 2 ? Status::Tracking : Status::Initializing;
+  // the leader's speed bound is unknown after the gap: the next crumb measures it (Eq 4.6)
+}
+
+double PathPlanner::brakingTau(double tau_max) const
+{
+  const double a = params_.max_point_accel_mps2;
+  const double v = std::max(0.0, point_speed_);
+  const double d = a > 0.0 ? v * v / (2.0 * a) : 0.0;
+  return path_.tauAtArcLength(tau_out_, d, 0.0, std::max(tau_out_, tau_max));
+}
+
+void PathPlanner::markLost(double t)
+{
+  if (!usableTime(t) || lost_ || status_ == Status::Idle || !path_.valid())
+    return;
+  lost_ = true;
+  lost_limit_ = false;
+  lost_t0_ = t;
+  lost_moved_ = 0.0;
+  // never beyond the newest crumb: the leader's point clamped to tau 1, and one follow distance behind it
+  const double newest = std::min(tau_closest_, 1.0);
+  if (status_ == Status::Initializing || accepted_ < 2 || params_.lost_max_time_s <= 0.0)
+  {
+    // nothing remembered worth following: brake where the point is
+    lost_limit_ = true;
+    tau_stop_ = brakingTau(std::max(tau_out_, newest));
+  }
+  else
+  {
+    double stop = path_.tauAtArcLength(newest, -params_.follow_distance_m, 0.0, newest);
+    if (params_.keep_follow_distance)
+      stop = std::min(stop, std::max(tau_cap_, 0.0));  // the cap as last seen, without the reach since
+    // a point already there or too fast to stop there brakes at its limit (never past the newest crumb)
+    tau_stop_ = std::max(stop, std::min(brakingTau(newest), newest));
+    tau_stop_ = std::max(tau_stop_, std::min(tau_out_, newest));
+  }
+  status_ = Status::LostFollowingPath;
+  fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
+}
+
+double PathPlanner::lostRemainingM() const
+{
+  return lost_ && path_.valid() ? std::max(0.0, path_.arcLength(tau_out_, tau_stop_)) : 0.0;
+}
+
 bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
 {
-  if (params_.gate_leader && usableTime(t) && usablePosition(position) && !track_.update(t, position))
+  if (usableTime(t) && usablePosition(position))
   {
-    ++positions_refused_;
-    out_.positions_refused = positions_refused_;
-    return false;
+    if (!reacquirable(t, position) || (params_.gate_leader && !track_.update(t, position)))
+    {
+      ++positions_refused_;
+      out_.positions_refused = positions_refused_;
+      return false;
+    }
+    seen(t, position);
   }
   if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !usableTime(t) ||
       !usablePosition(position) || t < cap_t_)
@@ -342,7 +417,8 @@ PathPlanner::Output PathPlanner::propagate(double t)
 
   if (status_ != Status::Idle)
   {
-    if (t - last_rx_t_ > params_.stale_timeout_s)
+    const double tau_before_cycle = tau_out_;
+    if (!lost_ && t - last_rx_t_ > params_.stale_timeout_s)
     {
       status_ = Status::Stale;
       v_stat_ = 0.0;
@@ -388,8 +464,19 @@ PathPlanner::Output PathPlanner::propagate(double t)
       {
         // brake so as to meet that limit at its own speed (the follow-distance cap moves on at the
         // leader's speed bound; a standing limit is met at rest)
-        const double limit_speed = params_.keep_follow_distance ? std::min(v_f_, cap_speed_) : 0.0;
-        v = std::min(v, limit_speed + std::sqrt(2.0 * a * path_.arcLength(tau_out_, hi)));
+        const double d = path_.arcLength(tau_out_, hi);
+        if (lost_)
+        {
+          // path memory: the stop point stands; the discrete braking profile (speed held over each cycle)
+          // keeps the deceleration within a to the last cycle, where sqrt(2 a d) overshoots it
+          const double h = 0.5 * a * dt;
+          v = std::min(v, -h + std::sqrt(h * h + 2.0 * a * d));
+        }
+        else
+        {
+          const double limit_speed = params_.keep_follow_distance ? std::min(v_f_, cap_speed_) : 0.0;
+          v = std::min(v, limit_speed + std::sqrt(2.0 * a * d));
+        }
       }
       double step = v * dt;
       if (v_f_ == 0.0 && step * gap > 0.0 && std::abs(step) > std::abs(gap))
@@ -401,6 +488,26 @@ PathPlanner::Output PathPlanner::propagate(double t)
       const double moved = path_.arcLength(before, tau_out_);  // signed
       point_speed_ = moved / dt;
     }
+    if (lost_)
+    {
+      lost_moved_ += std::abs(path_.arcLength(tau_before_cycle, tau_out_));
+      if (!lost_limit_ && (t - lost_t0_ > params_.lost_max_time_s || lost_moved_ > params_.lost_max_distance_m))
+      {
+        lost_limit_ = true;  // a memory limit: brake where the point is
+        tau_stop_ = std::min(tau_stop_, std::max(tau_out_, brakingTau(tau_stop_)));
+      }
+      constexpr double kRestMps = 1e-3, kAtStopM = 1e-3;
+      const bool at_rest = std::abs(point_speed_) < kRestMps || dt <= 0.0;
+      if (at_rest && (lostRemainingM() < kAtStopM || lost_limit_ || v_f_ < kRestMps))
+      {
+        lost_limit_ = true;  // stays put until the target is re-acquired
+        tau_stop_ = tau_out_;
+        point_speed_ = 0.0;
+        status_ = Status::LostStopped;
+      }
+      else
+        status_ = Status::LostFollowingPath;
+    }
     path_angle_ = path_.pathAngle(tau_out_, path_angle_);
   }
   fillOutput(t);
@@ -410,6 +517,8 @@ PathPlanner::Output PathPlanner::propagate(double t)
 
 double PathPlanner::advanceLimit(double t, double tau_from) const
 {
+  if (lost_)
+    return std::max(tau_from, tau_stop_);  // path memory: up to the stop point (fixed at the loss), no extrapolation
   double hi = std::max(tau_from, tau_closest_);  // never past the leader's point
   if (params_.keep_follow_distance)
   {

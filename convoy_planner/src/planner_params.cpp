@@ -47,6 +47,9 @@ void PlannerParams::validate() const
   checkRange("closest_tau_max", closest_tau_max, 1.0, 2.0, false);
   checkRange("closest_samples", closest_samples, 8, 1000000, false);
   checkRange("min_fit_crumbs", min_fit_crumbs, 4, capacity / 2, false);
+  checkRange("lost_max_time_s", lost_max_time_s, 0.0, 3600.0, false);
+  checkRange("lost_max_distance_m", lost_max_distance_m, 0.0, 1000.0, false);
+  checkRange("lost_max_leader_speed_mps", lost_max_leader_speed_mps, 0.0, 100.0, true);
   leader.validate();
 }
 
@@ -63,7 +66,8 @@ std::string PlannerParams::describe() const
     << ", chord_parametrization " << (chord_parametrization ? "true" : "false") << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
     << (reproject_desired ? "true" : "false") << ", gate_leader " << (gate_leader ? "true" : "false") << " (sigma "
     << leader.sigma_m << " m, jerk " << leader.jerk_sigma_mps3 << " m/s^3, NIS gate " << leader.gate_nis << ", reinit "
-    << leader.reinit_s << " s)";
+    << leader.reinit_s << " s), lost: memory " << lost_max_time_s << " s / " << lost_max_distance_m
+    << " m, re-acquisition within " << lost_max_leader_speed_mps << " m/s of the last seen position";
   return s.str();
 }
 

@@ -100,6 +100,9 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("leader_jerk_sigma_mps3", p.leader.jerk_sigma_mps3, p.leader.jerk_sigma_mps3);
   pnh.param("leader_gate_nis", p.leader.gate_nis, p.leader.gate_nis);
   pnh.param("leader_reinit_s", p.leader.reinit_s, p.leader.reinit_s);
+  pnh.param("lost_max_time_s", p.lost_max_time_s, p.lost_max_time_s);
+  pnh.param("lost_max_distance_m", p.lost_max_distance_m, p.lost_max_distance_m);
+  pnh.param("lost_max_leader_speed_mps", p.lost_max_leader_speed_mps, p.lost_max_leader_speed_mps);
   p.validate();
   return p;
 }
@@ -210,7 +213,10 @@ void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
 {
   if (!msg->valid)
   {
-    return;  // target lost: no measurement (the planner goes STALE after stale_timeout_s)
+    // target lost (or a candidate not confirmed yet): no measurement; path memory (docs/planner.md)
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    planner_.markLost(msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec());
+    return;
   }
   if (!std::isfinite(msg->position.x) || !std::isfinite(msg->position.y) || msg->header.stamp.isZero())
   {
@@ -246,6 +252,8 @@ void PlannerRos::leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& m
   const convoy_common::StageClock clock;
   {
     std::lock_guard<std::mutex> lock(planner_mutex_);
+    if (!msg->valid)  // no measurement this frame: path memory (docs/planner.md)
+      planner_.markLost(msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec());
     // not a breadcrumb: where the leader is now, for the follow-distance cap only; anything doubtful is skipped
     if (ros_params_.use_leader_position && msg->valid && std::isfinite(msg->position.x) &&
         std::isfinite(msg->position.y) && !msg->header.stamp.isZero() && !msg->header.frame_id.empty())
@@ -573,12 +581,14 @@ void PlannerRos::publishMarkers(const ros::Time& now, const PathPlanner::Output&
 void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
   std::lock_guard<std::mutex> lock(planner_mutex_);
-  static const char* names[] = { "IDLE", "INITIALIZING", "TRACKING", "STALE" };
+  static const char* names[] = { "IDLE", "INITIALIZING", "TRACKING", "STALE", "LOST_FOLLOWING_PATH", "LOST_STOPPED" };
   const auto st = planner_.status();
-  const auto level = st == PathPlanner::Status::Tracking     ? diagnostic_msgs::DiagnosticStatus::OK
-                     : st == PathPlanner::Status::Stale      ? diagnostic_msgs::DiagnosticStatus::WARN
-                                                             : diagnostic_msgs::DiagnosticStatus::OK;
-  stat.summary(level, names[static_cast<int>(st)]);
+  const bool warn = st == PathPlanner::Status::Stale || st == PathPlanner::Status::LostFollowingPath ||
+                    st == PathPlanner::Status::LostStopped;
+  stat.summary(warn ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
+               names[static_cast<int>(st)]);
+  stat.add("target lost for (s)", planner_.lostElapsedS());
+  stat.add("path memory left to the stop point (m)", planner_.lostRemainingM());
   stat.add("crumbs accepted", planner_.crumbsAccepted());
   stat.add("crumbs in buffer", planner_.buffer().size());
   stat.add("not unique", not_unique_);

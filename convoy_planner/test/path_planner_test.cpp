@@ -880,3 +880,227 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// ---------------------------------------------------------------------------------------------
+// Path memory on loss (markLost): a straight line, so the answers are analytic
+// ---------------------------------------------------------------------------------------------
+namespace
+{
+/// Leader on the x axis: stands at 1.5 m until 3 s, then 0.5 m/s^2 up to vmax. Perfect follower on
+/// the published point, 1 Hz noiseless crumbs, 30 Hz cycles. Lost from t_lost (markLost every cycle,
+/// no measurement) until t_back (crumbs again).
+struct LossRun
+{
+  PlannerParams params;
+  double t_lost = 8.3;
+  double t_back = 1e9;
+  double t_end = 20.0;
+  double far_crumb_at = -1.0;  // a crumb 10 m off, offered once at this time while lost (identity)
+  double vmax = 0.5;           // the leader's cruise speed, m/s
+
+  // results
+  double remaining_at_loss = 0.0;  // arc to the stop point when the loss began, m
+  double speed_at_loss = 0.0;      // the point's speed then, m/s
+  double x_at_loss = 0.0;
+  double newest_crumb_x = 0.0;     // the last crumb before the loss
+  double max_x_lost = -1e9;        // farthest the point got while lost
+  double max_abs_y_lost = 0.0;
+  double max_accel_lost = 0.0;     // |d speed / dt| while lost, m/s^2
+  double max_accel_after = 0.0;    // the same in the 5 s after the re-acquisition
+  double final_x = 0.0, final_speed = 0.0;
+  Status status_lost_first = Status::Idle;  // the status in the first lost cycle
+  Status status_before_back = Status::Idle;
+  Status final_status = Status::Idle;
+  Result far_result = Result::Accepted;
+  double stopped_at = -1.0;        // first time LostStopped
+  double max_time_seen_lost = 0.0;
+
+  double leader(double t) const
+  {
+    if (t < 3.0)
+      return 1.5;
+    const double ta = t - 3.0, t_acc = vmax / 0.5;  // 0.5 m/s^2 up to vmax
+    return ta < t_acc ? 1.5 + 0.25 * ta * ta : 1.5 + 0.25 * t_acc * t_acc + vmax * (ta - t_acc);
+  }
+
+  void go()
+  {
+    PathPlanner planner(params);
+    planner.reset(0.0);
+    Eigen::Vector2d follower(0.0, 0.0);
+    double next_crumb = 0.0, prev_speed = 0.0;
+    bool was_lost = false, far_done = false;
+    for (int k = 0;; ++k)
+    {
+      const double t = k * kCycleDt;
+      if (t > t_end)
+        break;
+      const bool lost = t >= t_lost && t < t_back;
+      if (lost)
+      {
+        if (!was_lost)
+        {
+          remaining_at_loss = -1.0;  // filled after markLost below
+        }
+        planner.markLost(t);
+        if (far_crumb_at > 0.0 && !far_done && t >= far_crumb_at)
+        {
+          far_done = true;
+          far_result = planner.addCrumb(t, Eigen::Vector2d(leader(t) + 10.0, 0.0), follower, 0.0).result;
+        }
+      }
+      else if (t >= next_crumb - 1e-9)
+      {
+        next_crumb = std::floor(t + 1e-9) + 1.0;
+        planner.addCrumb(t, Eigen::Vector2d(leader(t), 0.0), follower, 0.0);
+        if (t < t_lost)
+          newest_crumb_x = leader(t);
+      }
+      const PathPlanner::Output out = planner.propagate(t);
+      if (lost && !was_lost)
+      {
+        remaining_at_loss = planner.lostRemainingM();
+        speed_at_loss = prev_speed;
+        x_at_loss = follower.x();
+        status_lost_first = out.status;
+      }
+      const double accel = k > 0 ? std::abs(out.speed - prev_speed) / kCycleDt : 0.0;
+      if (lost)
+      {
+        max_x_lost = std::max(max_x_lost, out.position.x());
+        max_abs_y_lost = std::max(max_abs_y_lost, std::abs(out.position.y()));
+        max_accel_lost = std::max(max_accel_lost, accel);
+        max_time_seen_lost = std::max(max_time_seen_lost, planner.lostElapsedS());
+        if (out.status == Status::LostStopped && stopped_at < 0.0)
+          stopped_at = t;
+        status_before_back = out.status;
+      }
+      else if (t >= t_back && t < t_back + 5.0)
+        max_accel_after = std::max(max_accel_after, accel);
+      was_lost = lost;
+      prev_speed = out.speed;
+      follower = out.position;
+      final_x = out.position.x();
+      final_speed = out.speed;
+      final_status = out.status;
+    }
+  }
+};
+// m/s^2 over the acceleration limit: the last cycle into rest (the point's speed is held over a cycle and
+// the remaining arc is not a whole cycle's; measured 0.03 here, one cycle of ~8 mm/s)
+constexpr double kAccelTol = 0.04;
+}  // namespace
+
+// Lost while the point lags the stop point (the leader sped up): it goes on along the remembered
+// path, brakes, and comes to rest exactly one follow distance behind the newest crumb, never past it.
+TEST(PathPlanner, LostFollowsTheRememberedPathToTheLastSeenPositionMinusTheFollowDistance)
+{
+  LossRun run;
+  run.vmax = 0.2;
+  run.t_lost = 12.3;
+  run.params.catchup_gain_per_s = 0.0;  // the point lags the cap by the low-pass's lag, v tau = 0.2 m/s * 0.8 s
+  run.go();
+  const double stop_x = run.newest_crumb_x - run.params.follow_distance_m;  // analytic: a line, crumbs exact
+  std::printf("  remaining at loss %.3f m, speed %.3f m/s, final x %.4f (stop %.4f), stopped at %.2f s\n",
+              run.remaining_at_loss, run.speed_at_loss, run.final_x, stop_x, run.stopped_at);
+  EXPECT_EQ(run.status_lost_first, Status::LostFollowingPath);
+  EXPECT_GT(run.remaining_at_loss, 0.1) << "this case must have path left to follow";
+  EXPECT_GT(run.remaining_at_loss, run.speed_at_loss * run.speed_at_loss / (2.0 * run.params.max_point_accel_mps2))
+      << "... more than its braking distance";
+  EXPECT_EQ(run.final_status, Status::LostStopped);
+  EXPECT_NEAR(run.final_x, stop_x, 0.005) << "rests one follow distance behind the last seen position";
+  EXPECT_LT(run.max_x_lost, stop_x + 0.005) << "never beyond the stop point (no extrapolation)";
+  EXPECT_LT(run.max_abs_y_lost, 1e-6) << "stays on the remembered path";
+  EXPECT_LE(run.max_accel_lost, run.params.max_point_accel_mps2 + kAccelTol) << "brakes within the limit";
+  EXPECT_NEAR(run.final_speed, 0.0, 1e-9);
+}
+
+// Lost with the point already at the stop point and at speed: it brakes at max_point_accel_mps2, so it
+// comes to rest v^2 / (2 a) beyond where it was (never past the newest crumb).
+TEST(PathPlanner, LostAtSpeedBrakesWithinTheLimit)
+{
+  LossRun run;
+  run.t_lost = 15.2;  // steady 0.5 m/s: the point rides the follow-distance cap
+  run.go();
+  const double a = run.params.max_point_accel_mps2;
+  const double expect = run.x_at_loss + run.speed_at_loss * run.speed_at_loss / (2.0 * a);
+  std::printf("  at loss x %.4f v %.3f -> final %.4f (braking %.4f), newest crumb %.4f\n", run.x_at_loss,
+              run.speed_at_loss, run.final_x, expect, run.newest_crumb_x);
+  EXPECT_GT(run.speed_at_loss, 0.4);
+  EXPECT_NEAR(run.final_x, expect, 0.02) << "v^2/(2a) of braking (one cycle of rounding)";
+  EXPECT_LT(run.max_x_lost, run.newest_crumb_x);
+  EXPECT_LE(run.max_accel_lost, a + kAccelTol);
+  EXPECT_EQ(run.final_status, Status::LostStopped);
+}
+
+// The memory limits: after lost_max_time_s (or lost_max_distance_m) the point brakes where it is.
+TEST(PathPlanner, LostMemoryLimitsBrakeEarly)
+{
+  LossRun free_run;
+  free_run.vmax = 0.2;
+  free_run.t_lost = 12.3;
+  free_run.params.catchup_gain_per_s = 0.0;  // as above: 0.2 m of path left at the loss
+  free_run.go();
+  LossRun timed = free_run;
+  timed.params.lost_max_time_s = 0.2;
+  timed.go();
+  LossRun dist = free_run;
+  dist.params.lost_max_distance_m = 0.02;
+  dist.go();
+  LossRun none = free_run;
+  none.params.lost_max_time_s = 0.0;
+  none.go();
+  std::printf("  final x: free %.4f, 0.2 s %.4f, 2 cm %.4f, no memory %.4f (x at loss %.4f, v %.3f)\n",
+              free_run.final_x, timed.final_x, dist.final_x, none.final_x, none.x_at_loss, none.speed_at_loss);
+  EXPECT_LT(timed.final_x, free_run.final_x - 0.02);
+  EXPECT_LT(dist.final_x, free_run.final_x - 0.02);
+  const double a = none.params.max_point_accel_mps2;
+  EXPECT_NEAR(none.final_x, none.x_at_loss + none.speed_at_loss * none.speed_at_loss / (2.0 * a), 0.02)
+      << "no memory: braking from where it was";
+  for (const LossRun* r : { &timed, &dist, &none })
+  {
+    EXPECT_EQ(r->final_status, Status::LostStopped);
+    EXPECT_LE(r->max_accel_lost, a + kAccelTol);
+  }
+  EXPECT_LE(timed.max_time_seen_lost, 20.0 + 1e-9);
+}
+
+// Re-acquired after 4 s: tracking again, the point's speed changes within the acceleration limit (no
+// jump); a measurement 10 m off while lost is refused (the leader cannot be there) and the loss goes on.
+TEST(PathPlanner, ReacquisitionResumesWithoutAJumpAndIsGatedByWhereTheLeaderCanBe)
+{
+  LossRun run;
+  run.t_lost = 10.2;
+  run.t_back = 14.2;
+  run.far_crumb_at = 11.2;
+  run.t_end = 40.0;
+  run.go();
+  std::printf("  before back %d, final %d, max accel after %.3f m/s^2, final x %.3f (leader %.3f)\n",
+              static_cast<int>(run.status_before_back), static_cast<int>(run.final_status), run.max_accel_after,
+              run.final_x, run.leader(run.t_end));
+  EXPECT_EQ(run.far_result, Result::Refused);
+  EXPECT_EQ(run.status_before_back, Status::LostStopped) << "the far crumb did not end the loss";
+  EXPECT_EQ(run.final_status, Status::Tracking);
+  EXPECT_LE(run.max_accel_after, run.params.max_point_accel_mps2 + kAccelTol) << "no jump in the desired speed";
+  EXPECT_NEAR(run.leader(run.t_end) - run.final_x, run.params.follow_distance_m, 0.05)
+      << "one follow distance behind again";
+}
+
+// Nothing to remember: lost while initializing (only the artificial fill) stops at once; idle ignores it.
+TEST(PathPlanner, LostBeforeARealPathStopsAndIdleIgnoresIt)
+{
+  PathPlanner planner;
+  planner.reset(0.0);
+  planner.markLost(0.5);
+  EXPECT_EQ(planner.status(), Status::Idle);
+  EXPECT_FALSE(planner.lost());
+  planner.addCrumb(1.0, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d::Zero(), 0.0);
+  planner.propagate(1.0);
+  planner.markLost(1.1);
+  EXPECT_TRUE(planner.lost());
+  const PathPlanner::Output out = planner.propagate(1.2);
+  EXPECT_EQ(out.status, Status::LostStopped);
+  EXPECT_EQ(out.speed, 0.0);
+  planner.markLost(std::numeric_limits<double>::quiet_NaN());  // harmless
+  EXPECT_TRUE(planner.lost());
+}

@@ -7,7 +7,11 @@
 //   snake_state seen once, then none for camera_timeout_s (the camera or the tracker went silent:
 //     the last breadcrumbs describe a world that may have changed) -> STOPPED_CAMERA
 //   tracker's latest SnakeState is LOST (however old: a tracker that went silent after a loss
-//     has not found the target again)               -> STOPPED_LOST
+//     has not found the target again): path memory (docs/control.md "Path memory on loss")
+//       planner LOST_FOLLOWING_PATH (its point goes on along the remembered path to the stop
+//       point, braking to rest there)               -> LOST_FOLLOWING_PATH, commanding
+//       planner LOST_STOPPED (its point at rest)    -> LOST_STOPPED, zero command
+//       any other planner status (it has not seen the loss, or remembers nothing) -> STOPPED_LOST
 //   planner IDLE (no breadcrumb yet)                -> STOPPED_IDLE
 //   planner INITIALIZING / TRACKING / STALE         -> RUNNING. During INITIALIZING the planner
 //     holds speed 0 but the desired point is meaningful (1 m behind the first crumb on the
@@ -30,7 +34,12 @@ enum class ControlStatus : uint8_t
   STOPPED_IDLE = 3,
   STOPPED_INVALID = 4,
   STOPPED_CAMERA = 5,
+  LOST_FOLLOWING_PATH = 6,  ///< target lost, following the planner's remembered path: commanding
+  LOST_STOPPED = 7,         ///< target lost, the planner's point at rest: zero command
 };
+
+/// Whether the status commands motion (RUNNING, LOST_FOLLOWING_PATH); every other one is a zero command.
+bool commands(ControlStatus status);
 
 /// Values equal to convoy_msgs/DesiredState's STATUS_* constants.
 enum class PlannerStatus : uint8_t
@@ -39,6 +48,8 @@ enum class PlannerStatus : uint8_t
   INITIALIZING = 1,
   TRACKING = 2,
   STALE = 3,
+  LOST_FOLLOWING_PATH = 4,
+  LOST_STOPPED = 5,
 };
 
 struct SupervisorInput

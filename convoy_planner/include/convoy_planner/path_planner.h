@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <vector>
@@ -25,7 +27,11 @@ public:
     Idle = 0,          ///< no crumb yet
     Initializing = 1,  ///< first crumb + artificial fill only: speed 0 (Sec 4.1.5)
     Tracking = 2,      ///< fitted on real crumbs
-    Stale = 3          ///< no crumb for longer than stale_timeout_s: speed decaying to 0
+    Stale = 3,         ///< no crumb for longer than stale_timeout_s: speed decaying to 0
+    LostFollowingPath = 4,  ///< target lost: the point goes on along the remembered cubic to the stop point
+                            ///< (one follow distance behind where the leader was last seen, never past the
+                            ///< newest crumb) and brakes to rest there
+    LostStopped = 5         ///< target lost and the point at rest (stop point reached, or a memory limit hit)
   };
 
   enum class CrumbResult
@@ -100,6 +106,19 @@ public:
   /// counted and changes nothing.
   bool observeLeader(double t, const Eigen::Vector2d& position);
 
+  /// The tracker has no measurement of the leader at time t (target lost, a candidate not yet confirmed):
+  /// path memory (docs/planner.md "Path memory on loss"). The first call of a loss fixes the stop point
+  /// and the status becomes LostFollowingPath (LostStopped where nothing is remembered: before a second
+  /// real crumb, or lost_max_time_s = 0); later calls change nothing. The loss ends with the next crumb
+  /// or leader position that passes the gates (LeaderTrack, and within lost_max_leader_speed_mps of the
+  /// last seen position). Idle, non-finite t: nothing.
+  void markLost(double t);
+  bool lost() const { return lost_; }
+  /// Arc length from the published point to the stop point while lost (0 otherwise), m.
+  double lostRemainingM() const;
+  /// Time since the loss began (0 when not lost), s, at the last cycle.
+  double lostElapsedS() const { return lost_ && std::isfinite(last_cycle_t_) ? std::max(0.0, last_cycle_t_ - lost_t0_) : 0.0; }
+
   /// The filter of where the leader can be (gate_leader), fed by observeLeader and addCrumb.
   const LeaderTrack& leaderTrack() const { return track_; }
 
@@ -134,6 +153,12 @@ public:
 private:
   void refit();
   void fillOutput(double t);
+  /// A measurement at t of position p: false when the leader cannot be there after the loss (lost only).
+  bool reacquirable(double t, const Eigen::Vector2d& p) const;
+  /// An accepted measurement: ends a loss, remembers where the leader was seen.
+  void seen(double t, const Eigen::Vector2d& p);
+  /// Braking at max_point_accel_mps2 from the point's speed: where it comes to rest (tau), never past tau_max.
+  double brakingTau(double tau_max) const;
 
   PlannerParams params_;
   BreadcrumbBuffer buffer_;
@@ -175,6 +200,16 @@ private:
                               // non-unique one its mean speed since the last accepted crumb
   double tau_desired_ = 0.0;
   double path_angle_ = 0.0;   // last valid path angle (fallback where the derivative vanishes)
+
+  // path memory on loss (markLost)
+  bool lost_ = false;
+  bool lost_limit_ = false;   // a memory limit was hit (or the point came to rest): it stays where it stops
+  double lost_t0_ = 0.0;      // when the loss began, s
+  double lost_moved_ = 0.0;   // arc the published point moved since, m
+  double tau_stop_ = 0.0;     // where the point stops
+  bool have_seen_ = false;
+  Eigen::Vector2d last_seen_ = Eigen::Vector2d::Zero();  // last accepted leader measurement, odom, m
+  double last_seen_t_ = 0.0;
 };
 
 }  // namespace convoy_planner

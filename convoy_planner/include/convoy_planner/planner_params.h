@@ -52,6 +52,14 @@ struct PlannerParams
   bool gate_leader = true;            ///< every breadcrumb and leader position must lie where the vehicle ahead can be
                                       ///< (LeaderTrack: its filtered position, speed and acceleration, the measurement
                                       ///< noise); refused ones are counted and not used; false = the thesis (all taken)
+  double lost_max_time_s = 20.0;      ///< path memory on loss: with the target lost the desired point goes on along the
+                                      ///< remembered cubic to one follow distance behind where the leader was last seen
+                                      ///< (never past the newest crumb) and brakes to rest there; after this long lost it
+                                      ///< brakes where it is; 0 = no memory (brakes at once), [0, 3600] s
+  double lost_max_distance_m = 3.0;   ///< ... or after the point moved this far of arc since the loss, [0, 1000] m
+  double lost_max_leader_speed_mps = 1.2;  ///< re-acquisition: a crumb or leader position after a loss must lie within
+                                      ///< this speed times the time lost (plus the gate's 4 sigma) of where the leader was
+                                      ///< last seen (where it can have driven meanwhile); else refused, (0, 100] m/s
   LeaderTrackParams leader;           ///< that filter and its gate (leader_sigma_m, leader_jerk_sigma_mps3, leader_gate_nis, leader_reinit_s)
 
   /// Angular cutoff omega_c, rad/s.
