@@ -46,6 +46,7 @@
   <arg name="start_manager" default="true" doc="false when another launch file (the sim) started the manager"/>
   <arg name="manager" default="/$(arg name)/manager" doc="the vehicle's nodelet manager"/>
   <arg name="reverse" default="true" doc="true: the follower backs up to restore its follow distance (the thesis, a lone follower); false: never reverses (max_reverse_speed_mps 0: in a convoy the vehicle behind would see its leader back into it)"/>
+  <arg name="lost_memory" default="true" doc="planner: with the target lost, follow the remembered path to one follow distance behind where the leader was last seen and stop there (docs/planner.md); false = stop at once and stay stopped until re-acquired (before issue 11)"/>
   <arg name="governor" default="false" doc="true: the braking governor caps the speed so the follower can always stop short of the vehicle ahead (a convoy; convoy_control/braking_governor.h)"/>
   <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis) | pursuit (baseline: steers at the leader, no path)"/>
   <arg name="follow_distance" default="1.0" doc="planner: m behind the leader along its path"/>
@@ -119,6 +120,7 @@
   <param name="/$(arg name)/controller/cmd_vel_stamped" value="$(arg cmd_vel_stamped)"/>
   <param unless="$(arg reverse)" name="/$(arg name)/controller/max_reverse_speed_mps" value="0.0"/>
   <param name="/$(arg name)/controller/governor" value="$(arg governor)"/>
+  <param unless="$(arg lost_memory)" name="/$(arg name)/planner/lost_max_time_s" value="0.0"/>
   <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
   <param name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
 

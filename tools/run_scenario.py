@@ -145,6 +145,8 @@ def write_launch(opts, scenario_file, info, out_dir):
         # and each follower can always stop short of the vehicle ahead (issue 16's braking governor)
         governor = opts.governor if opts.governor is not None else ("on" if len(info["followers"]) > 1 else "off")
         args["governor"] = "true" if governor == "on" else "false"
+        if opts.lost_memory:
+            args["lost_memory"] = "true" if opts.lost_memory == "on" else "false"
         lines += include("$(find convoy_sim)/launch/sim_follower.launch",
                          {k: v for k, v in args.items() if v is not None}, declared)
     lines += ['  <node pkg="convoy_sim" type="recorder" name="recorder" required="true" output="screen">',
@@ -278,6 +280,9 @@ def main():
     ap.add_argument("--governor", choices=["on", "off"], default=None,
                     help="the braking governor (stop short of the vehicle ahead from every frame's range); "
                          "default: off for a lone follower (the thesis), on in a convoy")
+    ap.add_argument("--lost-memory", choices=["on", "off"], default=None,
+                    help="path memory on loss (default on: follow the remembered path to the last seen position "
+                         "minus the follow distance; off = stop at once, the behaviour before issue 11)")
     ap.add_argument("--law", default=None,
                     help="control law of every follower (sliding_mode | path_frame_smc | pursuit); default: the scenario's")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,

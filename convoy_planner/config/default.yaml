@@ -47,7 +47,9 @@ leader_reinit_s: 5.0       # no accepted measurement for this long: the next one
 lost_max_time_s: 20.0      # path memory on loss: with the target lost the desired point goes on along the remembered cubic
                            #   to one follow distance behind where the leader was last seen (never past the newest crumb)
                            #   and brakes to rest there (status LOST_FOLLOWING_PATH, then LOST_STOPPED); after this long
-                           #   lost it brakes where it is, s; 0 = no memory (brakes at once)
+                           #   lost it brakes where it is, s; 0 = no memory: the loss is ignored here and the controller
+                           #   stops on the tracker's word (STOPPED_LOST, zero command), the behaviour before issue 11
+                           #   (follower.launch lost_memory:=false)
 lost_max_distance_m: 3.0   # ... or after the desired point moved this far since the loss, m
 lost_max_leader_speed_mps: 1.2  # re-acquisition: a measurement after a loss must lie within this speed times the time
                            #   lost (+ 4 leader_sigma_m) of where the leader was last seen, m/s; else refused

@@ -338,7 +338,9 @@ double PathPlanner::brakingTau(double tau_max) const
 
 void PathPlanner::markLost(double t)
 {
-  if (!usableTime(t) || lost_ || status_ == Status::Idle || !path_.valid())
+  // lost_max_time_s 0: no path memory, the loss is not the planner's business (before issue 11: the
+  // controller stops on the tracker's word, STOPPED_LOST)
+  if (!usableTime(t) || lost_ || status_ == Status::Idle || !path_.valid() || params_.lost_max_time_s <= 0.0)
     return;
   lost_ = true;
   lost_limit_ = false;
@@ -346,7 +348,7 @@ void PathPlanner::markLost(double t)
   lost_moved_ = 0.0;
   // never beyond the newest crumb: the leader's point clamped to tau 1, and one follow distance behind it
   const double newest = std::min(tau_closest_, 1.0);
-  if (status_ == Status::Initializing || accepted_ < 2 || params_.lost_max_time_s <= 0.0)
+  if (status_ == Status::Initializing || accepted_ < 2)
   {
     // nothing remembered worth following: brake where the point is
     lost_limit_ = true;

@@ -1050,14 +1050,19 @@ TEST(PathPlanner, LostMemoryLimitsBrakeEarly)
   LossRun none = free_run;
   none.params.lost_max_time_s = 0.0;
   none.go();
-  std::printf("  final x: free %.4f, 0.2 s %.4f, 2 cm %.4f, no memory %.4f (x at loss %.4f, v %.3f)\n",
-              free_run.final_x, timed.final_x, dist.final_x, none.final_x, none.x_at_loss, none.speed_at_loss);
+  std::printf("  final x: free %.4f, 0.2 s %.4f (x at loss %.4f, v %.3f), 2 cm %.4f\n", free_run.final_x,
+              timed.final_x, timed.x_at_loss, timed.speed_at_loss, dist.final_x);
+  const double a = timed.params.max_point_accel_mps2;
+  // from the position of the cycle before the loss: one cycle at speed, then 0.2 s (the limit is seen the
+  // cycle after it passed: one more) or 2 cm, then braking
+  const double v = timed.speed_at_loss, brake = v * v / (2.0 * a), cycle = v * kCycleDt;
+  EXPECT_NEAR(timed.final_x, timed.x_at_loss + cycle + v * 0.2 + cycle + brake, 0.003);
+  EXPECT_NEAR(dist.final_x, dist.x_at_loss + cycle + 0.02 + brake, 0.003);
   EXPECT_LT(timed.final_x, free_run.final_x - 0.02);
   EXPECT_LT(dist.final_x, free_run.final_x - 0.02);
-  const double a = none.params.max_point_accel_mps2;
-  EXPECT_NEAR(none.final_x, none.x_at_loss + none.speed_at_loss * none.speed_at_loss / (2.0 * a), 0.02)
-      << "no memory: braking from where it was";
-  for (const LossRun* r : { &timed, &dist, &none })
+  EXPECT_NE(none.status_lost_first, Status::LostFollowingPath) << "lost_max_time_s 0: no memory, the loss ignored";
+  EXPECT_NE(none.status_before_back, Status::LostStopped);
+  for (const LossRun* r : { &timed, &dist })
   {
     EXPECT_EQ(r->final_status, Status::LostStopped);
     EXPECT_LE(r->max_accel_lost, a + kAccelTol);

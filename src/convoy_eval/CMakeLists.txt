@@ -44,6 +44,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/fixed_target.test)
   add_rostest(test/circle_slow.test)
   add_rostest(test/circle_fast.test)
+  add_rostest(test/lost_lane_change.test)
+  add_rostest(test/lost_turn_0p6.test)
   # bag record (with images) and replay of the pipeline on it
   add_rostest(test/replay.test)
   # a convoy of three: the second follower tracks the first

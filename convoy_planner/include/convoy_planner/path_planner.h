@@ -109,7 +109,7 @@ public:
   /// The tracker has no measurement of the leader at time t (target lost, a candidate not yet confirmed):
   /// path memory (docs/planner.md "Path memory on loss"). The first call of a loss fixes the stop point
   /// and the status becomes LostFollowingPath (LostStopped where nothing is remembered: before a second
-  /// real crumb, or lost_max_time_s = 0); later calls change nothing. The loss ends with the next crumb
+  /// real crumb); later calls change nothing. lost_max_time_s = 0: ignored (no memory). The loss ends with the next crumb
   /// or leader position that passes the gates (LeaderTrack, and within lost_max_leader_speed_mps of the
   /// last seen position). Idle, non-finite t: nothing.
   void markLost(double t);

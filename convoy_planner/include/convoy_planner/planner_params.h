@@ -55,7 +55,8 @@ struct PlannerParams
   double lost_max_time_s = 20.0;      ///< path memory on loss: with the target lost the desired point goes on along the
                                       ///< remembered cubic to one follow distance behind where the leader was last seen
                                       ///< (never past the newest crumb) and brakes to rest there; after this long lost it
-                                      ///< brakes where it is; 0 = no memory (brakes at once), [0, 3600] s
+                                      ///< brakes where it is; 0 = no memory (the loss is ignored here and the
+                                      ///< controller stops on the tracker's word: the behaviour before issue 11), [0, 3600] s
   double lost_max_distance_m = 3.0;   ///< ... or after the point moved this far of arc since the loss, [0, 1000] m
   double lost_max_leader_speed_mps = 1.2;  ///< re-acquisition: a crumb or leader position after a loss must lie within
                                       ///< this speed times the time lost (plus the gate's 4 sigma) of where the leader was

@@ -14,6 +14,14 @@ Parameters (all optional but out_dir; a threshold that is absent is not checked)
   ~creep_max_m             ... the follower's ground-truth displacement must stay under this
   ~max_target_lost_s       metrics: time the tracker reported the target lost
   ~min_breadcrumbs         metrics: breadcrumbs accepted
+  ~min_lost_episodes       trace: intervals without a target (lost or acquiring) the run must have (issue 11)
+  ~max_lost_deviation_m    trace: the follower's path deviation while lost, first interval
+  ~min_behind_last_seen_m  trace: arc from the farthest the follower got while lost to the leader's last seen
+                           position, first interval (no extrapolation: about the follow distance)
+  ~max_past_stop_m         trace: how far beyond (last seen - follow distance) it got, first interval
+  ~max_resume_s            trace: every interval re-acquired, and driving again within this after it
+  ~max_resume_dv_dt        trace: the commanded speed changes at most this fast (m/s^2) in 3 s after each
+                           re-acquisition (no jump)
   ~timeout_s               wall time to wait for metrics.json (default 600)
   ~followers               the followers to check, each against the same thresholds (default [follower0])
 Every measured value is printed, so the test log holds the numbers.
@@ -173,6 +181,54 @@ class ClosedLoop(unittest.TestCase):
                   % (name, gap, limit))
             self.assertLess(abs(gap), limit, "follower at %.3f m from the follow distance at the end" % gap)
         self.each(check)
+
+    # path memory on loss (issue 11; trace_metrics.loss_episodes)
+    def episodes(self, name):
+        return trace_metrics.loss_episodes(self.trace, name, rospy.get_param("~follow_distance_m", 1.0))
+
+    def check_episodes(self, param, check_one, first_only):
+        limit = self.threshold(param)
+        if limit is None:
+            self.skipTest("%s not asked for" % param)
+
+        def check(name):
+            eps = self.episodes(name)
+            self.assertTrue(eps, "%s: the target was never lost: nothing to check" % name)
+            for i, e in enumerate(eps[:1] if first_only else eps):
+                print("[closed loop] %s loss %d: %s (%s %s)" % (name, i, json.dumps(e, sort_keys=True), param, limit))
+                check_one(e, limit)
+        self.each(check)
+
+    def test_lost_episodes(self):
+        limit = self.threshold("min_lost_episodes")
+        if limit is None:
+            self.skipTest("min_lost_episodes not asked for")
+        self.each(lambda name: self.assertGreaterEqual(len(self.episodes(name)), limit,
+                                                       "the target must be lost here (the scenario's point)"))
+
+    def test_lost_deviation(self):
+        self.check_episodes("max_lost_deviation_m", lambda e, lim: self.assertLess(
+            e["max_deviation_m"], lim, "off the leader's path by %.3f m while lost" % e["max_deviation_m"]), True)
+
+    def test_lost_no_extrapolation(self):
+        self.check_episodes("min_behind_last_seen_m", lambda e, lim: self.assertGreaterEqual(
+            e["behind_last_seen_m"], lim, "got within %.3f m of the last seen position" % e["behind_last_seen_m"]),
+            True)
+
+    def test_lost_stop(self):
+        self.check_episodes("max_past_stop_m", lambda e, lim: self.assertLess(
+            e["past_stop_m"], lim, "%.3f m past the stop point" % e["past_stop_m"]), True)
+
+    def test_lost_resume(self):
+        def one(e, lim):
+            self.assertIsNotNone(e["t_back"], "never re-acquired after the loss at %.2f s" % e["t_lost"])
+            self.assertIsNotNone(e["resume_s"], "re-acquired at %.2f s but never drove again" % e["t_back"])
+            self.assertLess(e["resume_s"], lim)
+        self.check_episodes("max_resume_s", one, False)
+
+    def test_lost_resume_smooth(self):
+        self.check_episodes("max_resume_dv_dt", lambda e, lim: self.assertLessEqual(
+            e["max_dv_dt"], lim, "the command jumped: %.3f m/s^2 after re-acquisition" % e["max_dv_dt"]), False)
 
     def test_no_creep(self):
         window = self.threshold("creep_window_s")

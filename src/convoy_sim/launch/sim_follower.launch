@@ -31,6 +31,7 @@
   <arg name="leader_position" default="true" doc="planner: cap on the tracker's every-frame relative position too (false = the thesis)"/>
   <arg name="reverse" default="true" doc="false: the follower never backs up (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
   <arg name="governor" default="false" doc="true: the braking governor (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
+  <arg name="lost_memory" default="true" doc="planner: follow the remembered path when the target is lost (false: stop at once, before issue 11)"/>
   <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
   <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
@@ -48,5 +49,6 @@
     <arg name="cmd_vel_stamped" value="true"/>
     <arg name="reverse" value="$(arg reverse)"/>
     <arg name="governor" value="$(arg governor)"/>
+    <arg name="lost_memory" value="$(arg lost_memory)"/>
   </include>
 </launch>
