@@ -1,7 +1,8 @@
 // rostest of convoy_planner/PlannerNodelet: a simulated follower (tf + odom) drives forward at
 // 0.1 m/s while a leader 1.5 m ahead drives at 0.3 m/s along odom x; breadcrumbs at 5 Hz in the
 // follower's base_link, stamped 50 ms in the past. Checks DesiredState, Path, markers and rates,
-// then that NaN and unknown-frame crumbs are rejected and that the state goes STALE.
+// then that NaN and unknown-frame crumbs are rejected, that the state goes STALE, and path memory:
+// valid:false crumbs (target lost) -> LOST_FOLLOWING_PATH / LOST_STOPPED at rest, valid ones -> TRACKING.
 #include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/DesiredState.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -80,7 +81,7 @@ protected:
         convoy_msgs::Breadcrumb c;
         c.header.stamp = now - ros::Duration(0.05);
         c.header.frame_id = kBase;
-        c.valid = true;
+        c.valid = !target_lost_;
         c.position.x = leaderX(c.header.stamp) - followerX(c.header.stamp);
         c.position.y = 0.0;
         crumb_pub_.publish(c);
@@ -146,7 +147,7 @@ protected:
   ros::Subscriber state_sub_, path_sub_, markers_sub_, pose_sub_;
   ros::Publisher crumb_pub_, odom_pub_;
   std::thread world_;
-  std::atomic<bool> stop_{ false }, crumbs_on_{ true };
+  std::atomic<bool> stop_{ false }, crumbs_on_{ true }, target_lost_{ false };
   std::atomic<int> crumbs_sent_{ 0 };
   ros::Time start_;
 
@@ -245,6 +246,33 @@ TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
   ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_STALE; }, 6.0))
       << "status " << int(state_.status);
   ASSERT_TRUE(waitFor([&] { return state_.speed < 0.02; }, 8.0)) << "speed " << state_.speed;
+
+  // --- path memory: crumbs again (tracking), then valid:false ones (the interface's "target lost")
+  crumbs_on_ = true;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING; }, 10.0))
+      << "status " << int(state_.status);
+  ros::WallDuration(2.0).sleep();
+  target_lost_ = true;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_LOST_FOLLOWING_PATH ||
+                                   state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED; }, 5.0))
+      << "status " << int(state_.status);
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED; }, 10.0))
+      << "the point must come to rest (status " << int(state_.status) << ", speed " << state_.speed << ")";
+  double x_stopped;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_EQ(state_.speed, 0.0);
+    x_stopped = state_.x;
+  }
+  ros::WallDuration(1.0).sleep();
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_EQ(state_.status, convoy_msgs::DesiredState::STATUS_LOST_STOPPED) << "stays stopped while lost";
+    EXPECT_NEAR(state_.x, x_stopped, 1e-6);
+  }
+  target_lost_ = false;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING; }, 10.0))
+      << "re-acquired: status " << int(state_.status);
 }
 }  // namespace
 
