@@ -446,6 +446,8 @@ PathPlanner::Output PathPlanner::propagate(double t)
     {
       tau_out_ = tau_desired_;
       point_speed_ = status_ == Status::Initializing ? 0.0 : v_f_;
+      if (lost_)  // the thesis's point halts at the stop point at once: its own speed, not v_f
+        point_speed_ = dt > 0.0 ? path_.arcLength(tau_before_cycle, tau_out_) / dt : 0.0;
     }
     else if (dt > 0.0)
     {
@@ -499,7 +501,7 @@ PathPlanner::Output PathPlanner::propagate(double t)
         tau_stop_ = std::min(tau_stop_, std::max(tau_out_, brakingTau(tau_stop_)));
       }
       constexpr double kRestMps = 1e-3, kAtStopM = 1e-3;
-      const bool at_rest = std::abs(point_speed_) < kRestMps || dt <= 0.0;
+      const bool at_rest = std::abs(point_speed_) < kRestMps;
       if (at_rest && (lostRemainingM() < kAtStopM || lost_limit_ || v_f_ < kRestMps))
       {
         lost_limit_ = true;  // stays put until the target is re-acquired

@@ -1091,6 +1091,22 @@ TEST(PathPlanner, ReacquisitionResumesWithoutAJumpAndIsGatedByWhereTheLeaderCanB
       << "one follow distance behind again";
 }
 
+// The thesis's point (smooth_desired false) has no braking: it halts at the stop point, and what it
+// publishes is its own speed (0 there), never beyond the newest crumb.
+TEST(PathPlanner, LostWithTheThesisPointHaltsAtTheStopPoint)
+{
+  LossRun run;
+  run.vmax = 0.2;
+  run.t_lost = 12.3;
+  run.params.smooth_desired = false;
+  run.go();
+  std::printf("  final x %.4f, newest crumb %.4f\n", run.final_x, run.newest_crumb_x);
+  EXPECT_EQ(run.final_status, Status::LostStopped);
+  EXPECT_EQ(run.final_speed, 0.0);
+  EXPECT_LT(run.max_x_lost, run.newest_crumb_x);
+  EXPECT_LT(run.max_abs_y_lost, 1e-6);
+}
+
 // Nothing to remember: lost while initializing (only the artificial fill) stops at once; idle ignores it.
 TEST(PathPlanner, LostBeforeARealPathStopsAndIdleIgnoresIt)
 {
