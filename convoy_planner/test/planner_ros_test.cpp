@@ -1,9 +1,10 @@
 // rostest of convoy_planner/PlannerNodelet: a simulated follower (tf + odom) drives forward at
 // 0.1 m/s while a leader 1.5 m ahead drives at 0.3 m/s along odom x; breadcrumbs at 5 Hz in the
 // follower's base_link, stamped 50 ms in the past. Checks DesiredState, Path, markers and rates,
-// then that NaN and unknown-frame crumbs are rejected and that the state goes STALE; then faults
-// (issue 14): tf lost (crumbs dropped and counted, STALE, the desired speed decays to 0, recovery
-// when tf is back) and a reconfigure that refuses (-1 m, NaN: the server keeps the last valid value).
+// then that NaN and unknown-frame crumbs are rejected and that the state goes STALE; then faults:
+// tf lost (crumbs dropped and counted, STALE, the desired speed decays to 0, recovery when tf is
+// back) and a reconfigure that refuses (-1 m, NaN: the server keeps the last valid value); then path
+// memory: valid:false crumbs (target lost) -> LOST_FOLLOWING_PATH / LOST_STOPPED at rest, valid ones -> TRACKING.
 #include <convoy_msgs/Breadcrumb.h>
 #include <convoy_msgs/DesiredState.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -86,7 +87,7 @@ protected:
         convoy_msgs::Breadcrumb c;
         c.header.stamp = now - ros::Duration(0.05);
         c.header.frame_id = kBase;
-        c.valid = true;
+        c.valid = !target_lost_;
         c.position.x = leaderX(c.header.stamp) - followerX(c.header.stamp);
         c.position.y = 0.0;
         crumb_pub_.publish(c);
@@ -179,7 +180,7 @@ protected:
   unsigned long tf_dropped_ = 0;  // the planner diagnostic's "dropped (tf)"
   ros::Publisher crumb_pub_, odom_pub_;
   std::thread world_;
-  std::atomic<bool> stop_{ false }, crumbs_on_{ true }, tf_on_{ true };
+  std::atomic<bool> stop_{ false }, crumbs_on_{ true }, tf_on_{ true }, target_lost_{ false };
   std::atomic<int> crumbs_sent_{ 0 };
   ros::Time start_;
 
@@ -312,6 +313,33 @@ TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
   EXPECT_EQ(reconfigure("follow_distance_m", 1.2), 1.2) << "a valid value after refused ones is taken";
   EXPECT_EQ(reconfigure("uniqueness_radius_m", -0.01), 0.05) << "a negative distance refused";
   EXPECT_EQ(reconfigure("follow_distance_m", 1.0), 1.0);
+
+  // --- path memory: crumbs again (tracking), then valid:false ones (the interface's "target lost")
+  crumbs_on_ = true;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING; }, 10.0))
+      << "status " << int(state_.status);
+  ros::WallDuration(2.0).sleep();
+  target_lost_ = true;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_LOST_FOLLOWING_PATH ||
+                                   state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED; }, 5.0))
+      << "status " << int(state_.status);
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED; }, 10.0))
+      << "the point must come to rest (status " << int(state_.status) << ", speed " << state_.speed << ")";
+  double x_stopped;
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_EQ(state_.speed, 0.0);
+    x_stopped = state_.x;
+  }
+  ros::WallDuration(1.0).sleep();
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_EQ(state_.status, convoy_msgs::DesiredState::STATUS_LOST_STOPPED) << "stays stopped while lost";
+    EXPECT_NEAR(state_.x, x_stopped, 1e-6);
+  }
+  target_lost_ = false;
+  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING; }, 10.0))
+      << "re-acquired: status " << int(state_.status);
 }
 }  // namespace
 

@@ -49,6 +49,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/circle_slow.test ARGS realism:=${_realism})
     add_rostest(test/circle_fast.test ARGS realism:=${_realism})
   endforeach()
+  add_rostest(test/lost_lane_change.test)
+  add_rostest(test/lost_turn_0p6.test)
   # bag record (with images) and replay of the pipeline on it
   add_rostest(test/replay.test)
   # a convoy of three: the second follower tracks the first (both cameras)
