@@ -24,7 +24,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # ROS-free core: Eigen + std only
 add_library(convoy_planner_core
-  src/planner_params.cpp src/cubic_path.cpp src/breadcrumb_buffer.cpp src/path_planner.cpp src/leader_track.cpp)
+  src/planner_params.cpp src/cubic_path.cpp src/breadcrumb_buffer.cpp src/path_planner.cpp src/leader_track.cpp src/spacing_policy.cpp)
 
 # ROS wrapper (one code for the nodelet and the node)
 add_library(convoy_planner_ros src/planner_ros.cpp)
@@ -56,6 +56,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(breadcrumb_buffer_test convoy_planner_core)
   catkin_add_gtest(path_planner_test test/path_planner_test.cpp)
   target_link_libraries(path_planner_test convoy_planner_core)
+  catkin_add_gtest(spacing_policy_test test/spacing_policy_test.cpp)
+  target_link_libraries(spacing_policy_test convoy_planner_core)
   catkin_add_gtest(leader_track_test test/leader_track_test.cpp)
   target_link_libraries(leader_track_test convoy_planner_core)
 

@@ -50,6 +50,9 @@
   <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis) | pursuit (baseline: steers at the leader, no path)"/>
   <arg name="follow_distance" default="1.0" doc="planner: m behind the leader along its path"/>
   <arg name="forget_distance" default="0.5" doc="planner: crumbs this far behind the follower are forgotten, m"/>
+  <arg name="spacing" default="constant_distance" doc="planner: constant_distance (the thesis: follow_distance along the leader's path) | time_headway (follow_distance + time_headway * the follower's speed; issue 16, docs/spacing.md)"/>
+  <arg name="time_headway" default="1.0" doc="planner: h of spacing:=time_headway, s"/>
+  <arg name="brake_for_leader" default="false" doc="planner: while the leader is seen braking, the desired point brakes so it can stop behind where the leader will stand (issue 16's stops; docs/spacing.md)"/>
   <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
   <arg name="leader_position" default="true" doc="planner: also re-anchor the follow-distance cap on the tracker's relative position every frame (a braking leader is seen at once; false = the thesis; docs/planner.md)"/>
   <arg name="cycle" default="timer" doc="timer: planner and controller at their rate_hz; frame: one cycle of each per camera frame, at its stamp (the lock-step simulation)"/>
@@ -102,6 +105,8 @@
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="follow_distance" value="$(arg follow_distance)"/>
     <arg name="forget_distance" value="$(arg forget_distance)"/>
+    <arg name="spacing" value="$(arg spacing)"/>
+    <arg name="time_headway" value="$(arg time_headway)"/>
   </include>
   <include file="$(find convoy_control)/launch/control.launch">
     <arg name="name" value="$(arg name)"/>
@@ -119,6 +124,7 @@
   <param name="/$(arg name)/controller/cmd_vel_stamped" value="$(arg cmd_vel_stamped)"/>
   <param unless="$(arg reverse)" name="/$(arg name)/controller/max_reverse_speed_mps" value="0.0"/>
   <param name="/$(arg name)/controller/governor" value="$(arg governor)"/>
+  <param name="/$(arg name)/planner/brake_for_leader" value="$(arg brake_for_leader)"/>
   <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
   <param name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
 

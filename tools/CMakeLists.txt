@@ -20,4 +20,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/plot_run.test)
   # convoy fleet FLEET.yaml --dry-run: the launch file it writes, and its errors
   add_rostest(test/fleet_dry_run.test)
+  # tools/braking_limit.py: the closest approach braking physics allows (./convoy bench stops)
+  add_rostest(test/braking_limit.test)
 endif()

@@ -33,6 +33,15 @@ BENCHES = {
                ["tool:compare_laws.py", "--convoy", "--laws", "sliding_mode,path_frame_smc,pursuit", "--scenarios",
                 "convoy_3.yaml,convoy_5.yaml,convoy_5_stop_go.yaml,convoy_5_figure8.yaml", "--markers", "convoy",
                 "--bench-name", "convoy", "--out", os.path.join(ROOT, ".runs", "convoy")]),
+    "stops": ("issue 16's stops (while catching up, from 0.5 m/s, dead): closest approach against the braking-physics "
+              "limit, reverse; convoy mode (--mode lone: the thesis's lone follower) -> docs/spacing.md (~3 minutes)",
+              ["tool:bench_stops.py"]),
+    "spacing": ("issue 16's string stability: the five-vehicle stop-and-go and corner convoys under constant spacing "
+                "and time headway, every follower's gap-error ratios -> docs/spacing.md (~6 minutes)",
+                ["tool:bench_spacing.py"]),
+    "spacing-analysis": ("issue 16's linearised gap dynamics: the string-stability gain of one follower for each time "
+                         "headway and the smallest stable one, from the config files (docs/spacing.md; instant)",
+                         ["tool:spacing_analysis.py"]),
     "control": ("kinematic closed loop of both control laws, line and circle at 5 cm/s and 0.5 m/s (convoy_control)",
                 ["devel:convoy_control/convoy_control_bench"]),
     "camera": ("simulated camera: CPU time per 640x480 frame, moving and still follower, the first renderer "

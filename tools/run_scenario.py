@@ -133,6 +133,12 @@ def write_launch(opts, scenario_file, info, out_dir):
         args = {"scenario": scenario_file, "name": f["name"], "pipeline": "true" if pipeline else "false",
                 "follow_distance": f.get("follow_distance"), "forget_distance": f.get("forget_distance"),
                 "lockstep": "true" if lockstep else "false"}
+        # the scenario's time_headway (s): the planner's time-headway spacing; none or 0: constant distance
+        if f.get("time_headway"):
+            args["spacing"] = "time_headway"
+            args["time_headway"] = f["time_headway"]
+        if opts.brake_for_leader:
+            args["brake_for_leader"] = "true" if opts.brake_for_leader == "on" else "false"
         if opts.breadcrumb_rate:
             args["breadcrumb_rate_hz"] = opts.breadcrumb_rate
         if opts.leader_position:
@@ -206,6 +212,23 @@ def with_seed(scenario_file, seed, out_dir):
     path = os.path.join(out_dir, "scenario.yaml")
     with open(path, "w") as f:
         f.write("# %s with seed %d (written by tools/run_scenario.py --seed)\n" % (scenario_file, seed))
+        yaml.safe_dump(doc, f, sort_keys=False)
+    return path
+
+
+def with_headway(scenario_file, headway_s, out_dir):
+    """A copy of the scenario in out_dir with every follower's time_headway set (0: constant distance)."""
+    import yaml  # Debian's python3-yaml
+    with open(scenario_file) as f:
+        doc = yaml.safe_load(f)
+    for follower in doc.get("followers") or []:
+        follower["time_headway"] = float(headway_s)
+    if "name" not in doc:
+        doc["name"] = os.path.splitext(os.path.basename(scenario_file))[0]
+    path = os.path.join(out_dir, "scenario_headway.yaml")
+    with open(path, "w") as f:
+        f.write("# %s with time_headway %g s (written by tools/run_scenario.py --time-headway)\n"
+                % (scenario_file, headway_s))
         yaml.safe_dump(doc, f, sort_keys=False)
     return path
 
@@ -285,6 +308,11 @@ def main():
                          "thesis's cap from the breadcrumbs only; docs/planner.md)")
     ap.add_argument("--breadcrumb-rate", type=float, default=None,
                     help="breadcrumbs per second of every follower's interface (default: its config, 1 Hz)")
+    ap.add_argument("--brake-for-leader", choices=["on", "off"], default=None,
+                    help="the planner's desired point brakes with a braking leader (default off; docs/spacing.md)")
+    ap.add_argument("--time-headway", type=float, default=None,
+                    help="every follower's planner spacing: time headway of this many s (gap = follow distance + "
+                         "h * own speed; 0: constant distance); default: the scenario's time_headway (docs/spacing.md)")
     ap.add_argument("--verbose", action="store_true", help="show roslaunch's output (else DIR/roslaunch.log)")
     opts = ap.parse_args()
 
@@ -296,6 +324,9 @@ def main():
     if opts.seed is not None:
         check_scenario(scenario_file)
         scenario_file = with_seed(scenario_file, opts.seed, out_dir)
+    if opts.time_headway is not None:
+        check_scenario(scenario_file)
+        scenario_file = with_headway(scenario_file, opts.time_headway, out_dir)
     info = check_scenario(scenario_file)
     if rate_of(opts, info) == float("inf") and not lockstep_of(opts, info):
         die("--rate-factor max needs lock-step (a free-running world is paced by the wall clock)")

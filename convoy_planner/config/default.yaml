@@ -1,9 +1,16 @@
 # convoy_planner defaults (thesis Table 6.1 where the thesis gives a value). Loaded into the
-# planner nodelet's private namespace by launch/planner.launch. The four marked [live] can be
+# planner nodelet's private namespace by launch/planner.launch. The five marked [live] can be
 # changed at run time with dynamic_reconfigure (rqt_reconfigure), the thesis's Tcl/Tk calls.
 
 # --- Table 6.1 -------------------------------------------------------------------------------
 follow_distance_m: 1.0     # [live] arc length from the leader's point on the cubic back to the desired point, m (Sec 4.1.3)
+spacing: constant_distance # constant_distance (the thesis: the gap is follow_distance_m) | time_headway: the gap along the
+                           #   leader's path is follow_distance_m + time_headway_s * the follower's own odometry speed
+                           #   (issue 16: a convoy that does not amplify gap errors down the line, docs/spacing.md)
+time_headway_s: 1.0        # [live] h of time_headway, s (ACC uses 0.8-2.2 s); unused with constant_distance
+headway_speed_cutoff_hz: 0.2  # that speed is low-passed at this cutoff, Hz (unfiltered, the point's speed oscillates at the cap)
+headway_on_odometry: false # v of time_headway: false = the speed of the follower's own desired point (what it is told to
+                           #   drive); true = its odometry speed (a derivative loop through latency and base lag: chatters)
 forget_distance_m: 0.5     # [live] crumbs this far behind the follower are forgotten, m (Sec 4.1.2); also the initial line's reach (Sec 4.1.5)
 cutoff_hz: 0.2             # [live] low-pass cutoff of the desired speed, Hz (Eq 4.7 uses omega_c = 2 pi cutoff_hz)
 uniqueness_radius_m: 0.05  # [live] a crumb within this of the last accepted one is dropped and the speed input set to 0, m (Eq 4.8; 3 sigma of snake noise)
@@ -23,6 +30,9 @@ catchup_speed_fraction: 0.3  #   ... or this fraction of v_f, whichever is large
 max_point_accel_mps2: 0.25 # the published point's speed changes at most this fast, m/s^2, and it brakes to meet the
                            #   follow-distance cap (keep it under the controller's and the base's limits); 0 = unlimited.
                            #   DesiredState.speed is that point's own speed: the controller's feed-forward matches it
+brake_for_leader: false    # while the leader track shows the leader braking, the desired point keeps a speed from which it
+                           #   stops (max_point_accel_mps2) behind where the leader will stand, instead of running into the
+                           #   follow-distance cap at its old speed; false = the cap alone (docs/spacing.md, issue 16's stops)
 restart_speed_after_stop: true  # after a standstill Eq 4.6 measures the first step from the last crumb (the leader still
                            #   stood then), not from the last accepted crumb long before; false = the thesis
 chord_parametrization: true  # tau runs with the distance along the crumbs, not their time: a cubic in time cannot follow a

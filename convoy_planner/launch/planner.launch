@@ -11,6 +11,8 @@
   <arg name="config" default="$(find convoy_planner)/config/default.yaml"/>
   <arg name="follow_distance" default="1.0" doc="m, overrides the config's follow_distance_m"/>
   <arg name="forget_distance" default="0.5" doc="m, overrides the config's forget_distance_m"/>
+  <arg name="spacing" default="" doc="constant_distance | time_headway; empty: the config's spacing"/>
+  <arg name="time_headway" default="" doc="s, h of time_headway; empty: the config's time_headway_s"/>
 
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="planner" args="load convoy_planner/PlannerNodelet $(arg manager)"
@@ -20,6 +22,8 @@
       <param name="base_frame" value="$(arg base_frame)"/>
       <param name="follow_distance_m" value="$(arg follow_distance)"/>
       <param name="forget_distance_m" value="$(arg forget_distance)"/>
+      <param if="$(eval spacing != '')" name="spacing" value="$(arg spacing)"/>
+      <param if="$(eval time_headway != '')" name="time_headway_s" value="$(arg time_headway)"/>
     </node>
   </group>
 </launch>

@@ -15,6 +15,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// speed: found by fuzz_planner); ROS stamps resolve 1 ns. s.
 constexpr double kMinSpeedDtS = 1e-6;
 
+/// brake_for_leader: the leader track's estimate is used while its last measurement is this recent, s,
+/// and the leader counts as braking above this deceleration, m/s^2 (below it the filter's noise).
+constexpr double kLeaderFreshS = 0.5;
+constexpr double kLeaderBrakingMps2 = 0.05;
+
 /// Finite and within the range any real clock / odometry frame stays in (found by fuzz_planner).
 bool usableTime(double t)
 {
@@ -69,6 +74,8 @@ void PathPlanner::reset(double t_start)
   tau_follow_ = tau_desired_ = tau_cap_ = tau_out_ = 0.0;
   cap_t_ = 0.0;
   path_angle_ = 0.0;
+  follower_speed_ = headway_speed_ = 0.0;
+  spacing_applied_m_ = params_.follow_distance_m;
   out_ = Output();
 }
 
@@ -173,7 +180,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     report.overflow |= !buffer_.push(first);
     refit();
     tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
-    tau_follow_ = path_.tauAtArcLength(tau_closest_, -params_.follow_distance_m, 0.0, tau_closest_);
+    spacing_applied_m_ = followDistance();
+    tau_follow_ = path_.tauAtArcLength(tau_closest_, -spacing_applied_m_, 0.0, tau_closest_);
     tau_desired_ = tau_follow_;
     tau_out_ = tau_follow_;
     tau_cap_ = tau_follow_;
@@ -198,6 +206,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     return report;
   }
 
+  applySpacing();
   const double prev_rx_t = last_rx_t_;
   last_rx_t_ = t;
   // Eq 4.8: not unique -> dropped, the statistical speed becomes 0, as if no crumb had come.
@@ -220,7 +229,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
       // the leader is still near the last accepted crumb: the desired point stays one follow
       // distance behind where this crumb puts it (the thesis coasts on at the decaying speed)
       const double tc = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
-      tau_cap_ = path_.tauAtArcLength(tc, -params_.follow_distance_m, 0.0, tc);
+      tau_cap_ = path_.tauAtArcLength(tc, -spacing_applied_m_, 0.0, tc);
       cap_t_ = t;
       // the leader moved less than the radius since the last accepted crumb: it drives no faster than that
       cap_speed_ = (crumb - last_accepted_.p).norm() / std::max(t - last_accepted_t_, 1e-3);
@@ -261,7 +270,7 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
 
   // Sec 4.1.3: closest point to the newest crumb over tau in [0, 1.1], then one follow distance back
   tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
-  tau_follow_ = path_.tauAtArcLength(tau_closest_, -params_.follow_distance_m, 0.0, tau_closest_);
+  tau_follow_ = path_.tauAtArcLength(tau_closest_, -spacing_applied_m_, 0.0, tau_closest_);
   if (params_.reproject_desired && status_ != Status::Initializing)
   {
     tau_desired_ = path_.closestTau(prev_desired, 0.0, tau_closest_, params_.closest_samples);
@@ -310,6 +319,7 @@ bool PathPlanner::observeLeader(double t, const Eigen::Vector2d& position)
   if (!params_.keep_follow_distance || status_ != Status::Tracking || !path_.valid() || !usableTime(t) ||
       !usablePosition(position) || t < cap_t_)
     return false;
+  applySpacing();  // tau_follow_ then lies followDistance() behind the newest crumb's point
   const Eigen::Vector2d d = path_.derivative(tau_closest_);
   if (!(d.norm() > 1e-9))
     return false;
@@ -342,6 +352,7 @@ PathPlanner::Output PathPlanner::propagate(double t)
 
   if (status_ != Status::Idle)
   {
+    applySpacing();
     if (t - last_rx_t_ > params_.stale_timeout_s)
     {
       status_ = Status::Stale;
@@ -389,7 +400,10 @@ PathPlanner::Output PathPlanner::propagate(double t)
         // brake so as to meet that limit at its own speed (the follow-distance cap moves on at the
         // leader's speed bound; a standing limit is met at rest)
         const double limit_speed = params_.keep_follow_distance ? std::min(v_f_, cap_speed_) : 0.0;
-        v = std::min(v, limit_speed + std::sqrt(2.0 * a * path_.arcLength(tau_out_, hi)));
+        const double room = path_.arcLength(tau_out_, hi);
+        v = std::min(v, limit_speed + std::sqrt(2.0 * a * room));
+        if (params_.brake_for_leader && params_.keep_follow_distance)
+          v = std::min(v, leaderStopSpeed(t, room, a));
       }
       double step = v * dt;
       if (v_f_ == 0.0 && step * gap > 0.0 && std::abs(step) > std::abs(gap))
@@ -402,10 +416,54 @@ PathPlanner::Output PathPlanner::propagate(double t)
       point_speed_ = moved / dt;
     }
     path_angle_ = path_.pathAngle(tau_out_, path_angle_);
+    if (dt > 0.0)
+    {
+      // the time headway's speed: first-order low-pass of the point's (or the odometry's) speed
+      const double source = params_.headway_on_odometry ? follower_speed_ : point_speed_;
+      headway_speed_ += (1.0 - std::exp(-dt * 2.0 * M_PI * params_.headway_speed_cutoff_hz)) * (source - headway_speed_);
+    }
   }
   fillOutput(t);
   out_.time_reset = time_reset;
   return out_;
+}
+
+double PathPlanner::leaderStopSpeed(double t, double room_m, double decel_mps2) const
+{
+  if (!track_.initialized() || !(t - track_.time() <= kLeaderFreshS))
+    return kInf;  // no fresh estimate of the leader: the cap alone
+  const double braking = -track_.accelAlong();
+  if (!(braking > kLeaderBrakingMps2))
+    return kInf;  // not braking: the cap's rule (it moves on at the leader's speed) holds
+  // where the leader will stand: its predicted speed now, braking at the estimated rate
+  const double v_leader = std::max(0.0, track_.speed() - braking * std::max(0.0, t - track_.time()));
+  const double leader_stop_m = v_leader * v_leader / (2.0 * braking);
+  return std::sqrt(2.0 * decel_mps2 * std::max(0.0, room_m + leader_stop_m));
+}
+
+void PathPlanner::observeFollowerSpeed(double speed_mps)
+{
+  if (std::isfinite(speed_mps))
+    follower_speed_ = speed_mps;
+}
+
+double PathPlanner::followDistance() const
+{
+  return desiredGap(params_.spacing, params_.follow_distance_m, params_.time_headway_s, headway_speed_);
+}
+
+void PathPlanner::applySpacing()
+{
+  const double gap = followDistance();
+  const double shift = spacing_applied_m_ - gap;  // > 0: the gap shrank, the points move towards the leader
+  spacing_applied_m_ = gap;
+  // constant distance: a new follow_distance_m (dynamic_reconfigure) applies from the next crumb, as in the thesis
+  if (params_.spacing == SpacingPolicy::ConstantDistance || shift == 0.0 || status_ == Status::Idle || !path_.valid())
+    return;
+  const double top = params_.closest_tau_max;
+  tau_follow_ = path_.tauAtArcLength(tau_follow_, shift, 0.0, tau_closest_);
+  tau_cap_ = path_.tauAtArcLength(tau_cap_, shift, 0.0, top);
+  tau_desired_ = std::min(path_.tauAtArcLength(tau_desired_, shift, 0.0, top), std::max(tau_cap_, 0.0));
 }
 
 double PathPlanner::advanceLimit(double t, double tau_from) const

@@ -29,6 +29,8 @@ double PlannerParams::cutoffRadPerSec() const
 void PlannerParams::validate() const
 {
   checkRange("follow_distance_m", follow_distance_m, 0.0, 50.0, true);
+  checkRange("time_headway_s", time_headway_s, 0.0, 10.0, false);
+  checkRange("headway_speed_cutoff_hz", headway_speed_cutoff_hz, 0.0, 100.0, true);
   checkRange("forget_distance_m", forget_distance_m, 0.0, 50.0, true);
   checkRange("cutoff_hz", cutoff_hz, 0.0, 100.0, true);
   checkRange("uniqueness_radius_m", uniqueness_radius_m, 0.0, 5.0, false);
@@ -53,12 +55,16 @@ void PlannerParams::validate() const
 std::string PlannerParams::describe() const
 {
   std::ostringstream s;
-  s << "follow_distance " << follow_distance_m << " m, forget_distance " << forget_distance_m << " m, cutoff "
+  s << "follow_distance " << follow_distance_m << " m, spacing " << spacingPolicyName(spacing);
+  if (spacing == SpacingPolicy::TimeHeadway)
+    s << " (headway " << time_headway_s << " s on the " << (headway_on_odometry ? "odometry" : "desired point's")
+      << " speed, low-passed at " << headway_speed_cutoff_hz << " Hz)";
+  s << ", forget_distance " << forget_distance_m << " m, cutoff "
     << cutoff_hz << " Hz, uniqueness_radius " << uniqueness_radius_m << " m, capacity " << capacity
     << " crumbs, initial_fill " << initial_fill << ", initial_time [" << initial_time_min_s << ", "
     << initial_time_max_s << "] s, smooth_desired " << (smooth_desired ? "true" : "false") << " (catch-up " << catchup_gain_per_s
     << " 1/s, max " << max_catchup_mps << " m/s or " << catchup_speed_fraction << " v_f, point accel " << max_point_accel_mps2
-    << " m/s^2), restart_speed_after_stop " << (restart_speed_after_stop ? "true" : "false") << ", keep_follow_distance " << (keep_follow_distance ? "true" : "false")
+    << " m/s^2), brake_for_leader " << (brake_for_leader ? "true" : "false") << ", restart_speed_after_stop " << (restart_speed_after_stop ? "true" : "false") << ", keep_follow_distance " << (keep_follow_distance ? "true" : "false")
     << ", forget_search_arc " << forget_search_arc_m << " m, speed_hold " << speed_hold_s << " s, max_crumb_gap " << max_crumb_gap_s << " s, stale_timeout " << stale_timeout_s << " s, closest_tau_max " << closest_tau_max
     << ", chord_parametrization " << (chord_parametrization ? "true" : "false") << ", closest_samples " << closest_samples << ", min_fit_crumbs " << min_fit_crumbs << ", reproject_desired "
     << (reproject_desired ? "true" : "false") << ", gate_leader " << (gate_leader ? "true" : "false") << " (sigma "

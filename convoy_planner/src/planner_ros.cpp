@@ -72,6 +72,12 @@ PlannerParams readCore(ros::NodeHandle& pnh)
 {
   PlannerParams p;
   pnh.param("follow_distance_m", p.follow_distance_m, p.follow_distance_m);
+  std::string spacing = spacingPolicyName(p.spacing);
+  pnh.param("spacing", spacing, spacing);
+  p.spacing = parseSpacingPolicy(spacing);
+  pnh.param("time_headway_s", p.time_headway_s, p.time_headway_s);
+  pnh.param("headway_on_odometry", p.headway_on_odometry, p.headway_on_odometry);
+  pnh.param("headway_speed_cutoff_hz", p.headway_speed_cutoff_hz, p.headway_speed_cutoff_hz);
   pnh.param("forget_distance_m", p.forget_distance_m, p.forget_distance_m);
   pnh.param("cutoff_hz", p.cutoff_hz, p.cutoff_hz);
   pnh.param("uniqueness_radius_m", p.uniqueness_radius_m, p.uniqueness_radius_m);
@@ -89,6 +95,7 @@ PlannerParams readCore(ros::NodeHandle& pnh)
   pnh.param("catchup_speed_fraction", p.catchup_speed_fraction, p.catchup_speed_fraction);
   pnh.param("max_point_accel_mps2", p.max_point_accel_mps2, p.max_point_accel_mps2);
   pnh.param("restart_speed_after_stop", p.restart_speed_after_stop, p.restart_speed_after_stop);
+  pnh.param("brake_for_leader", p.brake_for_leader, p.brake_for_leader);
   pnh.param("stale_timeout_s", p.stale_timeout_s, p.stale_timeout_s);
   pnh.param("closest_tau_max", p.closest_tau_max, p.closest_tau_max);
   pnh.param("closest_samples", p.closest_samples, p.closest_samples);
@@ -167,11 +174,13 @@ void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
   p.forget_distance_m = config.forget_distance_m;
   p.cutoff_hz = config.cutoff_hz;
   p.uniqueness_radius_m = config.uniqueness_radius_m;
+  p.time_headway_s = config.time_headway_s;
   try
   {
     planner_.setParams(p);
     ROS_INFO_STREAM(name_ << ": reconfigured: follow " << p.follow_distance_m << " m, forget " << p.forget_distance_m
-                          << " m, cutoff " << p.cutoff_hz << " Hz, uniqueness " << p.uniqueness_radius_m << " m");
+                          << " m, cutoff " << p.cutoff_hz << " Hz, uniqueness " << p.uniqueness_radius_m << " m, headway "
+                          << p.time_headway_s << " s (" << spacingPolicyName(p.spacing) << ")");
   }
   catch (const std::invalid_argument& e)
   {
@@ -181,6 +190,7 @@ void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
     config.forget_distance_m = cur.forget_distance_m;
     config.cutoff_hz = cur.cutoff_hz;
     config.uniqueness_radius_m = cur.uniqueness_radius_m;
+    config.time_headway_s = cur.time_headway_s;
   }
 }
 
@@ -204,6 +214,7 @@ void PlannerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg)
   odom_stamp_ = msg->header.stamp;
   odom_pose_.p = Eigen::Vector2d(p.position.x, p.position.y);
   odom_pose_.yaw = yaw;
+  planner_.observeFollowerSpeed(msg->twist.twist.linear.x);  // the time-headway policy's v (non-finite ignored)
 }
 
 void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)

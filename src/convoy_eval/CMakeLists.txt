@@ -52,6 +52,7 @@ if(CATKIN_ENABLE_TESTING)
   # contacts) and stop-and-go (contacts, string stability), every follower checked
   add_rostest(test/convoy_5.test)
   add_rostest(test/convoy_5_stop_go.test)
+  add_rostest(test/convoy_5_stop_go_headway.test)
   # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
   add_rostest(test/lockstep.test)
   # convoy fleet: a simulated fleet of three on machines addressed as localhost

@@ -100,6 +100,15 @@ public:
   /// counted and changes nothing.
   bool observeLeader(double t, const Eigen::Vector2d& position);
 
+  /// The follower's own speed now (its odometry), m/s: the time-headway spacing policy's v with
+  /// headway_on_odometry (spacing_policy.h). Non-finite values are ignored; unused otherwise.
+  void observeFollowerSpeed(double speed_mps);
+
+  /// The desired gap along the leader's path, m: follow_distance_m with constant distance,
+  /// follow_distance_m + time_headway_s * max(v, 0) with time headway, v the published point's speed
+  /// (or the odometry speed with headway_on_odometry) low-passed at headway_speed_cutoff_hz.
+  double followDistance() const;
+
   /// The filter of where the leader can be (gate_leader), fed by observeLeader and addCrumb.
   const LeaderTrack& leaderTrack() const { return track_; }
 
@@ -133,6 +142,13 @@ public:
 
 private:
   void refit();
+  /// Time headway: moves the follow point, the cap and the thesis's point by the change of the desired
+  /// gap since they were placed (their leader anchors stay), so each lies followDistance() behind them.
+  void applySpacing();
+  /// brake_for_leader: the highest speed from which the published point, braking at decel_mps2, stops
+  /// within room_m (to its limit) plus the braking leader's stopping distance; inf while the leader is
+  /// not seen braking (LeaderTrack) or its estimate is stale.
+  double leaderStopSpeed(double t, double room_m, double decel_mps2) const;
   void fillOutput(double t);
 
   PlannerParams params_;
@@ -175,6 +191,9 @@ private:
                               // non-unique one its mean speed since the last accepted crumb
   double tau_desired_ = 0.0;
   double path_angle_ = 0.0;   // last valid path angle (fallback where the derivative vanishes)
+  double follower_speed_ = 0.0;     // the follower's last observed speed, m/s (time headway)
+  double headway_speed_ = 0.0;      // the low-passed speed the time headway uses, m/s
+  double spacing_applied_m_ = 0.0;  // the gap tau_follow_, tau_cap_ and tau_desired_ were placed with, m
 };
 
 }  // namespace convoy_planner

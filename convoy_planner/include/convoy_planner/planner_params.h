@@ -4,6 +4,7 @@
 #include <string>
 
 #include "convoy_planner/leader_track.h"
+#include "convoy_planner/spacing_policy.h"
 
 namespace convoy_planner
 {
@@ -11,7 +12,18 @@ namespace convoy_planner
 /// not obvious. validate() refuses values outside the ranges documented beside each field.
 struct PlannerParams
 {
-  double follow_distance_m = 1.0;     ///< l, arc length from the leader's point back to the desired point (Sec 4.1.3), (0, 50] m
+  double follow_distance_m = 1.0;     ///< l, arc length from the leader's point back to the desired point (Sec 4.1.3), (0, 50] m;
+                                      ///< with time headway the standstill gap d0
+  SpacingPolicy spacing = SpacingPolicy::ConstantDistance;  ///< constant distance (the thesis) or time headway:
+                                      ///< gap = follow_distance_m + time_headway_s * the follower's speed (spacing_policy.h)
+  double time_headway_s = 1.0;        ///< h of the time-headway policy, s, [0, 10] (unused with constant distance)
+  double headway_speed_cutoff_hz = 0.2;  ///< that speed is low-passed (first order, this cutoff) before it sets the gap,
+                                      ///< (0, 100] Hz: unfiltered, a gap that grows with the speed pushes the cap back as
+                                      ///< the point speeds up, and the point's speed oscillates at the cap (docs/spacing.md)
+  bool headway_on_odometry = false;   ///< v of the time headway: false = the speed of the follower's own published
+                                      ///< desired point (what it is commanded to drive, one cycle old); true = its
+                                      ///< odometry speed (observeFollowerSpeed), which closes a derivative loop through
+                                      ///< the latency and the base's lag and chatters (docs/spacing.md)
   double forget_distance_m = 0.5;     ///< d, crumbs farther than this behind the follower are forgotten (Sec 4.1.2), (0, 50] m
   double cutoff_hz = 0.2;             ///< low-pass cutoff of the desired speed (Eq 4.7, omega_c = 2 pi f), (0, 100] Hz
   double uniqueness_radius_m = 0.05;  ///< r of Eq 4.8: a crumb this close to the last accepted one is not unique, [0, 5] m
@@ -33,6 +45,11 @@ struct PlannerParams
   double max_point_accel_mps2 = 0.25; ///< the published point's speed changes at most this fast and it brakes to
                                       ///< meet the follow-distance cap at the cap's speed (a trajectory the base can
                                       ///< drive; keep it under the controller's limit); 0 = unlimited, [0, 100] m/s^2
+  bool brake_for_leader = false;      ///< with keep_follow_distance: while the leader track shows the leader braking,
+                                      ///< the published point also keeps the speed from which it can stop (at
+                                      ///< max_point_accel_mps2) behind where the leader will stand, so it brakes with the
+                                      ///< leader instead of running into the cap at its old speed (issue 16's stops);
+                                      ///< false = only the cap (docs/spacing.md)
   bool restart_speed_after_stop = true;  ///< the first unique crumb after a stop (speed input zeroed by speed_hold_s)
                                       ///< measures Eq 4.6 from the last crumb received, when the leader still stood,
                                       ///< not from the last accepted one long before; false = the thesis

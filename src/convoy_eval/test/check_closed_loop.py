@@ -16,6 +16,7 @@ Parameters (all optional but out_dir; a threshold that is absent is not checked)
   ~min_breadcrumbs         metrics: breadcrumbs accepted
   ~timeout_s               wall time to wait for metrics.json (default 600)
   ~followers               the followers to check, each against the same thresholds (default [follower0])
+  ~min_cmd_v_mps           trace: the least speed commanded (>= 0 or a hair below: no reverse)
 Every measured value is printed, so the test log holds the numbers.
 """
 import json
@@ -172,6 +173,20 @@ class ClosedLoop(unittest.TestCase):
             print("[closed loop] %s final gap error (mean of the last second) = %.4f m (limit |.| < %.3f)"
                   % (name, gap, limit))
             self.assertLess(abs(gap), limit, "follower at %.3f m from the follow distance at the end" % gap)
+        self.each(check)
+
+    def test_no_reverse(self):
+        """~min_cmd_v_mps: the least speed any follower was commanded (a convoy never reverses, issue 16)."""
+        limit = self.threshold("min_cmd_v_mps")
+        if limit is None:
+            self.skipTest("min_cmd_v_mps not asked for")
+
+        def check(name):
+            cmds = [num(r, name + "_cmd_v") for r in self.trace]
+            cmds = [c for c in cmds if math.isfinite(c)]
+            self.assertTrue(cmds, "no cmd_v in the trace")
+            print("[closed loop] %s least commanded speed = %.4f m/s (limit >= %.4f)" % (name, min(cmds), limit))
+            self.assertGreaterEqual(min(cmds), limit, "commanded %.4f m/s: reversing" % min(cmds))
         self.each(check)
 
     def test_no_creep(self):

@@ -33,6 +33,9 @@
   <arg name="governor" default="false" doc="true: the braking governor (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
   <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
   <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
+  <arg name="spacing" default="constant_distance" doc="planner spacing policy: constant_distance | time_headway (the scenario's time_headway: run_scenario.py sets it)"/>
+  <arg name="time_headway" default="1.0" doc="planner time headway with spacing:=time_headway, s"/>
+  <arg name="brake_for_leader" default="false" doc="planner: the desired point brakes with a braking leader (run_scenario.py --brake-for-leader)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
@@ -44,6 +47,9 @@
     <arg name="breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
     <arg name="leader_position" value="$(arg leader_position)"/>
     <arg name="forget_distance" value="$(arg forget_distance)"/>
+    <arg name="spacing" value="$(arg spacing)"/>
+    <arg name="time_headway" value="$(arg time_headway)"/>
+    <arg name="brake_for_leader" value="$(arg brake_for_leader)"/>
     <arg name="cycle" value="$(eval 'frame' if lockstep else 'timer')"/>
     <arg name="cmd_vel_stamped" value="true"/>
     <arg name="reverse" value="$(arg reverse)"/>

@@ -336,6 +336,13 @@ FollowerMetrics::FollowerMetrics(std::string name, double follow_distance_m, std
     throw std::invalid_argument("follow_distance_m must be > 0");
 }
 
+void FollowerMetrics::setTimeHeadway(double time_headway_s)
+{
+  if (!std::isfinite(time_headway_s) || time_headway_s < 0.0)
+    throw std::invalid_argument("time_headway_s must be >= 0");
+  time_headway_s_ = time_headway_s;
+}
+
 void FollowerMetrics::setConvoy(const std::string& follows, const Camera& camera, double plate_half_width_m)
 {
   follows_ = follows;
@@ -393,7 +400,8 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
                                        *follower_s_ + params_.gap_search_window_m) :
                         nearest;
       follower_s_ = along.s;
-      const double gap = leader.length() - along.s - follow_distance_m_;
+      const double v = sample.truth_speed && std::isfinite(*sample.truth_speed) ? std::max(0.0, *sample.truth_speed) : 0.0;
+      const double gap = leader.length() - along.s - follow_distance_m_ - time_headway_s_ * v;
       row.gap_error = gap;
       gap_.add(gap);
       last_gap_ = gap;

@@ -177,6 +177,7 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
     FollowerState* fp = f.get();
     f->name = fs.name;
     f->metrics = std::make_unique<FollowerMetrics>(fs.name, fs.follow_distance_m, scenario_.obstacles, metrics_params_);
+    f->metrics->setTimeHeadway(fs.time_headway_s);  // the gap error against the policy the follower runs
     f->path = LeaderPath(metrics_params_);
     f->reference = &leader_path_;
     for (const auto& ahead : followers_)
@@ -460,6 +461,7 @@ void Recorder::writeRow(double t, double previous_t)
     {
       sample.truth = Eigen::Vector2d(truth.x, truth.y);
       sample.truth_yaw = truth.yaw;
+      sample.truth_speed = truth.v;
     }
     // every other vehicle's true pose: contacts, and whose plate the tracker is on
     const convoy_sim::WorldStateConstPtr* st = states_.at(t);

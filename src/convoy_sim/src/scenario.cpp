@@ -289,6 +289,8 @@ Leader readLeader(const YAML::Node& n, const std::string& path)
   }
   if (l.mode == "cmd_vel" && !l.path.empty())
     fail(r.keyPath("path"), "must be empty when leader.mode is 'cmd_vel'");
+  l.accel_mps2 = r.number("accel", l.accel_mps2, [](double v) { return v >= 0.0 && v <= 100.0; },
+                          "in [0, 100] (m/s^2; 0: the world's leader_accel_mps2)");
   if (r.has("target"))
   {
     MapReader t(r.get("target"), r.keyPath("target"));
@@ -326,6 +328,8 @@ Follower readFollower(const YAML::Node& n, const std::string& path, std::size_t 
     f.start = readPose(r.get("start"), r.keyPath("start"), f.start);
   f.follow_distance_m = r.number("follow_distance", f.follow_distance_m, positive, "> 0 (m)");
   f.forget_distance_m = r.number("forget_distance", f.forget_distance_m, positive, "> 0 (m)");
+  f.time_headway_s = r.number("time_headway", f.time_headway_s, [](double v) { return v >= 0.0 && v <= 10.0; },
+                              "in [0, 10] (s; 0: constant distance)");
   f.controller = r.string("controller", f.controller);
   f.follows = r.string("follows", f.follows);
   if (r.has("odometry"))

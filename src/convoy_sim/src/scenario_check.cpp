@@ -70,6 +70,7 @@ int main(int argc, char** argv)
       const auto& f = s.followers[i];
       std::cout << (i ? ", " : "") << "{\"name\": " << quoted(f.name) << ", \"follow_distance\": "
                 << f.follow_distance_m << ", \"forget_distance\": " << f.forget_distance_m
+                << ", \"time_headway\": " << f.time_headway_s
                 << ", \"controller\": " << quoted(f.controller) << ", \"follows\": " << quoted(f.follows) << "}";
     }
     std::cout << "]}" << std::endl;

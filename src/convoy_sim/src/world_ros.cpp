@@ -171,7 +171,9 @@ WorldRos::WorldRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadWorldP
 
   const std::string leader = "/" + params_.leader_name;
   if (scenario_.leader.mode == "path")
-    reference_ = std::make_unique<LeaderReference>(scenario_.leader.start, scenario_.leader.path, params_.driver.accel_mps2);
+    reference_ = std::make_unique<LeaderReference>(
+        scenario_.leader.start, scenario_.leader.path,
+        scenario_.leader.accel_mps2 > 0.0 ? scenario_.leader.accel_mps2 : params_.driver.accel_mps2);
   else
     leader_cmd_sub_ = nh_.subscribe(leader + "/cmd_vel", 10, &WorldRos::leaderCmdCallback, this,
                                     ros::TransportHints().tcpNoDelay());

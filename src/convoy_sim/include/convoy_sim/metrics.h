@@ -128,6 +128,7 @@ struct FollowerSample
 {
   double t_s = 0.0;                         ///< sim time of the row
   std::optional<Eigen::Vector2d> truth;     ///< ground truth, world
+  std::optional<double> truth_speed;        ///< its true forward speed, m/s (the time-headway gap error)
   std::optional<double> truth_yaw;          ///< its heading, rad
   /// every other vehicle's true pose (world), named: contacts, and which plate the tracker is on
   std::vector<std::pair<std::string, Pose2D>> others;
@@ -145,7 +146,7 @@ struct FollowerRowMetrics
 {
   std::optional<double> desired_error;   ///< |odom - desired|, m
   std::optional<double> path_deviation;  ///< distance of truth to the leader polyline, m
-  std::optional<double> gap_error;       ///< arc length leader - follower - follow distance, m
+  std::optional<double> gap_error;       ///< arc length leader - follower - follow distance (+ h v with time headway), m
   std::optional<double> clearance;       ///< least footprint clearance to any obstacle, m
   std::optional<double> vehicle_gap;     ///< least body-to-body distance to any other vehicle, m
   std::optional<double> leader_path_deviation;  ///< distance of truth to the leader's own path (a convoy), m
@@ -228,6 +229,10 @@ public:
   /// their border, m (for the identity check).
   void setConvoy(const std::string& follows, const Camera& camera, double plate_half_width_m);
 
+  /// The follower runs the planner's time-headway spacing (issue 16): its gap error is measured against
+  /// follow distance + h * its true speed (>= 0), the gap its own policy asks for. h = 0: constant distance.
+  void setTimeHeadway(double time_headway_s);
+
   /// Rows must come in increasing time; a row not later than the previous one is ignored (returns nullopt values).
   /// `leader` is the path of the vehicle followed (gap, path deviation); `convoy_leader`, when given, the
   /// leader's own path (leader_path_deviation).
@@ -248,6 +253,7 @@ private:
 
   std::string name_;
   double follow_distance_m_;
+  double time_headway_s_ = 0.0;
   std::vector<Obstacle> obstacles_;
   MetricsParams params_;
 

@@ -56,6 +56,9 @@ struct Leader
   /// cmd_vel topic (teleop or another planner) and `path` must be empty.
   std::string mode = "path";
   std::vector<PathSegment> path;
+  /// > 0: the reference's speed ramps (starts and stops), m/s^2, instead of the world's leader_accel_mps2
+  /// (a dead stop: a large value; the leader base is kinematic). 0: the world's.
+  double accel_mps2 = 0.0;
   Target target;
 };
 
@@ -73,6 +76,8 @@ struct Follower
   Pose2D start{ 0.0, 0.0, 0.0 };
   double follow_distance_m = 1.0; ///< this follower's planner follow distance
   double forget_distance_m = 0.5; ///< this follower's planner forget distance
+  double time_headway_s = 0.0;    ///< > 0: the planner's time-headway spacing (gap = follow distance + this * own speed), s;
+                                  ///< 0: constant distance. The gap error is measured against the same policy
   std::string controller = "";    ///< control law name; empty: the controller's default
   std::string follows = "leader"; ///< the vehicle whose plate this follower's camera tracks: "leader" or an
                                   ///< earlier follower's name (a convoy)
