@@ -172,6 +172,32 @@ TEST(FollowerMetricsTest, GapOnAStraightLine)
   EXPECT_NEAR(*m.summary().final_gap_error_m, 0.5, 1e-9);
 }
 
+TEST(FollowerMetricsTest, TimeHeadwayGapIsAgainstTheFollowersPolicy)
+{
+  // issue 16: a follower on time headway h is measured against follow distance + h * its true speed
+  LeaderPath leader;
+  FollowerMetrics m("f", 1.0, {});
+  m.setTimeHeadway(2.0);
+  for (int k = 0; k <= 100; ++k)
+  {
+    const double t = 0.1 * k;
+    leader.add(Vector2d(1.5 + 0.1 * t, 0.0), 0.0);
+    FollowerSample s = at(t, Vector2d(0.1 * t, 0.05));
+    s.truth_speed = 0.1;
+    const auto row = m.update(s, leader);
+    ASSERT_TRUE(row.gap_error);
+    EXPECT_NEAR(*row.gap_error, 1.5 - 1.0 - 2.0 * 0.1, 1e-9) << "t = " << t;  // gap - d0 - h v
+  }
+  FollowerMetrics reversing("r", 1.0, {});
+  reversing.setTimeHeadway(2.0);
+  LeaderPath still;
+  still.add(Vector2d(1.5, 0.0), 0.0);
+  FollowerSample s = at(0.0, Vector2d(0.0, 0.0));
+  s.truth_speed = -0.2;  // a reversing follower's policy gap is d0, not shorter
+  EXPECT_NEAR(*reversing.update(s, still).gap_error, 0.5, 1e-9);
+  EXPECT_THROW(m.setTimeHeadway(-1.0), std::invalid_argument);
+}
+
 TEST(FollowerMetricsTest, GapAlongAFullCircleDoesNotJumpToTheFirstLap)
 {
   const double r = 1.0;

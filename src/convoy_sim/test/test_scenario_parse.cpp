@@ -155,6 +155,24 @@ background: {texture: false, distractors: 0}
   EXPECT_EQ(s.background.distractors, 0);
 }
 
+TEST(ScenarioParse, TimeHeadwayAndLeaderAccelParse)
+{
+  // issue 16: a follower's time headway (0 = constant distance) and the leader's speed ramps
+  const Scenario d = convoy_sim::parseScenario(kMinimal);
+  EXPECT_NEAR(d.followers[0].time_headway_s, 0.0, kTol) << "default: constant distance";
+  EXPECT_NEAR(d.leader.accel_mps2, 0.0, kTol) << "default: the world's ramps";
+  const Scenario s = convoy_sim::parseScenario(R"(
+leader: {accel: 20.0}
+followers: [{time_headway: 2.0}]
+)");
+  EXPECT_NEAR(s.followers[0].time_headway_s, 2.0, kTol);
+  EXPECT_NEAR(s.leader.accel_mps2, 20.0, kTol);
+  EXPECT_NE(errorOf("leader: {}\nfollowers: [{time_headway: -1}]\n").find("followers[0].time_headway"), std::string::npos)
+      << errorOf("leader: {}\nfollowers: [{time_headway: -1}]\n");
+  EXPECT_NE(errorOf("leader: {accel: -1}\nfollowers: [{}]\n").find("leader.accel"), std::string::npos)
+      << errorOf("leader: {accel: -1}\nfollowers: [{}]\n");
+}
+
 TEST(ScenarioParse, LightingGainIsPiecewiseLinear)
 {
   const Scenario s = convoy_sim::parseScenario(kIssueExample);
