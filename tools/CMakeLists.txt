@@ -22,4 +22,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/fleet_dry_run.test)
   # convoy calibrate --noise: known-noise bags and short simulated recordings
   add_rostest(test/calibrate_noise.test)
+  # tools/braking_limit.py: the closest approach braking physics allows (./convoy bench stops)
+  add_rostest(test/braking_limit.test)
 endif()

@@ -118,6 +118,14 @@ public:
   double lostRemainingM() const;
   /// Time since the loss began (0 when not lost), s, at the last cycle.
   double lostElapsedS() const { return lost_ && std::isfinite(last_cycle_t_) ? std::max(0.0, last_cycle_t_ - lost_t0_) : 0.0; }
+  /// The follower's own speed now (its odometry), m/s: the time-headway spacing policy's v with
+  /// headway_on_odometry (spacing_policy.h). Non-finite values are ignored; unused otherwise.
+  void observeFollowerSpeed(double speed_mps);
+
+  /// The desired gap along the leader's path, m: follow_distance_m with constant distance,
+  /// follow_distance_m + time_headway_s * max(v, 0) with time headway, v the published point's speed
+  /// (or the odometry speed with headway_on_odometry) low-passed at headway_speed_cutoff_hz.
+  double followDistance() const;
 
   /// The filter of where the leader can be (gate_leader), fed by observeLeader and addCrumb.
   const LeaderTrack& leaderTrack() const { return track_; }
@@ -152,6 +160,13 @@ public:
 
 private:
   void refit();
+  /// Time headway: moves the follow point, the cap and the thesis's point by the change of the desired
+  /// gap since they were placed (their leader anchors stay), so each lies followDistance() behind them.
+  void applySpacing();
+  /// brake_for_leader: the highest speed from which the published point, braking at decel_mps2, stops
+  /// within room_m (to its limit) plus the braking leader's stopping distance; inf while the leader is
+  /// not seen braking (LeaderTrack) or its estimate is stale.
+  double leaderStopSpeed(double t, double room_m, double decel_mps2) const;
   void fillOutput(double t);
   /// A measurement at t of position p: false when the leader cannot be there after the loss (lost only).
   bool reacquirable(double t, const Eigen::Vector2d& p) const;
@@ -210,6 +225,9 @@ private:
   bool have_seen_ = false;
   Eigen::Vector2d last_seen_ = Eigen::Vector2d::Zero();  // last accepted leader measurement, odom, m
   double last_seen_t_ = 0.0;
+  double follower_speed_ = 0.0;     // the follower's last observed speed, m/s (time headway)
+  double headway_speed_ = 0.0;      // the low-passed speed the time headway uses, m/s
+  double spacing_applied_m_ = 0.0;  // the gap tau_follow_, tau_cap_ and tau_desired_ were placed with, m
 };
 
 }  // namespace convoy_planner

@@ -24,6 +24,7 @@ Parameters (all optional but out_dir; a threshold that is absent is not checked)
                            re-acquisition (no jump)
   ~timeout_s               wall time to wait for metrics.json (default 600)
   ~followers               the followers to check, each against the same thresholds (default [follower0])
+  ~min_cmd_v_mps           trace: the least speed commanded (>= 0 or a hair below: no reverse)
 Every measured value is printed, so the test log holds the numbers.
 """
 import json
@@ -229,6 +230,20 @@ class ClosedLoop(unittest.TestCase):
     def test_lost_resume_smooth(self):
         self.check_episodes("max_resume_dv_dt", lambda e, lim: self.assertLessEqual(
             e["max_dv_dt"], lim, "the command jumped: %.3f m/s^2 after re-acquisition" % e["max_dv_dt"]), False)
+
+    def test_no_reverse(self):
+        """~min_cmd_v_mps: the least speed any follower was commanded (a convoy never reverses, issue 16)."""
+        limit = self.threshold("min_cmd_v_mps")
+        if limit is None:
+            self.skipTest("min_cmd_v_mps not asked for")
+
+        def check(name):
+            cmds = [num(r, name + "_cmd_v") for r in self.trace]
+            cmds = [c for c in cmds if math.isfinite(c)]
+            self.assertTrue(cmds, "no cmd_v in the trace")
+            print("[closed loop] %s least commanded speed = %.4f m/s (limit >= %.4f)" % (name, min(cmds), limit))
+            self.assertGreaterEqual(min(cmds), limit, "commanded %.4f m/s: reversing" % min(cmds))
+        self.each(check)
 
     def test_no_creep(self):
         window = self.threshold("creep_window_s")
