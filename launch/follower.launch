@@ -137,6 +137,8 @@
   <param name="/$(arg name)/planner/brake_for_leader" value="$(arg brake_for_leader)"/>
   <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
   <param name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
+  <!-- and the governor stands the follow distance behind a leader seen braking -->
+  <param name="/$(arg name)/controller/governor_stop_range_m" value="$(arg follow_distance)"/>
 
   <!-- the pan unit (docs/pan.md): the pan controller keeps the snake's centroid centred; with p2os,
        ptz_bridge.py turns its commands into p2os_msgs/PTZState on ptz_control (std_msgs/Int32 degrees

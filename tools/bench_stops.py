@@ -5,7 +5,8 @@ Runs the three stop scenarios (a stop while catching up, a stop from 0.5 m/s, a 
 lock-step simulation and judges each stop from its trace: the follower's state when the leader starts
 to brake (gap error, both speeds), the closest approach (most negative gap error after it), the
 braking-physics limit of that state (tools/braking_limit.py: both deceleration limits and the loop
-latency) and their ratio (goal <= 2), and whether the follower reversed (commanded or true speed
+latency) and their ratio (goal <= 2), when the follower reacts (its command 1 cm/s below the
+onset's, s after the onset; trace rows at the recorder's rate), and whether the follower reversed (commanded or true speed
 below -1 mm/s). --mode convoy (default): reverse off and the braking governor on, as every follower of
 a convoy runs; lone: the thesis's lone follower (reverse allowed, no governor).
 Writes DIR/stops.md and the table into docs/spacing.md between <!-- stops:begin --> and <!-- stops:end -->.
@@ -27,6 +28,7 @@ import trace_metrics  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIOS = ["stop_catch_up.yaml", "stop_from_0p5.yaml", "stop_dead.yaml"]
 REVERSE_MPS = -1e-3      # a speed below this is reversing
+REACTION_MPS = 0.01      # the follower has reacted once its command is this far below its value at the onset
 FRAME_RATE_DEFAULT = 30.0
 
 
@@ -62,10 +64,13 @@ def judge(rows, name, a_f, b_l, latency):
     closest = min(after)
     limit = braking_limit.closest_approach(gap[onset], max(0.0, vf[onset]), vl[onset], a_f, b_l, latency)
     min_cmd = min(c for c in cmd if math.isfinite(c))
+    # reaction: the first row after the onset whose command is REACTION_MPS below the onset's
+    react = next((t[i] - t[onset] for i in range(onset, len(rows))
+                  if math.isfinite(cmd[i]) and cmd[i] < cmd[onset] - REACTION_MPS), float("nan"))
     min_v = min(v for v in vf if math.isfinite(v))
     return {"onset_s": t[onset], "gap_error0_m": gap[onset], "v_follower_mps": vf[onset], "v_leader_mps": vl[onset],
             "closest_m": closest, "limit_m": limit, "ratio": closest / limit if limit < 0.0 else None,
-            "final_gap_error_m": after[-1], "min_cmd_v_mps": min_cmd, "min_v_mps": min_v,
+            "final_gap_error_m": after[-1], "reaction_s": react, "min_cmd_v_mps": min_cmd, "min_v_mps": min_v,
             "reversed": min_cmd < REVERSE_MPS or min_v < REVERSE_MPS}
 
 
@@ -103,13 +108,13 @@ def main():
                  opts.mode, "reverse off, governor on" if opts.mode == "convoy" else "reverse on, no governor",
                  datetime.date.today().isoformat()), "",
              "| scenario | brake_for_leader | at braking: gap err [cm], follower / leader [m/s] | decel follower / leader [m/s^2], latency [s] "
-             "| closest approach [cm] | braking-physics limit [cm] | ratio (goal <= 2) | final gap err [cm] "
-             "| min cmd_v / min speed [m/s] | reversed |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| follower reacts [s] | closest approach [cm] | braking-physics limit [cm] | ratio (goal <= 2) "
+             "| final gap err [cm] | min cmd_v / min speed [m/s] | reversed |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
-        lines.append("| %s | %s | %s, %.2f / %.2f | %.2f / %s, %.3f | %s | %s | %s | %s | %.3f / %.3f | %s |" % (
+        lines.append("| %s | %s | %s, %.2f / %.2f | %.2f / %s, %.3f | %.2f | %s | %s | %s | %s | %.3f / %.3f | %s |" % (
             r["scenario"], r["brake"], cm(r["gap_error0_m"]), r["v_follower_mps"], r["v_leader_mps"], r["a_f"],
-            "%.2f" % r["b_l"], r["latency_s"], cm(r["closest_m"]), cm(r["limit_m"]),
+            "%.2f" % r["b_l"], r["latency_s"], r["reaction_s"], cm(r["closest_m"]), cm(r["limit_m"]),
             "%.2f" % r["ratio"] if r["ratio"] is not None else "—", cm(r["final_gap_error_m"]),
             r["min_cmd_v_mps"], r["min_v_mps"], "yes" if r["reversed"] else "no"))
     table = "\n".join(lines) + "\n"

@@ -100,10 +100,22 @@ std::string ControllerParams::validate() const
   c.range("governor_min_range_m", governor_min_range_m, 0.0, 100.0, false, "m");
   c.range("governor_leader_decel_mps2", governor_leader_decel_mps2, 0.0, 1e9, true, "m/s^2");
   c.range("governor_latency_s", governor_latency_s, 0.0, 5.0, false, "s");
+  c.range("governor_stop_range_m", governor_stop_range_m, 0.0, 100.0, false, "m");
   c.range("max_turn_rate_radps", max_turn_rate_radps, 0.0, 20.0, true, "rad/s");
   c.range("max_accel_mps2", max_accel_mps2, 0.0, 100.0, true, "m/s^2");
   c.range("max_angular_accel_radps2", max_angular_accel_radps2, 0.0, 100.0, true, "rad/s^2");
   return c.str();
+}
+
+GovernorParams ControllerParams::governorParams() const
+{
+  GovernorParams g;
+  g.min_range_m = governor_min_range_m;
+  g.decel_mps2 = max_accel_mps2;
+  g.leader_decel_mps2 = governor_leader_decel_mps2;
+  g.latency_s = governor_latency_s;
+  g.stop_range_m = governor_stop_range_m;
+  return g;
 }
 
 std::string ControllerParams::describe() const
@@ -129,7 +141,10 @@ std::string ControllerParams::describe() const
     << "max_speed_mps: " << max_speed_mps << " m/s, max_reverse_speed_mps: " << max_reverse_speed_mps
     << " m/s, max_turn_rate_radps: " << max_turn_rate_radps << " rad/s\n"
     << "max_accel_mps2: " << max_accel_mps2 << " m/s^2, max_angular_accel_radps2: " << max_angular_accel_radps2
-    << " rad/s^2, preserve_curvature: " << (preserve_curvature ? "true" : "false");
+    << " rad/s^2, preserve_curvature: " << (preserve_curvature ? "true" : "false") << "\n"
+    << "governor: " << (governor ? "true" : "false") << " (min range " << governor_min_range_m << " m, leader decel "
+    << governor_leader_decel_mps2 << " m/s^2, stop range " << governor_stop_range_m << " m, latency "
+    << governor_latency_s << " s)";
   return o.str();
 }
 

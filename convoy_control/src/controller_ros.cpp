@@ -70,6 +70,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   readParam(pnh_, "governor_min_range_m", params_.governor_min_range_m);
   readParam(pnh_, "governor_leader_decel_mps2", params_.governor_leader_decel_mps2);
   readParam(pnh_, "governor_latency_s", params_.governor_latency_s);
+  readParam(pnh_, "governor_stop_range_m", params_.governor_stop_range_m);
   readParam(pnh_, "max_turn_rate_radps", params_.max_turn_rate_radps);
   readParam(pnh_, "max_accel_mps2", params_.max_accel_mps2);
   readParam(pnh_, "max_angular_accel_radps2", params_.max_angular_accel_radps2);
@@ -277,6 +278,7 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
                         : PlannerStatus::IDLE;
   desired_frame_ = msg.header.frame_id;
   leader_speed_ = std::isfinite(msg.leader_speed) ? msg.leader_speed : 0.0;
+  leader_accel_ = std::isfinite(msg.leader_accel) ? msg.leader_accel : 0.0;
 }
 
 // runs on a manager thread
@@ -458,12 +460,11 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
       if (params_.governor)
       {
         const bool fresh = have_leader_ && std::abs((now - leader_stamp_).toSec()) <= ros_params_.timeout_s;
-        GovernorParams g;
-        g.min_range_m = params_.governor_min_range_m;
-        g.decel_mps2 = params_.max_accel_mps2;
-        g.leader_decel_mps2 = params_.governor_leader_decel_mps2;
-        g.latency_s = params_.governor_latency_s;
-        cap = fresh ? governedSpeed(leader_.norm(), leader_speed_, g) : 0.0;
+        const GovernorParams g = params_.governorParams();
+        // the worst case assumed of the leader, and once it is seen braking, its estimated braking
+        cap = fresh ? std::min(governedSpeed(leader_.norm(), leader_speed_, g),
+                               brakingLeaderSpeed(leader_.norm(), leader_speed_, leader_accel_, g))
+                    : 0.0;
       }
       out = pursuit ? controller_->pursue(now.toSec(), leader_) : controller_->update(now.toSec(), pose_, cap);
       if (!out.valid)

@@ -68,6 +68,37 @@ TEST(BrakingGovernor, GrowsWithRangeAndShrinksWithLatency)
   EXPECT_LT(governedSpeed(1.5, 0.0, slow), governedSpeed(1.5, 0.0, p));
 }
 
+TEST(BrakingLeader, StandsTheStopRangeBehindWhereTheBrakingLeaderWillStand)
+{
+  // a leader at v_l seen braking at b stands v_l^2 / (2 b) on: the follower's stopping distance at the
+  // limit is exactly r - stop_range + v_l^2 / (2 b), whatever b (gentle or dead)
+  GovernorParams p;
+  for (double b : { 0.1, 0.25, 1.0, 20.0 })
+    for (double r : { 1.05, 1.2, 2.0 })
+    {
+      const double v_l = 0.4;
+      const double v = convoy_control::brakingLeaderSpeed(r, v_l, -b, p);
+      EXPECT_NEAR(stoppingDistance(v, p), r - p.stop_range_m + v_l * v_l / (2.0 * b), 1e-12) << "b " << b << " r " << r;
+    }
+  // the numbers of the stop while catching up: range 1.075 m, leader 0.30 m/s braking at 0.25 m/s^2
+  EXPECT_NEAR(convoy_control::brakingLeaderSpeed(1.075, 0.3, -0.25, p),
+              0.3 * (std::sqrt(0.01 + 2.0 * (0.075 + 0.18) / 0.3) - 0.1), 1e-12);
+  EXPECT_EQ(convoy_control::brakingLeaderSpeed(p.stop_range_m, 0.0, -0.25, p), 0.0) << "at the stop range: stand";
+}
+
+TEST(BrakingLeader, NoLimitUnlessTheLeaderIsSeenBraking)
+{
+  GovernorParams p;
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(convoy_control::brakingLeaderSpeed(1.0, 0.4, 0.0, p), inf) << "cruising";
+  EXPECT_EQ(convoy_control::brakingLeaderSpeed(1.0, 0.4, 0.2, p), inf) << "speeding up";
+  EXPECT_EQ(convoy_control::brakingLeaderSpeed(1.0, 0.4, -0.9 * convoy_control::kMinLeaderBrakingMps2, p), inf)
+      << "below the estimate's noise";
+  EXPECT_EQ(convoy_control::brakingLeaderSpeed(1.0, 0.4, std::nan(""), p), inf) << "no estimate: the worst case alone";
+  EXPECT_LT(convoy_control::brakingLeaderSpeed(1.0, 0.4, -convoy_control::kMinLeaderBrakingMps2, p), inf);
+  EXPECT_EQ(convoy_control::brakingLeaderSpeed(std::nan(""), 0.4, -0.3, p), 0.0) << "no range while braking: stop";
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

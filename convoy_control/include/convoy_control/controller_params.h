@@ -7,6 +7,8 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "convoy_control/braking_governor.h"
+
 namespace convoy_control
 {
 enum class ControlLaw
@@ -80,6 +82,11 @@ struct ControllerParams
   double governor_min_range_m = 0.8;       ///< range to the plate ahead to stand at, m
   double governor_leader_decel_mps2 = 1.0; ///< worst braking assumed of the vehicle ahead, m/s^2
   double governor_latency_s = 0.1;         ///< frame to wheels, s
+  double governor_stop_range_m = 1.0;      ///< range to the plate to stand at behind a leader seen braking, m (the
+                                           ///< follow distance: follower.launch sets it to its follow_distance)
+
+  /// The governor's parameters: these fields, with max_accel_mps2 as the follower's own braking.
+  GovernorParams governorParams() const;
 
   /// Empty when every field is in range, else "name = value: allowed range" for each bad one, '; '-separated.
   std::string validate() const;

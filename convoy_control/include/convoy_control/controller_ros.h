@@ -110,6 +110,7 @@ private:
   bool have_leader_ = false;  // pursuit: the latest valid leader position (base_link) and its stamp
   Eigen::Vector2d leader_ = Eigen::Vector2d::Zero();
   double leader_speed_ = 0.0;  ///< the vehicle ahead's speed estimate (DesiredState.leader_speed), m/s
+  double leader_accel_ = 0.0;  ///< its acceleration along its heading (DesiredState.leader_accel, negative: braking), m/s^2
   ros::Time leader_stamp_;
   ros::Time snake_arrival_;  ///< of the latest snake_state (its stamp under input cycles)
   ros::Publisher cmd_pub_, state_pub_, timing_pub_;
