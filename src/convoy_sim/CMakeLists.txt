@@ -16,7 +16,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # the world's state: every vehicle at one instant, in one message (docs/simulation.md)
-add_message_files(DIRECTORY msg FILES VehicleState.msg WorldState.msg)
+add_message_files(DIRECTORY msg FILES VehicleState.msg WorldState.msg CameraPose.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(

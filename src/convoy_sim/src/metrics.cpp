@@ -106,17 +106,35 @@ double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m
   return d;
 }
 
-std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle)
+Eigen::Isometry3d nominalCameraPose(const Pose2D& self, const Camera& camera)
 {
-  // the plate centre in the follower's body frame, then in the camera (looking along body x, level)
-  const double dx = vehicle.x - self.x, dy = vehicle.y - self.y;
-  const double c = std::cos(self.yaw), s = std::sin(self.yaw);
-  const double forward = c * dx + s * dy - camera.mount_x, left = -s * dx + c * dy - camera.mount_y;
-  if (forward < 0.05)
+  // world <- base_link (planar pose) <- camera_link (the mount, level) <- optical (z forward, x right, y down)
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(self.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(self.x, self.y, 0.0);
+  Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+  mount.translation() = Eigen::Vector3d(camera.mount_x, camera.mount_y, camera.mount_z);
+  Eigen::Matrix3d link_to_optical;
+  link_to_optical << 0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, -1.0, 0.0;  // columns: optical x, y, z in camera_link
+  mount.linear() = link_to_optical;
+  return T * mount;
+}
+
+std::optional<Eigen::Vector2d> plateInImage(const Eigen::Isometry3d& T_world_optical, const Camera& camera,
+                                            const Pose2D& vehicle)
+{
+  // the plate centre (the vehicle's origin at the camera's mount height) in the optical frame
+  const Eigen::Vector3d p = T_world_optical.inverse(Eigen::Isometry) * Eigen::Vector3d(vehicle.x, vehicle.y, camera.mount_z);
+  if (p.z() < 0.05)
     return std::nullopt;
   const double cx = camera.cx < 0.0 ? 0.5 * camera.width : camera.cx;
   const double cy = camera.cy < 0.0 ? 0.5 * camera.height : camera.cy;
-  return Eigen::Vector2d(cx - camera.fx * left / forward, cy);
+  return Eigen::Vector2d(cx + camera.fx * p.x() / p.z(), cy + camera.fy * p.y() / p.z());
+}
+
+std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle)
+{
+  return plateInImage(nominalCameraPose(self, camera), camera, vehicle);
 }
 
 namespace
@@ -130,16 +148,16 @@ struct SeenPlate
 
 /// The plates of `others` in front of the camera, nearest first, each marked hidden when a nearer
 /// vehicle's body covers it on the image.
-std::vector<SeenPlate> seenPlates(const Pose2D& self, const Camera& camera,
+std::vector<SeenPlate> seenPlates(const Eigen::Isometry3d& T_world_optical, const Camera& camera,
                                   const std::vector<std::pair<std::string, Pose2D>>& others, double half_width_m)
 {
   std::vector<SeenPlate> seen;
-  const double c = std::cos(self.yaw), s = std::sin(self.yaw);
+  const Eigen::Isometry3d T_optical_world = T_world_optical.inverse(Eigen::Isometry);
   for (const auto& o : others)
   {
-    const auto px = plateInImage(self, camera, o.second);
+    const auto px = plateInImage(T_world_optical, camera, o.second);
     if (px)
-      seen.push_back({ &o.first, px->x(), c * (o.second.x - self.x) + s * (o.second.y - self.y) - camera.mount_x,
+      seen.push_back({ &o.first, px->x(), (T_optical_world * Eigen::Vector3d(o.second.x, o.second.y, camera.mount_z)).z(),
                        false });
   }
   std::sort(seen.begin(), seen.end(), [](const SeenPlate& a, const SeenPlate& b) { return a.forward < b.forward; });
@@ -154,8 +172,15 @@ std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& came
                                           const std::vector<std::pair<std::string, Pose2D>>& others,
                                           const Eigen::Vector2d& centroid_px, double plate_half_width_m)
 {
+  return trackedVehicle(nominalCameraPose(self, camera), camera, others, centroid_px, plate_half_width_m);
+}
+
+std::optional<std::string> trackedVehicle(const Eigen::Isometry3d& T_world_optical, const Camera& camera,
+                                          const std::vector<std::pair<std::string, Pose2D>>& others,
+                                          const Eigen::Vector2d& centroid_px, double plate_half_width_m)
+{
   const SeenPlate* best = nullptr;
-  const auto seen = seenPlates(self, camera, others, plate_half_width_m);
+  const auto seen = seenPlates(T_world_optical, camera, others, plate_half_width_m);
   for (const SeenPlate& p : seen)
     if (!p.hidden && (!best || std::abs(p.u - centroid_px.x()) < std::abs(best->u - centroid_px.x())))
       best = &p;
@@ -169,7 +194,7 @@ std::vector<std::string> visiblePlates(const Pose2D& self, const Camera& camera,
                                        double plate_half_width_m)
 {
   std::vector<std::string> out;
-  for (const SeenPlate& p : seenPlates(self, camera, others, plate_half_width_m))
+  for (const SeenPlate& p : seenPlates(nominalCameraPose(self, camera), camera, others, plate_half_width_m))
     if (!p.hidden && p.u >= 0.0 && p.u < camera.width)
       out.push_back(*p.name);
   return out;
@@ -444,8 +469,14 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
     // identity: whose plate the tracked contour's centroid is on, judged from ground truth
     if (camera_ && sample.truth_yaw && sample.snake_centroid_px)
     {
-      row.tracked_vehicle = trackedVehicle(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
-                                           *sample.snake_centroid_px, plate_half_width_m_);
+      // through the camera that took the image when the simulator says where it was (the shaking mount,
+      // the latency), else through the nominal camera at this row
+      row.tracked_vehicle =
+          sample.image_truth ?
+              trackedVehicle(sample.image_truth->T_world_optical, *camera_, sample.image_truth->others,
+                             *sample.snake_centroid_px, plate_half_width_m_) :
+              trackedVehicle(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
+                             *sample.snake_centroid_px, plate_half_width_m_);
       const bool swapped = row.tracked_vehicle && *row.tracked_vehicle != follows_;
       if (swapped && !swapped_)
         ++swaps_;

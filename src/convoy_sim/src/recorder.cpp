@@ -199,6 +199,10 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
         ns + "snake_state", kQueue,
         [fp](const convoy_msgs::SnakeStateConstPtr& m) { fp->snake.add(m->header.stamp.toSec(), m); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    f->subs.push_back(nh.subscribe<convoy_sim::CameraPose>(
+        ns + "camera/pose_truth", kQueue,
+        [fp](const convoy_sim::CameraPoseConstPtr& m) { fp->camera_pose.add(m->header.stamp.toSec(), m); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<convoy_msgs::ControllerState>(
         ns + "controller_state", kQueue, [this, fp](const convoy_msgs::ControllerStateConstPtr& m) {
           fp->ctrl.add(m->header.stamp.toSec(), m);
@@ -472,7 +476,31 @@ void Recorder::writeRow(double t, double previous_t)
             sample.others.emplace_back((*st)->vehicles[i].name, Pose2D{ o->x, o->y, o->yaw });
     if (snake && snake->status == convoy_msgs::SnakeState::STATUS_TRACKING && std::isfinite(snake->xc_px) &&
         std::isfinite(snake->yc_px))
+    {
       sample.snake_centroid_px = Eigen::Vector2d(snake->xc_px, snake->yc_px);
+      // the camera that took this snake state's image, and the others where that image shows them
+      const double image_t = snake->header.stamp.toSec();
+      const convoy_sim::CameraPoseConstPtr* cpp = f.camera_pose.at(image_t);
+      if (cpp && std::abs((*cpp)->header.stamp.toSec() - image_t) < 1e-6)
+      {
+        const geometry_msgs::Pose& q = (*cpp)->pose;
+        const Eigen::Quaterniond r(q.orientation.w, q.orientation.x, q.orientation.y, q.orientation.z);
+        if (std::isfinite(q.position.x) && std::isfinite(q.position.y) && std::isfinite(q.position.z) &&
+            std::isfinite(r.norm()) && r.norm() > 0.5)
+        {
+          FollowerSample::ImageTruth it;
+          it.T_world_optical.linear() = r.normalized().toRotationMatrix();
+          it.T_world_optical.translation() = Eigen::Vector3d(q.position.x, q.position.y, q.position.z);
+          const double exposure_t = (*cpp)->exposure_mid.toSec();
+          if (st)
+            for (std::size_t i = 0; i < (*st)->vehicles.size(); ++i)
+              if (i != f.vehicle)
+                if (const std::optional<Pose> o = vehicleAt(i, exposure_t, false))
+                  it.others.emplace_back((*st)->vehicles[i].name, Pose2D{ o->x, o->y, o->yaw });
+          sample.image_truth = std::move(it);
+        }
+      }
+    }
     sample.leader_moving = leader && std::abs(leader->v) > 1e-3;
     if (odom_opt)
       sample.odom = Eigen::Vector2d(odom.x, odom.y);
@@ -536,6 +564,7 @@ void Recorder::writeRow(double t, double previous_t)
     // what later rows can no longer ask for
     f.desired.prune(t);
     f.snake.prune(t);
+    f.camera_pose.prune(t - 1.0);  // looked up at the snake state's (image) stamp, which is older than t
     f.ctrl.prune(t);
     f.cmd.prune(t);
     f.crumbs.prune(t);

@@ -129,6 +129,7 @@ SimCameraFrame SimCamera::render(const VehicleMotion& self, const VehicleMotion*
   out.exposure_mid_s = t_s - out.delay_s;
   const double mid = out.exposure_mid_s;
   FrameInput in = instant(self, target, others, t_s, mid, index, bodies, &out.mount_vibration);
+  out.T_world_camera = in.T_world_camera;
 
   if (sx.exposure_s > 0.0)
   {

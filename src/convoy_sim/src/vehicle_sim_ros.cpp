@@ -3,6 +3,7 @@
 #include "odometry_msg.h"
 
 #include <convoy_common/stage_clock.h>
+#include <convoy_sim/CameraPose.h>
 #include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -14,6 +15,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Header.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -149,6 +151,7 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2);
     image_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
     target_pub_ = nh.advertise<geometry_msgs::PoseStamped>("camera/target_truth", 2);
+    camera_pose_pub_ = nh.advertise<convoy_sim::CameraPose>("camera/pose_truth", 2);
     timing_pub_ = nh.advertise<convoy_msgs::StageTiming>("pipeline_timing", 20);
     if (params_.publish_tf)
       publishStaticTf();
@@ -353,6 +356,23 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
     truth->pose.orientation.z = q.z();
     truth->pose.orientation.w = q.w();
     target_pub_.publish(truth);
+  }
+  {
+    // where the camera truly was for this image (the identity judge of the recorder projects through it)
+    convoy_sim::CameraPosePtr cam = boost::make_shared<convoy_sim::CameraPose>();
+    cam->header.stamp = stamp;
+    cam->header.frame_id = params_.world_frame;
+    cam->exposure_mid.fromSec(std::max(0.0, frame.exposure_mid_s));
+    const Eigen::Vector3d t = frame.T_world_camera.translation();
+    const Eigen::Quaterniond q(frame.T_world_camera.linear());
+    cam->pose.position.x = t.x();
+    cam->pose.position.y = t.y();
+    cam->pose.position.z = t.z();
+    cam->pose.orientation.x = q.x();
+    cam->pose.orientation.y = q.y();
+    cam->pose.orientation.z = q.z();
+    cam->pose.orientation.w = q.w();
+    camera_pose_pub_.publish(cam);
   }
   if (timing_pub_.getNumSubscribers() > 0)
   {

@@ -395,6 +395,87 @@ TEST(TrackedVehicle, TheNearestVisiblePlateUnderTheCentroid)
   EXPECT_EQ(hidden[0], "follower0");
 }
 
+namespace
+{
+/// The nominal camera of `self` turned about the vertical by yaw_rad (the mount shaking), m / rad.
+Eigen::Isometry3d shaken(const convoy_sim::Pose2D& self, const convoy_sim::Camera& cam, double yaw_rad)
+{
+  Eigen::Isometry3d T = convoy_sim::nominalCameraPose(self, cam);
+  T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * T.linear();
+  return T;
+}
+}  // namespace
+
+TEST(IdentityJudge, TheNominalCameraIsTheLevelMountAndThePoseOverloadAgrees)
+{
+  using convoy_sim::Pose2D;
+  convoy_sim::Camera cam;
+  const Pose2D self{ 0.3, -0.2, 0.4 };
+  const Eigen::Isometry3d T = convoy_sim::nominalCameraPose(self, cam);
+  // the optical axis along body x, level, at the mount
+  EXPECT_NEAR((T.linear().col(2) - Eigen::Vector3d(std::cos(0.4), std::sin(0.4), 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(T.linear().col(1).z(), -1.0, 1e-12) << "optical y is down";
+  EXPECT_NEAR(T.translation().z(), cam.mount_z, 1e-12);
+  const Pose2D other{ 1.5, 0.4, 0.0 };
+  const auto a = convoy_sim::plateInImage(self, cam, other), b = convoy_sim::plateInImage(T, cam, other);
+  ASSERT_TRUE(a && b);
+  EXPECT_NEAR((*a - *b).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(a->y(), 240.0, 1e-9) << "a plate at the camera's height is on the middle row";
+}
+
+TEST(IdentityJudge, AShakingCameraIsNoSwapAndARealSwapIsStillCaught)
+{
+  using convoy_sim::Pose2D;
+  convoy_sim::Camera cam;  // fx 835.235, mount x 0.1
+  // follower1 at the origin tracks follower0 1 m ahead of its camera (u = 320); the leader 2.5 m ahead
+  // of it and 0.18 m to the left projects at u = 320 - 835.235 * 0.18 / 2.5 = 259.9, 60 px apart (not
+  // hidden: follower0's plate with its border covers +-50 px at 1 m). A peak of the thesis_hardware
+  // mount's yaw shake (3.4 std at 0.2 m/s: std 0.74 deg), 2.5 deg to the right, moves both plates ~36 px left
+  // in the image: follower0's plate lands nearer the leader's nominal projection than its own.
+  const Pose2D self{ 0.0, 0.0, 0.0 };
+  const std::vector<std::pair<std::string, Pose2D>> others = { { "leader", Pose2D{ 2.6, 0.18, 0.0 } },
+                                                               { "follower0", Pose2D{ 1.1, 0.0, 0.0 } } };
+  const double shake = -2.5 * M_PI / 180.0;
+  const Eigen::Isometry3d real = shaken(self, cam, shake);
+  const Vector2d on_follower0 = *convoy_sim::plateInImage(real, cam, others[1].second);
+  const Vector2d on_leader = *convoy_sim::plateInImage(real, cam, others[0].second);
+  EXPECT_NEAR(on_follower0.x(), 320.0 - cam.fx * std::tan(2.5 * M_PI / 180.0), 0.5);
+  // the nominal camera is fooled (what the judge did before it knew the camera's real pose) ...
+  EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, others, on_follower0, 0.06), "leader");
+  // ... the real camera is not, and a contour truly on the leader's plate is still the leader (the
+  // negative control: the judge still sees a real swap)
+  EXPECT_EQ(*convoy_sim::trackedVehicle(real, cam, others, on_follower0, 0.06), "follower0");
+  EXPECT_EQ(*convoy_sim::trackedVehicle(real, cam, others, on_leader, 0.06), "leader");
+
+  // the same through FollowerMetrics: 4 s of a mount shaking +-2.5 deg at 1.5 Hz, the contour on
+  // follower0's plate, then 1 s on the leader's
+  auto run = [&](bool with_truth, double swap_from_s) {
+    FollowerMetrics m("follower1", 1.0, {});
+    m.setConvoy("follower0", cam, 0.06);
+    LeaderPath ahead;
+    for (int i = 0; i <= 100; ++i)
+      ahead.add(Vector2d(0.05 * i, 0.0), 0.0);
+    for (int k = 0; k < 50; ++k)
+    {
+      const double t = 0.1 * k;
+      FollowerSample s = at(t, Vector2d(0.0, 0.0));
+      s.truth_yaw = 0.0;
+      s.others = others;
+      const Eigen::Isometry3d cam_t = shaken(self, cam, 2.5 * M_PI / 180.0 * std::sin(2.0 * M_PI * 1.5 * t));
+      s.snake_centroid_px = *convoy_sim::plateInImage(cam_t, cam, others[t >= swap_from_s ? 0 : 1].second);
+      if (with_truth)
+        s.image_truth = FollowerSample::ImageTruth{ cam_t, others };
+      m.update(s, ahead);
+    }
+    return m.summary();
+  };
+  const convoy_sim::FollowerSummary nominal = run(false, 1e9), judged = run(true, 1e9), real_swap = run(true, 4.0);
+  EXPECT_GT(nominal.identity_swaps, 0) << "without the camera's real pose the shake counts as swaps";
+  EXPECT_EQ(judged.identity_swaps, 0) << "with it, none";
+  EXPECT_EQ(real_swap.identity_swaps, 1) << "a contour on the leader's plate is a swap";
+  EXPECT_NEAR(real_swap.identity_swap_s, 1.0, 1e-9);
+}
+
 TEST(FollowerMetricsTest, VehicleContactsIdentitySwapsAndStringStability)
 {
   using convoy_sim::Pose2D;

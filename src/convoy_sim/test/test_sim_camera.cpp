@@ -1,5 +1,6 @@
 // The camera device with its imperfections (sim_camera.h, docs/sensing.md) against analytic answers.
 #include <convoy_sim/camera_scenario.h>
+#include <convoy_sim/metrics.h>
 #include <convoy_sim/sim_camera.h>
 
 #include <gtest/gtest.h>
@@ -217,4 +218,45 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+TEST(SimCamera, TheFramesCameraPoseIsTheOneItsImageWasDrawnWith)
+{
+  // camera/pose_truth: the recorder's identity judge projects the plates through the frame's
+  // T_world_camera with the other vehicles where they were at exposure_mid_s. A camera shaking twice as
+  // hard as thesis_hardware's (idle yaw 1.5 deg) drives at 0.5 m/s behind follower0 (its target, 1 m
+  // ahead) with the leader 60 px beside it in the image: in every frame the judge through the frame's
+  // pose puts the plate's true centre on follower0, and the nominal camera (the judge before) does not
+  // in some, so the test can tell them apart.
+  Scenario s = scenario(Realism::ThesisHardware);
+  s.sensing.vibration.idle_yaw_deg = 1.5;
+  const CameraSetup setup = cameraSetupFromScenario(s, "follower0");
+  SimCamera cam(setup);
+  Image img;
+  const double v = 0.5;
+  int nominal_wrong = 0;
+  for (std::uint64_t k = 0; k < 90; ++k)
+  {
+    const double t = 2.0 + k / 30.0, x = v * (t - 2.0);
+    const VehicleMotion self{ { x, 0.0, 0.0 }, v, 0.0 }, ahead{ { x + 1.1, 0.0, 0.0 }, v, 0.0 },
+        leader{ { x + 2.6, 0.18, 0.0 }, v, 0.0 };
+    const SimCameraFrame f = cam.render(self, &ahead, { leader }, t, 60 + k, true, img.data.data(), 640, 480, 2560);
+    ASSERT_TRUE(f.truth.present && f.truth.in_front);
+    // the plate the image shows, through the frame's camera, is where its vehicle was at the exposure
+    const double back = f.exposure_mid_s - t;
+    const Eigen::Vector3d plate_world = (f.T_world_camera * f.truth.T_camera_plate).translation();
+    EXPECT_NEAR(plate_world.x(), x + 1.1 + v * back, 1e-9) << "frame " << k;
+    EXPECT_NEAR(plate_world.y(), 0.0, 1e-9) << "frame " << k;
+    EXPECT_NEAR(plate_world.z(), s.camera.mount_z, 1e-9) << "frame " << k;
+    // its centre in the ideal image (the tracker's rectified centroid)
+    const Eigen::Vector3d c = f.truth.T_camera_plate.translation();
+    const Eigen::Vector2d centroid(320.0 + s.camera.fx * c.x() / c.z(), 240.0 + s.camera.fy * c.y() / c.z());
+    const std::vector<std::pair<std::string, Pose2D>> then = { { "follower0", Pose2D{ x + 1.1 + v * back, 0.0, 0.0 } },
+                                                               { "leader", Pose2D{ x + 2.6 + v * back, 0.18, 0.0 } } };
+    EXPECT_EQ(*trackedVehicle(f.T_world_camera, s.camera, then, centroid, 0.06), "follower0") << "frame " << k;
+    const std::vector<std::pair<std::string, Pose2D>> now = { { "follower0", Pose2D{ x + 1.1, 0.0, 0.0 } },
+                                                              { "leader", Pose2D{ x + 2.6, 0.18, 0.0 } } };
+    nominal_wrong += *trackedVehicle(Pose2D{ x, 0.0, 0.0 }, s.camera, now, centroid, 0.06) != "follower0";
+  }
+  EXPECT_GT(nominal_wrong, 0) << "the nominal camera is fooled by this shake in some frames";
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <map>
@@ -64,9 +65,16 @@ double footprintClearance(const Obstacle& b, const Eigen::Vector2d& p, double ra
 /// smallest overlap along a separating axis), m.
 double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m);
 
-/// Pixel (u right, v down) of a vehicle's plate centre, on its origin at the camera's height, in the
-/// image of the camera (scenario.h Camera: intrinsics and mount) of a vehicle at `self`; nullopt when
-/// it is less than 5 cm in front of the camera.
+/// The nominal camera of a vehicle at `self`: camera_optical_frame in the world (z forward along body x,
+/// x right, y down), level on the scenario's mount, no vibration, no pan.
+Eigen::Isometry3d nominalCameraPose(const Pose2D& self, const Camera& camera);
+
+/// Pixel (u right, v down) of a vehicle's plate centre, on its origin at the camera's mount height, in
+/// the ideal (undistorted) image of the camera whose optical frame is `T_world_optical` (scenario.h
+/// Camera: intrinsics, mount height); nullopt when it is less than 5 cm in front of the camera.
+std::optional<Eigen::Vector2d> plateInImage(const Eigen::Isometry3d& T_world_optical, const Camera& camera,
+                                            const Pose2D& vehicle);
+/// The same through the nominal camera of a vehicle at `self`.
 std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& camera, const Pose2D& vehicle);
 
 /// Whose plate a tracked contour centred at `centroid_px` is on, from ground truth: of the vehicles in
@@ -74,6 +82,11 @@ std::optional<Eigen::Vector2d> plateInImage(const Pose2D& self, const Camera& ca
 /// (half width with its border `plate_half_width_m`: the bodies stay below the camera's line of sight),
 /// the one whose plate projects nearest; nullopt when none is in view.
 std::optional<std::string> trackedVehicle(const Pose2D& self, const Camera& camera,
+                                          const std::vector<std::pair<std::string, Pose2D>>& others,
+                                          const Eigen::Vector2d& centroid_px, double plate_half_width_m);
+/// The same through the camera whose optical frame is `T_world_optical` (the simulator's true camera of
+/// the image: the vibrating mount, the pan; `others` where they were at that image's exposure).
+std::optional<std::string> trackedVehicle(const Eigen::Isometry3d& T_world_optical, const Camera& camera,
                                           const std::vector<std::pair<std::string, Pose2D>>& others,
                                           const Eigen::Vector2d& centroid_px, double plate_half_width_m);
 
@@ -133,6 +146,16 @@ struct FollowerSample
   /// every other vehicle's true pose (world), named: contacts, and which plate the tracker is on
   std::vector<std::pair<std::string, Pose2D>> others;
   std::optional<Eigen::Vector2d> snake_centroid_px;  ///< the tracked contour's centroid while TRACKING, px
+  /// The image the centroid was measured in, as the simulator took it (camera/pose_truth): its camera's
+  /// optical frame in the world at the exposure's middle, and every other vehicle's pose at that
+  /// instant. The identity judge projects the plates through it; nullopt: through the nominal camera at
+  /// this row (a recording without it).
+  struct ImageTruth
+  {
+    Eigen::Isometry3d T_world_optical = Eigen::Isometry3d::Identity();
+    std::vector<std::pair<std::string, Pose2D>> others;
+  };
+  std::optional<ImageTruth> image_truth;
   bool leader_moving = false;               ///< the leader moves at this row (gap-error norms count from its first motion)
   std::optional<Eigen::Vector2d> odom;      ///< odometry position, odom
   std::optional<Eigen::Vector2d> desired;   ///< planner desired point, odom

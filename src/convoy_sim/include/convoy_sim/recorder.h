@@ -37,6 +37,7 @@
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/SnakeState.h>
 #include <convoy_msgs/StageTiming.h>
+#include <convoy_sim/CameraPose.h>
 #include <convoy_sim/WorldState.h>
 #include <topic_tools/shape_shifter.h>
 
@@ -111,6 +112,7 @@ private:
     std::size_t vehicle = 0;  // index in WorldState.vehicles (looked up on the first state)
     StampedSeries<convoy_msgs::DesiredStateConstPtr> desired;
     StampedSeries<convoy_msgs::SnakeStateConstPtr> snake;
+    StampedSeries<convoy_sim::CameraPoseConstPtr> camera_pose;  // camera/pose_truth: the true camera of each image
     StampedSeries<convoy_msgs::BreadcrumbConstPtr> crumbs;
     StampedSeries<Command> cmd;
     StampedSeries<convoy_msgs::ControllerStateConstPtr> ctrl;

@@ -49,6 +49,9 @@ struct SimCameraFrame
   double delay_s = 0.0;         ///< stamp - exposure_mid_s, s
   PlateGroundTruth truth;       ///< the plate as the image shows it: in the camera's true (vibrating) optical frame
   Eigen::Isometry3d mount_vibration = Eigen::Isometry3d::Identity();  ///< camera_link's offset from the nominal mount
+  /// camera_optical_frame in the world at exposure_mid_s: the camera the image was drawn with (the
+  /// vibrating mount, the pan), what the identity judge projects through (camera/pose_truth)
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
   double analog_gain = 1.0;     ///< the auto-exposure's gain of this frame
   std::array<double, 3> white_balance{ { 1.0, 1.0, 1.0 } };  ///< R, G, B gains of this frame
   RenderStats stats;            ///< the renderer's, of this frame

@@ -10,6 +10,7 @@
 //        and pan/ack (std_msgs/Header: the command of that stamp arrived, for the lock-step world)
 //   pub  camera/camera_info (with the lens distortion D), camera/image_raw (rgba8, a new message per frame),
 //        camera/target_truth (the plate in the camera's true optical frame at the exposure's middle)
+//        camera/pose_truth (convoy_sim/CameraPose: that optical frame in the world, and the exposure's middle)
 //   pub  pipeline_timing (convoy_msgs/StageTiming, stage "camera")  render time of each frame
 //
 // For every state, in this order: tf, odometry, ground truth; when the state is a camera frame,
@@ -62,7 +63,7 @@ private:
   ros::Subscriber pan_sub_;
   ros::Publisher pan_state_pub_, pan_ack_pub_;
   ros::Subscriber state_sub_;
-  ros::Publisher odom_pub_, truth_pub_, image_pub_, info_pub_, target_pub_, timing_pub_, tf_pub_;
+  ros::Publisher odom_pub_, truth_pub_, image_pub_, info_pub_, target_pub_, camera_pose_pub_, timing_pub_, tf_pub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_stamp_;
   bool warned_missing_ = false;
