@@ -2,6 +2,7 @@
 # 3 s of sim time, two followers (the second publishes nothing), one box.
 name: recorder_tiny
 duration_s: 3.0
+realism: clean              # the recorder fed by fake topics: the ideal camera renders fastest
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}
   path: [{straight: 1.5, speed: 0.5}]

@@ -2,6 +2,7 @@
 name: runner_tiny
 duration_s: 4.0
 rate_factor: 4.0
+realism: clean              # the runner's plumbing, no pipeline: the ideal camera renders fastest
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}
   path: [{straight: 1.0, speed: 0.5}]

@@ -3,6 +3,7 @@
 name: test_camera_sim
 duration_s: 30              # s of sim time
 rate_factor: 1.0            # sim time / wall time
+realism: clean              # the device contract is checked against exact geometry: the ideal camera (docs/sensing.md)
 seed: 5
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}           # world; m, m, rad

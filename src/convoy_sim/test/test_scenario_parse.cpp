@@ -263,9 +263,23 @@ TEST(ScenarioParse, CircleScenarioIsTheThesisCircle)
 }
 
 // ---- realism: and sensing: (docs/sensing.md) ------------------------------------------------
-TEST(ScenarioParse, WithoutRealismTheCameraIsClean)
+TEST(ScenarioParse, WithoutRealismTheCameraIsTheThesisHardware)
 {
-  const Scenario s = convoy_sim::parseScenario(kMinimal);
+  // issue 12: a scenario file that does not say otherwise gets the thesis_hardware camera
+  const Scenario d = convoy_sim::parseScenario(kMinimal);
+  EXPECT_EQ(d.realism, convoy_sim::Realism::ThesisHardware);
+  EXPECT_EQ(d.sensing.latency_s, convoy_sim::sensingProfile(convoy_sim::Realism::ThesisHardware).latency_s);
+  EXPECT_GT(d.sensing.latency_s, 0.0);
+  EXPECT_TRUE(d.sensing.vibration.any());
+  // a Scenario built in code is the clean camera
+  const Scenario built;
+  EXPECT_EQ(built.realism, convoy_sim::Realism::Clean);
+  EXPECT_FALSE(built.sensing.vibration.any());
+}
+
+TEST(ScenarioParse, RealismCleanIsTheIdealCamera)
+{
+  const Scenario s = convoy_sim::parseScenario(std::string(kMinimal) + "realism: clean\n");
   EXPECT_EQ(s.realism, convoy_sim::Realism::Clean);
   EXPECT_EQ(s.sensing.exposure_s, 0.0);
   EXPECT_EQ(s.sensing.latency_s, 0.0);

@@ -2,6 +2,7 @@
 name: test_world
 duration_s: 7.0
 rate_factor: 4.0
+realism: clean              # world and base contract, no tracking: the ideal camera renders fastest
 seed: 3
 leader:
   start: {x: 1.5, y: 0.0, yaw: 0.0}

@@ -245,9 +245,10 @@ const std::vector<std::string>& sensingEffects();
 /// JPEG quality of the `jpeg` effect when the profile leaves compression off (it is optional).
 constexpr int kOptionalJpegQuality = 75;
 
-/// The profile of a scenario that does not name one. Clean until the closed-loop goals are shown to hold
-/// under thesis_hardware (issue 12; docs/sensing.md has the side-by-side runs).
-constexpr Realism kDefaultRealism = Realism::Clean;
+/// The profile of a scenario file that does not name one (top-level `realism:`): the camera as imperfect
+/// as the thesis's hardware (issue 12; docs/sensing.md has the side-by-side runs). A Scenario built in
+/// code starts from the clean camera (its members below) until a profile is applied.
+constexpr Realism kDefaultRealism = Realism::ThesisHardware;
 
 /// Default of Scenario::pipeline_latency_s: the median image stamp -> command at the base measured
 /// in the free-running simulation on the 2-core reference machine (docs/simulation.md "Lock-step").
@@ -265,13 +266,13 @@ struct Scenario
   int seed = 1;
   Leader leader;
   std::vector<Follower> followers;
-  Camera camera = cameraProfile(kDefaultRealism);
+  Camera camera = cameraProfile(Realism::Clean);
   std::vector<LightingKey> lighting;
   std::vector<Obstacle> obstacles;
   TargetJitter target_jitter;
   Background background;
-  Realism realism = kDefaultRealism;  ///< the camera's profile (top-level `realism:`)
-  Sensing sensing = sensingProfile(kDefaultRealism);  ///< the camera's imperfections (`sensing:`)
+  Realism realism = Realism::Clean;  ///< the camera's profile (top-level `realism:`; a file without it: kDefaultRealism)
+  Sensing sensing = sensingProfile(Realism::Clean);  ///< the camera's imperfections (`sensing:`)
 
   /// Brightness gain at sim time t (piecewise linear over `lighting`; 1 when empty).
   double lightingGain(double t_s) const;
