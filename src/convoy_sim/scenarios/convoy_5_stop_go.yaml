@@ -8,7 +8,7 @@ rate_factor: max            # lock-step, as fast as the machine allows (--rate-f
 seed: 31
 realism: clean              # not yet thesis_hardware: with it follower0 never holds the leader (lost 49.4 of 50 s, seeds 1, 2): the
                             # leader stands and drives 6-14 m down +x, where convoy_5's follower0 loses it to the profile's glare
-                            # lamp (docs/sensing.md "convoy_5")
+                            # lamp (docs/sensing.md "The default flip")
 leader:
   start: {x: 6.0, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:
