@@ -32,8 +32,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))  # tools/ (source tree) or lib
 # Topics in the bag with --record (camera images are left out: 37 MB/s each; add --record-images).
 LEADER_TOPICS = ["/clock", "/tf", "/tf_static", "/world/state", "/leader/base_pose_ground_truth", "/leader/odom"]
 FOLLOWER_TOPICS = ["odom", "base_pose_ground_truth", "cmd_vel", "camera/camera_info", "camera/target_truth",
-                   "snake_state", "breadcrumb", "planned_path", "breadcrumb_markers", "desired_state",
-                   "desired_pose", "controller_state"]
+                   "camera/pose_truth", "snake_state", "breadcrumb", "planned_path", "breadcrumb_markers",
+                   "desired_state", "desired_pose", "controller_state"]
 
 
 def log(msg):
