@@ -32,6 +32,7 @@
   <test_depend>convoy_planner</test_depend>
   <test_depend>convoy_control</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>yaml-cpp</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

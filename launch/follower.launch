@@ -53,18 +53,18 @@
   <arg name="manager" default="/$(arg name)/manager" doc="the vehicle's nodelet manager"/>
   <arg name="reverse" default="true" doc="true: the follower backs up to restore its follow distance (the thesis, a lone follower); false: never reverses (max_reverse_speed_mps 0: in a convoy the vehicle behind would see its leader back into it)"/>
   <arg name="lost_memory" default="true" doc="planner: with the target lost, follow the remembered path to one follow distance behind where the leader was last seen and stop there (docs/planner.md); false = stop at once and stay stopped until re-acquired (before issue 11)"/>
-  <arg name="governor" default="false" doc="true: the braking governor caps the speed so the follower can always stop short of the vehicle ahead (a convoy; convoy_control/braking_governor.h)"/>
-  <arg name="law" default="path_frame_smc" doc="path_frame_smc (improved, default: docs/closed_loop.md) | sliding_mode (the thesis) | pursuit (baseline: steers at the leader, no path)"/>
-  <arg name="follow_distance" default="1.0" doc="planner: m behind the leader along its path"/>
-  <arg name="forget_distance" default="0.5" doc="planner: crumbs this far behind the follower are forgotten, m"/>
-  <arg name="spacing" default="constant_distance" doc="planner: constant_distance (the thesis: follow_distance along the leader's path) | time_headway (follow_distance + time_headway * the follower's speed; issue 16, docs/spacing.md)"/>
-  <arg name="time_headway" default="1.0" doc="planner: h of spacing:=time_headway, s"/>
-  <arg name="brake_for_leader" default="false" doc="planner: while the leader is seen braking, the desired point brakes so it can stop behind where the leader will stand (issue 16's stops; docs/spacing.md)"/>
-  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
-  <arg name="leader_position" default="true" doc="planner: also re-anchor the follow-distance cap on the tracker's relative position every frame (a braking leader is seen at once; false = the thesis; docs/planner.md)"/>
+  <arg name="governor" default="" doc="empty: the controller config's (false); true: the braking governor caps the speed so the follower can always stop short of the vehicle ahead (a convoy; convoy_control/braking_governor.h)"/>
+  <arg name="law" default="" doc="empty: the controller config's (path_frame_smc, improved: docs/closed_loop.md) | path_frame_smc | sliding_mode (the thesis) | pursuit (baseline: steers at the leader, no path)"/>
+  <arg name="follow_distance" default="" doc="planner: m behind the leader along its path (also the pursuit law's range); empty: the planner config's"/>
+  <arg name="forget_distance" default="" doc="planner: crumbs this far behind the follower are forgotten, m; empty: the planner config's"/>
+  <arg name="spacing" default="" doc="planner, empty: the config's | constant_distance (the thesis: follow_distance along the leader's path) | time_headway (follow_distance + time_headway * the follower's speed; issue 16, docs/spacing.md)"/>
+  <arg name="time_headway" default="" doc="planner: h of spacing:=time_headway, s; empty: the config's"/>
+  <arg name="brake_for_leader" default="" doc="planner, empty: the config's (false); true: while the leader is seen braking, the desired point brakes so it can stop behind where the leader will stand (issue 16's stops; docs/spacing.md)"/>
+  <arg name="breadcrumb_rate_hz" default="" doc="interface: breadcrumbs per second, empty: the config's (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
+  <arg name="leader_position" default="" doc="planner, empty: the config's (true); true: also re-anchor the follow-distance cap on the tracker's relative position every frame (a braking leader is seen at once; false = the thesis; docs/planner.md)"/>
   <arg name="cycle" default="timer" doc="timer: planner and controller at their rate_hz; frame: one cycle of each per camera frame, at its stamp (the lock-step simulation)"/>
-  <arg name="cmd_vel_stamped" default="false" doc="controller: geometry_msgs/TwistStamped on cmd_vel (the simulator; lock-step needs it) instead of Twist (p2os, RosAria)"/>
-  <arg name="mode" default="hsv" doc="snake colour mode: hsv | hue | value"/>
+  <arg name="cmd_vel_stamped" default="" doc="controller, empty: the config's (false); true: geometry_msgs/TwistStamped on cmd_vel (the simulator; lock-step needs it) instead of Twist (p2os, RosAria)"/>
+  <arg name="mode" default="" doc="snake colour mode: hsv | hue | value; empty: the tracking config's"/>
   <arg name="tracking_config" default="$(find convoy_tracking)/config/default.yaml"/>
   <arg name="calibration_file" default="$(find convoy_tracking)/config/calibration.yaml"/>
   <arg name="planner_config" default="$(find convoy_planner)/config/default.yaml"/>
@@ -102,9 +102,9 @@
     <arg name="config" value="$(arg tracking_config)"/>
     <arg name="calibration_file" value="$(arg calibration_file)"/>
   </include>
-  <param name="/$(arg name)/interface/breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
+  <param if="$(eval breadcrumb_rate_hz != '')" name="/$(arg name)/interface/breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
   <param name="/$(arg name)/interface/base_frame" value="$(arg base_frame)"/>
-  <param name="/$(arg name)/planner/use_leader_position" value="$(arg leader_position)"/>
+  <param if="$(eval leader_position != '')" name="/$(arg name)/planner/use_leader_position" value="$(arg leader_position)"/>
   <include file="$(find convoy_planner)/launch/planner.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
@@ -130,13 +130,13 @@
     <param name="/$(arg name)/planner/cycle" value="leader_position"/>
     <param name="/$(arg name)/controller/cycle" value="desired_state"/>
   </group>
-  <param name="/$(arg name)/controller/cmd_vel_stamped" value="$(arg cmd_vel_stamped)"/>
+  <param if="$(eval cmd_vel_stamped != '')" name="/$(arg name)/controller/cmd_vel_stamped" value="$(arg cmd_vel_stamped)"/>
   <param unless="$(arg reverse)" name="/$(arg name)/controller/max_reverse_speed_mps" value="0.0"/>
-  <param name="/$(arg name)/controller/governor" value="$(arg governor)"/>
+  <param if="$(eval governor != '')" name="/$(arg name)/controller/governor" value="$(arg governor)"/>
   <param unless="$(arg lost_memory)" name="/$(arg name)/planner/lost_max_time_s" value="0.0"/>
-  <param name="/$(arg name)/planner/brake_for_leader" value="$(arg brake_for_leader)"/>
+  <param if="$(eval brake_for_leader != '')" name="/$(arg name)/planner/brake_for_leader" value="$(arg brake_for_leader)"/>
   <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
-  <param name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
+  <param if="$(eval follow_distance != '')" name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
 
   <!-- the pan unit (docs/pan.md): the pan controller keeps the snake's centroid centred; with p2os,
        ptz_bridge.py turns its commands into p2os_msgs/PTZState on ptz_control (std_msgs/Int32 degrees

@@ -20,6 +20,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import trace_metrics  # noqa: E402
+from docs_table import write_between_markers  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -71,13 +72,7 @@ def main():
         f.write(table)
     print(table)
     if not opts.no_docs:
-        doc = os.path.join(ROOT, "docs", "spacing.md")
-        begin, end = "<!-- %s:begin -->" % opts.markers, "<!-- %s:end -->" % opts.markers
-        text = open(doc).read() if os.path.exists(doc) else ""
-        if begin in text and end in text:
-            text = text[:text.index(begin) + len(begin)] + "\n" + table + text[text.index(end):]
-            with open(doc, "w") as f:
-                f.write(text)
+        if write_between_markers(os.path.join(ROOT, "docs", "spacing.md"), opts.markers, table):
             print("[spacing] table written into docs/spacing.md")
     return 0
 

@@ -23,6 +23,7 @@ import yaml  # Debian's python3-yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import braking_limit  # noqa: E402
 import trace_metrics  # noqa: E402
+from docs_table import write_between_markers  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIOS = ["stop_catch_up.yaml", "stop_from_0p5.yaml", "stop_dead.yaml"]
@@ -118,14 +119,8 @@ def main():
         f.write(table)
     print(table)
     if not opts.no_docs:
-        doc = os.path.join(ROOT, "docs", "spacing.md")
         marker = "stops" if opts.mode == "convoy" else "stops_lone"
-        begin, end = "<!-- %s:begin -->" % marker, "<!-- %s:end -->" % marker
-        text = open(doc).read() if os.path.exists(doc) else ""
-        if begin in text and end in text:
-            text = text[:text.index(begin) + len(begin)] + "\n" + table + text[text.index(end):]
-            with open(doc, "w") as f:
-                f.write(text)
+        if write_between_markers(os.path.join(ROOT, "docs", "spacing.md"), marker, table):
             print("[stops] table written into docs/spacing.md")
     return 0
 

@@ -18,6 +18,7 @@ import sys
 import time
 
 import trace_metrics
+from docs_table import write_between_markers
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_SCENARIOS = ["fixed_target.yaml", "circle_2p75.yaml", "circle_fast.yaml", "circle_fast_stop.yaml"]
@@ -165,16 +166,11 @@ def main():
                           for hz in rates],
                     os.path.join(ROOT, "docs", "images", "%s_%s_crumb_rates.png" % (opts.markers, name)))
     doc = os.path.join(ROOT, "docs", "closed_loop.md")
-    if not opts.no_docs and os.path.exists(doc):
-        s = open(doc).read()
-        b, e = "<!-- %s:begin -->" % opts.markers, "<!-- %s:end -->" % opts.markers
-        if b in s and e in s:
-            stamp = "Measured by `./convoy bench %s` (lock-step, rate factor %s%s), %s.\n\n" % (
-                opts.bench_name, opts.rate_factor,
-                ", leader_position %s" % opts.leader_position if opts.leader_position else "", time.strftime("%Y-%m-%d"))
-            s = s[:s.index(b) + len(b)] + "\n" + stamp + text + s[s.index(e):]
-            with open(doc, "w") as f:
-                f.write(s)
+    if not opts.no_docs:
+        stamp = "Measured by `./convoy bench %s` (lock-step, rate factor %s%s), %s.\n\n" % (
+            opts.bench_name, opts.rate_factor,
+            ", leader_position %s" % opts.leader_position if opts.leader_position else "", time.strftime("%Y-%m-%d"))
+        if write_between_markers(doc, opts.markers, stamp + text):
             print("[compare] table written into %s" % doc)
     return 0 if all("max_desired_error_m" in r for r in rows) else 1
 

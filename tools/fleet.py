@@ -236,8 +236,9 @@ def parse(doc, scenario_lookup=scenario_info):
         r["follows"] = get_str(rd, "follows", key, default=names[-1])
         if r["follows"] not in names:
             fail(key + ".follows", "must be %s, got '%s'" % (" or ".join("'%s'" % n for n in names), r["follows"]))
-        r["follow_distance"] = get_num(rd, "follow_distance", key, 1.0, positive=True)
-        r["forget_distance"] = get_num(rd, "forget_distance", key, 0.5, positive=True)
+        # absent: None, and the planner's config/default.yaml value applies (one default, docs/parameters.md)
+        r["follow_distance"] = get_num(rd, "follow_distance", key, None, positive=True)
+        r["forget_distance"] = get_num(rd, "forget_distance", key, None, positive=True)
         r["law"] = get_str(rd, "law", key, choices=("path_frame_smc", "sliding_mode"))
         r["rviz"] = get_bool(rd, "rviz", key, False)
         r["camera"] = parse_camera(rd.get("camera", {"source": "sim"} if sim else None), key + ".camera", sim)
@@ -347,6 +348,11 @@ def arg(name, value):
     return "      <arg name=%s value=%s/>" % (q(name), q(value))
 
 
+def distance_args(r):
+    """The planner distances the fleet file gives; the others stay the planner config's."""
+    return [arg(k, r[k]) for k in ("follow_distance", "forget_distance") if r[k] is not None]
+
+
 def machine_tag(name, m):
     attrs = ["name=%s" % q(name), "address=%s" % q(m["host"])]
     if m["user"]:
@@ -419,14 +425,14 @@ def write_launch(fleet, source):
     # --- one follower per robot, on its machine (every node of its include runs there) ---
     for r in fleet["robots"]:
         L += ["  <group>", machine_tag(r["name"], r["machine"]),
-              "    <!-- %s: %s base, camera %s, follows %s at %g m -->" % (
-                  r["name"], r["base"], r["camera"]["source"], r["follows"], r["follow_distance"]),
+              "    <!-- %s: %s base, camera %s, follows %s at %s -->" % (
+                  r["name"], r["base"], r["camera"]["source"], r["follows"],
+                  "the planner's default distance" if r["follow_distance"] is None else "%g m" % r["follow_distance"]),
               "    <param name=%s value=%s/>" % (q("/%s/follows" % r["name"]), q(r["follows"]))]
         if sim:
             L += ["    <include file=\"$(find convoy_sim)/launch/sim_follower.launch\">",
                   arg("scenario", sim["scenario"]), arg("name", r["name"]), arg("pipeline", True),
-                  arg("lockstep", sim["lockstep"]), arg("target", r["follows"]),
-                  arg("follow_distance", r["follow_distance"]), arg("forget_distance", r["forget_distance"])]
+                  arg("lockstep", sim["lockstep"]), arg("target", r["follows"])] + distance_args(r)
             if r["law"]:
                 L.append(arg("law", r["law"]))
             L.append("    </include>")
@@ -435,8 +441,7 @@ def write_launch(fleet, source):
             L += ["    <include file=\"$(find convoy)/follower.launch\">",
                   arg("name", r["name"]), arg("base", r["base"]), arg("camera", c["source"]),
                   arg("odom_frame", fr["odom"]), arg("base_frame", fr["base_link"]),
-                  arg("camera_link_frame", fr["camera_link"]), arg("camera_frame", fr["camera_optical"]),
-                  arg("follow_distance", r["follow_distance"]), arg("forget_distance", r["forget_distance"])]
+                  arg("camera_link_frame", fr["camera_link"]), arg("camera_frame", fr["camera_optical"])] + distance_args(r)
             if c["source"] == "device":
                 L.append(arg("device", c["device"]))
             if c["source"] == "video":

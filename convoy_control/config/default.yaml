@@ -5,6 +5,9 @@
 
 # control law: sliding_mode (the thesis's, faithful) | path_frame_smc (improved, docs/control.md) | pursuit (baseline)
 law: path_frame_smc   # the default since the closed-loop comparison (docs/closed_loop.md); sliding_mode is the thesis verbatim
+# Every default here equals ControllerParams / RosParams (controller_params.h, controller_ros.h) and
+# cfg/Controller.cfg: test/params_consistency_test.cpp fails when they drift (docs/parameters.md).
+# An unknown key in the controller's private namespace refuses the start, naming the nearest known key.
 
 # --- integral sliding mode (Eq 5.3, 5.9), Table 6.1 ---
 lambda_x: 1.0        # Lambda, 1/s
@@ -52,6 +55,12 @@ max_turn_rate_radps: 1.0         # |omega|, rad/s (p2os default 100 deg/s = 1.75
 max_accel_mps2: 0.3              # |dv/dt|, m/s^2 (the Pioneer 3-DX base: ARIA TransAccel 300 mm/s^2)
 max_angular_accel_radps2: 1.7    # |domega/dt|, rad/s^2 (just under ARIA RotAccel 100 deg/s^2: the base follows the command)
 preserve_curvature: true         # a clipped speed or turn rate scales both (same path curvature)
+
+# --- braking governor (braking_governor.h; follower.launch governor:=true, run_scenario.py in a convoy) ---
+governor: false                  # cap the speed so the follower can always stop short of the vehicle ahead
+governor_min_range_m: 0.8        # range to the plate ahead to stand at, m
+governor_leader_decel_mps2: 1.0  # worst braking assumed of the vehicle ahead, m/s^2
+governor_latency_s: 0.1          # frame to wheels, s
 
 # --- plausibility of the inputs (issue 14, input_plausibility.h): a finite but absurd input is refused,
 #     counted in the diagnostics, and the follower brakes at max_accel_mps2 / max_angular_accel_radps2 ---

@@ -6,13 +6,13 @@
   <arg name="name" default="follower0" doc="vehicle namespace"/>
   <arg name="cmd_vel_topic" default="cmd_vel" doc="where the base takes commands (p2os: cmd_vel, RosAria: RosAria/cmd_vel)"/>
   <arg name="odom_topic" default="odom" doc="the base's odometry (p2os: pose, RosAria: RosAria/pose)"/>
-  <arg name="law" default="path_frame_smc" doc="path_frame_smc (default) | sliding_mode (the thesis)"/>
+  <arg name="law" default="" doc="path_frame_smc | sliding_mode (the thesis) | pursuit; empty: the config's law"/>
   <arg name="config" default="$(find convoy_control)/config/default.yaml"/>
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="controller" args="load convoy_control/ControllerNodelet $(arg manager)"
           output="screen">
       <rosparam command="load" file="$(arg config)"/>
-      <param name="law" value="$(arg law)"/>
+      <param if="$(eval law != '')" name="law" value="$(arg law)"/>
       <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
       <remap from="odom" to="$(arg odom_topic)"/>
     </node>

@@ -1,6 +1,5 @@
 #include "convoy_control/controller_params.h"
 
-#include <cmath>
 #include <sstream>
 
 namespace convoy_control
@@ -48,62 +47,12 @@ std::string headingRateSourceName(HeadingRateSource source)
   return source == HeadingRateSource::FINITE_DIFFERENCE ? "finite_difference" : "planner";
 }
 
-namespace
-{
-class Checker
-{
-public:
-  void range(const std::string& name, double v, double lo, double hi, bool lo_open, const std::string& unit)
-  {
-    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-    if (ok)
-      return;
-    if (!out_.str().empty())
-      out_ << "; ";
-    out_ << name << " = " << v << ": allowed " << (lo_open ? "(" : "[") << lo << ", " << hi << "] " << unit;
-  }
-  void vec(const std::string& name, const Eigen::Vector3d& v, double lo, double hi, bool lo_open, const std::string& unit)
-  {
-    // named as the ROS parameters are (lambda_x, lambda_y, lambda_theta)
-    static const char* const kAxis[3] = { "_x", "_y", "_theta" };
-    for (int i = 0; i < 3; ++i)
-      range(name + kAxis[i], v(i), lo, hi, lo_open, unit);
-  }
-  std::string str() const { return out_.str(); }
-
-private:
-  std::ostringstream out_;
-};
-}  // namespace
-
 std::string ControllerParams::validate() const
 {
-  Checker c;
-  c.vec("lambda", lambda, 0.0, 100.0, true, "1/s");
-  c.vec("k", k, 0.0, 100.0, false, "(m/s, m/s, rad/s)");
-  c.range("epsilon", epsilon, 0.0, 100.0, true, "(units of s)");
-  c.range("cutoff_hz", cutoff_hz, 0.0, 100.0, true, "Hz");
-  c.vec("max_integral_term", max_integral_term, 0.0, 100.0, false, "(m, m, rad)");
-  c.range("path_lambda_theta", path_lambda_theta, 0.0, 100.0, false, "1/s");
-  c.range("path_k_theta", path_k_theta, 0.0, 100.0, false, "rad/s");
-  c.range("cross_track_gain", cross_track_gain, 0.0, 100.0, false, "rad/m");
-  c.range("max_heading_offset_rad", max_heading_offset_rad, 0.0, 1.4, false, "rad");
-  c.range("offset_speed_scale_mps", offset_speed_scale_mps, 0.0, 10.0, true, "m/s");
-  c.range("pursuit_distance_m", pursuit_distance_m, 0.0, 50.0, true, "m");
-  c.range("pursuit_speed_gain", pursuit_speed_gain, 0.0, 100.0, true, "1/s");
-  c.range("pursuit_turn_gain", pursuit_turn_gain, 0.0, 100.0, true, "1/s");
-  c.range("max_extrapolation_s", max_extrapolation_s, 0.0, 10.0, false, "s");
-  c.range("wheel_radius_m", wheel_radius_m, 0.0, 10.0, true, "m");
-  c.range("axle_track_m", axle_track_m, 0.0, 10.0, true, "m");
-  c.range("max_speed_mps", max_speed_mps, 0.0, 10.0, true, "m/s");
-  c.range("max_reverse_speed_mps", max_reverse_speed_mps, 0.0, 10.0, false, "m/s");
-  c.range("governor_min_range_m", governor_min_range_m, 0.0, 100.0, false, "m");
-  c.range("governor_leader_decel_mps2", governor_leader_decel_mps2, 0.0, 1e9, true, "m/s^2");
-  c.range("governor_latency_s", governor_latency_s, 0.0, 5.0, false, "s");
-  c.range("max_turn_rate_radps", max_turn_rate_radps, 0.0, 20.0, true, "rad/s");
-  c.range("max_accel_mps2", max_accel_mps2, 0.0, 100.0, true, "m/s^2");
-  c.range("max_angular_accel_radps2", max_angular_accel_radps2, 0.0, 100.0, true, "rad/s^2");
-  return c.str();
+  ControllerParams copy = *this;  // forEachParam takes fields by reference
+  convoy_common::ParamErrors errors;
+  copy.forEachParam(errors);
+  return errors.str();
 }
 
 std::string ControllerParams::describe() const

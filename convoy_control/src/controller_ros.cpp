@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace convoy_control
 {
@@ -16,17 +17,25 @@ namespace
 {
 constexpr double kWarnPeriodS = 2.0;  // throttle of warnings in rate callbacks
 
-template <typename T>
-void readParam(ros::NodeHandle& pnh, const std::string& name, T& field)
+/// Reads every parameter of `params` (its forEachParam) from pnh, the struct's value where one is not
+/// set, and appends its name to *known.
+template <typename Params>
+void readParams(ros::NodeHandle& pnh, Params* params, std::vector<std::string>* known)
 {
-  pnh.param(name, field, field);
+  params->forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
+    known->push_back(name);
+    pnh.param(name, field, field);
+  });
 }
 
-void readVector(ros::NodeHandle& pnh, const std::string& prefix, Eigen::Vector3d& v)
+/// Writes the values in use back to the parameter server (what `rosparam get` and the
+/// dynamic_reconfigure server see).
+template <typename Params>
+void writeParams(ros::NodeHandle& pnh, Params params)
 {
-  readParam(pnh, prefix + "_x", v.x());
-  readParam(pnh, prefix + "_y", v.y());
-  readParam(pnh, prefix + "_theta", v.z());
+  params.forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
+    pnh.setParam(name, field);
+  });
 }
 
 double yawOf(const geometry_msgs::Quaternion& q)
@@ -39,65 +48,23 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name)
 {
   // --- parameters (config/default.yaml) ---
-  std::string law = lawName(params_.law), rate_source = headingRateSourceName(params_.heading_rate_source);
-  readParam(pnh_, "law", law);
-  if (!parseLaw(law, &params_.law))
-    throw std::invalid_argument("~law = '" + law + "': allowed sliding_mode, path_frame_smc, pursuit");
-  readParam(pnh_, "heading_rate_source", rate_source);
-  if (!parseHeadingRateSource(rate_source, &params_.heading_rate_source))
-    throw std::invalid_argument("~heading_rate_source = '" + rate_source + "': allowed finite_difference, planner");
-  readVector(pnh_, "lambda", params_.lambda);
-  readVector(pnh_, "k", params_.k);
-  readParam(pnh_, "epsilon", params_.epsilon);
-  readParam(pnh_, "cutoff_hz", params_.cutoff_hz);
-  readParam(pnh_, "anti_windup", params_.anti_windup);
-  readVector(pnh_, "max_integral_term", params_.max_integral_term);
-  readParam(pnh_, "path_lambda_theta", params_.path_lambda_theta);
-  readParam(pnh_, "pursuit_distance_m", params_.pursuit_distance_m);
-  readParam(pnh_, "pursuit_speed_gain", params_.pursuit_speed_gain);
-  readParam(pnh_, "pursuit_turn_gain", params_.pursuit_turn_gain);
-  readParam(pnh_, "path_k_theta", params_.path_k_theta);
-  readParam(pnh_, "cross_track_gain", params_.cross_track_gain);
-  readParam(pnh_, "max_heading_offset_rad", params_.max_heading_offset_rad);
-  readParam(pnh_, "offset_speed_scale_mps", params_.offset_speed_scale_mps);
-  readParam(pnh_, "extrapolate_desired", params_.extrapolate_desired);
-  readParam(pnh_, "max_extrapolation_s", params_.max_extrapolation_s);
-  readParam(pnh_, "wheel_radius_m", params_.wheel_radius_m);
-  readParam(pnh_, "axle_track_m", params_.axle_track_m);
-  readParam(pnh_, "max_speed_mps", params_.max_speed_mps);
-  readParam(pnh_, "max_reverse_speed_mps", params_.max_reverse_speed_mps);
-  readParam(pnh_, "governor", params_.governor);
-  readParam(pnh_, "governor_min_range_m", params_.governor_min_range_m);
-  readParam(pnh_, "governor_leader_decel_mps2", params_.governor_leader_decel_mps2);
-  readParam(pnh_, "governor_latency_s", params_.governor_latency_s);
-  readParam(pnh_, "max_turn_rate_radps", params_.max_turn_rate_radps);
-  readParam(pnh_, "max_accel_mps2", params_.max_accel_mps2);
-  readParam(pnh_, "max_angular_accel_radps2", params_.max_angular_accel_radps2);
-  readParam(pnh_, "preserve_curvature", params_.preserve_curvature);
-  readParam(pnh_, "rate_hz", ros_params_.rate_hz);
-  readParam(pnh_, "timeout_s", ros_params_.timeout_s);
-  readParam(pnh_, "camera_timeout_s", ros_params_.camera_timeout_s);
-  readParam(pnh_, "cycle", ros_params_.cycle);
-  readParam(pnh_, "cmd_vel_stamped", ros_params_.cmd_vel_stamped);
-
-  std::string problems = params_.validate();
-  const std::string plausibility_problems = readPlausibility();
-  if (!plausibility_problems.empty())
-    problems += (problems.empty() ? "" : "; ") + plausibility_problems;
-  if (!(ros_params_.rate_hz >= 10.0 && ros_params_.rate_hz <= 1000.0))
-    problems += (problems.empty() ? "" : "; ") + std::string("rate_hz = ") + std::to_string(ros_params_.rate_hz) +
-                ": allowed [10, 1000] Hz";
-  if (!(ros_params_.timeout_s > 0.0 && ros_params_.timeout_s <= 10.0))
-    problems += (problems.empty() ? "" : "; ") + std::string("timeout_s = ") + std::to_string(ros_params_.timeout_s) +
-                ": allowed (0, 10] s";
-  if (!(ros_params_.camera_timeout_s > 0.0 && ros_params_.camera_timeout_s <= 10.0))
-    problems += (problems.empty() ? "" : "; ") + std::string("camera_timeout_s = ") +
-                std::to_string(ros_params_.camera_timeout_s) + ": allowed (0, 10] s";
-  if (ros_params_.cycle != "timer" && ros_params_.cycle != "desired_state")
-    problems += (problems.empty() ? "" : "; ") + std::string("cycle = '") + ros_params_.cycle +
-                "': allowed timer, desired_state";
-  if (!problems.empty())
-    throw std::invalid_argument(name_ + ": invalid parameters: " + problems);
+  std::vector<std::string> known;
+  readParams(pnh_, &params_, &known);
+  readParams(pnh_, &plausibility_, &known);
+  readParams(pnh_, &ros_params_, &known);
+  desired_gate_ = DesiredStateGate(plausibility_);
+  odom_gate_ = OdometryGate(plausibility_);
+  convoy_common::ParamErrors problems;
+  problems.merge(params_.validate()).merge(plausibility_.validate()).merge(ros_params_.validate());
+  // a misspelled key is an error, as an out-of-range value is: the controller would run on a default the
+  // user meant to change (the error names the key and the nearest known one)
+  std::vector<std::string> given;
+  pnh_.getParamNames(given);
+  problems.merge(convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known));
+  convoy_common::throwIfInvalid(problems.str(), name_ + ": invalid parameters");
+  writeParams(pnh_, params_);
+  writeParams(pnh_, plausibility_);
+  writeParams(pnh_, ros_params_);
   input_cycles_ = ros_params_.cycle == "desired_state";
   controller_ = std::make_unique<SlidingModeController>(params_);
   ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\ncycle: " << ros_params_.cycle << ", rate_hz: "
@@ -150,22 +117,6 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   // the pursuit baseline's input: the leader's relative position of every frame (convoy_tracking's interface)
   leader_sub_ = nh_.subscribe("leader_position", 5, &ControllerRos::leaderCallback, this, hints);
   timer_ = nh_.createTimer(ros::Duration(1.0 / ros_params_.rate_hz), &ControllerRos::timerCallback, this);
-}
-
-std::string ControllerRos::readPlausibility()
-{
-  readParam(pnh_, "max_desired_distance_m", plausibility_.max_desired_distance_m);
-  readParam(pnh_, "max_desired_speed_mps", plausibility_.max_desired_speed_mps);
-  readParam(pnh_, "max_desired_path_angle_rate_radps", plausibility_.max_desired_path_angle_rate_radps);
-  readParam(pnh_, "desired_jump_m", plausibility_.desired_jump_m);
-  readParam(pnh_, "max_odom_age_s", plausibility_.max_odom_age_s);
-  readParam(pnh_, "max_odom_speed_mps", plausibility_.max_odom_speed_mps);
-  readParam(pnh_, "odom_jump_m", plausibility_.odom_jump_m);
-  readParam(pnh_, "max_odom_turn_rate_radps", plausibility_.max_odom_turn_rate_radps);
-  readParam(pnh_, "odom_yaw_jump_rad", plausibility_.odom_yaw_jump_rad);
-  desired_gate_ = DesiredStateGate(plausibility_);
-  odom_gate_ = OdometryGate(plausibility_);
-  return plausibility_.validate();
 }
 
 ControllerRos::~ControllerRos()

@@ -38,22 +38,10 @@ double elapsed(double t, double t_last)
 
 std::string PlausibilityParams::validate() const
 {
-  std::ostringstream out;
-  auto positive = [&out](const char* name, double v, const char* unit) {
-    if (std::isfinite(v) && v > 0.0)
-      return;
-    out << (out.tellp() > 0 ? "; " : "") << name << " = " << v << ": allowed (0, inf) " << unit;
-  };
-  positive("max_desired_distance_m", max_desired_distance_m, "m");
-  positive("max_desired_speed_mps", max_desired_speed_mps, "m/s");
-  positive("max_desired_path_angle_rate_radps", max_desired_path_angle_rate_radps, "rad/s");
-  positive("desired_jump_m", desired_jump_m, "m");
-  positive("max_odom_age_s", max_odom_age_s, "s");
-  positive("max_odom_speed_mps", max_odom_speed_mps, "m/s");
-  positive("odom_jump_m", odom_jump_m, "m");
-  positive("max_odom_turn_rate_radps", max_odom_turn_rate_radps, "rad/s");
-  positive("odom_yaw_jump_rad", odom_yaw_jump_rad, "rad");
-  return out.str();
+  PlausibilityParams copy = *this;  // forEachParam takes fields by reference
+  convoy_common::ParamErrors errors;
+  copy.forEachParam(errors);
+  return errors.str();
 }
 
 Verdict DesiredStateGate::check(const DesiredPoint& d, bool has_path, const Pose2D* follower)

@@ -22,6 +22,8 @@
 #include <mutex>
 #include <thread>
 
+#include <reconfigure_client.h>  // convoy_common/test: the set_parameters client of the rostests
+
 namespace
 {
 constexpr double kRateHz = 30.0;       // the controller's ~rate_hz in the .test files
@@ -451,18 +453,7 @@ TEST(ControllerRos, OldOdometryIsRefusedCountedAndTheFollowerBrakes)
 /// Sets one double of the controller's dynamic_reconfigure server; returns the value the server holds after it.
 double reconfigure(const std::string& name, double value)
 {
-  dynamic_reconfigure::Reconfigure srv;
-  dynamic_reconfigure::DoubleParameter p;
-  p.name = name;
-  p.value = value;
-  srv.request.config.doubles.push_back(p);
-  EXPECT_TRUE(ros::service::waitForService("controller/set_parameters", ros::Duration(20.0)));
-  EXPECT_TRUE(ros::service::call("controller/set_parameters", srv)) << "set_parameters " << name;
-  for (const auto& d : srv.response.config.doubles)
-    if (d.name == name)
-      return d.value;
-  ADD_FAILURE() << name << " missing from the server's configuration";
-  return std::numeric_limits<double>::quiet_NaN();
+  return convoy_common::testing::reconfigure("controller", name, value);
 }
 
 TEST(ControllerRos, InvalidReconfigureIsRefusedAndTheServerKeepsTheLastValidConfiguration)

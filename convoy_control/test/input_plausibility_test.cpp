@@ -30,7 +30,7 @@ TEST(PlausibilityParams, DefaultsValidAndValidateNamesTheField)
   p.desired_jump_m = -1.0;
   p.max_odom_age_s = std::nan("");
   const std::string msg = p.validate();
-  EXPECT_NE(msg.find("desired_jump_m = -1: allowed (0, inf) m"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("desired_jump_m = -1 m: allowed (0, inf) m"), std::string::npos) << msg;
   EXPECT_NE(msg.find("max_odom_age_s = nan"), std::string::npos) << msg;
 }
 

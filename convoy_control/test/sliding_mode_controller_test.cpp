@@ -180,12 +180,12 @@ TEST(ControllerParams, DefaultsAreTable61AndValidateNamesTheField)
   EXPECT_EQ(p.k, Eigen::Vector3d(0.1, 0.1, 3));
   EXPECT_EQ(p.epsilon, 0.2);
   EXPECT_EQ(p.cutoff_hz, 0.2);
-  EXPECT_EQ(p.law, ControlLaw::SLIDING_MODE);
+  EXPECT_EQ(p.law, ControlLaw::PATH_FRAME_SMC) << "what the robot runs (config/default.yaml, Controller.cfg)";
   p.epsilon = 0.0;
   p.lambda.z() = std::numeric_limits<double>::quiet_NaN();
   const std::string msg = p.validate();
-  EXPECT_NE(msg.find("epsilon = 0"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("lambda_theta = nan"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("epsilon = 0 s: allowed (0, 100] s"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lambda_theta = nan 1/s"), std::string::npos) << msg;
   EXPECT_THROW(SlidingModeController c(p), std::invalid_argument);
   ControlLaw law;
   EXPECT_TRUE(parseLaw("path_frame_smc", &law));
@@ -329,6 +329,7 @@ TEST(AntiWindup, IntegralStaysBounded)
   for (bool aw : {true, false})
   {
     ControllerParams p;
+    p.law = ControlLaw::SLIDING_MODE;
     p.anti_windup = aw;
     SlidingModeController c(p);
     const double dt = 1.0 / 30.0;
@@ -351,6 +352,7 @@ TEST(AntiWindup, IntegralStaysBounded)
 TEST(AntiWindup, NoIntegrationWhileSaturated)
 {
   ControllerParams p;
+  p.law = ControlLaw::SLIDING_MODE;
   p.max_speed_mps = 0.05;  // far too slow to close 2 m: saturated throughout
   SlidingModeController c(p);
   const double dt = 1.0 / 30.0;

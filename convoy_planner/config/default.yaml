@@ -1,6 +1,9 @@
 # convoy_planner defaults (thesis Table 6.1 where the thesis gives a value). Loaded into the
 # planner nodelet's private namespace by launch/planner.launch. The five marked [live] can be
 # changed at run time with dynamic_reconfigure (rqt_reconfigure), the thesis's Tcl/Tk calls.
+# Every default here equals PlannerParams / RosParams (planner_params.h, planner_ros.h) and cfg/Planner.cfg:
+# test/params_consistency_test.cpp fails when they drift (docs/parameters.md). An unknown key in the
+# planner's private namespace refuses the start, naming the nearest known key.
 
 # --- Table 6.1 -------------------------------------------------------------------------------
 follow_distance_m: 1.0     # [live] arc length from the leader's point on the cubic back to the desired point, m (Sec 4.1.3)
@@ -54,6 +57,8 @@ leader_sigma_m: 0.03       # noise of a measured leader position in odom, m (nev
 leader_jerk_sigma_mps3: 0.5  # the leader's white jerk (how fast its acceleration can change), m/s^3
 leader_gate_nis: 16.0      # the gate on the normalised innovation squared (2 dof; 16: 0.03 % of true measurements refused)
 leader_reinit_s: 5.0       # no accepted measurement for this long: the next one starts a new track, s
+leader_init_speed_sigma_mps: 1.0    # prior std of the leader's velocity at a new track, m/s
+leader_init_accel_sigma_mps2: 1.0   # prior std of its acceleration, m/s^2
 leader_late_s: 1.0         # a measurement up to this much older than the newest (out of order: a breadcrumb waiting for tf)
                            #   is gated against the track as it was at its time, s
 lost_max_time_s: 20.0      # path memory on loss: with the target lost the desired point goes on along the remembered cubic
@@ -77,5 +82,5 @@ base_frame: base_link      # the follower's body frame (planner.launch sets "<na
 path_samples: 50           # poses in planned_path (tau 0..1), count
 tf_wait_s: 0.5             # a breadcrumb waits up to this for tf odom <- its frame at its stamp, then is dropped, s
 odom_timeout_s: 0.5        # odometry older than this is not used as the follower's position (tf is), s
-# use_leader_position (false) is set by follower.launch (leader_position:=true): the cap also follows the
-#   tracker's every-frame relative position on leader_position (docs/planner.md)
+use_leader_position: true  # the cap also follows the tracker's every-frame relative position on leader_position
+                           #   (docs/planner.md); false = the thesis (follower.launch leader_position:=false)

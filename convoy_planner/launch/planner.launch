@@ -9,8 +9,8 @@
   <arg name="odom_frame" default="$(arg name)/odom"/>
   <arg name="base_frame" default="$(arg name)/base_link"/>
   <arg name="config" default="$(find convoy_planner)/config/default.yaml"/>
-  <arg name="follow_distance" default="1.0" doc="m, overrides the config's follow_distance_m"/>
-  <arg name="forget_distance" default="0.5" doc="m, overrides the config's forget_distance_m"/>
+  <arg name="follow_distance" default="" doc="m, overrides the config's follow_distance_m; empty: the config's"/>
+  <arg name="forget_distance" default="" doc="m, overrides the config's forget_distance_m; empty: the config's"/>
   <arg name="noise_file" default="" doc="YAML of ./convoy calibrate --noise (the measured uniqueness_radius_m), loaded after the config; empty: the config's"/>
   <arg name="spacing" default="" doc="constant_distance | time_headway; empty: the config's spacing"/>
   <arg name="time_headway" default="" doc="s, h of time_headway; empty: the config's time_headway_s"/>
@@ -22,8 +22,8 @@
       <rosparam if="$(eval noise_file != '')" command="load" file="$(arg noise_file)"/>
       <param name="odom_frame" value="$(arg odom_frame)"/>
       <param name="base_frame" value="$(arg base_frame)"/>
-      <param name="follow_distance_m" value="$(arg follow_distance)"/>
-      <param name="forget_distance_m" value="$(arg forget_distance)"/>
+      <param if="$(eval follow_distance != '')" name="follow_distance_m" value="$(arg follow_distance)"/>
+      <param if="$(eval forget_distance != '')" name="forget_distance_m" value="$(arg forget_distance)"/>
       <param if="$(eval spacing != '')" name="spacing" value="$(arg spacing)"/>
       <param if="$(eval time_headway != '')" name="time_headway_s" value="$(arg time_headway)"/>
     </node>

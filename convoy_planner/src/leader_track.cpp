@@ -9,38 +9,22 @@
 
 namespace convoy_planner
 {
-namespace
+std::string LeaderTrackParams::validate() const
 {
-void check(const char* name, double v, double lo, double hi)
-{
-  if (!std::isfinite(v) || v <= lo || v > hi)
-  {
-    std::ostringstream s;
-    s << "parameter '" << name << "' = " << v << " is out of range (" << lo << ", " << hi << "]";
-    throw std::invalid_argument(s.str());
-  }
-}
-}  // namespace
-
-void LeaderTrackParams::validate() const
-{
-  check("leader_sigma_m", sigma_m, 0.0, 10.0);
-  check("leader_jerk_sigma_mps3", jerk_sigma_mps3, 0.0, 1000.0);
-  check("leader_gate_nis", gate_nis, 0.0, 1e6);
-  check("leader_reinit_s", reinit_s, 0.0, 3600.0);
-  check("leader_init_speed_sigma_mps", init_speed_sigma_mps, 0.0, 100.0);
-  check("leader_init_accel_sigma_mps2", init_accel_sigma_mps2, 0.0, 100.0);
-  check("leader_late_s", late_s, 0.0, 60.0);
+  LeaderTrackParams copy = *this;  // forEachParam takes fields by reference
+  convoy_common::ParamErrors errors;
+  copy.forEachParam(errors);
+  return errors.str();
 }
 
 LeaderTrack::LeaderTrack(const LeaderTrackParams& params) : params_(params)
 {
-  params_.validate();
+  convoy_common::throwIfInvalid(params_.validate(), "LeaderTrack");
 }
 
 void LeaderTrack::setParams(const LeaderTrackParams& params)
 {
-  params.validate();
+  convoy_common::throwIfInvalid(params.validate(), "LeaderTrack");
   params_ = params;
 }
 

@@ -35,12 +35,12 @@ PathPlanner::PathPlanner(const PlannerParams& params)
   : params_(params), buffer_(static_cast<std::size_t>(params.capacity)), t_start_(kNaN), last_cycle_t_(kNaN)
   , track_(params.leader)
 {
-  params_.validate();
+  convoy_common::throwIfInvalid(params_.validate(), "PathPlanner");
 }
 
 void PathPlanner::setParams(const PlannerParams& params)
 {
-  params.validate();
+  convoy_common::throwIfInvalid(params.validate(), "PathPlanner");
   params_ = params;
   buffer_.setCapacity(static_cast<std::size_t>(params_.capacity));
   track_.setParams(params_.leader);

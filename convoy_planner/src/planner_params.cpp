@@ -2,57 +2,20 @@
 
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 namespace convoy_planner
 {
-namespace
-{
-void checkRange(const char* name, double value, double lo, double hi, bool lo_open)
-{
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok)
-  {
-    std::ostringstream s;
-    s << "parameter '" << name << "' = " << value << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi
-      << "]";
-    throw std::invalid_argument(s.str());
-  }
-}
-}  // namespace
-
 double PlannerParams::cutoffRadPerSec() const
 {
   return 2.0 * M_PI * cutoff_hz;
 }
 
-void PlannerParams::validate() const
+std::string PlannerParams::validate() const
 {
-  checkRange("follow_distance_m", follow_distance_m, 0.0, 50.0, true);
-  checkRange("time_headway_s", time_headway_s, 0.0, 10.0, false);
-  checkRange("headway_speed_cutoff_hz", headway_speed_cutoff_hz, 0.0, 100.0, true);
-  checkRange("forget_distance_m", forget_distance_m, 0.0, 50.0, true);
-  checkRange("cutoff_hz", cutoff_hz, 0.0, 100.0, true);
-  checkRange("uniqueness_radius_m", uniqueness_radius_m, 0.0, 5.0, false);
-  checkRange("capacity", capacity, 16, 1000000, false);
-  checkRange("initial_fill", initial_fill, 1, 1000, false);
-  checkRange("initial_time_min_s", initial_time_min_s, 0.0, 3600.0, true);
-  checkRange("initial_time_max_s", initial_time_max_s, initial_time_min_s, 3600.0, false);
-  checkRange("catchup_gain_per_s", catchup_gain_per_s, 0.0, 100.0, false);
-  checkRange("max_catchup_mps", max_catchup_mps, 0.0, 10.0, false);
-  checkRange("catchup_speed_fraction", catchup_speed_fraction, 0.0, 10.0, false);
-  checkRange("max_point_accel_mps2", max_point_accel_mps2, 0.0, 100.0, false);
-  checkRange("forget_search_arc_m", forget_search_arc_m, 0.0, 1000.0, false);
-  checkRange("speed_hold_s", speed_hold_s, 0.0, 3600.0, false);
-  checkRange("max_crumb_gap_s", max_crumb_gap_s, 0.0, 3600.0, true);
-  checkRange("stale_timeout_s", stale_timeout_s, 0.0, 3600.0, true);
-  checkRange("closest_tau_max", closest_tau_max, 1.0, 2.0, false);
-  checkRange("closest_samples", closest_samples, 8, 1000000, false);
-  checkRange("min_fit_crumbs", min_fit_crumbs, 4, capacity / 2, false);
-  checkRange("lost_max_time_s", lost_max_time_s, 0.0, 3600.0, false);
-  checkRange("lost_max_distance_m", lost_max_distance_m, 0.0, 1000.0, false);
-  checkRange("lost_max_leader_speed_mps", lost_max_leader_speed_mps, 0.0, 100.0, true);
-  leader.validate();
+  PlannerParams copy = *this;  // forEachParam takes fields by reference
+  convoy_common::ParamErrors errors;
+  copy.forEachParam(errors);
+  return errors.str();
 }
 
 std::string PlannerParams::describe() const

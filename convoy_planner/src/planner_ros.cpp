@@ -22,16 +22,6 @@ constexpr double kLateFrameS = 1.0;
 }  // namespace
 namespace
 {
-void check(const char* name, double v, double lo, double hi, bool lo_open)
-{
-  if (!std::isfinite(v) || (lo_open ? v <= lo : v < lo) || v > hi)
-  {
-    std::ostringstream s;
-    s << "parameter '" << name << "' = " << v << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-    throw std::invalid_argument(s.str());
-  }
-}
-
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
   geometry_msgs::Quaternion q;
@@ -51,82 +41,54 @@ std_msgs::ColorRGBA colour(float r, float g, float b, float a = 1.0f)
 }
 }  // namespace
 
-void RosParams::validate() const
+std::string RosParams::validate() const
 {
-  check("rate_hz", rate_hz, 0.0, 1000.0, true);
-  check("path_samples", path_samples, 2, 10000, false);
-  check("tf_wait_s", tf_wait_s, 0.0, 10.0, false);
-  check("odom_timeout_s", odom_timeout_s, 0.0, 60.0, true);
-  if (cycle != "timer" && cycle != "leader_position")
-    throw std::invalid_argument("parameter 'cycle' = '" + cycle + "' must be timer or leader_position");
-  if (odom_frame.empty() || base_frame.empty() || odom_frame[0] == '/' || base_frame[0] == '/')
-  {
-    throw std::invalid_argument("parameters 'odom_frame' = '" + odom_frame + "' and 'base_frame' = '" + base_frame +
-                                "' must be non-empty and must not start with '/' (tf2)");
-  }
+  RosParams copy = *this;  // forEachParam takes fields by reference
+  convoy_common::ParamErrors errors;
+  copy.forEachParam(errors);
+  errors.checkChoice("cycle", cycle, { "timer", "leader_position" });
+  for (const auto& frame : { std::make_pair("odom_frame", odom_frame), std::make_pair("base_frame", base_frame) })
+    errors.require(!frame.second.empty() && frame.second[0] != '/', frame.first, "'" + frame.second + "'",
+                   "a tf2 frame name (non-empty, no leading '/')");
+  return errors.str();
 }
 
 namespace
 {
-PlannerParams readCore(ros::NodeHandle& pnh)
+/// Reads every parameter of `params` (its forEachParam) from pnh, the struct's value where one is not
+/// set, and appends its name to *known.
+template <typename Params>
+void readParams(ros::NodeHandle& pnh, Params* params, std::vector<std::string>* known)
+{
+  params->forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
+    known->push_back(name);
+    pnh.param(name, field, field);
+  });
+}
+
+/// Writes the values in use back to the parameter server: what `rosparam get` shows, and what the
+/// dynamic_reconfigure server starts from (never its .cfg defaults).
+template <typename Params>
+void writeParams(ros::NodeHandle& pnh, Params params)
+{
+  params.forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
+    pnh.setParam(name, field);
+  });
+}
+
+PlannerParams readCore(ros::NodeHandle& pnh, std::vector<std::string>* known)
 {
   PlannerParams p;
-  pnh.param("follow_distance_m", p.follow_distance_m, p.follow_distance_m);
-  std::string spacing = spacingPolicyName(p.spacing);
-  pnh.param("spacing", spacing, spacing);
-  p.spacing = parseSpacingPolicy(spacing);
-  pnh.param("time_headway_s", p.time_headway_s, p.time_headway_s);
-  pnh.param("headway_on_odometry", p.headway_on_odometry, p.headway_on_odometry);
-  pnh.param("headway_speed_cutoff_hz", p.headway_speed_cutoff_hz, p.headway_speed_cutoff_hz);
-  pnh.param("forget_distance_m", p.forget_distance_m, p.forget_distance_m);
-  pnh.param("cutoff_hz", p.cutoff_hz, p.cutoff_hz);
-  pnh.param("uniqueness_radius_m", p.uniqueness_radius_m, p.uniqueness_radius_m);
-  pnh.param("capacity", p.capacity, p.capacity);
-  pnh.param("initial_fill", p.initial_fill, p.initial_fill);
-  pnh.param("initial_time_min_s", p.initial_time_min_s, p.initial_time_min_s);
-  pnh.param("initial_time_max_s", p.initial_time_max_s, p.initial_time_max_s);
-  pnh.param("max_crumb_gap_s", p.max_crumb_gap_s, p.max_crumb_gap_s);
-  pnh.param("speed_hold_s", p.speed_hold_s, p.speed_hold_s);
-  pnh.param("keep_follow_distance", p.keep_follow_distance, p.keep_follow_distance);
-  pnh.param("smooth_desired", p.smooth_desired, p.smooth_desired);
-  pnh.param("forget_search_arc_m", p.forget_search_arc_m, p.forget_search_arc_m);
-  pnh.param("catchup_gain_per_s", p.catchup_gain_per_s, p.catchup_gain_per_s);
-  pnh.param("max_catchup_mps", p.max_catchup_mps, p.max_catchup_mps);
-  pnh.param("catchup_speed_fraction", p.catchup_speed_fraction, p.catchup_speed_fraction);
-  pnh.param("max_point_accel_mps2", p.max_point_accel_mps2, p.max_point_accel_mps2);
-  pnh.param("restart_speed_after_stop", p.restart_speed_after_stop, p.restart_speed_after_stop);
-  pnh.param("brake_for_leader", p.brake_for_leader, p.brake_for_leader);
-  pnh.param("stale_timeout_s", p.stale_timeout_s, p.stale_timeout_s);
-  pnh.param("closest_tau_max", p.closest_tau_max, p.closest_tau_max);
-  pnh.param("closest_samples", p.closest_samples, p.closest_samples);
-  pnh.param("min_fit_crumbs", p.min_fit_crumbs, p.min_fit_crumbs);
-  pnh.param("reproject_desired", p.reproject_desired, p.reproject_desired);
-  pnh.param("chord_parametrization", p.chord_parametrization, p.chord_parametrization);
-  pnh.param("gate_leader", p.gate_leader, p.gate_leader);
-  pnh.param("leader_sigma_m", p.leader.sigma_m, p.leader.sigma_m);
-  pnh.param("leader_jerk_sigma_mps3", p.leader.jerk_sigma_mps3, p.leader.jerk_sigma_mps3);
-  pnh.param("leader_gate_nis", p.leader.gate_nis, p.leader.gate_nis);
-  pnh.param("leader_reinit_s", p.leader.reinit_s, p.leader.reinit_s);
-  pnh.param("leader_late_s", p.leader.late_s, p.leader.late_s);
-  pnh.param("lost_max_time_s", p.lost_max_time_s, p.lost_max_time_s);
-  pnh.param("lost_max_distance_m", p.lost_max_distance_m, p.lost_max_distance_m);
-  pnh.param("lost_max_leader_speed_mps", p.lost_max_leader_speed_mps, p.lost_max_leader_speed_mps);
-  p.validate();
+  readParams(pnh, &p, known);
+  convoy_common::throwIfInvalid(p.validate(), pnh.getNamespace() + ": invalid parameters");
   return p;
 }
 
-RosParams readRos(ros::NodeHandle& pnh)
+RosParams readRos(ros::NodeHandle& pnh, std::vector<std::string>* known)
 {
   RosParams r;
-  pnh.param("rate_hz", r.rate_hz, r.rate_hz);
-  pnh.param("odom_frame", r.odom_frame, r.odom_frame);
-  pnh.param("base_frame", r.base_frame, r.base_frame);
-  pnh.param("path_samples", r.path_samples, r.path_samples);
-  pnh.param("tf_wait_s", r.tf_wait_s, r.tf_wait_s);
-  pnh.param("odom_timeout_s", r.odom_timeout_s, r.odom_timeout_s);
-  pnh.param("use_leader_position", r.use_leader_position, r.use_leader_position);
-  pnh.param("cycle", r.cycle, r.cycle);
-  r.validate();
+  readParams(pnh, &r, known);
+  convoy_common::throwIfInvalid(r.validate(), pnh.getNamespace() + ": invalid parameters");
   return r;
 }
 }  // namespace
@@ -135,11 +97,21 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   : nh_(nh)
   , pnh_(pnh)
   , name_(name)
-  , ros_params_(readRos(pnh_))
-  , planner_(readCore(pnh_))
+  , ros_params_(readRos(pnh_, &known_params_))
+  , planner_(readCore(pnh_, &known_params_))
   , tf_listener_(tf_buffer_, nh_, false)  // on the nodelet's queue: tf in order with the crumbs
   , diagnostics_(nh_, pnh_, name)
 {
+  // a misspelled key is an error, as an out-of-range value is: the planner would run on a default the user
+  // meant to change (an error names the key and the nearest known one)
+  known_params_.push_back("breadcrumb_sigma_m");  // in the noise file of ./convoy calibrate --noise, for the record
+  std::vector<std::string> given;
+  pnh_.getParamNames(given);
+  convoy_common::throwIfInvalid(
+      convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known_params_),
+      pnh_.getNamespace());
+  writeParams(pnh_, planner_.params());
+  writeParams(pnh_, ros_params_);
   input_cycles_ = ros_params_.cycle == "leader_position";
   ROS_INFO_STREAM(name_ << ": " << planner_.params().describe() << "; cycle " << ros_params_.cycle << ", rate "
                         << ros_params_.rate_hz << " Hz, frames "
@@ -188,7 +160,7 @@ void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
   }
   catch (const std::invalid_argument& e)
   {
-    // refused, never clamped: the server goes back to the values in use
+    // refused (PathPlanner::setParams throws on what validate() reports), never clamped: the server goes back to the values in use
     ROS_ERROR_STREAM(name_ << ": reconfigure refused: " << e.what() << "; kept the last valid configuration");
     const PlannerParams& cur = planner_.params();
     config.follow_distance_m = cur.follow_distance_m;

@@ -136,7 +136,7 @@ TEST(LeaderTrack, AMeasurementOlderThanLateSIsRefused)
   EXPECT_TRUE(tr.update(1.61, Eigen::Vector2d(0.322, 0.0))) << "0.39 s late, on the path (not a frame time: those are remembered)";
   EXPECT_FALSE(tr.update(1.39, Eigen::Vector2d(0.278, 0.0))) << "0.61 s late: older than late_s";
   p.late_s = 0.0;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_NE(p.validate().find("leader_late_s = 0 s"), std::string::npos) << p.validate();
 }
 
 TEST(LeaderTrack, ALongSilenceStartsANewTrack)
@@ -161,7 +161,7 @@ TEST(LeaderTrack, BadInputIsRefused)
   EXPECT_FALSE(tr.update(0.5, Eigen::Vector2d(0, 0))) << "time before the last accepted one";
   LeaderTrackParams p;
   p.sigma_m = 0.0;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_NE(p.validate().find("leader_sigma_m = 0 m"), std::string::npos) << p.validate();
   p = LeaderTrackParams();
   p.gate_nis = NAN;
   EXPECT_THROW(LeaderTrack{ p }, std::invalid_argument);

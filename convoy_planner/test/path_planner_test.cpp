@@ -582,20 +582,15 @@ TEST(PathPlanner, ReprojectOptionKeepsTheDesiredPointContinuous)
 TEST(PathPlanner, ParamsValidateNamesTheParameter)
 {
   PlannerParams p;
-  EXPECT_NO_THROW(p.validate());
+  EXPECT_EQ(p.validate(), "");
   p.cutoff_hz = 0.0;
-  try
-  {
-    p.validate();
-    FAIL() << "cutoff 0 must be refused";
-  }
-  catch (const std::invalid_argument& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("cutoff_hz"), std::string::npos) << e.what();
-  }
+  p.leader.sigma_m = -1.0;
+  EXPECT_EQ(p.validate(), "cutoff_hz = 0 Hz: allowed (0, 100] Hz; leader_sigma_m = -1 m: allowed (0, 10] m")
+      << "every error at once, each with its value, unit and range";
+  EXPECT_THROW(PathPlanner{ p }, std::invalid_argument);
   PlannerParams q;
   q.follow_distance_m = std::nan("");
-  EXPECT_THROW(q.validate(), std::invalid_argument);
+  EXPECT_NE(q.validate().find("follow_distance_m = nan m"), std::string::npos) << q.validate();
 }
 
 // ---- a leader that starts from rest, drives the 2.75 m circle at 0.5 m/s and may stop again ----

@@ -24,6 +24,8 @@
 #include <set>
 #include <thread>
 
+#include <reconfigure_client.h>  // convoy_common/test: the set_parameters client of the rostests
+
 namespace
 {
 constexpr double kFollowerSpeed = 0.1;  // m/s
@@ -136,18 +138,7 @@ protected:
   /// Sets one double of the planner's dynamic_reconfigure server; returns the value it holds after.
   double reconfigure(const std::string& name, double value)
   {
-    dynamic_reconfigure::Reconfigure srv;
-    dynamic_reconfigure::DoubleParameter p;
-    p.name = name;
-    p.value = value;
-    srv.request.config.doubles.push_back(p);
-    EXPECT_TRUE(ros::service::waitForService("planner/set_parameters", ros::Duration(20.0)));
-    EXPECT_TRUE(ros::service::call("planner/set_parameters", srv)) << "set_parameters " << name;
-    for (const auto& d : srv.response.config.doubles)
-      if (d.name == name)
-        return d.value;
-    ADD_FAILURE() << name << " missing from the server's configuration";
-    return std::nan("");
+    return convoy_common::testing::reconfigure("planner", name, value);
   }
   void onPose(const geometry_msgs::PoseStampedConstPtr& m)
   {

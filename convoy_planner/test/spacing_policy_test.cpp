@@ -50,9 +50,9 @@ TEST(SpacingPolicy, NamesParseAndBadOnesAreRefused)
   }
   PlannerParams p;
   p.time_headway_s = -0.1;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_NE(p.validate().find("time_headway_s"), std::string::npos) << p.validate();
   p.time_headway_s = 11.0;
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_NE(p.validate().find("time_headway_s"), std::string::npos) << p.validate();
 }
 
 /// Straight line along +x: the leader at `speed` from t_go, stopping at t_stop (braking at decel);

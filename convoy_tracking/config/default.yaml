@@ -24,6 +24,7 @@ snake_tracker:
   reacquire_iterations: 200 # iterations on a frame that (re-)acquires the target
   converge_px: 0.05         # converged when the RMS control point move is below this, px
   refine_range_px: 3.0      # sub-pixel refinement of the reported contour, +- px along the normal (0: off)
+  max_prediction_px: 30.0   # the contour is first moved by the last centroid velocity, at most this, px/frame (0: off)
   adapt_rate: 0.2           # per tracked frame, the model's S and V means follow the interior (slow lighting drift; 0: off)
   # --- status ---
   min_area_px2: 30.0        # smaller: lost (area collapse), px^2

@@ -8,11 +8,11 @@
   <arg name="name" default="follower0" doc="the follower's namespace"/>
   <arg name="config" default="$(find convoy_tracking)/config/default.yaml"/>
   <arg name="calibration_file" default="$(find convoy_tracking)/config/calibration.yaml"/>
-  <arg name="mode" default="hsv" doc="hsv | hue | value"/>
+  <arg name="mode" default="" doc="hsv | hue | value; empty: the config's"/>
   <group ns="$(arg name)">
     <rosparam command="load" file="$(arg config)"/>
     <node pkg="nodelet" type="nodelet" name="snake_tracker" args="load convoy_tracking/SnakeTrackerNodelet $(arg manager)">
-      <param name="mode" value="$(arg mode)"/>
+      <param if="$(eval mode != '')" name="mode" value="$(arg mode)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="interface" args="load convoy_tracking/InterfaceNodelet $(arg manager)">
       <rosparam command="load" file="$(arg calibration_file)"/>

@@ -1,5 +1,7 @@
 #include "convoy_tracking/interface_ros.h"
 
+#include <convoy_common/validation.h>
+
 #include <convoy_common/stage_clock.h>
 #include <convoy_msgs/StageTiming.h>
 
@@ -59,30 +61,36 @@ std::string canonical(const std::string& path)
 InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh)
 {
   InterfaceParams& p = params_;
-  pnh_.param("depth_gain", p.depth_gain, p.depth_gain);
-  pnh_.param("focal_length_px", p.focal_length_px, p.focal_length_px);
+  std::vector<std::string> known;
+  const auto param = [&](const std::string& name, auto& field, const auto& fallback) {
+    known.push_back(name);
+    pnh_.param(name, field, fallback);
+  };
+  param("depth_gain", p.depth_gain, p.depth_gain);
+  param("focal_length_px", p.focal_length_px, p.focal_length_px);
   double switch_deg = p.switch_angle_rad * 180.0 / M_PI;
-  pnh_.param("switch_angle_deg", switch_deg, switch_deg);
+  param("switch_angle_deg", switch_deg, switch_deg);
   p.switch_angle_rad = switch_deg * M_PI / 180.0;
-  pnh_.param("depth_axis", p.depth_axis, p.depth_axis);
-  pnh_.param("breadcrumb_rate_hz", p.breadcrumb_rate_hz, p.breadcrumb_rate_hz);
-  pnh_.param("camera_x", p.camera_in_body.x(), p.camera_in_body.x());
-  pnh_.param("camera_y", p.camera_in_body.y(), p.camera_in_body.y());
-  pnh_.param("camera_z", p.camera_in_body.z(), p.camera_in_body.z());
-  pnh_.param("use_tf", use_tf_, use_tf_);
-  pnh_.param("max_state_age_s", max_state_age_s_, max_state_age_s_);
-  pnh_.param("focal_tolerance", p.focal_tolerance, p.focal_tolerance);
-  pnh_.param("calibration_file", calibration_file_, std::string());
-  pnh_.param("camera_info_url", camera_info_url_, std::string());
-  pnh_.param("camera_info_wait_s", camera_info_wait_s_, camera_info_wait_s_);
+  param("depth_axis", p.depth_axis, p.depth_axis);
+  param("breadcrumb_rate_hz", p.breadcrumb_rate_hz, p.breadcrumb_rate_hz);
+  param("camera_x", p.camera_in_body.x(), p.camera_in_body.x());
+  param("camera_y", p.camera_in_body.y(), p.camera_in_body.y());
+  param("camera_z", p.camera_in_body.z(), p.camera_in_body.z());
+  param("use_tf", use_tf_, use_tf_);
+  param("max_state_age_s", max_state_age_s_, max_state_age_s_);
+  param("focal_tolerance", p.focal_tolerance, p.focal_tolerance);
+  param("calibration_file", calibration_file_, std::string());
+  param("camera_info_url", camera_info_url_, std::string());
+  param("camera_info_wait_s", camera_info_wait_s_, camera_info_wait_s_);
+  known.push_back("calibration_timeout_s");  // read by the calibrate service
   std::string ns = nh_.getNamespace();
   while (!ns.empty() && ns.front() == '/')
     ns.erase(0, 1);
   // the user's calibration (what the calibrate service wrote) overrides the launch file's values
-  pnh_.param("user_calibration_file", user_calibration_file_,
-             rosHome() + "/convoy/" + (ns.empty() ? std::string("default") : ns) + "/calibration.yaml");
+  param("user_calibration_file", user_calibration_file_,
+        rosHome() + "/convoy/" + (ns.empty() ? std::string("default") : ns) + "/calibration.yaml");
   bool load_user = true;
-  pnh_.param("load_user_calibration", load_user, load_user);
+  param("load_user_calibration", load_user, load_user);
   std::string calibration_source = calibration_file_.empty() ? "parameters" : calibration_file_;
   if (load_user && fileExists(user_calibration_file_))
   {
@@ -92,16 +100,21 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
                                   " (fix or remove it, or set load_user_calibration: false)");
     calibration_source = user_calibration_file_;
   }
-  pnh_.param("base_frame", base_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
-  std::string err = p.validate();
-  if (err.empty() && !(camera_info_wait_s_ >= 0 && std::isfinite(camera_info_wait_s_)))
-    err = "parameter 'camera_info_wait_s' = " + std::to_string(camera_info_wait_s_) + " must be >= 0 s";
-  if (err.empty() && !(max_state_age_s_ > 0 && std::isfinite(max_state_age_s_)))
-    err = "parameter 'max_state_age_s' = " + std::to_string(max_state_age_s_) + " must be > 0 s";
-  if (err.empty() && (base_frame_.empty() || base_frame_.front() == '/'))
-    err = "parameter 'base_frame' = '" + base_frame_ + "' must be non-empty and not start with '/'";
-  if (!err.empty())
-    throw std::invalid_argument(err);
+  param("base_frame", base_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
+  {
+    using convoy_common::Range;
+    convoy_common::ParamErrors errors;
+    errors.merge(p.validate());
+    errors.check("camera_info_wait_s", camera_info_wait_s_, Range::closed(0.0, 3600.0), "s");
+    errors.check("max_state_age_s", max_state_age_s_, Range::leftOpen(0.0, 3600.0), "s");
+    errors.require(!base_frame_.empty() && base_frame_.front() != '/', "base_frame", "'" + base_frame_ + "'",
+                   "a tf2 frame name (non-empty, no leading '/')");
+    // a misspelled key is an error, as an out-of-range value is (named with the nearest known key)
+    std::vector<std::string> given;
+    pnh_.getParamNames(given);
+    errors.merge(convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known));
+    convoy_common::throwIfInvalid(errors.str(), "interface " + pnh_.getNamespace() + ": invalid parameters");
+  }
   ROS_INFO_STREAM("interface: depth gain " << p.depth_gain << " m px, focal length " << p.focal_length_px
                                            << " px (from " << calibration_source << "; a CameraInfo fx more than "
                                            << 100 * p.focal_tolerance << " % off it is refused), depth axis "

@@ -5,25 +5,22 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <convoy_common/validation.h>
+
 namespace convoy_tracking
 {
 std::string PanControllerParams::validate() const
 {
-  std::ostringstream os;
-  // lo_open: the range excludes lo (a rate or limit that is divided by or must move something)
-  auto check = [&os](const char* name, double v, double lo, bool lo_open, double hi, const char* unit) {
-    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-    if (os.tellp() == 0 && !ok)
-      os << "parameter '" << name << "' = " << v << " must be in " << (lo_open ? "(" : "[") << lo << ", " << hi
-         << "] " << unit;
-  };
-  check("deadband_rad", deadband_rad, 0.0, false, 0.5, "rad");
-  check("max_rate_rps", max_rate_rps, 0.0, true, 10.0, "rad/s");
-  check("limit_rad", limit_rad, 0.0, true, M_PI, "rad");
-  check("search_rate_rps", search_rate_rps, 0.0, true, 10.0, "rad/s");
-  check("search_delay_s", search_delay_s, 0.0, false, 60.0, "s");
-  check("max_step_s", max_step_s, 0.0, true, 10.0, "s");
-  return os.str();
+  using convoy_common::Range;
+  // open at 0: a rate or limit that is divided by or must move something
+  convoy_common::ParamErrors e;
+  e.check("deadband_rad", deadband_rad, Range::closed(0.0, 0.5), "rad");
+  e.check("max_rate_rps", max_rate_rps, Range::leftOpen(0.0, 10.0), "rad/s");
+  e.check("limit_rad", limit_rad, Range::leftOpen(0.0, M_PI), "rad");
+  e.check("search_rate_rps", search_rate_rps, Range::leftOpen(0.0, 10.0), "rad/s");
+  e.check("search_delay_s", search_delay_s, Range::closed(0.0, 60.0), "s");
+  e.check("max_step_s", max_step_s, Range::leftOpen(0.0, 10.0), "s");
+  return e.str();
 }
 
 PanController::PanController(const PanControllerParams& params) : params_(params)

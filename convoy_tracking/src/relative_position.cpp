@@ -6,50 +6,40 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include <sys/stat.h>
 
+#include <convoy_common/validation.h>
+
 namespace convoy_tracking
 {
-namespace
-{
-bool bad(double v, double lo, double hi)
-{
-  return !std::isfinite(v) || v <= lo || v > hi;
-}
-}  // namespace
-
 std::string Intrinsics::validate() const
 {
-  std::ostringstream o;
-  if (bad(fx, 0.0, 1e6))
-    o << "focal length fx = " << fx << " must be finite and in (0, 1e6]";
-  else if (bad(fy, 0.0, 1e6))
-    o << "focal length fy = " << fy << " must be finite and in (0, 1e6]";
-  else if (!std::isfinite(cx) || !std::isfinite(cy))
-    o << "principal point (" << cx << ", " << cy << ") must be finite";
-  return o.str();
+  using convoy_common::Range;
+  const double inf = std::numeric_limits<double>::infinity();
+  convoy_common::ParamErrors e;
+  e.check("fx", fx, Range::leftOpen(0.0, 1e6), "px").check("fy", fy, Range::leftOpen(0.0, 1e6), "px");
+  e.check("cx", cx, Range::open(-inf, inf), "px").check("cy", cy, Range::open(-inf, inf), "px");
+  return e.str();
 }
 
 std::string InterfaceParams::validate() const
 {
-  std::ostringstream o;
-  if (bad(depth_gain, 0.0, 1e6))
-    o << "parameter 'depth_gain' = " << depth_gain << " is outside (0, 1e6] m px";
-  else if (bad(focal_length_px, 0.0, 1e6))
-    o << "parameter 'focal_length_px' = " << focal_length_px << " is outside (0, 1e6] px";
-  else if (bad(switch_angle_rad, 0.0, M_PI / 2 - 1e-9))
-    o << "parameter 'switch_angle_rad' = " << switch_angle_rad << " is outside (0, pi/2)";
-  else if (depth_axis != "switch" && depth_axis != "minor" && depth_axis != "major")
-    o << "parameter 'depth_axis' = '" << depth_axis << "' is not one of switch, minor, major";
-  else if (!camera_in_body.allFinite())
-    o << "parameter 'camera_in_body' has a non-finite element";
-  else if (bad(breadcrumb_rate_hz, 0.0, 1000.0))
-    o << "parameter 'breadcrumb_rate_hz' = " << breadcrumb_rate_hz << " is outside (0, 1000] Hz";
-  else if (bad(focal_tolerance, 0.0, 1.0))
-    o << "parameter 'focal_tolerance' = " << focal_tolerance << " is outside (0, 1] (a fraction of focal_length_px)";
-  return o.str();
+  using convoy_common::Range;
+  const double inf = std::numeric_limits<double>::infinity();
+  convoy_common::ParamErrors e;
+  e.check("depth_gain", depth_gain, Range::leftOpen(0.0, 1e6), "m px");
+  e.check("focal_length_px", focal_length_px, Range::leftOpen(0.0, 1e6), "px");
+  e.check("switch_angle_deg", switch_angle_rad * 180.0 / M_PI, Range::open(0.0, 90.0), "deg");
+  e.checkChoice("depth_axis", depth_axis, { "switch", "minor", "major" });
+  e.check("camera_x", camera_in_body.x(), Range::open(-inf, inf), "m");
+  e.check("camera_y", camera_in_body.y(), Range::open(-inf, inf), "m");
+  e.check("camera_z", camera_in_body.z(), Range::open(-inf, inf), "m");
+  e.check("breadcrumb_rate_hz", breadcrumb_rate_hz, Range::leftOpen(0.0, 1000.0), "Hz");
+  e.check("focal_tolerance", focal_tolerance, Range::leftOpen(0.0, 1.0));  // a fraction of focal_length_px
+  return e.str();
 }
 
 std::string checkIntrinsics(const Intrinsics& k, unsigned width, unsigned height, const InterfaceParams& p)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <limits>
 #include <sstream>
 
 #include <convoy_msgs/SnakeState.h>
@@ -29,82 +30,56 @@ std::uint64_t threadCpuNs()
 
 std::string TrackerOptions::validate() const
 {
-  std::ostringstream o;
-  if (!roi.empty() && (roi.size() != 4 || roi[2] <= 0 || roi[3] <= 0 || roi[0] < 0 || roi[1] < 0))
-    o << "parameter 'roi' must be [x, y, w, h] with x, y >= 0 and w, h > 0 (px)";
-  else if (target_rgb.size() != 3)
-    o << "parameter 'target_rgb' must have 3 values (sRGB 0..255)";
-  else if (!(overlay_rate_hz > 0 && overlay_rate_hz <= 1000))
-    o << "parameter 'overlay_rate_hz' = " << overlay_rate_hz << " is outside (0, 1000] Hz";
-  else if (target_hsv_std.size() != 3)
-    o << "parameter 'target_hsv_std' must have 3 values (hue deg, S, V)";
-  else
-    for (int i = 0; i < 3; ++i)
-    {
-      if (!(target_rgb[i] >= 0 && target_rgb[i] <= 255))
-      {
-        o << "parameter 'target_rgb'[" << i << "] = " << target_rgb[i] << " is outside [0, 255]";
-        break;
-      }
-      if (!(target_hsv_std[i] >= 0 && std::isfinite(target_hsv_std[i])))
-      {
-        o << "parameter 'target_hsv_std'[" << i << "] = " << target_hsv_std[i] << " must be finite and >= 0";
-        break;
-      }
-    }
-  return o.str();
+  using convoy_common::Range;
+  convoy_common::ParamErrors e;
+  const auto list = [](const auto& v) {
+    std::ostringstream s;
+    s << "[";
+    for (std::size_t i = 0; i < v.size(); ++i)
+      s << (i ? ", " : "") << v[i];
+    s << "]";
+    return s.str();
+  };
+  e.require(roi.empty() || (roi.size() == 4 && roi[0] >= 0 && roi[1] >= 0 && roi[2] > 0 && roi[3] > 0), "roi", list(roi),
+            "[] or [x, y, w, h] px with x, y >= 0 and w, h > 0");
+  e.require(target_rgb.size() == 3, "target_rgb", list(target_rgb), "3 values (sRGB 0..255)");
+  e.require(target_hsv_std.size() == 3, "target_hsv_std", list(target_hsv_std), "3 values (hue deg, S, V)");
+  for (std::size_t i = 0; i < target_rgb.size() && i < 3; ++i)
+    e.check("target_rgb[" + std::to_string(i) + "]", target_rgb[i], Range::closed(0.0, 255.0));
+  for (std::size_t i = 0; i < target_hsv_std.size() && i < 3; ++i)
+    e.check("target_hsv_std[" + std::to_string(i) + "]", target_hsv_std[i],
+            Range::closed(0.0, std::numeric_limits<double>::max()), i == 0 ? "deg" : "");
+  e.check("overlay_rate_hz", overlay_rate_hz, Range::leftOpen(0.0, 1000.0), "Hz");
+  return e.str();
 }
 
 SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh)
 {
   SnakeParams& p = params_;
-  std::string mode = colourModeName(p.mode);
-  pnh_.param("mode", mode, mode);
-  if (!parseColourMode(mode, &p.mode))
-    throw std::invalid_argument("parameter 'mode' = '" + mode + "' is not one of hsv, hue, value");
-  pnh_.param("gain_hue", p.gains[0], p.gains[0]);
-  pnh_.param("gain_sat", p.gains[1], p.gains[1]);
-  pnh_.param("gain_val", p.gains[2], p.gains[2]);
-  pnh_.param("sigma_floor_hue_deg", p.sigma_floor.hue_deg, p.sigma_floor.hue_deg);
-  pnh_.param("sigma_floor_sat", p.sigma_floor.sat, p.sigma_floor.sat);
-  pnh_.param("sigma_floor_val", p.sigma_floor.val, p.sigma_floor.val);
-  pnh_.param("min_saturation", p.min_saturation, p.min_saturation);
-  pnh_.param("spacing_px", p.spacing_px, p.spacing_px);
-  pnh_.param("min_points", p.min_points, p.min_points);
-  pnh_.param("max_points", p.max_points, p.max_points);
-  pnh_.param("pressure_step_px", p.pressure_step_px, p.pressure_step_px);
-  pnh_.param("internal_weight", p.internal_weight, p.internal_weight);
-  pnh_.param("max_iterations", p.max_iterations, p.max_iterations);
-  pnh_.param("reacquire_iterations", p.reacquire_iterations, p.reacquire_iterations);
-  pnh_.param("converge_px", p.converge_px, p.converge_px);
-  pnh_.param("refine_range_px", p.refine_range_px, p.refine_range_px);
-  pnh_.param("adapt_rate", p.adapt_rate, p.adapt_rate);
-  pnh_.param("min_area_px2", p.min_area_px2, p.min_area_px2);
-  pnh_.param("max_colour_mismatch", p.max_colour_mismatch, p.max_colour_mismatch);
-  pnh_.param("partial_area_drop", p.partial_area_drop, p.partial_area_drop);
-  pnh_.param("partial_rectangularity", p.partial_rectangularity, p.partial_rectangularity);
-  pnh_.param("search_step_px", p.search_step_px, p.search_step_px);
-  pnh_.param("min_search_cells", p.min_search_cells, p.min_search_cells);
-  pnh_.param("max_area_change", p.max_area_change, p.max_area_change);
-  pnh_.param("max_centroid_jump_px", p.max_centroid_jump_px, p.max_centroid_jump_px);
-  pnh_.param("reacquire_area_ratio", p.reacquire_area_ratio, p.reacquire_area_ratio);
-  pnh_.param("reacquire_radius_px", p.reacquire_radius_px, p.reacquire_radius_px);
-  pnh_.param("reacquire_radius_growth_px", p.reacquire_radius_growth_px, p.reacquire_radius_growth_px);
-  pnh_.param("confirm_frames", p.confirm_frames, p.confirm_frames);
-  const std::string err = p.validate();
-  if (!err.empty())
-    throw std::invalid_argument(err);
+  std::vector<std::string> known;
+  p.forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
+    known.push_back(name);
+    pnh_.param(name, field, field);
+  });
   TrackerOptions& o = options_;
-  pnh_.param("roi", o.roi, o.roi);
-  pnh_.param("target_rgb", o.target_rgb, o.target_rgb);
-  pnh_.param("target_hsv_std", o.target_hsv_std, o.target_hsv_std);
-  pnh_.param("publish_view_address", o.publish_view_address, o.publish_view_address);
-  pnh_.param("force_copy", o.force_copy, o.force_copy);
-  pnh_.param("publish_timing", o.publish_timing, o.publish_timing);
-  pnh_.param("overlay_rate_hz", o.overlay_rate_hz, o.overlay_rate_hz);
-  const std::string oerr = o.validate();
-  if (!oerr.empty())
-    throw std::invalid_argument(oerr);
+  const auto option = [&](const std::string& name, auto& field) {
+    known.push_back(name);
+    pnh_.param(name, field, field);
+  };
+  option("roi", o.roi);
+  option("target_rgb", o.target_rgb);
+  option("target_hsv_std", o.target_hsv_std);
+  option("publish_view_address", o.publish_view_address);
+  option("force_copy", o.force_copy);
+  option("publish_timing", o.publish_timing);
+  option("overlay_rate_hz", o.overlay_rate_hz);
+  convoy_common::ParamErrors errors;
+  errors.merge(p.validate()).merge(o.validate());
+  // a misspelled key is an error, as an out-of-range value is (named with the nearest known key)
+  std::vector<std::string> given;
+  pnh_.getParamNames(given);
+  errors.merge(convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known));
+  convoy_common::throwIfInvalid(errors.str(), "snake tracker " + pnh_.getNamespace() + ": invalid parameters");
 
   snake_.setParams(p);
   if (!o.roi.empty())
@@ -176,9 +151,9 @@ void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
   p.max_iterations = c.max_iterations;
   p.pressure_step_px = c.pressure_step_px;
   p.internal_weight = c.internal_weight;
-  std::string err = p.validate();
-  if (!parseColourMode(c.mode, &mode))
-    err = "mode = '" + c.mode + "': allowed hsv, hue, value" + (err.empty() ? "" : "; " + err);
+  convoy_common::ParamErrors errors;
+  errors.checkChoice("mode", c.mode, { "hsv", "hue", "value" }).merge(p.validate());
+  const std::string err = errors.str();
   if (!err.empty())
   {
     // refused, never clamped: the server goes back to the last valid configuration

@@ -21,6 +21,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 
+#include <reconfigure_client.h>  // convoy_common/test: the set_parameters client of the rostests
+
 namespace
 {
 const std::vector<std::string> kFollowers{ "follower1", "follower2", "follower3", "follower4",
@@ -209,47 +211,9 @@ TEST_F(BadInput, InterfaceSurvivesNaNAndTimeGoingBackwards)
   EXPECT_FALSE(again.back().flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "later ones are not";
 }
 
-namespace
-{
-/// Sets one parameter of a dynamic_reconfigure server; returns the server's configuration after it.
-dynamic_reconfigure::Config setParameter(const std::string& server, const std::string& name, double value, bool as_int)
-{
-  dynamic_reconfigure::Reconfigure srv;
-  if (as_int)
-  {
-    dynamic_reconfigure::IntParameter p;
-    p.name = name;
-    p.value = static_cast<int>(value);
-    srv.request.config.ints.push_back(p);
-  }
-  else
-  {
-    dynamic_reconfigure::DoubleParameter p;
-    p.name = name;
-    p.value = value;
-    srv.request.config.doubles.push_back(p);
-  }
-  EXPECT_TRUE(ros::service::waitForService(server + "/set_parameters", ros::Duration(20.0)));
-  EXPECT_TRUE(ros::service::call(server + "/set_parameters", srv)) << server << " " << name;
-  return srv.response.config;
-}
-double doubleOf(const dynamic_reconfigure::Config& c, const std::string& name)
-{
-  for (const auto& d : c.doubles)
-    if (d.name == name)
-      return d.value;
-  ADD_FAILURE() << name << " missing";
-  return std::nan("");
-}
-int intOf(const dynamic_reconfigure::Config& c, const std::string& name)
-{
-  for (const auto& d : c.ints)
-    if (d.name == name)
-      return d.value;
-  ADD_FAILURE() << name << " missing";
-  return -1;
-}
-}  // namespace
+using convoy_common::testing::doubleOf;
+using convoy_common::testing::intOf;
+using convoy_common::testing::setParameter;
 
 TEST_F(BadInput, TrackerReconfigureRefusesAndKeepsTheLastValidConfiguration)
 {

@@ -49,6 +49,27 @@ struct RosParams
   double camera_timeout_s = 0.3;  ///< watchdog: zero command when snake_state (once seen) is older, s
   std::string cycle = "timer";  ///< "timer" (rate_hz) | "desired_state" (one cycle per desired state)
   bool cmd_vel_stamped = false; ///< publish geometry_msgs/TwistStamped instead of Twist
+
+  /// Every parameter once, f(name, field, unit[, range]) (as ControllerParams::forEachParam).
+  template <typename F>
+  void forEachParam(F&& f)
+  {
+    using convoy_common::Range;
+    f("rate_hz", rate_hz, "Hz", Range::closed(10.0, 1000.0));
+    f("timeout_s", timeout_s, "s", Range::leftOpen(0.0, 10.0));
+    f("camera_timeout_s", camera_timeout_s, "s", Range::leftOpen(0.0, 10.0));
+    f("cycle", cycle, "");
+    f("cmd_vel_stamped", cmd_vel_stamped, "");
+  }
+  /// Empty when valid, else every bad field in convoy_common/validation.h's format.
+  std::string validate() const
+  {
+    RosParams copy = *this;
+    convoy_common::ParamErrors errors;
+    copy.forEachParam(errors);
+    errors.checkChoice("cycle", cycle, { "timer", "desired_state" });
+    return errors.str();
+  }
 };
 
 class ControllerRos
@@ -76,8 +97,6 @@ private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void publishZero();
   void resetInputs();
-  /// Reads the plausibility limits (~max_desired_distance_m, ...) into plausibility_; "" or the problems.
-  std::string readPlausibility();
   /// The command of a cycle that refused its input: the last command one braking step closer to zero.
   ControlOutput brake(double dt_s);
 

@@ -18,6 +18,10 @@
 #include <cstdint>
 #include <string>
 
+#include <convoy_common/validation.h>
+
+#include <limits>
+
 #include "convoy_control/command_limiter.h"
 #include "convoy_control/sliding_mode_controller.h"
 
@@ -37,8 +41,24 @@ struct PlausibilityParams
   double max_odom_turn_rate_radps = 10.0; ///< yaw change per elapsed stamp time, rad/s
   double odom_yaw_jump_rad = 0.3;         ///< yaw change beyond max_odom_turn_rate_radps * elapsed, rad
 
-  /// "" when valid, else "name = value: allowed range unit" for every bad field, "; "-separated.
+  /// "" when valid, else "name = value unit: allowed range unit" for every bad field, "; "-separated.
   std::string validate() const;
+
+  /// Every parameter once, f(name, field, unit, range) (the controller's ROS names; as ControllerParams).
+  template <typename F>
+  void forEachParam(F&& f)
+  {
+    const convoy_common::Range positive = convoy_common::Range::open(0.0, std::numeric_limits<double>::infinity());
+    f("max_desired_distance_m", max_desired_distance_m, "m", positive);
+    f("max_desired_speed_mps", max_desired_speed_mps, "m/s", positive);
+    f("max_desired_path_angle_rate_radps", max_desired_path_angle_rate_radps, "rad/s", positive);
+    f("desired_jump_m", desired_jump_m, "m", positive);
+    f("max_odom_age_s", max_odom_age_s, "s", positive);
+    f("max_odom_speed_mps", max_odom_speed_mps, "m/s", positive);
+    f("odom_jump_m", odom_jump_m, "m", positive);
+    f("max_odom_turn_rate_radps", max_odom_turn_rate_radps, "rad/s", positive);
+    f("odom_yaw_jump_rad", odom_yaw_jump_rad, "rad", positive);
+  }
 };
 
 struct Verdict

@@ -19,8 +19,11 @@
 // changing the track; the decision per stamp is remembered, so a frame offered twice gets one answer.
 #pragma once
 
+#include <convoy_common/validation.h>
+
 #include <Eigen/Core>
 #include <deque>
+#include <string>
 #include <utility>
 
 namespace convoy_planner
@@ -37,8 +40,22 @@ struct LeaderTrackParams
   double late_s = 1.0;            ///< how much older than the newest accepted one a measurement may be and still be
                                   ///< gated (out of order), s, (0, 60]; older ones are refused
 
-  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
-  void validate() const;
+  /// Empty when valid, else every bad field as "name = value unit: allowed range unit" ('; '-separated).
+  std::string validate() const;
+
+  /// Every parameter once, f(name, field, unit, range), under the planner's ROS names (leader_*).
+  template <typename F>
+  void forEachParam(F&& f)
+  {
+    using convoy_common::Range;
+    f("leader_sigma_m", sigma_m, "m", Range::leftOpen(0.0, 10.0));
+    f("leader_jerk_sigma_mps3", jerk_sigma_mps3, "m/s^3", Range::leftOpen(0.0, 1000.0));
+    f("leader_gate_nis", gate_nis, "", Range::leftOpen(0.0, 1e6));
+    f("leader_reinit_s", reinit_s, "s", Range::leftOpen(0.0, 3600.0));
+    f("leader_init_speed_sigma_mps", init_speed_sigma_mps, "m/s", Range::leftOpen(0.0, 100.0));
+    f("leader_init_accel_sigma_mps2", init_accel_sigma_mps2, "m/s^2", Range::leftOpen(0.0, 100.0));
+    f("leader_late_s", late_s, "s", Range::leftOpen(0.0, 60.0));
+  }
 };
 
 class LeaderTrack

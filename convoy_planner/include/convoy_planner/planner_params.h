@@ -1,6 +1,8 @@
 // Parameters of the breadcrumb path planner core (thesis Ch. 4, Table 6.1 defaults).
 #pragma once
 
+#include <convoy_common/validation.h>
+
 #include <string>
 
 #include "convoy_planner/leader_track.h"
@@ -83,11 +85,62 @@ struct PlannerParams
   /// Angular cutoff omega_c, rad/s.
   double cutoffRadPerSec() const;
 
-  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
-  void validate() const;
+  /// Empty when every field is in range, else every bad one as "name = value unit: allowed range unit",
+  /// '; '-separated (convoy_common/validation.h). PathPlanner refuses (throws) such parameters.
+  std::string validate() const;
 
   /// One line listing every value with its unit (echoed at start-up).
   std::string describe() const;
+
+  /// Every parameter once: f(name, field, unit, range) for a number, f(name, field, unit) for a flag or
+  /// a name. name is the ROS parameter and config/default.yaml key; the spacing enumeration passes as its
+  /// name (a std::string; an unknown one throws std::invalid_argument). The one list that the ROS wrapper
+  /// reads (so every parameter is settable and an unknown key is known to be unknown), validate() checks,
+  /// and the consistency test compares with config/default.yaml and cfg/Planner.cfg.
+  template <typename F>
+  void forEachParam(F&& f);
 };
+
+template <typename F>
+void PlannerParams::forEachParam(F&& f)
+{
+  using convoy_common::Range;
+  f("follow_distance_m", follow_distance_m, "m", Range::leftOpen(0.0, 50.0));
+  std::string spacing_name = spacingPolicyName(spacing);
+  f("spacing", spacing_name, "");
+  spacing = parseSpacingPolicy(spacing_name);
+  f("time_headway_s", time_headway_s, "s", Range::closed(0.0, 10.0));
+  f("headway_on_odometry", headway_on_odometry, "");
+  f("headway_speed_cutoff_hz", headway_speed_cutoff_hz, "Hz", Range::leftOpen(0.0, 100.0));
+  f("forget_distance_m", forget_distance_m, "m", Range::leftOpen(0.0, 50.0));
+  f("cutoff_hz", cutoff_hz, "Hz", Range::leftOpen(0.0, 100.0));
+  f("uniqueness_radius_m", uniqueness_radius_m, "m", Range::closed(0.0, 5.0));
+  f("capacity", capacity, "crumbs", Range::closed(16, 1000000));
+  f("initial_fill", initial_fill, "crumbs", Range::closed(1, 1000));
+  f("initial_time_min_s", initial_time_min_s, "s", Range::leftOpen(0.0, 3600.0));
+  f("initial_time_max_s", initial_time_max_s, "s", Range::closed(initial_time_min_s, 3600.0));
+  f("max_crumb_gap_s", max_crumb_gap_s, "s", Range::leftOpen(0.0, 3600.0));
+  f("speed_hold_s", speed_hold_s, "s", Range::closed(0.0, 3600.0));
+  f("keep_follow_distance", keep_follow_distance, "");
+  f("smooth_desired", smooth_desired, "");
+  f("forget_search_arc_m", forget_search_arc_m, "m", Range::closed(0.0, 1000.0));
+  f("catchup_gain_per_s", catchup_gain_per_s, "1/s", Range::closed(0.0, 100.0));
+  f("max_catchup_mps", max_catchup_mps, "m/s", Range::closed(0.0, 10.0));
+  f("catchup_speed_fraction", catchup_speed_fraction, "", Range::closed(0.0, 10.0));
+  f("max_point_accel_mps2", max_point_accel_mps2, "m/s^2", Range::closed(0.0, 100.0));
+  f("restart_speed_after_stop", restart_speed_after_stop, "");
+  f("brake_for_leader", brake_for_leader, "");
+  f("stale_timeout_s", stale_timeout_s, "s", Range::leftOpen(0.0, 3600.0));
+  f("closest_tau_max", closest_tau_max, "", Range::closed(1.0, 2.0));
+  f("closest_samples", closest_samples, "", Range::closed(8, 1000000));
+  f("min_fit_crumbs", min_fit_crumbs, "crumbs", Range::closed(4, capacity / 2));
+  f("reproject_desired", reproject_desired, "");
+  f("chord_parametrization", chord_parametrization, "");
+  f("gate_leader", gate_leader, "");
+  leader.forEachParam(f);
+  f("lost_max_time_s", lost_max_time_s, "s", Range::closed(0.0, 3600.0));
+  f("lost_max_distance_m", lost_max_distance_m, "m", Range::closed(0.0, 1000.0));
+  f("lost_max_leader_speed_mps", lost_max_leader_speed_mps, "m/s", Range::leftOpen(0.0, 100.0));
+}
 
 }  // namespace convoy_planner

@@ -23,6 +23,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "convoy_planner/PlannerConfig.h"
 #include "convoy_planner/path_planner.h"
@@ -38,12 +39,27 @@ struct RosParams
   int path_samples = 50;             ///< poses in planned_path, [2, 10000]
   double tf_wait_s = 0.5;            ///< a crumb waits this long for its tf before it is dropped, [0, 10] s
   double odom_timeout_s = 0.5;       ///< odometry older than this is not used for the follower's position, (0, 60] s
-  bool use_leader_position = false;  ///< also subscribe leader_position (the tracker's relative position every
+  bool use_leader_position = true;   ///< also subscribe leader_position (the tracker's relative position every
                                      ///< frame) and re-anchor the follow-distance cap on it (PathPlanner::observeLeader)
   std::string cycle = "timer";       ///< "timer" (rate_hz) | "leader_position" (one cycle per leader_position message)
 
-  /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
-  void validate() const;
+  /// Empty when valid, else every bad field in convoy_common/validation.h's format.
+  std::string validate() const;
+
+  /// Every parameter once, f(name, field, unit[, range]) (as PlannerParams::forEachParam).
+  template <typename F>
+  void forEachParam(F&& f)
+  {
+    using convoy_common::Range;
+    f("rate_hz", rate_hz, "Hz", Range::leftOpen(0.0, 1000.0));
+    f("odom_frame", odom_frame, "");
+    f("base_frame", base_frame, "");
+    f("path_samples", path_samples, "", Range::closed(2, 10000));
+    f("tf_wait_s", tf_wait_s, "s", Range::closed(0.0, 10.0));
+    f("odom_timeout_s", odom_timeout_s, "s", Range::leftOpen(0.0, 60.0));
+    f("use_leader_position", use_leader_position, "");
+    f("cycle", cycle, "");
+  }
 };
 
 class PlannerRos
@@ -81,6 +97,7 @@ private:
   void publishMarkers(const ros::Time& now, const PathPlanner::Output& out);
 
   ros::NodeHandle nh_, pnh_;
+  std::vector<std::string> known_params_;  // every private parameter name read (before ros_params_, planner_)
   std::string name_;
   RosParams ros_params_;
 

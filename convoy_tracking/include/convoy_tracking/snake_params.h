@@ -1,7 +1,10 @@
 // Parameters of the statistical pressure snake (thesis Sec 3.1). Plain struct, defaults here.
 #pragma once
 
+#include <convoy_common/validation.h>
+
 #include <array>
+#include <stdexcept>
 #include <string>
 
 #include "convoy_tracking/colour_model.h"
@@ -45,8 +48,55 @@ struct SnakeParams
   int confirm_frames = 5;           ///< a candidate that does not match is tracked this many frames (status ACQUIRING, no
                                     ///< measurement) before it counts as the target, frames, [1, 1000]
 
-  /// Empty when valid; otherwise names the first invalid parameter, its value and the allowed range.
+  /// Empty when valid, else every bad field as "name = value unit: allowed range unit", '; '-separated
+  /// (convoy_common/validation.h).
   std::string validate() const;
+
+  /// Every parameter once: f(name, field, unit, range) for a number, f(name, field, unit) for the mode
+  /// (its name: an unknown one throws std::invalid_argument). name is the ROS parameter and the
+  /// snake_tracker section's key of config/default.yaml. The one list the wrapper reads and validate() checks.
+  template <typename F>
+  void forEachParam(F&& f);
 };
+
+template <typename F>
+void SnakeParams::forEachParam(F&& f)
+{
+  using convoy_common::Range;
+  std::string mode_name = colourModeName(mode);
+  f("mode", mode_name, "");
+  if (!parseColourMode(mode_name, &mode))
+    throw std::invalid_argument("mode = '" + mode_name + "': allowed one of hsv | hue | value");
+  f("gain_hue", gains[0], "", Range::leftOpen(0.0, 1000.0));
+  f("gain_sat", gains[1], "", Range::leftOpen(0.0, 1000.0));
+  f("gain_val", gains[2], "", Range::leftOpen(0.0, 1000.0));
+  f("sigma_floor_hue_deg", sigma_floor.hue_deg, "deg", Range::leftOpen(0.0, 180.0));
+  f("sigma_floor_sat", sigma_floor.sat, "", Range::leftOpen(0.0, 1.0));
+  f("sigma_floor_val", sigma_floor.val, "", Range::leftOpen(0.0, 1.0));
+  f("min_saturation", min_saturation, "", Range::rightOpen(0.0, 1.0));
+  f("spacing_px", spacing_px, "px", Range::closed(1.0, 50.0));
+  f("min_points", min_points, "", Range::closed(6, 1000));
+  f("max_points", max_points, "", Range::closed(min_points, 5000));
+  f("pressure_step_px", pressure_step_px, "px", Range::leftOpen(0.0, 5.0));
+  f("internal_weight", internal_weight, "", Range::closed(0.0, 0.5));
+  f("max_iterations", max_iterations, "", Range::closed(1, 10000));
+  f("reacquire_iterations", reacquire_iterations, "", Range::closed(1, 10000));
+  f("converge_px", converge_px, "px", Range::leftOpen(0.0, 10.0));
+  f("refine_range_px", refine_range_px, "px", Range::closed(0.0, 10.0));
+  f("max_prediction_px", max_prediction_px, "px/frame", Range::closed(0.0, 1000.0));
+  f("adapt_rate", adapt_rate, "", Range::rightOpen(0.0, 1.0));
+  f("min_area_px2", min_area_px2, "px^2", Range::closed(1.0, 1e7));
+  f("max_colour_mismatch", max_colour_mismatch, "", Range::open(0.0, 1.0));
+  f("partial_area_drop", partial_area_drop, "", Range::open(0.0, 1.0));
+  f("partial_rectangularity", partial_rectangularity, "", Range::leftOpen(0.0, 1.0));
+  f("search_step_px", search_step_px, "px", Range::closed(1, 64));
+  f("min_search_cells", min_search_cells, "", Range::closed(1, 100000));
+  f("max_area_change", max_area_change, "", Range::leftOpen(0.0, 100.0));
+  f("max_centroid_jump_px", max_centroid_jump_px, "px", Range::leftOpen(0.0, 1e4));
+  f("reacquire_area_ratio", reacquire_area_ratio, "", Range::closed(1.0, 1e4));
+  f("reacquire_radius_px", reacquire_radius_px, "px", Range::leftOpen(0.0, 1e4));
+  f("reacquire_radius_growth_px", reacquire_radius_growth_px, "px/frame", Range::closed(0.0, 1e4));
+  f("confirm_frames", confirm_frames, "frames", Range::closed(1, 1000));
+}
 
 }  // namespace convoy_tracking

@@ -28,18 +28,19 @@
   </group>
 
   <!-- the follower pipeline (tracker, interface, planner, controller) in the same manager -->
-  <arg name="law" default="path_frame_smc" doc="control law (convoy_control: path_frame_smc | sliding_mode)"/>
-  <arg name="breadcrumb_rate_hz" default="1.0" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
-  <arg name="leader_position" default="true" doc="planner: cap on the tracker's every-frame relative position too (false = the thesis)"/>
+  <!-- pipeline arguments: empty = the component's config (convoy follower.launch) -->
+  <arg name="law" default="" doc="control law (convoy_control: path_frame_smc | sliding_mode | pursuit)"/>
+  <arg name="breadcrumb_rate_hz" default="" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
+  <arg name="leader_position" default="" doc="planner: cap on the tracker's every-frame relative position too (false = the thesis)"/>
   <arg name="reverse" default="true" doc="false: the follower never backs up (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
-  <arg name="governor" default="false" doc="true: the braking governor (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
+  <arg name="governor" default="" doc="true: the braking governor (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
   <arg name="lost_memory" default="true" doc="planner: follow the remembered path when the target is lost (false: stop at once, before issue 11)"/>
-  <arg name="follow_distance" default="1.0" doc="planner follow distance, m (the scenario's)"/>
-  <arg name="forget_distance" default="0.5" doc="planner forget distance, m (the scenario's)"/>
+  <arg name="follow_distance" default="" doc="planner follow distance, m (the scenario's)"/>
+  <arg name="forget_distance" default="" doc="planner forget distance, m (the scenario's)"/>
   <arg name="pan" default="none" doc="none | sim: the pan controller for a camera on the scenario's pan joint (camera.pan; docs/pan.md)"/>
-  <arg name="spacing" default="constant_distance" doc="planner spacing policy: constant_distance | time_headway (the scenario's time_headway: run_scenario.py sets it)"/>
-  <arg name="time_headway" default="1.0" doc="planner time headway with spacing:=time_headway, s"/>
-  <arg name="brake_for_leader" default="false" doc="planner: the desired point brakes with a braking leader (run_scenario.py --brake-for-leader)"/>
+  <arg name="spacing" default="" doc="planner spacing policy: constant_distance | time_headway (the scenario's time_headway: run_scenario.py sets it)"/>
+  <arg name="time_headway" default="" doc="planner time headway with spacing:=time_headway, s"/>
+  <arg name="brake_for_leader" default="" doc="planner: the desired point brakes with a braking leader (run_scenario.py --brake-for-leader)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
