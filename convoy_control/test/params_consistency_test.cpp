@@ -48,7 +48,7 @@ TEST(ControllerParams, EveryParameterIsValidatedOnceByName)
     if constexpr (sizeof...(range) == 1 && std::is_floating_point<T>::value)
       field = std::numeric_limits<T>::quiet_NaN();
     else if constexpr (sizeof...(range) == 1 && std::is_integral<T>::value)
-      field = std::numeric_limits<T>::min();
+      field = std::numeric_limits<T>::max();  // max: a range bounded by another field still excludes it
   });
   const std::string errors = p.validate();  // every ranged parameter bad at once: each reported by name
   for (const ParamDefault& d : defaultsOf(convoy_control::ControllerParams()))

@@ -67,7 +67,7 @@ TEST(SnakeParams, EveryRangedParameterIsReportedByName)
     if constexpr (sizeof...(range) == 1 && std::is_floating_point<T>::value)
       field = std::numeric_limits<T>::quiet_NaN();
     else if constexpr (sizeof...(range) == 1 && std::is_integral<T>::value)
-      field = std::numeric_limits<T>::min();
+      field = std::numeric_limits<T>::max();  // max: a range bounded by another field still excludes it
   });
   const std::string errors = p.validate();
   for (const ParamDefault& d : defaultsOf(convoy_tracking::SnakeParams()))
