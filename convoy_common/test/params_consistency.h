@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -189,6 +190,49 @@ inline std::string docsSection(const std::string& path, const std::string& name)
       inside = true;
   }
   return "(no section params:" + name + " in " + path + ")";
+}
+
+/// Every name that appears more than once ("" when none): two fields read from one key.
+inline std::string duplicateNames(const std::vector<ParamDefault>& params)
+{
+  std::string out;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    for (std::size_t j = i + 1; j < params.size(); ++j)
+      if (params[i].name == params[j].name)
+        out += params[i].name + " ";
+  return out;
+}
+
+/// Sets every ranged parameter of a Params out of range at once (NaN; an integer to its type's max, so that
+/// a range bounded by another field still excludes it) and returns the names validate() does not report
+/// ("" when it reports every one).
+template <typename Params>
+std::string unreportedRangedParams()
+{
+  Params p;
+  p.forEachParam([](const std::string&, auto& field, const std::string&, auto&&... range) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (sizeof...(range) == 1 && std::is_floating_point<T>::value)
+      field = std::numeric_limits<T>::quiet_NaN();
+    else if constexpr (sizeof...(range) == 1 && std::is_integral<T>::value)
+      field = std::numeric_limits<T>::max();
+  });
+  const std::string errors = p.validate();
+  std::string missing;
+  for (const ParamDefault& d : defaultsOf(Params()))
+    if (d.has_range && errors.find(d.name + " = ") == std::string::npos)
+      missing += d.name + " ";
+  return missing;
+}
+
+/// "" when docs/parameters.md's section `name` is the table of `params`, else what it should read.
+inline std::string docsTableMismatch(const std::string& doc, const std::string& name,
+                                     const std::vector<ParamDefault>& params)
+{
+  const std::string table = markdownTable(params);
+  if (docsSection(doc, name) == table)
+    return "";
+  return doc + " between <!-- params:" + name + " --> and <!-- /params:" + name + " --> should read:\n" + table;
 }
 
 }  // namespace testing

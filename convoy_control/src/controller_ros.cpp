@@ -1,5 +1,8 @@
 #include "convoy_control/controller_ros.h"
 
+#include <convoy_common/param_io.h>
+#include <convoy_common/validation.h>
+
 #include "convoy_control/braking_governor.h"
 
 #include <convoy_msgs/ControllerState.h>
@@ -17,27 +20,6 @@ namespace
 {
 constexpr double kWarnPeriodS = 2.0;  // throttle of warnings in rate callbacks
 
-/// Reads every parameter of `params` (its forEachParam) from pnh, the struct's value where one is not
-/// set, and appends its name to *known.
-template <typename Params>
-void readParams(ros::NodeHandle& pnh, Params* params, std::vector<std::string>* known)
-{
-  params->forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
-    known->push_back(name);
-    pnh.param(name, field, field);
-  });
-}
-
-/// Writes the values in use back to the parameter server (what `rosparam get` and the
-/// dynamic_reconfigure server see).
-template <typename Params>
-void writeParams(ros::NodeHandle& pnh, Params params)
-{
-  params.forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
-    pnh.setParam(name, field);
-  });
-}
-
 double yawOf(const geometry_msgs::Quaternion& q)
 {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -49,9 +31,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
 {
   // --- parameters (config/default.yaml) ---
   std::vector<std::string> known;
-  readParams(pnh_, &params_, &known);
-  readParams(pnh_, &plausibility_, &known);
-  readParams(pnh_, &ros_params_, &known);
+  convoy_common::readParams(pnh_, &params_, &known);
+  convoy_common::readParams(pnh_, &plausibility_, &known);
+  convoy_common::readParams(pnh_, &ros_params_, &known);
   desired_gate_ = DesiredStateGate(plausibility_);
   odom_gate_ = OdometryGate(plausibility_);
   convoy_common::ParamErrors problems;
@@ -62,9 +44,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   pnh_.getParamNames(given);
   problems.merge(convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known));
   convoy_common::throwIfInvalid(problems.str(), name_ + ": invalid parameters");
-  writeParams(pnh_, params_);
-  writeParams(pnh_, plausibility_);
-  writeParams(pnh_, ros_params_);
+  convoy_common::writeParams(pnh_, params_);
+  convoy_common::writeParams(pnh_, plausibility_);
+  convoy_common::writeParams(pnh_, ros_params_);
   input_cycles_ = ros_params_.cycle == "desired_state";
   controller_ = std::make_unique<SlidingModeController>(params_);
   ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\ncycle: " << ros_params_.cycle << ", rate_hz: "

@@ -1,5 +1,8 @@
 #include "convoy_planner/planner_ros.h"
 
+#include <convoy_common/param_io.h>
+#include <convoy_common/validation.h>
+
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -55,31 +58,10 @@ std::string RosParams::validate() const
 
 namespace
 {
-/// Reads every parameter of `params` (its forEachParam) from pnh, the struct's value where one is not
-/// set, and appends its name to *known.
-template <typename Params>
-void readParams(ros::NodeHandle& pnh, Params* params, std::vector<std::string>* known)
-{
-  params->forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
-    known->push_back(name);
-    pnh.param(name, field, field);
-  });
-}
-
-/// Writes the values in use back to the parameter server: what `rosparam get` shows, and what the
-/// dynamic_reconfigure server starts from (never its .cfg defaults).
-template <typename Params>
-void writeParams(ros::NodeHandle& pnh, Params params)
-{
-  params.forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
-    pnh.setParam(name, field);
-  });
-}
-
 PlannerParams readCore(ros::NodeHandle& pnh, std::vector<std::string>* known)
 {
   PlannerParams p;
-  readParams(pnh, &p, known);
+  convoy_common::readParams(pnh, &p, known);
   convoy_common::throwIfInvalid(p.validate(), pnh.getNamespace() + ": invalid parameters");
   return p;
 }
@@ -87,7 +69,7 @@ PlannerParams readCore(ros::NodeHandle& pnh, std::vector<std::string>* known)
 RosParams readRos(ros::NodeHandle& pnh, std::vector<std::string>* known)
 {
   RosParams r;
-  readParams(pnh, &r, known);
+  convoy_common::readParams(pnh, &r, known);
   convoy_common::throwIfInvalid(r.validate(), pnh.getNamespace() + ": invalid parameters");
   return r;
 }
@@ -110,8 +92,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   convoy_common::throwIfInvalid(
       convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known_params_),
       pnh_.getNamespace());
-  writeParams(pnh_, planner_.params());
-  writeParams(pnh_, ros_params_);
+  convoy_common::writeParams(pnh_, planner_.params());
+  convoy_common::writeParams(pnh_, ros_params_);
   input_cycles_ = ros_params_.cycle == "leader_position";
   ROS_INFO_STREAM(name_ << ": " << planner_.params().describe() << "; cycle " << ros_params_.cycle << ", rate "
                         << ros_params_.rate_hz << " Hz, frames "

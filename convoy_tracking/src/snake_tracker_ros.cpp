@@ -1,5 +1,6 @@
 #include "convoy_tracking/snake_tracker_ros.h"
 
+#include <convoy_common/param_io.h>
 #include <convoy_common/stage_clock.h>
 #include <convoy_msgs/StageTiming.h>
 
@@ -57,10 +58,7 @@ SnakeTrackerRos::SnakeTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
 {
   SnakeParams& p = params_;
   std::vector<std::string> known;
-  p.forEachParam([&](const std::string& name, auto& field, const std::string& /*unit*/, auto&&... /*range*/) {
-    known.push_back(name);
-    pnh_.param(name, field, field);
-  });
+  convoy_common::readParams(pnh_, &p, &known);
   TrackerOptions& o = options_;
   const auto option = [&](const std::string& name, auto& field) {
     known.push_back(name);

@@ -6,8 +6,6 @@
 #include <params_consistency.h>
 
 #include <cmath>
-#include <limits>
-#include <type_traits>
 
 #include "convoy_tracking/InterfaceConfig.h"
 #include "convoy_tracking/SnakeTrackerConfig.h"
@@ -59,31 +57,17 @@ TEST(InterfaceParams, YamlAndCfgFollowTheStruct)
   EXPECT_EQ(yaml["camera_z"].as<double>(), p.camera_in_body.z());
 }
 
-TEST(SnakeParams, EveryRangedParameterIsReportedByName)
+TEST(SnakeParams, EveryParameterHasOneNameAndEveryRangeIsValidated)
 {
-  convoy_tracking::SnakeParams p;
-  p.forEachParam([](const std::string&, auto& field, const std::string&, auto&&... range) {
-    using T = std::decay_t<decltype(field)>;
-    if constexpr (sizeof...(range) == 1 && std::is_floating_point<T>::value)
-      field = std::numeric_limits<T>::quiet_NaN();
-    else if constexpr (sizeof...(range) == 1 && std::is_integral<T>::value)
-      field = std::numeric_limits<T>::max();  // max: a range bounded by another field still excludes it
-  });
-  const std::string errors = p.validate();
-  for (const ParamDefault& d : defaultsOf(convoy_tracking::SnakeParams()))
-  {
-    if (!d.has_range)
-      continue;
-    EXPECT_NE(errors.find(d.name + " = "), std::string::npos) << d.name << " not reported in: " << errors;
-  }
+  EXPECT_EQ(duplicateNames(defaultsOf(convoy_tracking::SnakeParams())), "");
+  EXPECT_EQ(unreportedRangedParams<convoy_tracking::SnakeParams>(), "");
 }
 
 TEST(SnakeParams, DocsTableIsTheStructs)
 {
-  const std::string table = markdownTable(defaultsOf(convoy_tracking::SnakeParams()));
-  EXPECT_EQ(docsSection(CONVOY_PACKAGE_DIR "/../docs/parameters.md", "snake_tracker"), table)
-      << "docs/parameters.md between <!-- params:snake_tracker --> and <!-- /params:snake_tracker --> should read:\n"
-      << table;
+  EXPECT_EQ(docsTableMismatch(CONVOY_PACKAGE_DIR "/../docs/parameters.md", "snake_tracker",
+                              defaultsOf(convoy_tracking::SnakeParams())),
+            "");
 }
 
 int main(int argc, char** argv)
