@@ -8,7 +8,4 @@
   <class name="convoy_tracking/PanControllerNodelet" type="convoy_tracking::PanControllerNodelet" base_class_type="nodelet::Nodelet">
     <description>Pan controller: snake_state (+ camera/camera_info, tf of the camera at the image stamp) -> pan/command (sensor_msgs/JointState, rad).</description>
   </class>
-  <class name="convoy_tracking/TestImagePublisherNodelet" type="convoy_tracking::TestImagePublisherNodelet" base_class_type="nodelet::Nodelet">
-    <description>Test helper: publishes synthetic rgba8 target images and the address of each message's pixels.</description>
-  </class>
 </library>

@@ -34,5 +34,6 @@
   <test_depend>rosunit</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/test/test_nodelet_plugins.xml"/>
   </export>
 </package>
