@@ -28,22 +28,29 @@ add_library(convoy_control_core
   src/controller_params.cpp
   src/control_supervisor.cpp
   src/input_plausibility.cpp
-  src/sliding_mode_controller.cpp
-  src/closed_loop_sim.cpp)
+  src/sliding_mode_controller.cpp)
 
-# the kinematic closed-loop evaluation (./convoy bench control)
+# evaluation, not product: the kinematic closed loop (ROS-free) and its scenarios, for
+# ./convoy bench control and the closed-loop gtests
+add_library(convoy_control_closed_loop src/closed_loop_sim.cpp)
+target_link_libraries(convoy_control_closed_loop convoy_control_core)
 add_executable(convoy_control_bench src/bench_control.cpp)
-target_link_libraries(convoy_control_bench convoy_control_core)
+target_link_libraries(convoy_control_bench convoy_control_closed_loop convoy_control_core)
+
+# message <-> core conversions (message headers, no node handle)
+add_library(convoy_control_conversions src/controller_conversions.cpp)
+add_dependencies(convoy_control_conversions ${catkin_EXPORTED_TARGETS})
+target_link_libraries(convoy_control_conversions convoy_control_core ${catkin_LIBRARIES})
 
 # ROS wrapper, nodelet, node
 add_library(convoy_control_nodelet src/controller_ros.cpp src/controller_nodelet.cpp)
 add_dependencies(convoy_control_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
-target_link_libraries(convoy_control_nodelet convoy_control_core ${catkin_LIBRARIES})
+target_link_libraries(convoy_control_nodelet convoy_control_conversions convoy_control_core ${catkin_LIBRARIES})
 
 add_executable(controller_node src/controller_node.cpp)
 target_link_libraries(controller_node ${catkin_LIBRARIES})
 
-install(TARGETS convoy_control_core convoy_control_nodelet
+install(TARGETS convoy_control_core convoy_control_conversions convoy_control_closed_loop convoy_control_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -56,11 +63,13 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   catkin_add_gtest(sliding_mode_controller_test test/sliding_mode_controller_test.cpp)
-  target_link_libraries(sliding_mode_controller_test convoy_control_core)
+  target_link_libraries(sliding_mode_controller_test convoy_control_closed_loop convoy_control_core)
   catkin_add_gtest(braking_governor_test test/braking_governor_test.cpp)
   target_link_libraries(braking_governor_test convoy_control_core)
   catkin_add_gtest(input_plausibility_test test/input_plausibility_test.cpp)
   target_link_libraries(input_plausibility_test convoy_control_core)
+  catkin_add_gtest(controller_conversions_test test/controller_conversions_test.cpp)
+  target_link_libraries(controller_conversions_test convoy_control_conversions)
   roslaunch_add_file_check(launch/control.launch USE_TEST_DEPENDENCIES)
   add_rostest_gtest(controller_ros_test test/controller_ros.test test/controller_ros_test.cpp)
   target_link_libraries(controller_ros_test ${catkin_LIBRARIES})

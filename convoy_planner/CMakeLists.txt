@@ -24,11 +24,17 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # ROS-free core: Eigen + std only
 add_library(convoy_planner_core
-  src/planner_params.cpp src/cubic_path.cpp src/breadcrumb_buffer.cpp src/path_planner.cpp src/leader_track.cpp src/spacing_policy.cpp)
+  src/planner_params.cpp src/cubic_path.cpp src/breadcrumb_buffer.cpp src/path_planner.cpp src/leader_track.cpp src/spacing_policy.cpp
+  src/crumb_intake.cpp)
+
+# message <-> core conversions (message headers, tf2's yaw; no node handle)
+add_library(convoy_planner_conversions src/planner_conversions.cpp)
+add_dependencies(convoy_planner_conversions ${catkin_EXPORTED_TARGETS})
+target_link_libraries(convoy_planner_conversions ${catkin_LIBRARIES})
 
 # ROS wrapper (one code for the nodelet and the node)
 add_library(convoy_planner_ros src/planner_ros.cpp)
-target_link_libraries(convoy_planner_ros convoy_planner_core ${catkin_LIBRARIES})
+target_link_libraries(convoy_planner_ros convoy_planner_conversions convoy_planner_core ${catkin_LIBRARIES})
 add_dependencies(convoy_planner_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 add_library(convoy_planner_nodelet src/planner_nodelet.cpp)
@@ -41,7 +47,7 @@ target_link_libraries(convoy_planner_node ${catkin_LIBRARIES})
 add_executable(planner_bench tools/planner_bench.cpp)
 target_link_libraries(planner_bench convoy_planner_core)
 
-install(TARGETS convoy_planner_core convoy_planner_ros convoy_planner_nodelet convoy_planner_node planner_bench
+install(TARGETS convoy_planner_core convoy_planner_conversions convoy_planner_ros convoy_planner_nodelet convoy_planner_node planner_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -60,6 +66,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(spacing_policy_test convoy_planner_core)
   catkin_add_gtest(leader_track_test test/leader_track_test.cpp)
   target_link_libraries(leader_track_test convoy_planner_core)
+  catkin_add_gtest(planner_conversions_test test/planner_conversions_test.cpp)
+  target_link_libraries(planner_conversions_test convoy_planner_conversions convoy_planner_core)
 
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)

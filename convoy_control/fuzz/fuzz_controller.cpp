@@ -113,7 +113,7 @@ void checkSupervisor(FuzzedDataProvider& in)
                      s.odom_age_s >= 0.0 && s.odom_age_s <= timeout;
   const bool camera = !s.have_snake || (s.snake_age_s >= 0.0 && s.snake_age_s <= camera_timeout);
   const bool run = !s.desired_invalid && !s.odom_invalid && fresh && camera && !(s.have_snake && s.snake_lost) &&
-                   s.planner_status != PlannerStatus::IDLE;
+                   s.planner_status != PlannerStatus::Idle;
   FUZZ_CHECK((st == ControlStatus::RUNNING) == run, "supervisor says %s", statusName(st));
 }
 void checkPlausibility(FuzzedDataProvider& in)
@@ -227,7 +227,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         d.stamp_s = nextTime(in, &clock);
         d.x = near(in, pose.x, 2.0);
         d.y = near(in, pose.y, 2.0);
-        d.path_angle = near(in, pose.theta, 1.0);
+        d.path_angle = near(in, pose.yaw, 1.0);
         d.speed = near(in, 0.2, 0.6);
         d.path_angle_rate = near(in, 0.0, 1.0);
         const bool finite = std::isfinite(d.stamp_s) && std::isfinite(d.x) && std::isfinite(d.y) &&
@@ -256,10 +256,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double t = nextTime(in, &clock);
         pose.x = near(in, pose.x, 0.1);
         pose.y = near(in, pose.y, 0.1);
-        pose.theta = near(in, pose.theta, 0.2);
+        pose.yaw = near(in, pose.yaw, 0.2);
         const ControlOutput o = c.update(t, pose);
         const bool finite_in = std::isfinite(t) && std::isfinite(pose.x) && std::isfinite(pose.y) &&
-                               std::isfinite(pose.theta);
+                               std::isfinite(pose.yaw);
         if (!have_desired || !finite_in)
           FUZZ_CHECK(!o.valid, "valid cycle without a desired state or with a non-finite input");
         if (!o.valid)
@@ -286,7 +286,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                    "surface (%g %g %g) rate (%g %g %g) at pose (%g %g %g)", o.v, o.omega, o.error.x(), o.error.y(),
                    o.error.z(), o.error_integral.x(), o.error_integral.y(), o.error_integral.z(), o.sliding_surface.x(),
                    o.sliding_surface.y(), o.sliding_surface.z(), o.desired_rate.x(), o.desired_rate.y(),
-                   o.desired_rate.z(), pose.x, pose.y, pose.theta);
+                   o.desired_rate.z(), pose.x, pose.y, pose.yaw);
         const double tol = 1e-9;
         FUZZ_CHECK(o.v <= std::max(p.max_speed_mps, prev_v) + tol && o.v >= std::min(-p.max_reverse_speed_mps, prev_v) - tol,
                    "v %g outside [%g, %g] (previous %g)", o.v, -p.max_reverse_speed_mps, p.max_speed_mps, prev_v);

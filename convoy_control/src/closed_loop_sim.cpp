@@ -74,7 +74,7 @@ SimResult runClosedLoop(const SimScenario& sc, const ControllerParams& params, b
     const double ex = pose.x - d.x, ey = pose.y - d.y;
     const double err = std::hypot(ex, ey);
     const double cross = std::abs(-std::sin(d.path_angle) * ex + std::cos(d.path_angle) * ey);
-    r.max_heading_dev_rad = std::max(r.max_heading_dev_rad, std::abs(wrapAngle(pose.theta - d.path_angle)));
+    r.max_heading_dev_rad = std::max(r.max_heading_dev_rad, std::abs(wrapAngle(pose.yaw - d.path_angle)));
     r.max_speed_mps = std::max(r.max_speed_mps, std::abs(out.v));
     r.max_turn_rate_radps = std::max(r.max_turn_rate_radps, std::abs(out.omega));
     if (!r.settled && err < kSettleThresholdM)
@@ -101,7 +101,7 @@ SimResult runClosedLoop(const SimScenario& sc, const ControllerParams& params, b
       r.t.push_back(t);
       r.x.push_back(pose.x);
       r.y.push_back(pose.y);
-      r.theta.push_back(pose.theta);
+      r.theta.push_back(pose.yaw);
       r.xd.push_back(d.x);
       r.yd.push_back(d.y);
       r.v.push_back(out.v);
@@ -111,9 +111,9 @@ SimResult runClosedLoop(const SimScenario& sc, const ControllerParams& params, b
     const double h = dt / substeps;
     for (int k = 0; k < substeps; ++k)
     {
-      pose.x += out.v * std::cos(pose.theta + 0.5 * out.omega * h) * h;
-      pose.y += out.v * std::sin(pose.theta + 0.5 * out.omega * h) * h;
-      pose.theta = wrapAngle(pose.theta + out.omega * h);
+      pose.x += out.v * std::cos(pose.yaw + 0.5 * out.omega * h) * h;
+      pose.y += out.v * std::sin(pose.yaw + 0.5 * out.omega * h) * h;
+      pose.yaw = wrapAngle(pose.yaw + out.omega * h);
     }
   }
   if (steady_count > 0)

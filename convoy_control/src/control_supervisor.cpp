@@ -23,13 +23,13 @@ ControlStatus supervise(const SupervisorInput& in, double timeout_s, double came
     return ControlStatus::STOPPED_CAMERA;
   if (in.have_snake && in.snake_lost)
   {
-    if (in.planner_status == PlannerStatus::LOST_FOLLOWING_PATH)
+    if (in.planner_status == PlannerStatus::LostFollowingPath)
       return ControlStatus::LOST_FOLLOWING_PATH;
-    if (in.planner_status == PlannerStatus::LOST_STOPPED)
+    if (in.planner_status == PlannerStatus::LostStopped)
       return ControlStatus::LOST_STOPPED;
     return ControlStatus::STOPPED_LOST;
   }
-  if (in.planner_status == PlannerStatus::IDLE)
+  if (in.planner_status == PlannerStatus::Idle)
     return ControlStatus::STOPPED_IDLE;
   return ControlStatus::RUNNING;
 }

@@ -1,6 +1,7 @@
 #include "convoy_control/controller_ros.h"
 
 #include "convoy_control/braking_governor.h"
+#include "convoy_control/controller_conversions.h"
 
 #include <convoy_msgs/ControllerState.h>
 #include <convoy_msgs/StageTiming.h>
@@ -27,11 +28,6 @@ void readVector(ros::NodeHandle& pnh, const std::string& prefix, Eigen::Vector3d
   readParam(pnh, prefix + "_x", v.x());
   readParam(pnh, prefix + "_y", v.y());
   readParam(pnh, prefix + "_theta", v.z());
-}
-
-double yawOf(const geometry_msgs::Quaternion& q)
-{
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }
 }  // namespace
 
@@ -224,35 +220,18 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
   desired_source_ = !msg.source_stamp.isZero() ? msg.source_stamp : msg.header.stamp;
-  const char* bad = nullptr;
-  if (!std::isfinite(msg.x))
-    bad = "x";
-  else if (!std::isfinite(msg.y))
-    bad = "y";
-  else if (!std::isfinite(msg.path_angle))
-    bad = "path_angle";
-  else if (!std::isfinite(msg.speed))
-    bad = "speed";
-  else if (!std::isfinite(msg.path_angle_rate))
-    bad = "path_angle_rate";
-  if (bad)
+  const DesiredConversion c = fromMsg(msg, now.toSec());
+  if (!c.non_finite_field.empty())
   {
-    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state." << bad
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state." << c.non_finite_field
                                                  << " is not finite: rejected, braking until a finite one");
     desired_invalid_ = true;
     ++desired_nonfinite_;
-    last_refusal_ = std::string("desired_state.") + bad + " not finite";
+    last_refusal_ = "desired_state." + c.non_finite_field + " not finite";
     return;
   }
-  DesiredPoint d;
-  d.stamp_s = msg.header.stamp.isZero() ? now.toSec() : msg.header.stamp.toSec();
-  d.x = msg.x;
-  d.y = msg.y;
-  d.path_angle = msg.path_angle;
-  d.speed = msg.speed;
-  d.path_angle_rate = msg.path_angle_rate;
-  const bool has_path = msg.status != convoy_msgs::DesiredState::STATUS_IDLE;
-  const Verdict verdict = desired_gate_.check(d, has_path, have_odom_ && !odom_invalid_ ? &pose_ : nullptr);
+  const DesiredPoint& d = c.point;
+  const Verdict verdict = desired_gate_.check(d, c.has_path, have_odom_ && !odom_invalid_ ? &pose_ : nullptr);
   if (!verdict.ok)
   {
     ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state implausible: " << verdict.reason
@@ -272,21 +251,17 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   desired_invalid_ = false;
   have_desired_ = true;
   desired_arrival_ = now;
-  planner_status_ = msg.status <= convoy_msgs::DesiredState::STATUS_LOST_STOPPED
-                        ? static_cast<PlannerStatus>(msg.status)
-                        : PlannerStatus::IDLE;
+  planner_status_ = c.status;
   desired_frame_ = msg.header.frame_id;
-  leader_speed_ = std::isfinite(msg.leader_speed) ? msg.leader_speed : 0.0;
+  leader_speed_ = c.leader_speed_mps;
 }
 
 // runs on a manager thread
 void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  const auto& p = msg->pose.pose;
-  const double qn = std::sqrt(p.orientation.x * p.orientation.x + p.orientation.y * p.orientation.y +
-                              p.orientation.z * p.orientation.z + p.orientation.w * p.orientation.w);
-  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(qn) || qn < 1e-6)
+  Pose2D pose;
+  if (!fromMsg(*msg, &pose))
   {
     ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": odom.pose.pose has a non-finite position or an invalid "
                                                     "orientation quaternion: rejected, braking");
@@ -295,7 +270,6 @@ void ControllerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
     last_refusal_ = "odom.pose.pose not finite or no rotation";
     return;
   }
-  const Pose2D pose{ p.position.x, p.position.y, yawOf(p.orientation) };
   // a zero stamp is "now"; timer cycles check the stamp's age here (input cycles age odometry by
   // its stamp against the cycle's time, in the supervisor)
   const ros::Time received = ros::Time::now();
@@ -441,7 +415,7 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
       in.have_desired = have_leader_;
       in.desired_age_s = have_leader_ ? (now - leader_stamp_).toSec() : 0.0;
       in.desired_invalid = false;
-      in.planner_status = PlannerStatus::TRACKING;
+      in.planner_status = PlannerStatus::Tracking;
     }
     ControlStatus status = supervise(in, ros_params_.timeout_s, ros_params_.camera_timeout_s);
 

@@ -4,16 +4,6 @@
 
 namespace convoy_control
 {
-double wrapAngle(double a)
-{
-  if (!std::isfinite(a))
-    return a;
-  a = std::remainder(a, 2.0 * M_PI);  // [-pi, pi]
-  if (a <= -M_PI)
-    a += 2.0 * M_PI;
-  return a;
-}
-
 double saturate(double s, double eps)
 {
   if (std::abs(s) <= eps)

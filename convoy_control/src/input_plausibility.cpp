@@ -1,5 +1,7 @@
 #include "convoy_control/input_plausibility.h"
 
+#include <convoy_common/angles.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,11 +12,6 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAngleSlackRad = 1e-9;  // rounding of a wrapped angle
-
-double wrap(double a)
-{
-  return std::remainder(a, 2.0 * kPi);
-}
 
 Verdict refuse(uint64_t* count, const std::string& reason)
 {
@@ -94,7 +91,7 @@ Verdict DesiredStateGate::check(const DesiredPoint& d, bool has_path, const Pose
 Verdict OdometryGate::check(double stamp_s, double now_s, const Pose2D& pose)
 {
   const PlausibilityParams& p = params_;
-  if (!std::isfinite(stamp_s) || !std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+  if (!std::isfinite(stamp_s) || !std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw))
     return refuse(&refused_, "stamp or pose not finite");
   if (!std::isnan(now_s))
   {
@@ -110,7 +107,7 @@ Verdict OdometryGate::check(double stamp_s, double now_s, const Pose2D& pose)
     if (!(jump <= allowed))
       return refuse(&refused_, describe("position jump", jump, "max_odom_speed_mps * elapsed + odom_jump_m =",
                                         allowed, "m"));
-    const double turn = std::abs(wrap(pose.theta - last_.theta));
+    const double turn = std::abs(convoy_common::wrapAngle(pose.yaw - last_.yaw));
     const double allowed_turn = p.max_odom_turn_rate_radps * dt + p.odom_yaw_jump_rad;
     if (!(turn <= allowed_turn))
       return refuse(&refused_, describe("yaw jump", turn, "max_odom_turn_rate_radps * elapsed + odom_yaw_jump_rad =",

@@ -124,7 +124,7 @@ void SlidingModeController::integrate(Eigen::Vector3d* integral, const Eigen::Ve
 ControlOutput SlidingModeController::update(double t, const Pose2D& pose, double speed_cap)
 {
   if (!have_desired_ || !std::isfinite(t) || !std::isfinite(pose.x) || !std::isfinite(pose.y) ||
-      !std::isfinite(pose.theta))
+      !std::isfinite(pose.yaw))
   {
     ControlOutput out = stop();
     out.valid = false;
@@ -152,7 +152,7 @@ ControlOutput SlidingModeController::update(double t, const Pose2D& pose, double
   out.valid = true;
   out.desired_rate = xdot_d;
   out.desired_position = xd.head<2>();
-  out.error = Eigen::Vector3d(pose.x - xd.x(), pose.y - xd.y(), wrapAngle(pose.theta - th_p));
+  out.error = Eigen::Vector3d(pose.x - xd.x(), pose.y - xd.y(), wrapAngle(pose.yaw - th_p));
 
   if (params_.law == ControlLaw::SLIDING_MODE)
     slidingMode(pose, xd, xdot_d, dt, &out);
@@ -212,7 +212,7 @@ void SlidingModeController::slidingMode(const Pose2D& pose, const Eigen::Vector3
   const Eigen::Vector3d& e = out->error;
   integrate(&integral_, e, dt);
   const Eigen::Vector3d s = e + params_.lambda.cwiseProduct(integral_);               // Eq 5.3
-  const Eigen::Matrix<double, 2, 3> B_pinv = kin_.pseudoInverse(pose.theta);
+  const Eigen::Matrix<double, 2, 3> B_pinv = kin_.pseudoInverse(pose.yaw);
   const Eigen::Vector2d u_eq = B_pinv * (xdot_d - params_.lambda.cwiseProduct(e));    // Eq 5.6
   const Eigen::Vector2d u = u_eq - B_pinv * params_.k.cwiseProduct(saturate(s, params_.epsilon));  // Eq 5.9
   const Eigen::Vector2d twist = kin_.wheelRatesToTwist(u);                            // Eq 5.10

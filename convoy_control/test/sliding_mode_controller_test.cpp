@@ -369,7 +369,7 @@ TEST(Supervisor, WatchdogPolicy)
   SupervisorInput in;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE) << "nothing received";
   in.have_desired = in.have_odom = true;
-  in.planner_status = PlannerStatus::TRACKING;
+  in.planner_status = PlannerStatus::Tracking;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING);
   in.desired_age_s = 0.6;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE);
@@ -382,15 +382,15 @@ TEST(Supervisor, WatchdogPolicy)
   in.have_snake = in.snake_lost = true;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_LOST);
   in.snake_lost = false;
-  in.planner_status = PlannerStatus::IDLE;
+  in.planner_status = PlannerStatus::Idle;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_IDLE);
-  in.planner_status = PlannerStatus::INITIALIZING;
+  in.planner_status = PlannerStatus::Initializing;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING) << "INITIALIZING still drives onto the desired point";
   in.odom_invalid = true;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_INVALID);
   in.odom_invalid = false;
   // the camera watchdog: a snake_state older than its own (shorter) timeout stops, before LOST
-  in.planner_status = PlannerStatus::TRACKING;
+  in.planner_status = PlannerStatus::Tracking;
   in.snake_age_s = 0.29;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING);
   in.snake_age_s = 0.31;
@@ -411,20 +411,20 @@ TEST(Supervisor, LostFollowsThePlannersRememberedPath)
   SupervisorInput in;
   in.have_desired = in.have_odom = in.have_snake = true;
   in.snake_lost = true;
-  in.planner_status = PlannerStatus::LOST_FOLLOWING_PATH;
+  in.planner_status = PlannerStatus::LostFollowingPath;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::LOST_FOLLOWING_PATH);
   EXPECT_TRUE(commands(ControlStatus::LOST_FOLLOWING_PATH));
-  in.planner_status = PlannerStatus::LOST_STOPPED;
+  in.planner_status = PlannerStatus::LostStopped;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::LOST_STOPPED);
   EXPECT_FALSE(commands(ControlStatus::LOST_STOPPED)) << "at rest on the path: zero command";
-  for (PlannerStatus p : { PlannerStatus::TRACKING, PlannerStatus::STALE, PlannerStatus::INITIALIZING })
+  for (PlannerStatus p : { PlannerStatus::Tracking, PlannerStatus::Stale, PlannerStatus::Initializing })
   {
     in.planner_status = p;
     EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_LOST)
         << "a planner that has not seen the loss is not followed blind (status " << static_cast<int>(p) << ")";
   }
   // the watchdogs still come first
-  in.planner_status = PlannerStatus::LOST_FOLLOWING_PATH;
+  in.planner_status = PlannerStatus::LostFollowingPath;
   in.snake_age_s = 0.31;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA);
   in.snake_age_s = 0.0;
@@ -562,12 +562,12 @@ TEST(Pursuit, CutsTheCornerThePathFollowerRetraces)
   {
     const double t = k * dt;
     const Eigen::Vector2d l = leaderAt(v * t);
-    const Eigen::Vector2d rel(std::cos(f.theta) * (l.x() - f.x) + std::sin(f.theta) * (l.y() - f.y),
-                              -std::sin(f.theta) * (l.x() - f.x) + std::cos(f.theta) * (l.y() - f.y));
+    const Eigen::Vector2d rel(std::cos(f.yaw) * (l.x() - f.x) + std::sin(f.yaw) * (l.y() - f.y),
+                              -std::sin(f.yaw) * (l.x() - f.x) + std::cos(f.yaw) * (l.y() - f.y));
     const ControlOutput o = c.pursue(t, rel);
-    f.x += o.v * std::cos(f.theta) * dt;
-    f.y += o.v * std::sin(f.theta) * dt;
-    f.theta += o.omega * dt;
+    f.x += o.v * std::cos(f.yaw) * dt;
+    f.y += o.v * std::sin(f.yaw) * dt;
+    f.yaw += o.omega * dt;
     if (f.x > 3.0 && f.y < R)
       min_r = std::min(min_r, std::hypot(f.x - 3.0, f.y - R));
   }

@@ -1,5 +1,8 @@
 #include "convoy_planner/planner_ros.h"
 
+#include "convoy_planner/crumb_intake.h"
+#include "convoy_planner/planner_conversions.h"
+
 #include <convoy_msgs/DesiredState.h>
 #include <convoy_msgs/StageTiming.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -30,14 +33,6 @@ void check(const char* name, double v, double lo, double hi, bool lo_open)
     s << "parameter '" << name << "' = " << v << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
     throw std::invalid_argument(s.str());
   }
-}
-
-geometry_msgs::Quaternion yawQuaternion(double yaw)
-{
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
 }
 
 std_msgs::ColorRGBA colour(float r, float g, float b, float a = 1.0f)
@@ -201,14 +196,15 @@ void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
 
 void PlannerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg)
 {
-  const auto& p = msg->pose.pose;
-  const double yaw = tf2::getYaw(p.orientation);
-  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(yaw))
+  Eigen::Vector2d position;
+  double yaw = 0.0;
+  const OdomCheck check = fromMsg(*msg, ros_params_.odom_frame, &position, &yaw);
+  if (check == OdomCheck::NonFinite)
   {
     ROS_WARN_THROTTLE(5.0, "%s: non-finite pose in %s: ignored", name_.c_str(), odom_sub_.getTopic().c_str());
     return;
   }
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != ros_params_.odom_frame)
+  if (check == OdomCheck::WrongFrame)
   {
     ROS_WARN_THROTTLE(5.0, "%s: %s is in frame '%s', expected '%s' (~odom_frame): ignored", name_.c_str(),
                       odom_sub_.getTopic().c_str(), msg->header.frame_id.c_str(), ros_params_.odom_frame.c_str());
@@ -217,21 +213,22 @@ void PlannerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg)
   std::lock_guard<std::mutex> lock(planner_mutex_);
   have_odom_ = true;
   odom_stamp_ = msg->header.stamp;
-  odom_pose_.p = Eigen::Vector2d(p.position.x, p.position.y);
+  odom_pose_.p = position;
   odom_pose_.yaw = yaw;
   planner_.observeFollowerSpeed(msg->twist.twist.linear.x);  // the time-headway policy's v (non-finite ignored)
 }
 
 void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
 {
-  if (!msg->valid)
+  const CrumbCheck check = checkCrumb(*msg);
+  if (check == CrumbCheck::Lost)
   {
     // target lost (or a candidate not confirmed yet): no measurement; path memory (docs/planner.md)
     std::lock_guard<std::mutex> lock(planner_mutex_);
     planner_.markLost(msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec());
     return;
   }
-  if (!std::isfinite(msg->position.x) || !std::isfinite(msg->position.y) || msg->header.stamp.isZero())
+  if (check == CrumbCheck::NonFiniteOrZeroStamp)
   {
     std::lock_guard<std::mutex> lock(planner_mutex_);
     ++rejected_nonfinite_;
@@ -239,7 +236,7 @@ void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
                       name_.c_str(), crumb_sub_.getTopic().c_str());
     return;
   }
-  if (msg->header.frame_id.empty())
+  if (check == CrumbCheck::NoFrame)
   {
     std::lock_guard<std::mutex> lock(planner_mutex_);
     ++rejected_tf_;
@@ -248,11 +245,12 @@ void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
     return;
   }
   std::lock_guard<std::mutex> lock(planner_mutex_);
-  if (pending_.size() >= 10)
+  if (pending_.size() >= kMaxCrumbsAwaitingTf)
   {
     pending_.pop_front();
     ++rejected_tf_;
-    ROS_WARN_THROTTLE(2.0, "%s: more than 10 breadcrumbs waiting for tf: the oldest dropped", name_.c_str());
+    ROS_WARN_THROTTLE(2.0, "%s: more than %zu breadcrumbs waiting for tf: the oldest dropped", name_.c_str(),
+                      kMaxCrumbsAwaitingTf);
   }
   pending_.push_back(msg);
   source_ = std::max(source_, msg->header.stamp);
@@ -268,8 +266,7 @@ void PlannerRos::leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& m
     if (!msg->valid)  // no measurement this frame: path memory (docs/planner.md)
       planner_.markLost(msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec());
     // not a breadcrumb: where the leader is now, for the follow-distance cap only; anything doubtful is skipped
-    if (ros_params_.use_leader_position && msg->valid && std::isfinite(msg->position.x) &&
-        std::isfinite(msg->position.y) && !msg->header.stamp.isZero() && !msg->header.frame_id.empty())
+    if (ros_params_.use_leader_position && checkCrumb(*msg) == CrumbCheck::Ok)
     {
       Eigen::Vector2d pos;
       Pose2 follower;
@@ -390,8 +387,8 @@ void PlannerRos::processPending(const ros::Time& now)
     }
     pending_.pop_front();
     // forgetting measures from where the follower is now (Sec 4.1.2); the initial line from its
-    // position at the image time (both are the same for the thesis's 1 Hz crumbs and slow robot)
-    const Pose2 now_pose = planner_.status() == PathPlanner::Status::Idle ? then : currentFollower(now);
+    // position at the image time (crumb_intake.h)
+    const Pose2 now_pose = forgetsFromImagePose(planner_.status()) ? then : currentFollower(now);
     const auto rep = planner_.addCrumb(stamp.toSec(), crumb, now_pose.p, now_pose.yaw);
     switch (rep.result)
     {
@@ -463,19 +460,12 @@ void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now, c
   state->source_stamp = source;
   state->header.frame_id = ros_params_.odom_frame;
   state->status = static_cast<uint8_t>(out.status);
-  if (out.status == PathPlanner::Status::Idle)
-  {
-    const Pose2 f = currentFollower(now);  // hold still where the follower is
-    state->x = f.p.x();
-    state->y = f.p.y();
-    state->path_angle = f.yaw;
-  }
-  else
-  {
-    state->x = out.position.x();
-    state->y = out.position.y();
-    state->path_angle = out.path_angle;
-  }
+  // no path yet: hold still where the follower is (crumb_intake.h)
+  const Pose2 f = holdsStillAtFollower(out.status) ? currentFollower(now) : Pose2();
+  const DesiredPose d = desiredPose(out, f.p, f.yaw);
+  state->x = d.position.x();
+  state->y = d.position.y();
+  state->path_angle = d.path_angle;
   state->speed = out.speed;
   state->filtered_speed = out.filtered_speed;
   state->path_angle_rate = out.path_angle_rate;
@@ -491,7 +481,7 @@ void PlannerRos::publish(const PathPlanner::Output& out, const ros::Time& now, c
   pose->header = state->header;
   pose->pose.position.x = state->x;
   pose->pose.position.y = state->y;
-  pose->pose.orientation = yawQuaternion(state->path_angle);
+  pose->pose.orientation = yawToQuaternionMsg(state->path_angle);
 
   state_pub_.publish(state);
   pose_pub_.publish(pose);
@@ -525,7 +515,7 @@ void PlannerRos::publishPath(const ros::Time& now)
       ps.header = path->header;
       ps.pose.position.x = p.x();
       ps.pose.position.y = p.y();
-      ps.pose.orientation = yawQuaternion(angle);
+      ps.pose.orientation = yawToQuaternionMsg(angle);
     }
   }
   path_pub_.publish(path);
@@ -582,7 +572,7 @@ void PlannerRos::publishMarkers(const ros::Time& now, const PathPlanner::Output&
   else
   {
     desired.pose.position = point(out.position);
-    desired.pose.orientation = yawQuaternion(out.path_angle);
+    desired.pose.orientation = yawToQuaternionMsg(out.path_angle);
     desired.scale.x = 0.3;
     leader.pose.position = point(planner_.path().position(planner_.closestTau()));
   }

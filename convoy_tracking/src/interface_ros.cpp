@@ -1,5 +1,7 @@
 #include "convoy_tracking/interface_ros.h"
 
+#include "convoy_tracking/interface_conversions.h"
+
 #include <convoy_common/stage_clock.h>
 #include <convoy_msgs/StageTiming.h>
 
@@ -260,26 +262,7 @@ void InterfaceRos::applyCameraInfo(const sensor_msgs::CameraInfo& msg, const std
 {
   // runs on a worker thread (topic) or the wall timer (camera_info_url)
   Intrinsics k;
-  std::string err;
-  k.fx = msg.K[0];
-  k.fy = msg.K[4];
-  k.cx = msg.K[2];
-  k.cy = msg.K[5];
-  try
-  {
-    image_geometry::PinholeCameraModel model;
-    if (model.fromCameraInfo(msg))
-    {
-      k.fx = model.fx();
-      k.fy = model.fy();
-      k.cx = model.cx();
-      k.cy = model.cy();
-    }
-  }
-  catch (const std::exception& e)
-  {
-    err = e.what();
-  }
+  std::string err = intrinsicsFromMsg(msg, &k);
   bool changed = false, refused = false;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
@@ -338,11 +321,7 @@ Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s, std
   if (refused && (s.header.stamp - first_state_stamp_).toSec() < camera_info_wait_s_)
     *refused = "no camera_info yet (the calibrated focal length is used if none arrives within camera_info_wait_s = " +
                std::to_string(camera_info_wait_s_) + " s)";
-  Intrinsics k;
-  k.fx = k.fy = params_.focal_length_px;
-  k.cx = (s.image_width > 0 ? s.image_width - 1.0 : 639.0) / 2.0;
-  k.cy = (s.image_height > 0 ? s.image_height - 1.0 : 479.0) / 2.0;
-  return k;
+  return nominalIntrinsics(params_.focal_length_px, s.image_width, s.image_height);
 }
 
 void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Breadcrumb* crumb, std::string* camera_frame,
@@ -356,8 +335,9 @@ void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Brea
   crumb->position_camera.x = crumb->position_camera.y = crumb->position_camera.z = nan;
   crumb->depth_m = crumb->bearing_rad = nan;
   const double age = (ros::Time::now() - s.header.stamp).toSec();
-  bool valid = s.status == convoy_msgs::SnakeState::STATUS_TRACKING;
-  if (valid && age > max_state_age_s_)
+  const StateGate gate = gateState(s, age, max_state_age_s_);
+  bool valid = gate == StateGate::Ok;
+  if (gate == StateGate::TooOld)
   {
     ROS_WARN_THROTTLE(5.0, "interface: latest snake_state is %.2f s old (> max_state_age_s %.2f): invalid breadcrumb",
                       age, max_state_age_s_);
@@ -365,7 +345,7 @@ void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Brea
   }
   if (valid)
   {
-    SnakeMeasurement m{ s.xc_px, s.yc_px, s.l_px, s.h_px, s.phi_rad };
+    const SnakeMeasurement m = measurementFromMsg(s);
     std::string refused;
     const Intrinsics k = currentIntrinsics(s, &refused);
     const RelativePosition rp = refused.empty() ? computeRelativePosition(m, k, params_) : RelativePosition();
@@ -396,10 +376,7 @@ void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Brea
       crumb->position.z = rp.body.z();
       *camera_frame = s.header.frame_id;
       *camera_point = rp.camera;
-      if (s.flags & (convoy_msgs::SnakeState::FLAG_PARTIAL | convoy_msgs::SnakeState::FLAG_TOUCHES_BORDER))
-        crumb->flags |= convoy_msgs::Breadcrumb::FLAG_PARTIAL;
-      if (was_lost_ || (s.flags & convoy_msgs::SnakeState::FLAG_REACQUIRED))
-        crumb->flags |= convoy_msgs::Breadcrumb::FLAG_REACQUIRED;
+      crumb->flags |= crumbFlags(s, was_lost_);
     }
   }
   crumb->valid = valid;
@@ -521,7 +498,7 @@ bool InterfaceRos::calibrate(convoy_msgs::Calibrate::Request& req, convoy_msgs::
       continue;
     if (!cal)
       cal.reset(new Calibrator(req.depth_m, req.lateral_m, currentIntrinsics(*latest_), params_));
-    cal->add(SnakeMeasurement{ latest_->xc_px, latest_->yc_px, latest_->l_px, latest_->h_px, latest_->phi_rad });
+    cal->add(measurementFromMsg(*latest_));
   }
   if (!cal)
   {

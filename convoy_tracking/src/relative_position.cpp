@@ -87,6 +87,15 @@ DepthAxis chooseDepthAxis(double phi, double switch_angle, const std::string& mo
   return std::fabs(phi) < switch_angle ? DepthAxis::Minor : DepthAxis::Major;
 }
 
+Intrinsics nominalIntrinsics(double focal_length_px, unsigned width_px, unsigned height_px)
+{
+  Intrinsics k;
+  k.fx = k.fy = focal_length_px;
+  k.cx = ((width_px > 0 ? width_px : kNominalImageWidthPx) - 1.0) / 2.0;
+  k.cy = ((height_px > 0 ? height_px : kNominalImageHeightPx) - 1.0) / 2.0;
+  return k;
+}
+
 RelativePosition computeRelativePosition(const SnakeMeasurement& s, const Intrinsics& k, const InterfaceParams& p)
 {
   RelativePosition r;

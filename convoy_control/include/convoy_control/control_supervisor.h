@@ -21,6 +21,7 @@
 #ifndef CONVOY_CONTROL_CONTROL_SUPERVISOR_H
 #define CONVOY_CONTROL_CONTROL_SUPERVISOR_H
 
+#include <convoy_common/planner_status.h>
 #include <cstdint>
 
 namespace convoy_control
@@ -41,16 +42,8 @@ enum class ControlStatus : uint8_t
 /// Whether the status commands motion (RUNNING, LOST_FOLLOWING_PATH); every other one is a zero command.
 bool commands(ControlStatus status);
 
-/// Values equal to convoy_msgs/DesiredState's STATUS_* constants.
-enum class PlannerStatus : uint8_t
-{
-  IDLE = 0,
-  INITIALIZING = 1,
-  TRACKING = 2,
-  STALE = 3,
-  LOST_FOLLOWING_PATH = 4,
-  LOST_STOPPED = 5,
-};
+/// The planner's status (convoy_msgs/DesiredState's STATUS_*): one definition, in convoy_common.
+using PlannerStatus = convoy_common::PlannerStatus;
 
 struct SupervisorInput
 {
@@ -60,7 +53,7 @@ struct SupervisorInput
   double odom_age_s = 0.0;     ///< now - arrival of the latest odometry, s
   bool desired_invalid = false;  ///< the latest desired state was rejected (non-finite)
   bool odom_invalid = false;     ///< the latest odometry was rejected (non-finite)
-  PlannerStatus planner_status = PlannerStatus::IDLE;
+  PlannerStatus planner_status = PlannerStatus::Idle;
   bool have_snake = false;
   bool snake_lost = false;     ///< latest SnakeState.status is STATUS_LOST or STATUS_ACQUIRING
   double snake_age_s = 0.0;    ///< now - arrival of the latest SnakeState, s (with have_snake)

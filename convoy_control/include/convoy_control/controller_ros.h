@@ -93,7 +93,7 @@ private:
   ros::Time desired_arrival_, odom_arrival_, last_cycle_;
   ros::Time desired_source_;  // the desired state's source_stamp (or stamp): the camera image behind it
   bool input_cycles_ = false; // cycle == "desired_state"
-  PlannerStatus planner_status_ = PlannerStatus::IDLE;
+  PlannerStatus planner_status_ = PlannerStatus::Idle;
   std::string desired_frame_, odom_frame_;
   Pose2D pose_;
   ControlStatus status_ = ControlStatus::STOPPED_STALE;

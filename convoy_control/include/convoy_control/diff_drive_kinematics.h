@@ -13,10 +13,12 @@
 
 #include <Eigen/Dense>
 
+#include <convoy_common/angles.h>
+
 namespace convoy_control
 {
-/// Wraps an angle to (-pi, pi], rad.
-double wrapAngle(double angle_rad);
+/// Wraps an angle to (-pi, pi], rad (the one of convoy_common).
+using convoy_common::wrapAngle;
 
 /// Per-component boundary-layer saturation of Eq 5.9: s/eps inside |s| <= eps, sign(s) outside.
 /// @param eps boundary-layer width (> 0), in the units of s.

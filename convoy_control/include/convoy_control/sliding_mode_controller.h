@@ -28,6 +28,7 @@
 #ifndef CONVOY_CONTROL_SLIDING_MODE_CONTROLLER_H
 #define CONVOY_CONTROL_SLIDING_MODE_CONTROLLER_H
 
+#include <convoy_common/pose2d.h>
 #include <limits>
 #include <Eigen/Dense>
 
@@ -38,13 +39,8 @@
 
 namespace convoy_control
 {
-/// The follower's pose in its odometry frame: m, m, rad (CCW from odom x).
-struct Pose2D
-{
-  double x = 0.0;
-  double y = 0.0;
-  double theta = 0.0;
-};
+/// The follower's pose in its odometry frame: x, y (m), yaw (rad, CCW from odom x).
+using Pose2D = convoy_common::Pose2D;
 
 /// One desired state from the planner (convoy_msgs/DesiredState), in the odometry frame.
 struct DesiredPoint

@@ -3,6 +3,7 @@
 // low-pass filtered desired speed out.
 #pragma once
 
+#include <convoy_common/planner_status.h>
 #include <Eigen/Core>
 #include <cstddef>
 #include <algorithm>
@@ -21,18 +22,8 @@ namespace convoy_planner
 class PathPlanner
 {
 public:
-  /// Same values as convoy_msgs/DesiredState's STATUS_* constants.
-  enum class Status : std::uint8_t
-  {
-    Idle = 0,          ///< no crumb yet
-    Initializing = 1,  ///< first crumb + artificial fill only: speed 0 (Sec 4.1.5)
-    Tracking = 2,      ///< fitted on real crumbs
-    Stale = 3,         ///< no crumb for longer than stale_timeout_s: speed decaying to 0
-    LostFollowingPath = 4,  ///< target lost: the point goes on along the remembered cubic to the stop point
-                            ///< (one follow distance behind where the leader was last seen, never past the
-                            ///< newest crumb) and brakes to rest there
-    LostStopped = 5         ///< target lost and the point at rest (stop point reached, or a memory limit hit)
-  };
+  /// Same values as convoy_msgs/DesiredState's STATUS_* constants (one definition, convoy_common).
+  using Status = convoy_common::PlannerStatus;
 
   enum class CrumbResult
   {

@@ -45,6 +45,15 @@ struct InterfaceParams
 /// another fx the depth and the bearing disagree); fy / fx off 1 by more than p.focal_tolerance.
 std::string checkIntrinsics(const Intrinsics& k, unsigned width, unsigned height, const InterfaceParams& p);
 
+/// The image size (px) assumed for the nominal principal point while the image's is unknown (0).
+constexpr unsigned kNominalImageWidthPx = 640;
+constexpr unsigned kNominalImageHeightPx = 480;
+
+/// The intrinsics used while no CameraInfo is trusted (none arrived within camera_info_wait_s):
+/// fx = fy = focal_length_px (the calibration's), the principal point at the image centre
+/// ((width - 1) / 2, (height - 1) / 2), with kNominalImageWidthPx / HeightPx for an unknown (0) size.
+Intrinsics nominalIntrinsics(double focal_length_px, unsigned width_px, unsigned height_px);
+
 enum class DepthAxis
 {
   Minor = 0,  ///< b = 2 h (Eq 3.17a)

@@ -34,32 +34,6 @@ double ramp(double current, double target, double rate, double h, double& mean)
 }
 }  // namespace
 
-double wrapAngle(double a)
-{
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a <= 0.0)
-    a += 2.0 * M_PI;
-  return a - M_PI;
-}
-
-void integrateArc(Pose2D& p, double ds, double dtheta)
-{
-  if (std::fabs(dtheta) < 1e-9)
-  {
-    // second-order series of the arc formula: exact to rounding for |dtheta| < 1e-9
-    const double mid = p.yaw + 0.5 * dtheta;
-    p.x += ds * std::cos(mid);
-    p.y += ds * std::sin(mid);
-  }
-  else
-  {
-    const double r = ds / dtheta;
-    p.x += r * (std::sin(p.yaw + dtheta) - std::sin(p.yaw));
-    p.y -= r * (std::cos(p.yaw + dtheta) - std::cos(p.yaw));
-  }
-  p.yaw = wrapAngle(p.yaw + dtheta);
-}
-
 DiffDrive::DiffDrive(const DiffDriveParams& params, const Pose2D& start) : params_(params), truth_(start), rng_(params.seed)
 {
   params_.validate();

@@ -1,5 +1,7 @@
 #include "convoy_sim/leader_driver.h"
 
+#include <convoy_common/geometry.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -223,19 +225,11 @@ std::vector<Pose2D> LeaderReference::samplePath(const Pose2D& start, const std::
 
 double LeaderReference::distanceToPolyline(const std::vector<Pose2D>& poly, double x, double y)
 {
-  double best = std::numeric_limits<double>::infinity();
-  if (poly.size() == 1)
-    return std::hypot(x - poly[0].x, y - poly[0].y);
-  for (std::size_t i = 1; i < poly.size(); ++i)
-  {
-    const double ax = poly[i - 1].x, ay = poly[i - 1].y;
-    const double dx = poly[i].x - ax, dy = poly[i].y - ay;
-    const double len2 = dx * dx + dy * dy;
-    double u = len2 > 0.0 ? ((x - ax) * dx + (y - ay) * dy) / len2 : 0.0;
-    u = std::max(0.0, std::min(1.0, u));
-    best = std::min(best, std::hypot(x - ax - u * dx, y - ay - u * dy));
-  }
-  return best;
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(poly.size());
+  for (const Pose2D& p : poly)
+    points.emplace_back(p.x, p.y);
+  return convoy_common::pointPolylineDistance(Eigen::Vector2d(x, y), points);
 }
 
 BodyTwist trackReference(const Pose2D& ref, const BodyTwist& ref_twist, const Pose2D& truth,

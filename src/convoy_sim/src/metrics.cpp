@@ -1,6 +1,8 @@
 // Run metrics (DESIGN.md "Metrics", docs/metrics.md).
 #include "convoy_sim/metrics.h"
 
+#include <convoy_common/geometry.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -60,12 +62,7 @@ std::array<Eigen::Vector2d, 4> bodyCorners(const Pose2D& p, double length, doubl
            c - 0.5 * length * f - 0.5 * width * l, c + 0.5 * length * f - 0.5 * width * l };
 }
 
-double pointSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  const Eigen::Vector2d ab = b - a;
-  const double u = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (q - (a + u * ab)).norm();
-}
+using convoy_common::pointSegmentDistance;
 }  // namespace
 
 double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m)
@@ -100,8 +97,8 @@ double bodyGap(const Pose2D& a, const Pose2D& b, double length_m, double width_m
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
     {
-      d = std::min(d, pointSegment(ca[i], cb[j], cb[(j + 1) % 4]));
-      d = std::min(d, pointSegment(cb[i], ca[j], ca[(j + 1) % 4]));
+      d = std::min(d, pointSegmentDistance(ca[i], cb[j], cb[(j + 1) % 4]));
+      d = std::min(d, pointSegmentDistance(cb[i], ca[j], ca[(j + 1) % 4]));
     }
   return d;
 }

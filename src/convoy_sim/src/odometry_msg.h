@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include <convoy_common/pose2d.h>
 #include <geometry_msgs/Quaternion.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
@@ -15,9 +16,12 @@ namespace convoy_sim
 /// The rotation by yaw about +z (REP-103), as a message.
 inline geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
+  const convoy_common::Quaternion c = convoy_common::yawToQuaternion(yaw);
   geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
+  q.x = c.x;
+  q.y = c.y;
+  q.z = c.z;
+  q.w = c.w;
   return q;
 }
 

@@ -2,6 +2,7 @@
 // tf tree (world -> follower0/odom -> follower0/base_link equals ground truth with no encoder error),
 // the watchdog, and the leader retracing the scenario's path primitives.
 // Parameters (private): ~scenario_file, ~rate_factor, ~odom_rate_hz.
+#include <convoy_common/pose2d.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +26,7 @@ namespace
 {
 double yawOf(const geometry_msgs::Quaternion& q)
 {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  return convoy_common::quaternionToYaw(q.x, q.y, q.z, q.w);
 }
 
 struct Sample

@@ -12,6 +12,9 @@
 
 #include <random>
 
+#include <convoy_common/angles.h>
+#include <convoy_common/unicycle.h>
+
 #include "convoy_sim/diff_drive_params.h"
 #include "convoy_sim/scenario.h"
 
@@ -24,11 +27,11 @@ struct BodyTwist
   double omega = 0.0;
 };
 
-/// Moves `pose` by an arc of length ds (m) turning by dtheta (rad), exactly (a straight line when dtheta = 0).
-void integrateArc(Pose2D& pose, double ds, double dtheta);
+/// Moves `pose` by an arc of length ds (m) turning by dtheta (rad), exactly (convoy_common).
+using convoy_common::integrateArc;
 
-/// Wraps an angle to (-pi, pi].
-double wrapAngle(double a);
+/// Wraps an angle to (-pi, pi] (convoy_common).
+using convoy_common::wrapAngle;
 
 class DiffDrive
 {

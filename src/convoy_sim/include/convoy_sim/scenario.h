@@ -7,6 +7,7 @@
 // names the key path (e.g. "leader.path[2].radius: must be > 0, got -1").
 #pragma once
 
+#include <convoy_common/pose2d.h>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,12 +15,7 @@
 namespace convoy_sim
 {
 /// A planar pose in the world frame: m, m, rad (yaw from world x, CCW).
-struct Pose2D
-{
-  double x = 0.0;
-  double y = 0.0;
-  double yaw = 0.0;
-};
+using Pose2D = convoy_common::Pose2D;
 
 /// One primitive of the leader's path, driven in order.
 struct PathSegment
