@@ -122,13 +122,18 @@ TEST(Unicycle, QuarterCircleAndFullCircle)
   EXPECT_NEAR(c.yaw, 0.3, 1e-12);
 }
 
-TEST(Unicycle, TinyTurnMatchesTheArc)
+TEST(Unicycle, SmallTurnsAreTheChord)
 {
-  Pose2D a{ 0, 0, 0.4 }, b{ 0, 0, 0.4 };
-  integrateArc(a, 1.0, 5e-10);  // the series
-  integrateArc(b, 1.0, 2e-9);   // the arc formula
-  EXPECT_NEAR(a.x, b.x, 1e-8);
-  EXPECT_NEAR(a.y, b.y, 1e-8);
+  // an arc of length ds turning by d ends one chord 2 (ds/d) sin(d/2) away, along yaw + d/2
+  for (double d : { 1e-6, 5e-10, -3e-10 })
+  {
+    Pose2D p{ 0.0, 0.0, 0.4 };
+    integrateArc(p, 1.0, d);
+    const double chord = std::fabs(d) > 0 ? std::sin(0.5 * d) / (0.5 * d) : 1.0;
+    EXPECT_NEAR(p.x, chord * std::cos(0.4 + 0.5 * d), 1e-9) << d;
+    EXPECT_NEAR(p.y, chord * std::sin(0.4 + 0.5 * d), 1e-9) << d;
+    EXPECT_NEAR(p.yaw, 0.4 + d, 1e-15) << d;
+  }
 }
 
 TEST(PlannerStatus, FromByte)
@@ -143,4 +148,10 @@ TEST(PlannerStatus, FromByte)
   EXPECT_FALSE(plannerStatusFromByte(kPlannerStatusMax + 1, &s));
   EXPECT_FALSE(plannerStatusFromByte(255, &s));
   EXPECT_EQ(s, PlannerStatus::Tracking) << "untouched on a bad byte";
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
 }

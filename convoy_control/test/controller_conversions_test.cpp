@@ -145,3 +145,9 @@ TEST(ControllerConversions, OdometryRefused)
   EXPECT_EQ(p.x, 7.0) << "untouched";
   EXPECT_EQ(p.yaw, 0.5);
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

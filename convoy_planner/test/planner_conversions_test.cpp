@@ -126,3 +126,9 @@ TEST(CrumbIntake, OnlyTheFirstCrumbForgetsFromTheImagePose)
                   PathPlanner::Status::LostFollowingPath, PathPlanner::Status::LostStopped })
     EXPECT_FALSE(forgetsFromImagePose(s));
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

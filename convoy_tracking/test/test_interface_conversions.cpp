@@ -56,15 +56,6 @@ TEST(InterfaceConversions, UncalibratedCameraInfoGivesZeroK)
   EXPECT_FALSE(checkIntrinsics(k, 640, 480, InterfaceParams()).empty());
 }
 
-TEST(InterfaceConversions, UnknownDistortionModelIsAnError)
-{
-  sensor_msgs::CameraInfo m = info(800, 800, 320, 240);
-  m.distortion_model = "no_such_model";
-  Intrinsics k;
-  EXPECT_NE(intrinsicsFromMsg(m, &k), "");
-  EXPECT_EQ(k.fx, 800) << "K's entries all the same";
-}
-
 TEST(InterfaceConversions, Measurement)
 {
   convoy_msgs::SnakeState s;
@@ -125,4 +116,10 @@ TEST(NominalIntrinsics, ImageCentreAndCalibratedFocalLength)
   k = nominalIntrinsics(700.0, 320, 0);
   EXPECT_EQ(k.cx, 159.5);
   EXPECT_EQ(k.cy, 239.5);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
 }

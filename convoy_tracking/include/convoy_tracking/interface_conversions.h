@@ -16,8 +16,7 @@ namespace convoy_tracking
 {
 /// CameraInfo -> intrinsics: K's fx, fy, cx, cy, replaced by image_geometry's pinhole model's
 /// (the projection matrix P's entries) when the model takes the message. Returns empty, or the
-/// model's error when it throws (e.g. on a distortion model it does not know); *k then keeps K's
-/// entries. The caller refuses a CameraInfo with an error; checkIntrinsics judges the rest.
+/// model's error when it throws; *k then keeps K's entries. The caller refuses a CameraInfo with an error; checkIntrinsics judges the rest.
 std::string intrinsicsFromMsg(const sensor_msgs::CameraInfo& msg, Intrinsics* k);
 
 /// The snake quantities of a SnakeState (pixels, radians).
