@@ -1,5 +1,6 @@
 #include "convoy_planner/planner_conversions.h"
 
+#include <convoy_common/angles.h>
 #include <convoy_common/pose2d.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -11,7 +12,11 @@ namespace convoy_planner
 OdomCheck fromMsg(const nav_msgs::Odometry& msg, const std::string& odom_frame, Eigen::Vector2d* position, double* yaw)
 {
   const auto& p = msg.pose.pose;
-  const double y = tf2::getYaw(p.orientation);
+  double y = tf2::getYaw(p.orientation);
+  // at pitch +-90 deg tf2::getYaw answers 2 atan2(qy, qx), in (-2 pi, 2 pi]: wrapped (found by
+  // fuzz_planner_conversions); a yaw already in range is kept bit for bit
+  if (std::abs(y) > M_PI)
+    y = convoy_common::wrapAngle(y);
   if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(y))
     return OdomCheck::NonFinite;
   if (!msg.header.frame_id.empty() && msg.header.frame_id != odom_frame)

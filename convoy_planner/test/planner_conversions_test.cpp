@@ -3,6 +3,8 @@
 #include "convoy_planner/planner_conversions.h"
 
 #include <gtest/gtest.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
 #include <limits>
@@ -45,6 +47,22 @@ TEST(PlannerConversions, Odometry)
   EXPECT_NEAR(yaw, 0.75, 1e-12);
   ASSERT_EQ(fromMsg(odom(0, 0, -2.5, ""), "odom", &p, &yaw), OdomCheck::Ok) << "no frame: taken as odom";
   EXPECT_NEAR(yaw, -2.5, 1e-12);
+}
+
+TEST(PlannerConversions, OdometryYawAtGimbalLockIsWrapped)
+{
+  // yaw psi = 1 then pitch +90 deg: tf2::getYaw's gimbal-lock branch answers pi + psi (> pi)
+  const double h = 0.5, c = std::cos(h), s = std::sin(h), r = std::sqrt(0.5);
+  nav_msgs::Odometry m = odom(0, 0, 0);
+  m.pose.pose.orientation.w = c * r;
+  m.pose.pose.orientation.x = -s * r;
+  m.pose.pose.orientation.y = c * r;
+  m.pose.pose.orientation.z = s * r;
+  ASSERT_GT(std::abs(tf2::getYaw(m.pose.pose.orientation)), M_PI) << "the case this test is about";
+  Eigen::Vector2d p;
+  double yaw = 0.0;
+  ASSERT_EQ(fromMsg(m, "odom", &p, &yaw), OdomCheck::Ok);
+  EXPECT_NEAR(yaw, 1.0 - M_PI, 1e-9);
 }
 
 TEST(PlannerConversions, OdometryRefused)

@@ -8,3 +8,4 @@ convoy_add_fuzzer(fuzz_colour_model SOURCES fuzz_colour_model.cpp LIBRARIES conv
 convoy_add_fuzzer(fuzz_moments SOURCES fuzz_moments.cpp LIBRARIES convoy_tracking_core MAX_LEN 4096)
 convoy_add_fuzzer(fuzz_relative_position SOURCES fuzz_relative_position.cpp LIBRARIES convoy_tracking_core MAX_LEN 1024)
 convoy_add_fuzzer(fuzz_image_view SOURCES fuzz_image_view.cpp LIBRARIES convoy_tracking_core MAX_LEN 8192)
+convoy_add_fuzzer(fuzz_interface_conversions SOURCES fuzz_interface_conversions.cpp LIBRARIES convoy_tracking_conversions convoy_tracking_core MAX_LEN 1024)

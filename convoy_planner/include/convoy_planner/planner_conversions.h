@@ -22,7 +22,8 @@ enum class OdomCheck
   WrongFrame,  ///< header.frame_id set and not ~odom_frame: ignored
 };
 
-/// The follower's planar pose from odometry: *position (m) and *yaw (rad), written only when Ok.
+/// The follower's planar pose from odometry: *position (m) and *yaw (rad, (-pi, pi]; tf2::getYaw,
+/// wrapped when it is not: at pitch +-90 deg), written only when Ok.
 /// An empty header.frame_id is taken to be odom_frame.
 OdomCheck fromMsg(const nav_msgs::Odometry& msg, const std::string& odom_frame, Eigen::Vector2d* position,
                   double* yaw);
