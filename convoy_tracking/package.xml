@@ -35,5 +35,6 @@
   <test_depend>yaml-cpp</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/test/test_nodelet_plugins.xml"/>
   </export>
 </package>
