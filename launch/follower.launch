@@ -70,6 +70,7 @@
   <arg name="planner_config" default="$(find convoy_planner)/config/default.yaml"/>
   <arg name="planner_noise_file" default="" doc="planner: the breadcrumb noise YAML of ./convoy calibrate --noise (uniqueness_radius_m), loaded after planner_config; empty: none"/>
   <arg name="control_config" default="$(find convoy_control)/config/default.yaml"/>
+  <arg name="controller_desired_state" default="desired_state" doc="the controller's desired_state input topic (the fault rostests relay the planner's through a fault injector)"/>
 
   <node if="$(arg start_manager)" ns="$(arg name)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
 
@@ -124,6 +125,7 @@
     <arg name="odom_topic" value="$(arg odom_topic)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="config" value="$(arg control_config)"/>
+    <arg name="desired_state_topic" value="$(arg controller_desired_state)"/>
   </include>
   <!-- after the configs: these win over their files' defaults -->
   <group if="$(eval cycle == 'frame')">

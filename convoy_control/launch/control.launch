@@ -8,6 +8,7 @@
   <arg name="odom_topic" default="odom" doc="the base's odometry (p2os: pose, RosAria: RosAria/pose)"/>
   <arg name="law" default="path_frame_smc" doc="path_frame_smc (default) | sliding_mode (the thesis)"/>
   <arg name="config" default="$(find convoy_control)/config/default.yaml"/>
+  <arg name="desired_state_topic" default="desired_state" doc="the controller's desired_state input (a fault rostest puts a relay between the planner and it)"/>
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="controller" args="load convoy_control/ControllerNodelet $(arg manager)"
           output="screen">
@@ -15,6 +16,7 @@
       <param name="law" value="$(arg law)"/>
       <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
       <remap from="odom" to="$(arg odom_topic)"/>
+      <remap from="desired_state" to="$(arg desired_state_topic)"/>
     </node>
   </group>
 </launch>

@@ -17,10 +17,13 @@ ControlStatus supervise(const SupervisorInput& in, double timeout_s, double came
 {
   if (in.desired_invalid || in.odom_invalid)
     return ControlStatus::STOPPED_INVALID;
-  if (!in.have_desired || !in.have_odom || !fresh(in.desired_age_s, timeout_s) || !fresh(in.odom_age_s, timeout_s))
-    return ControlStatus::STOPPED_STALE;
+  // a silent camera silences the chain behind it: the desired state goes stale too, and the camera
+  // is what to report (an ERROR naming snake_state for as long as it lasts, not a stale WARN after
+  // timeout_s: found by the closed-loop camera fault, faults.test)
   if (in.have_snake && !fresh(in.snake_age_s, camera_timeout_s))
     return ControlStatus::STOPPED_CAMERA;
+  if (!in.have_desired || !in.have_odom || !fresh(in.desired_age_s, timeout_s) || !fresh(in.odom_age_s, timeout_s))
+    return ControlStatus::STOPPED_STALE;
   if (in.have_snake && in.snake_lost)
   {
     if (in.planner_status == PlannerStatus::LOST_FOLLOWING_PATH)
@@ -32,6 +35,11 @@ ControlStatus supervise(const SupervisorInput& in, double timeout_s, double came
   if (in.planner_status == PlannerStatus::IDLE)
     return ControlStatus::STOPPED_IDLE;
   return ControlStatus::RUNNING;
+}
+
+double inputCycleWatchdogS(bool have_snake, double timeout_s, double camera_timeout_s)
+{
+  return have_snake && camera_timeout_s < timeout_s ? camera_timeout_s : timeout_s;
 }
 
 bool commands(ControlStatus s)

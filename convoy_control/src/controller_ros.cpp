@@ -383,8 +383,8 @@ void ControllerRos::timerCallback(const ros::TimerEvent&)
   {
     // the watchdog of input cycles: no desired state for timeout_s -> a cycle now (it brakes: stale)
     std::unique_lock<std::mutex> lock(state_mutex_);
-    const bool silent = last_cycle_.isZero() ? now.toSec() > ros_params_.timeout_s
-                                             : (now - last_cycle_).toSec() > ros_params_.timeout_s;
+    const double watchdog_s = inputCycleWatchdogS(have_snake_, ros_params_.timeout_s, ros_params_.camera_timeout_s);
+    const bool silent = last_cycle_.isZero() ? now.toSec() > watchdog_s : (now - last_cycle_).toSec() > watchdog_s;
     if (!silent || now.isZero())
       return;
     lock.unlock();
@@ -490,8 +490,11 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     cmd->linear.x = out.v;
     cmd->angular.z = out.omega;
     // the command answers the newest camera image behind the desired state (the cycle's time if none)
-    source = have_desired_ && !desired_source_.isZero() && status != ControlStatus::STOPPED_STALE ? desired_source_
-                                                                                                   : now;
+    // (a watchdog's stop answers no image: stamped with the cycle's time)
+    source = have_desired_ && !desired_source_.isZero() && status != ControlStatus::STOPPED_STALE &&
+                     status != ControlStatus::STOPPED_CAMERA
+                 ? desired_source_
+                 : now;
     state->header.stamp = now;
     state->source_stamp = source;
     state->header.frame_id = !desired_frame_.empty() ? desired_frame_ : odom_frame_;

@@ -405,6 +405,26 @@ TEST(Supervisor, WatchdogPolicy)
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::RUNNING) << "no tracker on snake_state at all: not watched";
 }
 
+// Input cycles (lock-step): a silent camera silences the whole chain, so the timer's watchdog cycle
+// must come within the camera's timeout once a snake_state was seen (it came after timeout_s 0.5 s).
+TEST(Supervisor, InputCycleWatchdogTakesTheCameraTimeoutOnceASnakeWasSeen)
+{
+  EXPECT_DOUBLE_EQ(inputCycleWatchdogS(false, 0.5, 0.3), 0.5) << "no tracker: the desired state's timeout";
+  EXPECT_DOUBLE_EQ(inputCycleWatchdogS(true, 0.5, 0.3), 0.3) << "the camera's, shorter";
+  EXPECT_DOUBLE_EQ(inputCycleWatchdogS(true, 0.5, 2.0), 0.5) << "the shorter of the two";
+  // the cycle the watchdog then runs stops the follower for the camera
+  SupervisorInput in;
+  in.have_desired = in.have_odom = in.have_snake = true;
+  in.planner_status = PlannerStatus::TRACKING;
+  in.desired_age_s = in.snake_age_s = inputCycleWatchdogS(true, 0.5, 0.3) + 1e-3;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA);
+  // ... and it stays the camera while the silence lasts, though the desired state is stale by then
+  in.desired_age_s = in.snake_age_s = 2.0;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA) << "the cause, not its consequence";
+  in.snake_age_s = 0.0;
+  EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_STALE) << "camera back, desired state still stale";
+}
+
 // Path memory on loss: the tracker says lost, the planner decides whether its point still moves.
 TEST(Supervisor, LostFollowsThePlannersRememberedPath)
 {

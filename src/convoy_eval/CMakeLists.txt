@@ -61,6 +61,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/convoy_5.test)
   add_rostest(test/convoy_5_stop_go.test)
   add_rostest(test/convoy_5_stop_go_headway.test)
+  # faults injected into a running closed loop (issue 14): camera silent, absurd desired states, old
+  # odometry, invalid reconfigures; each stops or brakes within its timeout and the follower resumes
+  add_rostest(test/faults.test)
   # lock-step: the same run twice is the same run (also beside busy loops); a silent stage is named
   add_rostest(test/lockstep.test)
   # convoy fleet: a simulated fleet of three on machines addressed as localhost

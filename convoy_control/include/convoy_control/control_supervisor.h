@@ -3,9 +3,10 @@
 //
 // Policy (docs/control.md):
 //   non-finite latest desired state or odometry     -> STOPPED_INVALID
-//   no desired state / odometry yet, or older than timeout_s -> STOPPED_STALE
 //   snake_state seen once, then none for camera_timeout_s (the camera or the tracker went silent:
-//     the last breadcrumbs describe a world that may have changed) -> STOPPED_CAMERA
+//     the last breadcrumbs describe a world that may have changed; the desired state then goes
+//     stale too, and the camera is the cause to report) -> STOPPED_CAMERA
+//   no desired state / odometry yet, or older than timeout_s -> STOPPED_STALE
 //   tracker's latest SnakeState is LOST (however old: a tracker that went silent after a loss
 //     has not found the target again): path memory (docs/control.md "Path memory on loss")
 //       planner LOST_FOLLOWING_PATH (its point goes on along the remembered path to the stop
@@ -71,6 +72,12 @@ struct SupervisorInput
 ControlStatus supervise(const SupervisorInput& in, double timeout_s, double camera_timeout_s);
 
 const char* statusName(ControlStatus status);
+
+/// The watchdog of input cycles (`cycle: desired_state`, one cycle per desired state): with no cycle
+/// for this long the wrapper runs one on its timer, and supervise() stops. A silent camera silences
+/// the whole chain, so once a snake_state was seen (have_snake) the camera's timeout counts too: the
+/// follower stops within camera_timeout_s, not timeout_s (found by the closed-loop camera fault).
+double inputCycleWatchdogS(bool have_snake, double timeout_s, double camera_timeout_s);
 
 }  // namespace convoy_control
 #endif

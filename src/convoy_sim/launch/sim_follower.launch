@@ -40,6 +40,7 @@
   <arg name="spacing" default="constant_distance" doc="planner spacing policy: constant_distance | time_headway (the scenario's time_headway: run_scenario.py sets it)"/>
   <arg name="time_headway" default="1.0" doc="planner time headway with spacing:=time_headway, s"/>
   <arg name="brake_for_leader" default="false" doc="planner: the desired point brakes with a braking leader (run_scenario.py --brake-for-leader)"/>
+  <arg name="controller_desired_state" default="desired_state" doc="the controller's desired_state input (a fault injector's relay)"/>
   <include if="$(arg pipeline)" file="$(find convoy)/follower.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
@@ -60,5 +61,6 @@
     <arg name="governor" value="$(arg governor)"/>
     <arg name="pan" value="$(arg pan)"/>
     <arg name="lost_memory" value="$(arg lost_memory)"/>
+    <arg name="controller_desired_state" value="$(arg controller_desired_state)"/>
   </include>
 </launch>

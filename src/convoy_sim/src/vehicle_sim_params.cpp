@@ -47,6 +47,17 @@ void VehicleSimParams::validate() const
   require(std::isfinite(setup.mount.z) && setup.mount.z > 0.0, "mount_z", setup.mount.z, "> 0 m");
   require(std::isfinite(setup.jitter.period_s) && setup.jitter.period_s > 0.0, "jitter period_s", setup.jitter.period_s,
           "> 0 s");
+  for (const auto& w : { std::make_pair("fault_camera_silent", std::make_pair(fault_camera_silent_from_s,
+                                                                              fault_camera_silent_to_s)),
+                         std::make_pair("fault_odom_old", std::make_pair(fault_odom_old_from_s, fault_odom_old_to_s)) })
+  {
+    require(std::isfinite(w.second.first) && w.second.first >= 0.0, std::string(w.first) + "_from_s", w.second.first,
+            ">= 0 s");
+    require(std::isfinite(w.second.second) && w.second.second >= 0.0, std::string(w.first) + "_to_s", w.second.second,
+            ">= 0 s (<= from: no fault)");
+  }
+  require(std::isfinite(fault_odom_age_s) && fault_odom_age_s >= 0.0 && fault_odom_age_s <= 1e6, "fault_odom_age_s",
+          fault_odom_age_s, "in [0, 1e6] s");
   setup.camera.validate();
   setup.scene.validate();
 }
@@ -67,6 +78,11 @@ std::string VehicleSimParams::describe() const
      << setup.scene.obstacles.size() << " obstacles; " << setup.scene.backdrop.patches.size()
      << " distractors; room x [" << setup.scene.backdrop.min_x << ", " << setup.scene.backdrop.max_x << "] y ["
      << setup.scene.backdrop.min_y << ", " << setup.scene.backdrop.max_y << "] m";
+  if (fault_camera_silent_to_s > fault_camera_silent_from_s)
+    os << "\n  FAULT: camera silent from " << fault_camera_silent_from_s << " s to " << fault_camera_silent_to_s << " s";
+  if (fault_odom_old_to_s > fault_odom_old_from_s)
+    os << "\n  FAULT: odometry stamped " << fault_odom_age_s << " s in the past from " << fault_odom_old_from_s
+       << " s to " << fault_odom_old_to_s << " s";
   const Sensing& x = setup.scenario.sensing;
   os << "\n  sensing: realism " << realismName(setup.scenario.realism) << " (docs/sensing.md): exposure " << x.exposure_s
      << " s, latency " << x.latency_s << " +- " << x.stamp_jitter_s << " s, mount jitter at rest roll/pitch/yaw " << x.vibration.idle_roll_deg << "/" << x.vibration.idle_pitch_deg << "/"

@@ -14,6 +14,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Header.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -120,6 +121,11 @@ VehicleSimParams loadVehicleSimParams(const ros::NodeHandle& pnh)
   pnh.param("mount_y", s.mount.y, s.mount.y);
   pnh.param("mount_z", s.mount.z, s.mount.z);
   pnh.param("background_texture", s.scene.backdrop.textured, s.scene.backdrop.textured);
+  pnh.param("fault_camera_silent_from_s", p.fault_camera_silent_from_s, p.fault_camera_silent_from_s);
+  pnh.param("fault_camera_silent_to_s", p.fault_camera_silent_to_s, p.fault_camera_silent_to_s);
+  pnh.param("fault_odom_old_from_s", p.fault_odom_old_from_s, p.fault_odom_old_from_s);
+  pnh.param("fault_odom_old_to_s", p.fault_odom_old_to_s, p.fault_odom_old_to_s);
+  pnh.param("fault_odom_age_s", p.fault_odom_age_s, p.fault_odom_age_s);
   p.validate();
   return p;
 }
@@ -237,7 +243,20 @@ void VehicleSimRos::stateCallback(const convoy_sim::WorldState::ConstPtr& msg)
   last_stamp_ = stamp;
   publishOdometry(*msg, msg->vehicles[static_cast<std::size_t>(self)]);
   if (msg->frame && params_.camera)
-    renderFrame(*msg, static_cast<std::size_t>(self));
+  {
+    if (!params_.cameraSilentAt(stamp.toSec()))
+      renderFrame(*msg, static_cast<std::size_t>(self));
+    else
+    {
+      // an injected fault: no frame; a lock-step world is told not to wait for its command
+      convoy_msgs::StageTimingPtr timing = boost::make_shared<convoy_msgs::StageTiming>();
+      timing->header.stamp = stamp;
+      timing->stage = "camera_silent";
+      timing_pub_.publish(timing);
+      ROS_WARN_STREAM_THROTTLE(1.0, "vehicle_sim [" << params_.vehicle << "]: FAULT: camera silent at " << stamp
+                                                    << " s (until " << params_.fault_camera_silent_to_s << " s)");
+    }
+  }
 }
 
 void VehicleSimRos::publishOdometry(const convoy_sim::WorldState& s, const convoy_sim::VehicleState& v)
@@ -246,6 +265,13 @@ void VehicleSimRos::publishOdometry(const convoy_sim::WorldState& s, const convo
   fillOdometry(*odom, s.header.stamp, params_.odom_frame, params_.base_frame, v.odom.x, v.odom.y, v.odom.theta,
                v.odom_v, v.odom_omega);
   setPlanarCovariance(*odom);
+  if (params_.odomOldAt(s.header.stamp.toSec()))
+  {
+    // an injected fault: the pose of now with a stamp fault_odom_age_s in the past (tf keeps the true stamp)
+    odom->header.stamp = s.header.stamp - ros::Duration(std::min(params_.fault_odom_age_s, s.header.stamp.toSec()));
+    ROS_WARN_STREAM_THROTTLE(1.0, "vehicle_sim [" << params_.vehicle << "]: FAULT: odometry of " << s.header.stamp
+                                                  << " s stamped " << odom->header.stamp << " s");
+  }
 
   nav_msgs::OdometryPtr truth = boost::make_shared<nav_msgs::Odometry>();
   fillOdometry(*truth, s.header.stamp, params_.world_frame, params_.base_frame, v.truth.x, v.truth.y, v.truth.theta,
@@ -260,6 +286,7 @@ void VehicleSimRos::publishOdometry(const convoy_sim::WorldState& s, const convo
     tf->transforms.resize(1);
     geometry_msgs::TransformStamped& t = tf->transforms[0];
     t.header = odom->header;
+    t.header.stamp = s.header.stamp;  // the true stamp even when the odometry's is a fault's
     t.child_frame_id = odom->child_frame_id;
     t.transform.translation.x = v.odom.x;
     t.transform.translation.y = v.odom.y;

@@ -29,6 +29,12 @@ namespace convoy_sim
 {
 namespace
 {
+// the stage vehicle_sim reports on pipeline_timing for a frame its camera did not take (a fault)
+const char* const kCameraSilentStage = "camera_silent";
+}  // namespace
+
+namespace
+{
 constexpr std::int64_t kNsPerS = 1000000000LL;
 
 void require(bool ok, const std::string& name, double value, const std::string& range)
@@ -304,6 +310,8 @@ void WorldRos::timingCallback(std::size_t index, const convoy_msgs::StageTiming:
   std::lock_guard<std::mutex> lock(mutex_);
   std::int64_t& s = followers_[index].stage_ns[msg->stage];
   s = std::max(s, static_cast<std::int64_t>(msg->header.stamp.toNSec()));
+  if (msg->stage == kCameraSilentStage && s == awaited_ns_)
+    answered_.notify_all();
 }
 
 void WorldRos::leaderCmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
@@ -584,11 +592,19 @@ bool WorldRos::waitForCommands(std::int64_t t_ns)
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;)
   {
-    bool all = true;
+    // a follower whose camera did not take this frame (an injected fault: vehicle_sim reports stage
+    // camera_silent) has no command to send for it, and the observers, which acknowledge a frame once
+    // every follower's controller answered it, cannot acknowledge it: the frame is not waited for
+    bool all = true, silent = false;
     for (const FollowerLink& f : followers_)
-      all = all && f.last_cmd_ns >= t_ns;
+    {
+      const auto it = f.stage_ns.find(kCameraSilentStage);
+      const bool f_silent = it != f.stage_ns.end() && it->second == t_ns;
+      silent = silent || f_silent;
+      all = all && (f.last_cmd_ns >= t_ns || f_silent);
+    }
     for (const Observer& o : observers_)
-      all = all && o.acked_ns >= t_ns;
+      all = all && (o.acked_ns >= t_ns || silent);
     if (all)
     {
       ++frames_answered_;

@@ -28,6 +28,19 @@ struct VehicleSimParams
   bool publish_tf = true;              ///< tf odom -> base_link, static base_link -> camera_link -> optical
   bool render_leader_body = true;      ///< draw the plate carriers' bodies (red Pioneer-sized boxes) under the plates
   CameraSetup setup;                   ///< camera, mount, scene, noise, jitter, lighting (scenario + overrides)
+  // Injected faults (closed-loop fault rostests, docs/robustness.md); an empty window [from, to) is none.
+  double fault_camera_silent_from_s = 0.0;  ///< sim time from which no image / camera_info is published, s
+  double fault_camera_silent_to_s = 0.0;    ///< ... until this sim time, s (each silent frame is reported as
+                                            ///< stage `camera_silent` on pipeline_timing: a lock-step world does
+                                            ///< not wait for the command of a frame that was never taken)
+  double fault_odom_old_from_s = 0.0;       ///< sim time from which odometry is stamped fault_odom_age_s in the past, s
+  double fault_odom_old_to_s = 0.0;         ///< ... until this sim time, s
+  double fault_odom_age_s = 30.0;           ///< how far in the past, s
+
+  /// True while the camera is silenced at sim time t_s (fault_camera_silent_*).
+  bool cameraSilentAt(double t_s) const { return t_s >= fault_camera_silent_from_s && t_s < fault_camera_silent_to_s; }
+  /// True while odometry is stamped old at sim time t_s (fault_odom_old_*).
+  bool odomOldAt(double t_s) const { return t_s >= fault_odom_old_from_s && t_s < fault_odom_old_to_s; }
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
