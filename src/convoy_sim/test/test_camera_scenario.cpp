@@ -118,6 +118,25 @@ TEST(VehicleSimParams, ValidateNamesTheParameter)
   q = p;
   q.odom_topic = "";
   expectError(q, "odom_topic");
+  // injected faults (faults.test): [from, to) windows of sim time, none by default
+  EXPECT_FALSE(p.cameraSilentAt(0.0)) << "no fault by default";
+  EXPECT_FALSE(p.odomOldAt(0.0));
+  q = p;
+  q.fault_camera_silent_from_s = 14.0;
+  q.fault_camera_silent_to_s = 16.0;
+  EXPECT_NO_THROW(q.validate());
+  EXPECT_FALSE(q.cameraSilentAt(13.99));
+  EXPECT_TRUE(q.cameraSilentAt(14.0));
+  EXPECT_TRUE(q.cameraSilentAt(15.99));
+  EXPECT_FALSE(q.cameraSilentAt(16.0)) << "the frame at the window's end is taken";
+  q.fault_camera_silent_from_s = std::nan("");
+  expectError(q, "fault_camera_silent_from_s");
+  q = p;
+  q.fault_odom_old_to_s = -1.0;
+  expectError(q, "fault_odom_old_to_s");
+  q = p;
+  q.fault_odom_age_s = -30.0;
+  expectError(q, "fault_odom_age_s");
 }
 
 TEST(FrameInput, TheTrackedPlateOthersAndTheirBodies)
