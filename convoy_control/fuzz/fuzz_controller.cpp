@@ -15,6 +15,7 @@
 //     NaN, count each refusal once and name it; brakeStep never grows a command, never changes its
 //     sign, decelerates within the limits and reaches zero in the time they need.
 #include <algorithm>
+#include <limits>
 
 #include "convoy_control/control_supervisor.h"
 #include "convoy_control/input_plausibility.h"
@@ -186,9 +187,14 @@ void checkPlausibility(FuzzedDataProvider& in)
                "(%g, %g) -> (%g, %g): grew or changed sign", v0, w0, v, w);
     if (dt > 0.0 && std::isfinite(dt))
     {
-      FUZZ_CHECK(std::fabs(v0 - v) <= l.max_accel_mps2 * dt * (1 + 1e-12) + 1e-12, "v %g -> %g in %g s", v0, v, dt);
-      FUZZ_CHECK(std::fabs(w0 - w) <= l.max_angular_accel_radps2 * dt * (1 + 1e-12) + 1e-12, "w %g -> %g in %g s",
-                 w0, w, dt);
+      // the rounding of the kept fraction (1 - a dt / |v|) is a few ulps of the command itself: 1e-15 rad/s
+      // at real commands, 1e292 at the 9e307 rad/s the fuzzer once braked over 1e300 s
+      const double round_v = 4.0 * std::numeric_limits<double>::epsilon() * std::fabs(v0);
+      const double round_w = 4.0 * std::numeric_limits<double>::epsilon() * std::fabs(w0);
+      FUZZ_CHECK(std::fabs(v0 - v) <= l.max_accel_mps2 * dt * (1 + 1e-12) + 1e-12 + round_v, "v %g -> %g in %g s", v0,
+                 v, dt);
+      FUZZ_CHECK(std::fabs(w0 - w) <= l.max_angular_accel_radps2 * dt * (1 + 1e-12) + 1e-12 + round_w,
+                 "w %g -> %g in %g s", w0, w, dt);
       if (std::fabs(v0) <= l.max_accel_mps2 * dt && std::fabs(w0) <= l.max_angular_accel_radps2 * dt)
         FUZZ_CHECK(v == 0.0 && w == 0.0, "(%g, %g) not stopped after %g s", v0, w0, dt);
     }
