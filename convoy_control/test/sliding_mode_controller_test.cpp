@@ -417,7 +417,7 @@ TEST(Supervisor, InputCycleWatchdogTakesTheCameraTimeoutOnceASnakeWasSeen)
   // the cycle the watchdog then runs stops the follower for the camera
   SupervisorInput in;
   in.have_desired = in.have_odom = in.have_snake = true;
-  in.planner_status = PlannerStatus::TRACKING;
+  in.planner_status = PlannerStatus::Tracking;
   in.desired_age_s = in.snake_age_s = inputCycleWatchdogS(true, 0.5, 0.3) + 1e-3;
   EXPECT_EQ(supervise(in, 0.5, 0.3), ControlStatus::STOPPED_CAMERA);
   // ... and it stays the camera while the silence lasts, though the desired state is stale by then
