@@ -87,10 +87,17 @@ class ReplayTest(unittest.TestCase):
     def test_same_plan_and_commands(self):
         a = self.rows(self.rec)
         b = {r["t"]: r for r in self.rows(self.rep)}
-        des, cmd, n_cmd = [], [], 0
+        des, cmd, n_cmd, idle_one = [], [], 0, 0
         for r in a:
             s = b.get(r["t"])
             if s is None:
+                continue
+            # Idle (status 0: no crumb yet) has no plan, only "hold still at the follower": the row the
+            # first crumb lands in is cycle timing (the first desired point lies 0.5 m ahead of the
+            # follower here), so a row where exactly one run is still Idle is counted, not compared
+            st = [tm.num(r, F + "_des_status"), tm.num(s, F + "_des_status")]
+            if all(map(math.isfinite, st)) and (st[0] == 0) != (st[1] == 0):
+                idle_one += 1
                 continue
             p = [tm.num(r, F + "_des_x"), tm.num(r, F + "_des_y"), tm.num(s, F + "_des_x"), tm.num(s, F + "_des_y")]
             if all(map(math.isfinite, p)):
@@ -99,8 +106,8 @@ class ReplayTest(unittest.TestCase):
             if all(map(math.isfinite, v)):
                 cmd.append(abs(v[0] - v[1]))
                 n_cmd += 1
-        print("[replay] desired point difference max %.4f m over %d rows; cmd_v difference max %.4f m/s over %d rows"
-              % (max(des), len(des), max(cmd), len(cmd)))
+        print("[replay] desired point difference max %.4f m over %d rows; cmd_v difference max %.4f m/s over %d rows; "
+              "%d row(s) where only one run was still Idle" % (max(des), len(des), max(cmd), len(cmd), idle_one))
         if max(des) >= 0.02 or max(cmd) >= 0.05:  # what a failure needs to be understood
             for r in a[:]:
                 s = b.get(r["t"])
@@ -112,6 +119,7 @@ class ReplayTest(unittest.TestCase):
             warnings = [l for l in self.replay.stdout.splitlines() + self.replay.stderr.splitlines() if "WARN" in l]
             print("[replay] the replay's warnings:\n" + "\n".join(warnings[:30]))
         self.assertGreater(len(des), 0.7 * len(a))
+        self.assertLessEqual(idle_one, 3, "the first crumb lands within a few cycles (0.05 s rows) in both runs")
         self.assertLess(max(des), 0.02, "the same plan, up to the cycle timing")
         self.assertGreater(n_cmd, 0.7 * len(a), "the controller commands in the replay")
         self.assertLess(max(cmd), 0.05)
