@@ -105,6 +105,7 @@ TEST(ControllerConversions, FirstNonFiniteFieldIsNamed)
   EXPECT_EQ(fromMsg(m, 0.0).non_finite_field, "path_angle_rate");
   m = desired();
   m.leader_speed = kNan;  // not a reason to refuse: the governor's input falls back to a standing leader
+  m.leader_accel = kNan;  // nor this: a leader not known to brake
   const DesiredConversion c = fromMsg(m, 0.0);
   EXPECT_TRUE(c.non_finite_field.empty());
   EXPECT_EQ(c.leader_speed_mps, 0.0);

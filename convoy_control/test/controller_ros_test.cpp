@@ -14,9 +14,11 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -102,6 +104,13 @@ public:
   {
     std::lock_guard<std::mutex> l(mutex_);
     return last_state_;
+  }
+  /// whether one of the latest commands had this speed (a state and its cycle's cmd_vel arrive on two
+  /// topics, in either order)
+  bool cmdSeen(double v)
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    return std::find(recent_v_.begin(), recent_v_.end(), v) != recent_v_.end();
   }
   int cmdCount()
   {
@@ -210,6 +219,9 @@ private:
     std::lock_guard<std::mutex> l(mutex_);
     last_cmd_ = *msg;
     ++cmd_count_;
+    recent_v_.push_back(msg->linear.x);
+    if (recent_v_.size() > 32)
+      recent_v_.pop_front();
     if (msg->linear.x == 0.0 && msg->angular.z == 0.0 && first_zero_after_ == 0.0)
       first_zero_after_ = ros::WallTime::now().toSec();
     if (brake_watch_)
@@ -245,6 +257,7 @@ private:
   double brake_v_ = 0.0, brake_w_ = 0.0, brake_v0_ = 0.0;
   std::mutex mutex_;
   geometry_msgs::Twist last_cmd_;
+  std::deque<double> recent_v_;
   convoy_msgs::ControllerState last_state_;
   int cmd_count_ = 0, state_count_ = 0;
   double first_zero_after_ = 0.0;
@@ -287,7 +300,8 @@ TEST(ControllerRos, DesiredStateAndOdomGiveCmdVelAndStateAtRate)
   EXPECT_NEAR(s.error[1], 0.0, 1e-6);
   EXPECT_NEAR(s.desired_rate[0], 0.1, 1e-6) << "Eq 5.13: v_d cos(theta_p)";
   EXPECT_GT(s.v, 0.0);
-  EXPECT_EQ(s.v, h->lastCmd().linear.x);
+  EXPECT_TRUE(h->waitFor([&s] { return h->cmdSeen(s.v); }, 2.0)) << "the state's v " << s.v
+                                                                  << " is the speed of a command sent";
   EXPECT_GT(s.wheel_rates[0], 0.0);
   EXPECT_GT(s.u_eq[0], 0.0);
   EXPECT_NE(s.sliding_surface[0], 0.0);
