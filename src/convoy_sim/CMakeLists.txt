@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs
-  visualization_msgs tf2 tf2_ros tf2_msgs tf2_geometry_msgs topic_tools convoy_msgs convoy_common message_generation)
+  visualization_msgs tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs topic_tools convoy_msgs convoy_common message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

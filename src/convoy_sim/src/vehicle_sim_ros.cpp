@@ -8,6 +8,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_msgs/TFMessage.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -372,15 +373,7 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
   {
     geometry_msgs::PoseStampedPtr truth = boost::make_shared<geometry_msgs::PoseStamped>();
     truth->header = img->header;
-    const Eigen::Vector3d t = gt.T_camera_plate.translation();
-    const Eigen::Quaterniond q(gt.T_camera_plate.linear());
-    truth->pose.position.x = t.x();
-    truth->pose.position.y = t.y();
-    truth->pose.position.z = t.z();
-    truth->pose.orientation.x = q.x();
-    truth->pose.orientation.y = q.y();
-    truth->pose.orientation.z = q.z();
-    truth->pose.orientation.w = q.w();
+    truth->pose = tf2::toMsg(gt.T_camera_plate);
     target_pub_.publish(truth);
   }
   {
@@ -389,15 +382,7 @@ void VehicleSimRos::renderFrame(const convoy_sim::WorldState& s, std::size_t sel
     cam->header.stamp = stamp;
     cam->header.frame_id = params_.world_frame;
     cam->exposure_mid.fromSec(std::max(0.0, frame.exposure_mid_s));
-    const Eigen::Vector3d t = frame.T_world_camera.translation();
-    const Eigen::Quaterniond q(frame.T_world_camera.linear());
-    cam->pose.position.x = t.x();
-    cam->pose.position.y = t.y();
-    cam->pose.position.z = t.z();
-    cam->pose.orientation.x = q.x();
-    cam->pose.orientation.y = q.y();
-    cam->pose.orientation.z = q.z();
-    cam->pose.orientation.w = q.w();
+    cam->pose = tf2::toMsg(frame.T_world_camera);
     camera_pose_pub_.publish(cam);
   }
   if (timing_pub_.getNumSubscribers() > 0)
