@@ -101,6 +101,7 @@ CameraSetup cameraSetupFromScenario(const Scenario& s, const std::string& follow
   c.scene.plate.border_colour = rgbOf(t.border_colour);
   c.scene.plate.gloss_strength = sensing.plate.glare_strength;
   c.scene.plate.gloss_exponent = sensing.plate.glare_exponent;
+  c.scene.plate.gloss_distance_m = sensing.plate.glare_distance_m;
   c.scene.lamp = Eigen::Vector3d(sensing.plate.lamp_x, sensing.plate.lamp_y, sensing.plate.lamp_z);
   for (const auto& o : s.obstacles)
   {

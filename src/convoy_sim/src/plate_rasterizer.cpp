@@ -64,6 +64,10 @@ void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, 
   const bool front_facing = np0 > 0.0;  // the camera is on the coloured side (see plateGroundTruth)
   const Rgb fill = front_facing ? ps.colour : ps.back_colour;
   const bool glossy = front_facing && ps.gloss_strength > 0.0;
+  // a point lamp: the highlight's peak falls with the square of the lamp's distance (taken at the
+  // plate's centre; the plate is small against it)
+  const double lamp_r2 = std::max((lamp - p0).squaredNorm(), 1e-6);
+  const double gloss_peak = ps.gloss_strength * ps.gloss_distance_m * ps.gloss_distance_m / lamp_r2;
   const Rgb edge = front_facing ? ps.border_colour : ps.back_colour;
   for (int v = rect.v0; v <= rect.v1; ++v)
   {
@@ -89,7 +93,7 @@ void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, 
         const Eigen::Vector3d p = t * Eigen::Vector3d(xs_[u], ys_[v], 1.0);
         const Eigen::Vector3d h = (lamp - p).normalized() - p.normalized();
         const double c = std::max(0.0, -n.dot(h) / std::max(h.norm(), 1e-12));
-        const float spec = static_cast<float>(co * ps.gloss_strength * std::pow(c, ps.gloss_exponent));
+        const float spec = static_cast<float>(co * gloss_peak * std::pow(c, ps.gloss_exponent));
         layer->r[i] += spec;
         layer->g[i] += spec;
         layer->b[i] += spec;

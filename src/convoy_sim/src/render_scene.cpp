@@ -67,6 +67,8 @@ void PlateSpec::validate() const
           gloss_strength, "in [0, 1000] grey levels");
   require(std::isfinite(gloss_exponent) && gloss_exponent >= 1.0 && gloss_exponent <= 10000.0, "target.gloss_exponent",
           gloss_exponent, "in [1, 10000]");
+  require(std::isfinite(gloss_distance_m) && gloss_distance_m > 0.0 && gloss_distance_m <= 1000.0,
+          "target.gloss_distance_m", gloss_distance_m, "in (0, 1000] m");
 }
 
 void BoxObstacle::validate() const

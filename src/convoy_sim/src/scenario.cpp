@@ -457,6 +457,7 @@ Sensing readSensing(const YAML::Node& n, const std::string& path, const Sensing&
     x.tilt_roll_deg = p.number("tilt_roll_deg", x.tilt_roll_deg, in(-20.0, 20.0), "in [-20, 20] (deg)");
     x.glare_strength = p.number("glare_strength", x.glare_strength, in(0.0, 1000.0), "in [0, 1000] (grey levels)");
     x.glare_exponent = p.number("glare_exponent", x.glare_exponent, in(1.0, 10000.0), "in [1, 10000]");
+    x.glare_distance_m = p.number("glare_distance_m", x.glare_distance_m, in(0.01, 1000.0), "in [0.01, 1000] (m)");
     if (p.has("lamp"))
     {
       MapReader l(p.get("lamp"), p.keyPath("lamp"));
@@ -730,6 +731,7 @@ void keepOnlyEffect(Scenario* s, Realism profile, const std::string& effect)
   {
     x.plate.glare_strength = full.plate.glare_strength;
     x.plate.glare_exponent = full.plate.glare_exponent;
+    x.plate.glare_distance_m = full.plate.glare_distance_m;
     x.plate.lamp_x = full.plate.lamp_x;
     x.plate.lamp_y = full.plate.lamp_y;
     x.plate.lamp_z = full.plate.lamp_z;

@@ -95,7 +95,7 @@ std::string VehicleSimParams::describe() const
      << ", white balance R " << x.white_balance.red_gain << " B " << x.white_balance.blue_gain << ", defocus "
      << x.defocus_px << " px, analog bandwidth " << x.analog_bandwidth_px << " px, JPEG " << x.jpeg_quality
      << ", plate tilt " << x.plate.tilt_pitch_deg << "/" << x.plate.tilt_roll_deg << " deg, glare "
-     << x.plate.glare_strength;
+     << x.plate.glare_strength << " DN at " << x.plate.glare_distance_m << " m";
   return os.str();
 }
 

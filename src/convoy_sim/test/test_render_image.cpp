@@ -212,6 +212,43 @@ TEST(RenderImage, StaticLayerIsCachedAndStillCorrect)
   EXPECT_EQ(b, c);
 }
 
+TEST(RenderImage, GlareIsTheLampsHighlightFallingWithTheSquareOfItsDistance)
+{
+  // the plate 1.5 m ahead faces the camera; a lamp straight behind the camera is in the mirror
+  // direction of the plate's centre (half vector = normal): the centre pixel gains the whole peak,
+  // gloss_strength at gloss_distance_m, a quarter of it at twice that distance, nothing behind the plate
+  PlateShot shot;
+  shot.plate.gloss_strength = 40.0;
+  shot.plate.gloss_exponent = 30.0;
+  shot.plate.gloss_distance_m = 2.5;
+  Scene scene;
+  FrameInput f;
+  plateShotScene(shot, &scene, &f);
+  const Eigen::Vector3d plate_centre = f.T_world_plate.translation();
+  const Eigen::Vector3d towards_camera = (f.T_world_camera.translation() - plate_centre).normalized();
+  auto centreGreen = [&](double lamp_distance_m) {
+    Scene lit = scene;
+    lit.lamp = plate_centre + lamp_distance_m * towards_camera;
+    Renderer r(shot.camera, lit);
+    std::vector<std::uint8_t> img(640 * 480 * 4);
+    r.render(f, img.data(), 640, 480, 2560);
+    return static_cast<double>(img[240 * 2560 + 4 * 320 + 1]);
+  };
+  const double matte = 40.0;  // the target's green
+  EXPECT_NEAR(centreGreen(2.5) - matte, 40.0, 1.0);
+  EXPECT_NEAR(centreGreen(5.0) - matte, 10.0, 1.0);
+  EXPECT_NEAR(centreGreen(1.25) - matte, 160.0, 1.0);
+  Scene behind = scene;  // a lamp behind the plate lights only its back: the coloured face stays matte
+  behind.lamp = plate_centre - 2.5 * towards_camera;
+  Renderer r(shot.camera, behind);
+  std::vector<std::uint8_t> img(640 * 480 * 4);
+  r.render(f, img.data(), 640, 480, 2560);
+  EXPECT_EQ(img[240 * 2560 + 4 * 320 + 1], 40);
+  shot.plate.gloss_distance_m = 0.0;
+  plateShotScene(shot, &scene, &f);
+  EXPECT_THROW(scene.validate(), std::invalid_argument);
+}
+
 TEST(RenderImage, TexturedBackgroundHasTextureAndDistractorHues)
 {
   PlateShot shot;

@@ -34,10 +34,12 @@ struct PlateSpec
   Rgb border_colour{ 30.f, 170.f, 60.f };  ///< border colour
   Rgb back_colour{ 70.f, 70.f, 75.f };     ///< what the plate's back (x_P > 0 side) looks like
   /// Gloss of the coloured face (glare, docs/sensing.md): the lamp's specular reflection adds
-  /// gloss_strength * max(0, n.h)^gloss_exponent grey levels to every channel (Blinn-Phong; n the
-  /// face's normal, h the half vector of the directions to the lamp and to the camera). 0: matte.
-  double gloss_strength = 0.0;  ///< grey levels at the highlight's peak, >= 0
+  /// gloss_strength * (gloss_distance_m / r)^2 * max(0, n.h)^gloss_exponent grey levels to every
+  /// channel (Blinn-Phong; n the face's normal, h the half vector of the directions to the lamp and
+  /// to the camera; r the lamp's distance from the plate's centre: a point lamp's irradiance). 0: matte.
+  double gloss_strength = 0.0;  ///< grey levels at the highlight's peak with the lamp gloss_distance_m away, >= 0
   double gloss_exponent = 20.0; ///< Blinn-Phong exponent (larger: a smaller, sharper highlight), >= 1
+  double gloss_distance_m = 2.5; ///< the lamp distance at which the peak is gloss_strength, m, > 0
   /// Throws std::invalid_argument naming the field, its value and the allowed range.
   void validate() const;
 };

@@ -195,8 +195,9 @@ struct PlateImperfection
 {
   double tilt_pitch_deg = 0.0;  ///< the plate's mount leans back by this (top away from the follower), deg
   double tilt_roll_deg = 0.0;   ///< ... and is turned in its plane by this, deg
-  double glare_strength = 0.0;  ///< grey levels of the lamp's highlight at its peak; 0: a matte plate
+  double glare_strength = 0.0;  ///< grey levels of the lamp's highlight at its peak, the lamp glare_distance_m away; 0: matte
   double glare_exponent = 20.0; ///< Blinn-Phong exponent of the gloss (larger: smaller, sharper highlight)
+  double glare_distance_m = 2.5; ///< lamp distance of glare_strength; the highlight falls as 1 / distance^2, m
   double lamp_x = 0.75, lamp_y = 0.0, lamp_z = 2.5;  ///< the lamp in the world, m
 };
 
