@@ -371,6 +371,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "sensing.vibration.band_high_hz: must be >= band_low_hz" },
         BadCase{ "sensing_distortion_key", kLeader + kFollowers + "sensing: {distortion: {k4: 0.1}}\n",
                  "sensing.distortion.k4: unknown key" },
+        BadCase{ "sensing_glare_distance", kLeader + kFollowers + "sensing: {plate: {glare_distance_m: 0}}\n",
+                 "sensing.plate.glare_distance_m: must be in [0.01, 1000], got 0 (m)" },
         BadCase{ "sensing_jpeg_quality", kLeader + kFollowers + "sensing: {jpeg_quality: 101}\n",
                  "sensing.jpeg_quality: must be in [0, 100]" },
         BadCase{ "sensing_ae_gains", kLeader + kFollowers + "sensing: {auto_exposure: {min_gain: 2, max_gain: 1}}\n",
