@@ -12,8 +12,7 @@
 // frame, LeaderTrack): b_L is the estimate, and the follower stands at stop_range_m (the follow
 // distance) behind where the leader will stand, not at the safety bound min_range_m.
 // ROS-free.
-#ifndef CONVOY_CONTROL_BRAKING_GOVERNOR_H
-#define CONVOY_CONTROL_BRAKING_GOVERNOR_H
+#pragma once
 
 namespace convoy_control
 {
@@ -43,4 +42,3 @@ double brakingLeaderSpeed(double range_m, double leader_speed_mps, double leader
 constexpr double kMinLeaderBrakingMps2 = 0.05;
 
 }  // namespace convoy_control
-#endif

@@ -5,8 +5,7 @@
 // low-pass (Eq 4.7), so it starts smoothly. Optionally with planner-like jitter (the desired point and path
 // angle jump every jitter_period_s, as when the planner refits its cubic on a new breadcrumb).
 // Used by the gtests and by the `convoy_control_bench` evaluation (`./convoy bench control`).
-#ifndef CONVOY_CONTROL_CLOSED_LOOP_SIM_H
-#define CONVOY_CONTROL_CLOSED_LOOP_SIM_H
+#pragma once
 
 #include <string>
 #include <vector>
@@ -60,4 +59,3 @@ SimResult runClosedLoop(const SimScenario& scenario, const ControllerParams& par
 std::vector<SimScenario> benchmarkScenarios();
 
 }  // namespace convoy_control
-#endif

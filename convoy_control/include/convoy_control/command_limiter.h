@@ -1,7 +1,6 @@
 // Speed, turn-rate and acceleration limits of the base, applied in one place.
 // ROS-free.
-#ifndef CONVOY_CONTROL_COMMAND_LIMITER_H
-#define CONVOY_CONTROL_COMMAND_LIMITER_H
+#pragma once
 
 #include <limits>
 
@@ -42,4 +41,3 @@ private:
 };
 
 }  // namespace convoy_control
-#endif

@@ -19,8 +19,7 @@
 //     artificial line): the thesis drives onto it (Fig 6.1/6.3, the initial burst of speed), so
 //     position is still corrected. STALE (no crumb for a while) has its speed decaying to 0 and
 //     the controller holds the last desired point.
-#ifndef CONVOY_CONTROL_CONTROL_SUPERVISOR_H
-#define CONVOY_CONTROL_CONTROL_SUPERVISOR_H
+#pragma once
 
 #include <convoy_common/planner_status.h>
 #include <cstdint>
@@ -73,4 +72,3 @@ const char* statusName(ControlStatus status);
 double inputCycleWatchdogS(bool have_snake, double timeout_s, double camera_timeout_s);
 
 }  // namespace convoy_control
-#endif

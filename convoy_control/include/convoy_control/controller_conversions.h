@@ -1,8 +1,7 @@
 // Message -> core conversions of the controller's inputs: pure functions (message headers, no node
 // handle, no clock), gtested (test/controller_conversions_test.cpp) and fuzzed
 // (fuzz/fuzz_controller_conversions.cpp). The wrapper (controller_ros.cpp) only wires them.
-#ifndef CONVOY_CONTROL_CONTROLLER_CONVERSIONS_H
-#define CONVOY_CONTROL_CONTROLLER_CONVERSIONS_H
+#pragma once
 
 #include <convoy_msgs/DesiredState.h>
 #include <nav_msgs/Odometry.h>
@@ -41,4 +40,3 @@ PlannerStatus plannerStatusFromMsg(std::uint8_t status);
 bool fromMsg(const nav_msgs::Odometry& msg, Pose2D* pose);
 
 }  // namespace convoy_control
-#endif

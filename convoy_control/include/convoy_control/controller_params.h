@@ -1,8 +1,7 @@
 // Parameters of the follower's controller (thesis Ch. 5 and Table 6.1), defaults in one place.
 // ROS-free. The ROS wrapper reads each field from the private namespace under the same name
 // (vectors as 3-element lists) and refuses to start when validate() reports a problem.
-#ifndef CONVOY_CONTROL_CONTROLLER_PARAMS_H
-#define CONVOY_CONTROL_CONTROLLER_PARAMS_H
+#pragma once
 
 #include <convoy_common/validation.h>
 
@@ -159,4 +158,3 @@ void ControllerParams::forEachParam(F&& f)
 }
 
 }  // namespace convoy_control
-#endif

@@ -16,8 +16,7 @@
 //       pipeline_timing (convoy_msgs/StageTiming, stage "controller")
 // Threads: the nodelet gives its single-threaded queue, so callbacks run one at a time and in
 // arrival order; state_mutex_ still guards everything they share.
-#ifndef CONVOY_CONTROL_CONTROLLER_ROS_H
-#define CONVOY_CONTROL_CONTROLLER_ROS_H
+#pragma once
 
 #include <convoy_common/stage_clock.h>
 #include <convoy_msgs/Breadcrumb.h>
@@ -145,4 +144,3 @@ private:
 };
 
 }  // namespace convoy_control
-#endif

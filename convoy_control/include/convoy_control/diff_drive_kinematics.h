@@ -8,8 +8,7 @@
 // Eq 5.1 writes R/(2L) and its Eq 5.10 writes the turn rate as R/(2L)(wl - wr): both follow
 // from its left-handed use of the heading and a half-track L; here the turn rate is CCW
 // positive (cmd_vel.angular.z) and L is the full track, so a faster right wheel turns left.
-#ifndef CONVOY_CONTROL_DIFF_DRIVE_KINEMATICS_H
-#define CONVOY_CONTROL_DIFF_DRIVE_KINEMATICS_H
+#pragma once
 
 #include <Eigen/Dense>
 
@@ -52,4 +51,3 @@ private:
 };
 
 }  // namespace convoy_control
-#endif

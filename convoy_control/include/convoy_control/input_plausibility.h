@@ -12,8 +12,7 @@
 //   odometry: a stamp at most max_odom_age_s old (and not newer than that: a clock that is off);
 //     a position change of at most max_odom_speed_mps * elapsed + odom_jump_m and a yaw change of at
 //     most max_odom_turn_rate_radps * elapsed + odom_yaw_jump_rad from the last accepted pose.
-#ifndef CONVOY_CONTROL_INPUT_PLAUSIBILITY_H
-#define CONVOY_CONTROL_INPUT_PLAUSIBILITY_H
+#pragma once
 
 #include <cstdint>
 #include <string>
@@ -117,4 +116,3 @@ private:
 void brakeStep(double* v_mps, double* omega_radps, double dt_s, const CommandLimits& limits);
 
 }  // namespace convoy_control
-#endif

@@ -25,8 +25,7 @@
 // Both: integral anti-windup (clamp |Lambda_i I_i| <= max_integral_term_i and integrate only while
 // the last command was not clipped by a limit), speed / turn-rate / acceleration limits
 // (CommandLimiter), non-finite inputs rejected.
-#ifndef CONVOY_CONTROL_SLIDING_MODE_CONTROLLER_H
-#define CONVOY_CONTROL_SLIDING_MODE_CONTROLLER_H
+#pragma once
 
 #include <convoy_common/pose2d.h>
 #include <limits>
@@ -130,4 +129,3 @@ private:
 };
 
 }  // namespace convoy_control
-#endif

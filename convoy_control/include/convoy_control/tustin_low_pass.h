@@ -3,8 +3,7 @@
 //     y(i) = [ y(i-1) (2 - dt wc) + dt wc (u(i) + u(i-1)) ] / (2 + dt wc)
 // with wc = 2 pi cutoff_hz (the thesis gives the cutoff in Hz, Table 6.1: 0.2 Hz).
 // The initial input and output are zero (Sec 5.2: "The initial value ... set to zero").
-#ifndef CONVOY_CONTROL_TUSTIN_LOW_PASS_H
-#define CONVOY_CONTROL_TUSTIN_LOW_PASS_H
+#pragma once
 
 namespace convoy_control
 {
@@ -30,4 +29,3 @@ private:
 };
 
 }  // namespace convoy_control
-#endif

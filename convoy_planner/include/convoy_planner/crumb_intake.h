@@ -2,8 +2,7 @@
 // publishes while it has no path, which follower pose forgetting measures from, and how many
 // breadcrumbs wait for their tf. The ROS wrapper (planner_ros.cpp) asks these; gtested in
 // test/crumb_intake_test.cpp.
-#ifndef CONVOY_PLANNER_CRUMB_INTAKE_H
-#define CONVOY_PLANNER_CRUMB_INTAKE_H
+#pragma once
 
 #include <Eigen/Core>
 
@@ -41,4 +40,3 @@ DesiredPose desiredPose(const PathPlanner::Output& out, const Eigen::Vector2d& f
 bool forgetsFromImagePose(PathPlanner::Status status);
 
 }  // namespace convoy_planner
-#endif

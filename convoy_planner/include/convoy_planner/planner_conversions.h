@@ -1,8 +1,7 @@
 // Message -> core conversions of the planner's inputs and outputs: pure functions (message
 // headers and tf2's header-only yaw, no node handle, no clock), gtested
 // (test/planner_conversions_test.cpp) and fuzzed (fuzz/fuzz_planner_conversions.cpp).
-#ifndef CONVOY_PLANNER_PLANNER_CONVERSIONS_H
-#define CONVOY_PLANNER_PLANNER_CONVERSIONS_H
+#pragma once
 
 #include <convoy_msgs/Breadcrumb.h>
 #include <geometry_msgs/Quaternion.h>
@@ -44,4 +43,3 @@ CrumbCheck checkCrumb(const convoy_msgs::Breadcrumb& msg);
 geometry_msgs::Quaternion yawToQuaternionMsg(double yaw_rad);
 
 }  // namespace convoy_planner
-#endif

@@ -1,8 +1,7 @@
 // Message -> core conversions of the interface (snake state + camera info -> relative position):
 // pure functions (message headers and image_geometry, no node handle, no clock), gtested
 // (test/test_interface_conversions.cpp) and fuzzed (fuzz/fuzz_interface_conversions.cpp).
-#ifndef CONVOY_TRACKING_INTERFACE_CONVERSIONS_H
-#define CONVOY_TRACKING_INTERFACE_CONVERSIONS_H
+#pragma once
 
 #include <convoy_msgs/SnakeState.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -38,4 +37,3 @@ enum class StateGate
 StateGate gateState(const convoy_msgs::SnakeState& msg, double age_s, double max_state_age_s);
 
 }  // namespace convoy_tracking
-#endif

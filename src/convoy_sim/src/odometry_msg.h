@@ -1,7 +1,6 @@
 // nav_msgs/Odometry of a planar vehicle, as every simulated base publishes it (the world's leader,
 // base_sim, vehicle_sim): one filling, one covariance convention. Internal to convoy_sim.
-#ifndef CONVOY_SIM_ODOMETRY_MSG_H
-#define CONVOY_SIM_ODOMETRY_MSG_H
+#pragma once
 
 #include <cmath>
 #include <string>
@@ -52,4 +51,3 @@ inline void setPlanarCovariance(nav_msgs::Odometry& m)
 }
 
 }  // namespace convoy_sim
-#endif
