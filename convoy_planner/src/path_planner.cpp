@@ -144,16 +144,48 @@ void PathPlanner::refit()
 PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower,
                                                double follower_yaw)
 {
+  // Sec 4.1 in named steps: admit it (usable, in order, the vehicle ahead), then the first crumb
+  // (Sec 4.1.5), a crumb that is not unique (Eq 4.8) or a unique one (buffer, fit, desired point, speed)
   CrumbReport report;
+  if (!admit(t, crumb, follower, follower_yaw, &report))
+  {
+    return report;
+  }
+  seen(t, crumb);
+  if (status_ == Status::Idle)
+  {
+    initialize(t, crumb, follower, follower_yaw, &report);
+  }
+  else
+  {
+    applySpacing();
+    const double prev_rx_t = last_rx_t_;
+    last_rx_t_ = t;
+    if ((crumb - last_accepted_.p).norm() <= params_.uniqueness_radius_m)
+    {
+      holdNotUnique(t, crumb, &report);
+    }
+    else
+    {
+      acceptUnique(t, crumb, follower, prev_rx_t, &report);
+    }
+  }
+  fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
+  return report;
+}
+
+bool PathPlanner::admit(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, double follower_yaw,
+                        CrumbReport* report)
+{
   if (!usableTime(t) || !usablePosition(crumb) || !usablePosition(follower) || !std::isfinite(follower_yaw))
   {
-    report.result = CrumbResult::NonFinite;
-    return report;
+    report->result = CrumbResult::NonFinite;
+    return false;
   }
   if (status_ != Status::Idle && t <= last_rx_t_)
   {
-    report.result = CrumbResult::OutOfOrder;
-    return report;
+    report->result = CrumbResult::OutOfOrder;
+    return false;
   }
   if (!std::isfinite(t_start_))
   {
@@ -165,89 +197,99 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   {
     ++crumbs_refused_;
     out_.crumbs_refused = crumbs_refused_;
-    report.result = CrumbResult::Refused;
-    return report;
+    report->result = CrumbResult::Refused;
+    return false;
   }
-  seen(t, crumb);
+  return true;
+}
 
-  if (status_ == Status::Idle)
+void PathPlanner::initialize(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower,
+                             double follower_yaw, CrumbReport* report)
+{
+  // Sec 4.1.5: the first crumb and INITIAL_FILL artificial ones; speed 0 until a second real crumb
+  const double t1 = std::clamp(t - t_start_, params_.initial_time_min_s, params_.initial_time_max_s);
+  buffer_.clear();
+  for (const Crumb& c : initialFill(t, crumb, follower, follower_yaw, params_.forget_distance_m, t1,
+                                    params_.initial_fill))
   {
-    // Sec 4.1.5: the first crumb and INITIAL_FILL artificial ones; speed 0 until a second real crumb
-    const double t1 = std::clamp(t - t_start_, params_.initial_time_min_s, params_.initial_time_max_s);
-    buffer_.clear();
-    for (const Crumb& c : initialFill(t, crumb, follower, follower_yaw, params_.forget_distance_m, t1,
-                                      params_.initial_fill))
-    {
-      report.overflow |= !buffer_.push(c);
-    }
-    Crumb first{ t, crumb, false };
-    report.overflow |= !buffer_.push(first);
-    refit();
-    tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
-    spacing_applied_m_ = followDistance();
-    tau_follow_ = path_.tauAtArcLength(tau_closest_, -spacing_applied_m_, 0.0, tau_closest_);
-    tau_desired_ = tau_follow_;
-    tau_out_ = tau_follow_;
-    tau_cap_ = tau_follow_;
-    cap_t_ = t;
-    // (the fallback where the fill is one point: the follower's heading, wrapped like every published
-    // angle; an odometry yaw of 7 rad came out as the path angle: found by fuzz_planner)
-    path_angle_ = path_.pathAngle(tau_desired_, std::remainder(follower_yaw, 2.0 * M_PI));
-    prev_closest_ = path_.position(tau_closest_);
-    prev_closest_t_ = t;
-    v_stat_ = v_stat_prev_ = v_f_ = 0.0;
-    stopped_ = false;
-    point_speed_ = 0.0;
-    cap_speed_ = kInf;
-    last_accepted_ = first;
-    last_accepted_t_ = t;
-    time_offset_ = 0.0;
-    last_rx_t_ = t;
-    accepted_ = 1;
-    status_ = Status::Initializing;
-    report.result = CrumbResult::Initialized;
-    fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
-    return report;
+    report->overflow |= !buffer_.push(c);
   }
-
-  applySpacing();
-  const double prev_rx_t = last_rx_t_;
+  Crumb first{ t, crumb, false };
+  report->overflow |= !buffer_.push(first);
+  refit();
+  tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
+  spacing_applied_m_ = followDistance();
+  tau_follow_ = path_.tauAtArcLength(tau_closest_, -spacing_applied_m_, 0.0, tau_closest_);
+  tau_desired_ = tau_follow_;
+  tau_out_ = tau_follow_;
+  tau_cap_ = tau_follow_;
+  cap_t_ = t;
+  // (the fallback where the fill is one point: the follower's heading, wrapped like every published
+  // angle; an odometry yaw of 7 rad came out as the path angle: found by fuzz_planner)
+  path_angle_ = path_.pathAngle(tau_desired_, std::remainder(follower_yaw, 2.0 * M_PI));
+  prev_closest_ = path_.position(tau_closest_);
+  prev_closest_t_ = t;
+  v_stat_ = v_stat_prev_ = v_f_ = 0.0;
+  stopped_ = false;
+  point_speed_ = 0.0;
+  cap_speed_ = kInf;
+  last_accepted_ = first;
+  last_accepted_t_ = t;
+  time_offset_ = 0.0;
   last_rx_t_ = t;
+  accepted_ = 1;
+  status_ = Status::Initializing;
+  report->result = CrumbResult::Initialized;
+}
+
+void PathPlanner::holdNotUnique(double t, const Eigen::Vector2d& crumb, CrumbReport* report)
+{
   // Eq 4.8: not unique -> dropped, the statistical speed becomes 0, as if no crumb had come.
   // Improvement over the thesis: a leader whose step per crumb is near the radius (5 cm/s at 1 Hz)
   // has every other crumb dropped, and zeroing at once halves its speed; the speed input is zeroed
   // only once no unique crumb came for speed_hold_s (a stationary leader still gives speed 0).
-  if ((crumb - last_accepted_.p).norm() <= params_.uniqueness_radius_m)
+  if (t - last_accepted_t_ > params_.speed_hold_s)
   {
-    if (t - last_accepted_t_ > params_.speed_hold_s)
-    {
-      v_stat_ = 0.0;
-      stopped_ = true;
-    }
-    if (status_ == Status::Stale)
-    {
-      status_ = accepted_ >= 2 ? Status::Tracking : Status::Initializing;
-    }
-    if (params_.keep_follow_distance && path_.valid())
-    {
-      // the leader is still near the last accepted crumb: the desired point stays one follow
-      // distance behind where this crumb puts it (the thesis coasts on at the decaying speed)
-      const double tc = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
-      tau_cap_ = path_.tauAtArcLength(tc, -spacing_applied_m_, 0.0, tc);
-      cap_t_ = t;
-      // the leader moved less than the radius since the last accepted crumb: it drives no faster than that
-      cap_speed_ = (crumb - last_accepted_.p).norm() / std::max(t - last_accepted_t_, 1e-3);
-      tau_desired_ = std::min(tau_desired_, std::max(tau_cap_, 0.0));
-    }
-    fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
-    report.result = CrumbResult::NotUnique;
-    return report;
+    v_stat_ = 0.0;
+    stopped_ = true;
   }
+  if (status_ == Status::Stale)
+  {
+    status_ = accepted_ >= 2 ? Status::Tracking : Status::Initializing;
+  }
+  if (params_.keep_follow_distance && path_.valid())
+  {
+    // the leader is still near the last accepted crumb: the desired point stays one follow
+    // distance behind where this crumb puts it (the thesis coasts on at the decaying speed)
+    const double tc = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
+    tau_cap_ = path_.tauAtArcLength(tc, -spacing_applied_m_, 0.0, tc);
+    cap_t_ = t;
+    // the leader moved less than the radius since the last accepted crumb: it drives no faster than that
+    cap_speed_ = (crumb - last_accepted_.p).norm() / std::max(t - last_accepted_t_, 1e-3);
+    tau_desired_ = std::min(tau_desired_, std::max(tau_cap_, 0.0));
+  }
+  report->result = CrumbResult::NotUnique;
+}
 
-  // the previous desired point, for the re-projection option
+void PathPlanner::acceptUnique(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower,
+                               double prev_rx_t, CrumbReport* report)
+{
+  // the previous desired and published points, on the cubic before this crumb (re-projection, smoothing)
   const Eigen::Vector2d prev_desired = path_.position(tau_desired_);
   const Eigen::Vector2d prev_out = path_.position(tau_out_);
+  const Crumb c = bufferAndFit(t, crumb, follower, report);
+  placeDesiredPoint(t, crumb, prev_desired, prev_out);
+  measureSpeed(t, prev_rx_t);
+  last_accepted_ = c;
+  last_accepted_t_ = t;
+  ++accepted_;
+  status_ = Status::Tracking;
+  report->result = CrumbResult::Accepted;
+}
 
+Crumb PathPlanner::bufferAndFit(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower,
+                                CrumbReport* report)
+{
   // A long wait since the last accepted crumb (a leader that stood still) would squeeze all older
   // crumbs to one end of tau and let the cubic overshoot across the empty interval: the gap is
   // cut to max_crumb_gap_s in the fit's time (tau is only a parameter; the speed uses real time).
@@ -256,12 +298,12 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   {
     time_offset_ += gap - params_.max_crumb_gap_s;
   }
-  Crumb c{ t - time_offset_, crumb, false };
-  report.overflow = !buffer_.push(c);
+  const Crumb c{ t - time_offset_, crumb, false };
+  report->overflow = !buffer_.push(c);
   std::vector<Crumb> gone;
-  report.forgotten = buffer_.forget(follower, params_.forget_distance_m,
-                                    static_cast<std::size_t>(params_.min_fit_crumbs), &gone,
-                                    params_.forget_search_arc_m);
+  report->forgotten = buffer_.forget(follower, params_.forget_distance_m,
+                                     static_cast<std::size_t>(params_.min_fit_crumbs), &gone,
+                                     params_.forget_search_arc_m);
   for (const Crumb& g : gone)
   {
     forgotten_.push_back(g);
@@ -271,7 +313,12 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     forgotten_.pop_front();
   }
   refit();
+  return c;
+}
 
+void PathPlanner::placeDesiredPoint(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& prev_desired,
+                                    const Eigen::Vector2d& prev_out)
+{
   // Sec 4.1.3: closest point to the newest crumb over tau in [0, 1.1], then one follow distance back
   tau_closest_ = path_.closestTau(crumb, 0.0, params_.closest_tau_max, params_.closest_samples);
   tau_follow_ = path_.tauAtArcLength(tau_closest_, -spacing_applied_m_, 0.0, tau_closest_);
@@ -289,7 +336,10 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   tau_out_ = params_.smooth_desired ? path_.closestTau(prev_out, 0.0, tau_closest_, params_.closest_samples)
                                     : tau_desired_;
   path_angle_ = path_.pathAngle(tau_out_, path_angle_);
+}
 
+void PathPlanner::measureSpeed(double t, double prev_rx_t)
+{
   // Eq 4.6 on the closest points (the "statistical filter")
   const Eigen::Vector2d closest = path_.position(tau_closest_);
   // after a stop the leader stood within the radius of the last accepted crumb until the previous
@@ -302,14 +352,6 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   cap_speed_ = v_stat_;
   prev_closest_ = closest;
   prev_closest_t_ = t;
-
-  last_accepted_ = c;
-  last_accepted_t_ = t;
-  ++accepted_;
-  status_ = Status::Tracking;
-  report.result = CrumbResult::Accepted;
-  fillOutput(std::isfinite(last_cycle_t_) ? last_cycle_t_ : t);
-  return report;
 }
 
 bool PathPlanner::reacquirable(double t, const Eigen::Vector2d& p) const

@@ -150,6 +150,26 @@ public:
                                         double follower_yaw, double forget_distance, double t1, int n);
 
 private:
+  // addCrumb's steps (Sec 4.1), in the order it runs them
+  /// Usable (finite, in range), in order and where the vehicle ahead can be; false: report says why.
+  bool admit(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, double follower_yaw,
+             CrumbReport* report);
+  /// The first crumb: the artificial fill (Sec 4.1.5), the fit, the desired point one follow distance back.
+  void initialize(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, double follower_yaw,
+                  CrumbReport* report);
+  /// A crumb within the uniqueness radius of the last accepted one (Eq 4.8): dropped; the speed held
+  /// for speed_hold_s, and with keep_follow_distance the cap re-anchored behind it.
+  void holdNotUnique(double t, const Eigen::Vector2d& crumb, CrumbReport* report);
+  /// A unique crumb: bufferAndFit, placeDesiredPoint, measureSpeed; it becomes the last accepted one.
+  void acceptUnique(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, double prev_rx_t,
+                    CrumbReport* report);
+  /// The crumb into the buffer (its long gap cut to max_crumb_gap_s), the forgotten ones out, the refit.
+  Crumb bufferAndFit(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& follower, CrumbReport* report);
+  /// Sec 4.1.3: the closest point to the newest crumb, the follow point, the desired and published points.
+  void placeDesiredPoint(double t, const Eigen::Vector2d& crumb, const Eigen::Vector2d& prev_desired,
+                         const Eigen::Vector2d& prev_out);
+  /// Eq 4.6 on the closest points (after a stop measured from the last crumb received, if so set).
+  void measureSpeed(double t, double prev_rx_t);
   void refit();
   /// Time headway: moves the follow point, the cap and the thesis's point by the change of the desired
   /// gap since they were placed (their leader anchors stay), so each lies followDistance() behind them.
