@@ -439,9 +439,13 @@ bool WorldRos::waitForNodes()
     for (const std::string& topic : params_.wait_for_subscribers)
       if (subs[ros::names::resolve(topic)].empty())
         missing += " " + topic;
-    if (state_pub_.getNumSubscribers() < state_subs)
+    // at least one subscriber per follower, and every node the master lists as a subscriber connected
+    // (the recorder subscribes too: counting to one per follower let a vehicle nodelet still connecting
+    // miss the frame at t = 0, and the lock-step world then waited for its command in vain)
+    const std::size_t state_needed = std::max(state_subs, subs[ros::names::resolve("/world/state")].size());
+    if (state_pub_.getNumSubscribers() < state_needed)
       missing += " /world/state (" + std::to_string(state_pub_.getNumSubscribers()) + " of " +
-                 std::to_string(state_subs) + " subscribers)";
+                 std::to_string(state_needed) + " subscribers connected)";
     if (lockstep_)
       for (const Observer& o : observers_)
         if (o.sub.getNumPublishers() == 0)
