@@ -26,4 +26,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/braking_limit.test)
   # one default per parameter: no launch argument restates a config/default.yaml value (docs/parameters.md)
   add_rostest(test/param_defaults.test)
+  # one C++ format: every file of the repository as clang-format-14 writes it with .clang-format
+  # (./convoy format rewrites them; the failure names each file and its first differing line)
+  get_filename_component(_convoy_root ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+  catkin_run_tests_target("format" "check" "format-check.xml"
+    COMMAND "/usr/bin/python3 ${_convoy_root}/tools/format.py --check --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/format-check.xml")
 endif()

@@ -27,7 +27,7 @@ namespace testing
 struct ParamDefault
 {
   std::string name;
-  std::string value;                                   ///< printed
+  std::string value;  ///< printed
   std::string unit;
   std::function<bool(const YAML::Node&)> equals_yaml;  ///< the YAML value (converted to the field's type) equals it
   std::function<bool(const boost::any&)> equals_any;   ///< a dynamic_reconfigure value equals it

@@ -88,9 +88,11 @@ TEST(UnknownNames, NamesTheKeyAndTheNearestKnownOne)
 TEST(UnknownNames, NamesUnderANamespace)
 {
   const std::vector<std::string> all = { "/follower0/planner/cutoff_hz", "/follower0/planner/group/key",
-                                          "/follower0/planner", "/follower0/plannerx/a", "/follower0/odom_frame" };
-  EXPECT_EQ(convoy_common::namesUnder(all, "/follower0/planner"), (std::vector<std::string>{ "cutoff_hz", "group/key" }));
-  EXPECT_EQ(convoy_common::namesUnder(all, "/follower0/planner/"), (std::vector<std::string>{ "cutoff_hz", "group/key" }));
+                                         "/follower0/planner", "/follower0/plannerx/a", "/follower0/odom_frame" };
+  EXPECT_EQ(convoy_common::namesUnder(all, "/follower0/planner"),
+            (std::vector<std::string>{ "cutoff_hz", "group/key" }));
+  EXPECT_EQ(convoy_common::namesUnder(all, "/follower0/planner/"),
+            (std::vector<std::string>{ "cutoff_hz", "group/key" }));
 }
 
 namespace

@@ -288,14 +288,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         have_last_t = true;
         last_t = t;
         const ControllerParams& p = c.params();
-        FUZZ_CHECK(finiteOutput(o), "non-finite valid output: v %g omega %g error (%g %g %g) integral (%g %g %g) "
-                   "surface (%g %g %g) rate (%g %g %g) at pose (%g %g %g)", o.v, o.omega, o.error.x(), o.error.y(),
-                   o.error.z(), o.error_integral.x(), o.error_integral.y(), o.error_integral.z(), o.sliding_surface.x(),
-                   o.sliding_surface.y(), o.sliding_surface.z(), o.desired_rate.x(), o.desired_rate.y(),
-                   o.desired_rate.z(), pose.x, pose.y, pose.yaw);
+        FUZZ_CHECK(finiteOutput(o),
+                   "non-finite valid output: v %g omega %g error (%g %g %g) integral (%g %g %g) "
+                   "surface (%g %g %g) rate (%g %g %g) at pose (%g %g %g)",
+                   o.v, o.omega, o.error.x(), o.error.y(), o.error.z(), o.error_integral.x(), o.error_integral.y(),
+                   o.error_integral.z(), o.sliding_surface.x(), o.sliding_surface.y(), o.sliding_surface.z(),
+                   o.desired_rate.x(), o.desired_rate.y(), o.desired_rate.z(), pose.x, pose.y, pose.yaw);
         const double tol = 1e-9;
-        FUZZ_CHECK(o.v <= std::max(p.max_speed_mps, prev_v) + tol && o.v >= std::min(-p.max_reverse_speed_mps, prev_v) - tol,
-                   "v %g outside [%g, %g] (previous %g)", o.v, -p.max_reverse_speed_mps, p.max_speed_mps, prev_v);
+        FUZZ_CHECK(
+            o.v <= std::max(p.max_speed_mps, prev_v) + tol && o.v >= std::min(-p.max_reverse_speed_mps, prev_v) - tol,
+            "v %g outside [%g, %g] (previous %g)", o.v, -p.max_reverse_speed_mps, p.max_speed_mps, prev_v);
         FUZZ_CHECK(std::fabs(o.omega) <= std::max(p.max_turn_rate_radps, std::fabs(prev_w)) + tol,
                    "omega %g beyond %g (previous %g)", o.omega, p.max_turn_rate_radps, prev_w);
         FUZZ_CHECK(std::fabs(o.v - prev_v) <= p.max_accel_mps2 * dt * (1 + 1e-12) + tol,
@@ -315,7 +317,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 11:
       {
         const ControlOutput o = c.stop();
-        FUZZ_CHECK(o.v == 0.0 && o.omega == 0.0 && o.valid == have_desired, "stop commands v %g omega %g", o.v, o.omega);
+        FUZZ_CHECK(o.v == 0.0 && o.omega == 0.0 && o.valid == have_desired, "stop commands v %g omega %g", o.v,
+                   o.omega);
         have_last_t = false;
         prev_v = prev_w = 0.0;
         break;

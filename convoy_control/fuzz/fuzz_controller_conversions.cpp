@@ -48,7 +48,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     FUZZ_CHECK(c.point.stamp_s == (m.header.stamp.isZero() ? now_s : m.header.stamp.toSec()), "stamp %g",
                c.point.stamp_s);
     const uint8_t expect = m.status <= convoy_msgs::DesiredState::STATUS_LOST_STOPPED ? m.status : 0;
-    FUZZ_CHECK(static_cast<uint8_t>(c.status) == expect, "status %u for byte %u", unsigned(c.status), unsigned(m.status));
+    FUZZ_CHECK(static_cast<uint8_t>(c.status) == expect, "status %u for byte %u", unsigned(c.status),
+               unsigned(m.status));
     FUZZ_CHECK(c.has_path == (m.status != convoy_msgs::DesiredState::STATUS_IDLE), "has_path for byte %u",
                unsigned(m.status));
     FUZZ_CHECK(std::isfinite(c.leader_speed_mps), "leader speed %g", c.leader_speed_mps);

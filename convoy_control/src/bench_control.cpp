@@ -23,18 +23,20 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("Kinematic closed loop (unicycle, 30 Hz, Table 6.1 gains, default limits; the desired point holds 10 s,\n"
-              "then moves with the planner's 0.2 Hz speed filter; the follower starts 0.5 m behind it).\n"
-              "'from settling': from the first instant the desired error is below 5 cm (DESIGN.md metric; 'never' =\n"
-              "it never got there, max/RMS then show the final error); 'steady': the second half of the motion.\n\n");
-  std::printf("| scenario | law | settle (s) | max from settling (cm) | RMS from settling (cm) | steady max (cm) | "
-              "steady RMS (cm) | final (cm) | max cross-track (cm) | max abs(th - th_p) (deg) |\n");
+  std::printf(
+      "Kinematic closed loop (unicycle, 30 Hz, Table 6.1 gains, default limits; the desired point holds 10 s,\n"
+      "then moves with the planner's 0.2 Hz speed filter; the follower starts 0.5 m behind it).\n"
+      "'from settling': from the first instant the desired error is below 5 cm (DESIGN.md metric; 'never' =\n"
+      "it never got there, max/RMS then show the final error); 'steady': the second half of the motion.\n\n");
+  std::printf(
+      "| scenario | law | settle (s) | max from settling (cm) | RMS from settling (cm) | steady max (cm) | "
+      "steady RMS (cm) | final (cm) | max cross-track (cm) | max abs(th - th_p) (deg) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::string json = "[\n";
   bool first = true;
   for (const auto& sc : convoy_control::benchmarkScenarios())
   {
-    for (ControlLaw law : {ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC})
+    for (ControlLaw law : { ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC })
     {
       convoy_control::ControllerParams p;
       p.law = law;
@@ -58,8 +60,7 @@ int main(int argc, char** argv)
                     "\"max_heading_dev_rad\": %.5f}",
                     first ? "" : ",\n", sc.name.c_str(), convoy_control::lawName(law).c_str(),
                     r.settled ? "true" : "false", r.settle_time_s, max_e, rms_e, r.steady_max_error_m,
-                    r.steady_rms_error_m, r.final_error_m, r.max_cross_track_m,
-                    r.max_heading_dev_rad);
+                    r.steady_rms_error_m, r.final_error_m, r.max_cross_track_m, r.max_heading_dev_rad);
       json += buf;
       first = false;
     }

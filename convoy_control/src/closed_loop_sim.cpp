@@ -21,9 +21,9 @@ struct TrajPoint
 TrajPoint trajectory(const SimScenario& s, double d, double v)
 {
   if (!s.circle)
-    return {d, 0.0, 0.0, 0.0};
+    return { d, 0.0, 0.0, 0.0 };
   const double a = d / s.radius_m;
-  return {s.radius_m * std::sin(a), s.radius_m * (1.0 - std::cos(a)), wrapAngle(a), v / s.radius_m};
+  return { s.radius_m * std::sin(a), s.radius_m * (1.0 - std::cos(a)), wrapAngle(a), v / s.radius_m };
 }
 }  // namespace
 
@@ -36,7 +36,7 @@ SimResult runClosedLoop(const SimScenario& sc, const ControllerParams& params, b
   const double dt = 1.0 / sc.rate_hz;
   const int steps = static_cast<int>(std::lround(sc.duration_s * sc.rate_hz));
   const int substeps = 10;
-  Pose2D pose{sc.along_offset_m, sc.lateral_offset_m, sc.heading_offset_rad};
+  Pose2D pose{ sc.along_offset_m, sc.lateral_offset_m, sc.heading_offset_rad };
   double jx = 0.0, jy = 0.0, jth = 0.0, next_jump = sc.jitter_period_s;
 
   TustinLowPass speed_filter(sc.speed_filter_hz > 0.0 ? sc.speed_filter_hz : 1.0);

@@ -12,8 +12,15 @@ class ControllerNodelet : public nodelet::Nodelet
   {
     // the single-threaded queue: callbacks in arrival order (odometry before the desired state that follows it)
     // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
-    try { controller_ = std::make_unique<ControllerRos>(getNodeHandle(), getPrivateNodeHandle(), getName()); }
-    catch (const std::exception& e) { NODELET_FATAL("controller not started: %s", e.what()); throw; }
+    try
+    {
+      controller_ = std::make_unique<ControllerRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("controller not started: %s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<ControllerRos> controller_;
 };

@@ -76,15 +76,14 @@ std::string ControllerParams::describe() const
     << "epsilon: " << epsilon << "\n"
     << "cutoff_hz: " << cutoff_hz << " Hz\n"
     << "heading_rate_source: " << headingRateSourceName(heading_rate_source) << "\n"
-    << "anti_windup: " << (anti_windup ? "true" : "false") << ", max_integral_term: "
-    << max_integral_term.transpose().format(f) << " (m, m, rad)\n"
+    << "anti_windup: " << (anti_windup ? "true" : "false")
+    << ", max_integral_term: " << max_integral_term.transpose().format(f) << " (m, m, rad)\n"
     << "path_lambda_theta: " << path_lambda_theta << " 1/s, path_k_theta: " << path_k_theta << " rad/s, "
     << "cross_track_gain: " << cross_track_gain << " rad/m, max_heading_offset_rad: " << max_heading_offset_rad
     << " rad, offset_speed_scale_mps: " << offset_speed_scale_mps << " m/s\n"
     << "pursuit_distance_m: " << pursuit_distance_m << " m, pursuit_speed_gain: " << pursuit_speed_gain
     << " 1/s, pursuit_turn_gain: " << pursuit_turn_gain << " 1/s\n"
-    << "extrapolate_desired: " << (extrapolate_desired ? "true" : "false") << " (max " << max_extrapolation_s
-    << " s)\n"
+    << "extrapolate_desired: " << (extrapolate_desired ? "true" : "false") << " (max " << max_extrapolation_s << " s)\n"
     << "wheel_radius_m: " << wheel_radius_m << " m, axle_track_m: " << axle_track_m << " m\n"
     << "max_speed_mps: " << max_speed_mps << " m/s, max_reverse_speed_mps: " << max_reverse_speed_mps
     << " m/s, max_turn_rate_radps: " << max_turn_rate_radps << " rad/s\n"

@@ -45,9 +45,10 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   convoy_common::writeParams(pnh_, ros_params_);
   input_cycles_ = ros_params_.cycle == "desired_state";
   controller_ = std::make_unique<SlidingModeController>(params_);
-  ROS_INFO_STREAM(name_ << ": parameters\n" << params_.describe() << "\ncycle: " << ros_params_.cycle << ", rate_hz: "
-                        << ros_params_.rate_hz << " Hz, timeout_s: " << ros_params_.timeout_s << " s, cmd_vel "
-                        << (ros_params_.cmd_vel_stamped ? "TwistStamped" : "Twist"));
+  ROS_INFO_STREAM(name_ << ": parameters\n"
+                        << params_.describe() << "\ncycle: " << ros_params_.cycle
+                        << ", rate_hz: " << ros_params_.rate_hz << " Hz, timeout_s: " << ros_params_.timeout_s
+                        << " s, cmd_vel " << (ros_params_.cmd_vel_stamped ? "TwistStamped" : "Twist"));
 
   // --- outputs first, and brake on start ---
   if (ros_params_.cmd_vel_stamped)
@@ -84,8 +85,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   config.max_heading_offset_rad = params_.max_heading_offset_rad;
   reconfigure_->updateConfig(config);
   last_config_ = config;
-  reconfigure_->setCallback(
-      [this](ControllerConfig& c, uint32_t level) { reconfigureCallback(c, level); });
+  reconfigure_->setCallback([this](ControllerConfig& c, uint32_t level) { reconfigureCallback(c, level); });
 
   // --- inputs: the control chain is never lazy ---
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
@@ -167,8 +167,8 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   const Verdict verdict = desired_gate_.check(d, c.has_path, have_odom_ && !odom_invalid_ ? &pose_ : nullptr);
   if (!verdict.ok)
   {
-    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state implausible: " << verdict.reason
-                                                 << ": refused (" << desired_gate_.refused()
+    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state implausible: " << verdict.reason << ": refused ("
+                                                 << desired_gate_.refused()
                                                  << " so far), braking until a plausible one");
     desired_invalid_ = true;
     last_refusal_ = "desired_state: " + verdict.reason;
@@ -176,8 +176,8 @@ void ControllerRos::storeDesired(const convoy_msgs::DesiredState& msg, const ros
   }
   if (!controller_->setDesired(d))
   {
-    ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state stamp went backwards (" << msg.header.stamp
-                                                 << "): controller reset");
+    ROS_WARN_STREAM_THROTTLE(
+        kWarnPeriodS, name_ << ": desired_state stamp went backwards (" << msg.header.stamp << "): controller reset");
     controller_->reset();
     controller_->setDesired(d);
   }
@@ -354,9 +354,8 @@ void ControllerRos::cycle(const ros::Time& now, const convoy_common::StageClock*
     ControlStatus status = supervise(in, ros_params_.timeout_s, ros_params_.camera_timeout_s);
 
     if (!desired_frame_.empty() && !odom_frame_.empty() && desired_frame_ != odom_frame_)
-      ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state is in '" << desired_frame_
-                                                   << "' but odom in '" << odom_frame_
-                                                   << "': both must be the odometry frame");
+      ROS_WARN_STREAM_THROTTLE(kWarnPeriodS, name_ << ": desired_state is in '" << desired_frame_ << "' but odom in '"
+                                                   << odom_frame_ << "': both must be the odometry frame");
     ControlOutput out;
     if (commands(status))
     {
@@ -464,11 +463,11 @@ void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
   using diagnostic_msgs::DiagnosticStatus;
-  const unsigned char level = status_ == ControlStatus::RUNNING          ? DiagnosticStatus::OK
+  const unsigned char level = status_ == ControlStatus::RUNNING               ? DiagnosticStatus::OK
                               : status_ == ControlStatus::LOST_FOLLOWING_PATH ? DiagnosticStatus::WARN
-                              : status_ == ControlStatus::STOPPED_IDLE   ? DiagnosticStatus::OK
-                              : status_ == ControlStatus::STOPPED_CAMERA ? DiagnosticStatus::ERROR
-                                                                          : DiagnosticStatus::WARN;
+                              : status_ == ControlStatus::STOPPED_IDLE        ? DiagnosticStatus::OK
+                              : status_ == ControlStatus::STOPPED_CAMERA      ? DiagnosticStatus::ERROR
+                                                                              : DiagnosticStatus::WARN;
   stat.summary(level, statusName(status_));
   stat.add("law", lawName(params_.law));
   stat.add("error x (m)", last_output_.error.x());

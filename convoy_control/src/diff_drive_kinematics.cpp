@@ -18,8 +18,7 @@ Eigen::Vector3d saturate(const Eigen::Vector3d& s, double eps)
 
 DiffDriveKinematics::DiffDriveKinematics(double wheel_radius_m, double axle_track_m)
   : radius_(wheel_radius_m), track_(axle_track_m)
-{
-}
+{}
 
 Eigen::Matrix<double, 3, 2> DiffDriveKinematics::inputMatrix(double th) const
 {
@@ -44,8 +43,8 @@ Eigen::Vector2d DiffDriveKinematics::wheelRatesToTwist(const Eigen::Vector2d& w)
 
 Eigen::Vector2d DiffDriveKinematics::twistToWheelRates(double v, double omega) const
 {
-  const double sum = 2.0 * v / radius_;            // wr + wl
-  const double diff = omega * track_ / radius_;    // wr - wl
+  const double sum = 2.0 * v / radius_;          // wr + wl
+  const double diff = omega * track_ / radius_;  // wr - wl
   return Eigen::Vector2d(0.5 * (sum + diff), 0.5 * (sum - diff));
 }
 

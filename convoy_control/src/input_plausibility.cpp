@@ -49,16 +49,16 @@ Verdict DesiredStateGate::check(const DesiredPoint& d, bool has_path, const Pose
   if (!(std::abs(d.speed) <= p.max_desired_speed_mps))
     return refuse(&refused_, describe("speed", d.speed, "|speed| <=", p.max_desired_speed_mps, "m/s"));
   if (!(std::abs(d.path_angle_rate) <= p.max_desired_path_angle_rate_radps))
-    return refuse(&refused_, describe("path_angle_rate", d.path_angle_rate, "|path_angle_rate| <=",
-                                      p.max_desired_path_angle_rate_radps, "rad/s"));
+    return refuse(&refused_, describe("path_angle_rate", d.path_angle_rate,
+                                      "|path_angle_rate| <=", p.max_desired_path_angle_rate_radps, "rad/s"));
   if (!(std::abs(d.path_angle) <= kPi + kAngleSlackRad))
     return refuse(&refused_, describe("path_angle", d.path_angle, "|path_angle| <=", kPi, "rad"));
   if (follower)
   {
     const double dist = std::hypot(d.x - follower->x, d.y - follower->y);
     if (!(dist <= p.max_desired_distance_m))
-      return refuse(&refused_, describe("distance of (x, y) from the follower", dist, "<=", p.max_desired_distance_m,
-                                        "m"));
+      return refuse(&refused_,
+                    describe("distance of (x, y) from the follower", dist, "<=", p.max_desired_distance_m, "m"));
   }
   if (has_path && have_last_)
   {
@@ -93,13 +93,14 @@ Verdict OdometryGate::check(double stamp_s, double now_s, const Pose2D& pose)
     const double jump = std::hypot(pose.x - last_.x, pose.y - last_.y);
     const double allowed = p.max_odom_speed_mps * dt + p.odom_jump_m;
     if (!(jump <= allowed))
-      return refuse(&refused_, describe("position jump", jump, "max_odom_speed_mps * elapsed + odom_jump_m =",
-                                        allowed, "m"));
+      return refuse(&refused_,
+                    describe("position jump", jump, "max_odom_speed_mps * elapsed + odom_jump_m =", allowed, "m"));
     const double turn = std::abs(convoy_common::wrapAngle(pose.yaw - last_.yaw));
     const double allowed_turn = p.max_odom_turn_rate_radps * dt + p.odom_yaw_jump_rad;
     if (!(turn <= allowed_turn))
-      return refuse(&refused_, describe("yaw jump", turn, "max_odom_turn_rate_radps * elapsed + odom_yaw_jump_rad =",
-                                        allowed_turn, "rad"));
+      return refuse(
+          &refused_,
+          describe("yaw jump", turn, "max_odom_turn_rate_radps * elapsed + odom_yaw_jump_rad =", allowed_turn, "rad"));
   }
   have_last_ = true;
   last_stamp_s_ = stamp_s;

@@ -161,9 +161,9 @@ ControlOutput SlidingModeController::update(double t, const Pose2D& pose, double
 
   // finite inputs far out of any real range (a desired point 1e308 m away) overflow on the way:
   // nothing non-finite is ever published, and an overflowed integral does not stick
-  if (!std::isfinite(out.v) || !std::isfinite(out.omega) || !out.error.allFinite() ||
-      !out.error_integral.allFinite() || !out.sliding_surface.allFinite() || !out.desired_rate.allFinite() ||
-      !out.u_eq.allFinite() || !out.desired_position.allFinite())
+  if (!std::isfinite(out.v) || !std::isfinite(out.omega) || !out.error.allFinite() || !out.error_integral.allFinite() ||
+      !out.sliding_surface.allFinite() || !out.desired_rate.allFinite() || !out.u_eq.allFinite() ||
+      !out.desired_position.allFinite())
   {
     if (!integral_.allFinite())
       integral_.setZero();
@@ -211,11 +211,11 @@ void SlidingModeController::slidingMode(const Pose2D& pose, const Eigen::Vector3
 {
   const Eigen::Vector3d& e = out->error;
   integrate(&integral_, e, dt);
-  const Eigen::Vector3d s = e + params_.lambda.cwiseProduct(integral_);               // Eq 5.3
+  const Eigen::Vector3d s = e + params_.lambda.cwiseProduct(integral_);  // Eq 5.3
   const Eigen::Matrix<double, 2, 3> B_pinv = kin_.pseudoInverse(pose.yaw);
-  const Eigen::Vector2d u_eq = B_pinv * (xdot_d - params_.lambda.cwiseProduct(e));    // Eq 5.6
+  const Eigen::Vector2d u_eq = B_pinv * (xdot_d - params_.lambda.cwiseProduct(e));                 // Eq 5.6
   const Eigen::Vector2d u = u_eq - B_pinv * params_.k.cwiseProduct(saturate(s, params_.epsilon));  // Eq 5.9
-  const Eigen::Vector2d twist = kin_.wheelRatesToTwist(u);                            // Eq 5.10
+  const Eigen::Vector2d twist = kin_.wheelRatesToTwist(u);                                         // Eq 5.10
   out->error_integral = integral_;
   out->sliding_surface = s;
   out->u_eq = u_eq;
@@ -229,9 +229,9 @@ void SlidingModeController::pathFrame(const Pose2D& pose, const Eigen::Vector3d&
   const double th_p = xd.z();
   const double c = std::cos(th_p), sn = std::sin(th_p);
   const double ex = pose.x - xd.x(), ey = pose.y - xd.y();
-  const double e_a = c * ex + sn * ey;   // along-track, + ahead of the desired point
-  const double e_c = -sn * ex + c * ey;  // cross-track, + left of the path
-  const double e_th = out->error.z();    // th - th_p, wrapped
+  const double e_a = c * ex + sn * ey;                  // along-track, + ahead of the desired point
+  const double e_c = -sn * ex + c * ey;                 // cross-track, + left of the path
+  const double e_th = out->error.z();                   // th - th_p, wrapped
   const double v_d = c * xdot_d.x() + sn * xdot_d.y();  // signed: the desired point may back off
   const double w_p = xdot_d.z();
   const double l1 = params_.lambda.x(), l3 = params_.path_lambda_theta;

@@ -4,9 +4,7 @@
 
 namespace convoy_control
 {
-TustinLowPass::TustinLowPass(double cutoff_hz) : cutoff_hz_(cutoff_hz)
-{
-}
+TustinLowPass::TustinLowPass(double cutoff_hz) : cutoff_hz_(cutoff_hz) {}
 
 double TustinLowPass::update(double u, double dt)
 {

@@ -28,13 +28,13 @@
 
 namespace
 {
-constexpr double kRateHz = 30.0;       // the controller's ~rate_hz in the .test files
-constexpr double kTimeoutS = 0.5;      // its ~timeout_s
+constexpr double kRateHz = 30.0;         // the controller's ~rate_hz in the .test files
+constexpr double kTimeoutS = 0.5;        // its ~timeout_s
 constexpr double kCameraTimeoutS = 0.3;  // its ~camera_timeout_s (config/default.yaml)
 constexpr double kRateTolerance = 0.25;  // measured cmd_vel rate within 25 % of rate_hz
-constexpr double kStopMarginS = 0.25;  // zero command no later than timeout + this
-constexpr double kMaxAccelMps2 = 0.3;  // the controller's ~max_accel_mps2 (config/default.yaml): its braking
-constexpr double kMaxSpeedMps = 0.75;  // its ~max_speed_mps
+constexpr double kStopMarginS = 0.25;    // zero command no later than timeout + this
+constexpr double kMaxAccelMps2 = 0.3;    // the controller's ~max_accel_mps2 (config/default.yaml): its braking
+constexpr double kMaxSpeedMps = 0.75;    // its ~max_speed_mps
 constexpr double kBrakeSlackMps = 1e-9;  // a braking command may not grow by more than rounding
 constexpr double kBrakeFromMps = 0.3;    // the faults hit a follower moving at least this fast, m/s
 
@@ -72,9 +72,12 @@ public:
 
   void connect()
   {
-    ASSERT_TRUE(waitFor([this] { return desired_pub_.getNumSubscribers() > 0 && odom_pub_.getNumSubscribers() > 0 &&
-                                        cmd_sub_.getNumPublishers() > 0 && state_sub_.getNumPublishers() > 0; },
-                        20.0))
+    ASSERT_TRUE(waitFor(
+        [this] {
+          return desired_pub_.getNumSubscribers() > 0 && odom_pub_.getNumSubscribers() > 0 &&
+                 cmd_sub_.getNumPublishers() > 0 && state_sub_.getNumPublishers() > 0;
+        },
+        20.0))
         << "controller did not connect to desired_state / odom / cmd_vel / controller_state";
   }
 
@@ -236,7 +239,8 @@ private:
   {
     const std::string suffix = ": controller";
     for (const auto& st : msg->status)
-      if (st.name.size() >= suffix.size() && st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      if (st.name.size() >= suffix.size() &&
+          st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0)
       {
         std::lock_guard<std::mutex> l(mutex_);
         last_diag_ = st;
@@ -300,8 +304,8 @@ TEST(ControllerRos, DesiredStateAndOdomGiveCmdVelAndStateAtRate)
   EXPECT_NEAR(s.error[1], 0.0, 1e-6);
   EXPECT_NEAR(s.desired_rate[0], 0.1, 1e-6) << "Eq 5.13: v_d cos(theta_p)";
   EXPECT_GT(s.v, 0.0);
-  EXPECT_TRUE(h->waitFor([&s] { return h->cmdSeen(s.v); }, 2.0)) << "the state's v " << s.v
-                                                                  << " is the speed of a command sent";
+  EXPECT_TRUE(h->waitFor([&s] { return h->cmdSeen(s.v); }, 2.0))
+      << "the state's v " << s.v << " is the speed of a command sent";
   EXPECT_GT(s.wheel_rates[0], 0.0);
   EXPECT_GT(s.u_eq[0], 0.0);
   EXPECT_NE(s.sliding_surface[0], 0.0);
@@ -366,9 +370,12 @@ TEST(ControllerRos, NonFiniteDesiredStateGivesZero)
 {
   ASSERT_TRUE(h->waitFor(moving, 5.0));
   h->desired_nan = true;
-  EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_INVALID &&
-                                     h->lastCmd().linear.x == 0.0; },
-                         kTimeoutS + kStopMarginS));
+  EXPECT_TRUE(h->waitFor(
+      [] {
+        return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_INVALID &&
+               h->lastCmd().linear.x == 0.0;
+      },
+      kTimeoutS + kStopMarginS));
   h->desired_nan = false;
   EXPECT_TRUE(h->waitFor(moving, 5.0));
 }
@@ -377,9 +384,12 @@ TEST(ControllerRos, IdlePlannerGivesZero)
 {
   ASSERT_TRUE(h->waitFor(moving, 5.0));
   h->planner_status = convoy_msgs::DesiredState::STATUS_IDLE;
-  EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_IDLE &&
-                                     h->lastCmd().linear.x == 0.0; },
-                         kTimeoutS + kStopMarginS));
+  EXPECT_TRUE(h->waitFor(
+      [] {
+        return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_IDLE &&
+               h->lastCmd().linear.x == 0.0;
+      },
+      kTimeoutS + kStopMarginS));
   h->planner_status = convoy_msgs::DesiredState::STATUS_INITIALIZING;
   EXPECT_TRUE(h->waitFor(moving, 5.0)) << "INITIALIZING still drives onto the desired point";
 }
@@ -388,9 +398,12 @@ TEST(ControllerRos, StaleOdometryGivesZero)
 {
   ASSERT_TRUE(h->waitFor(moving, 5.0));
   h->send_odom = false;
-  EXPECT_TRUE(h->waitFor([] { return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_STALE &&
-                                     h->lastCmd().linear.x == 0.0; },
-                         kTimeoutS + kStopMarginS + 0.1));
+  EXPECT_TRUE(h->waitFor(
+      [] {
+        return h->lastState().status == convoy_msgs::ControllerState::STATUS_STOPPED_STALE &&
+               h->lastCmd().linear.x == 0.0;
+      },
+      kTimeoutS + kStopMarginS + 0.1));
 }
 
 /// Waits for the braking of a refused input: status STOPPED_INVALID, then zero within the time the
@@ -404,8 +417,7 @@ void expectBrakesToZero(const char* fault, double t0)
   const double refused_at = ros::WallTime::now().toSec();
   h->armBrakeWatch();  // from the refusal on (before it the follower still accelerates: it is running)
   const double brake_s = kMaxSpeedMps / kMaxAccelMps2;
-  ASSERT_TRUE(h->waitFor([] { return h->lastCmd().linear.x == 0.0 && h->lastCmd().angular.z == 0.0; },
-                         brake_s + 1.0))
+  ASSERT_TRUE(h->waitFor([] { return h->lastCmd().linear.x == 0.0 && h->lastCmd().angular.z == 0.0; }, brake_s + 1.0))
       << "not stopped within " << brake_s << " s of braking at " << kMaxAccelMps2 << " m/s^2";
   const double zero_at = h->firstZeroAfter(t0);
   ASSERT_GT(zero_at, 0.0);
@@ -438,8 +450,8 @@ TEST(ControllerRos, AbsurdDesiredStateIsRefusedCountedAndTheFollowerBrakes)
   h->armZeroWatch();
   h->desired_absurd = true;
   expectBrakesToZero("absurd desired state", t0);
-  EXPECT_TRUE(h->waitFor([] { return diagnosticSays("desired states refused (implausible)", "desired_state: speed = 50"); },
-                         3.0))
+  EXPECT_TRUE(h->waitFor(
+      [] { return diagnosticSays("desired states refused (implausible)", "desired_state: speed = 50"); }, 3.0))
       << "diagnostic: level " << int(h->lastDiagnostic().level) << ", last refusal '"
       << Harness::value(h->lastDiagnostic(), "last refusal") << "'";
   h->desired_absurd = false;
@@ -457,8 +469,8 @@ TEST(ControllerRos, OldOdometryIsRefusedCountedAndTheFollowerBrakes)
   h->armZeroWatch();
   h->odom_age_s = 30.0;
   expectBrakesToZero("odometry 30 s old", t0);
-  EXPECT_TRUE(h->waitFor([] { return diagnosticSays("odometry refused (implausible)", "odom: age of header.stamp = 30"); },
-                         3.0))
+  EXPECT_TRUE(h->waitFor(
+      [] { return diagnosticSays("odometry refused (implausible)", "odom: age of header.stamp = 30"); }, 3.0))
       << "diagnostic: last refusal '" << Harness::value(h->lastDiagnostic(), "last refusal") << "'";
   h->odom_age_s = 0.0;
   EXPECT_TRUE(h->waitFor(moving, 5.0)) << "resumes on fresh odometry";

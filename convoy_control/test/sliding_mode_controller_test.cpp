@@ -70,7 +70,7 @@ TEST(Kinematics, InputMatrixIsRep103)
 TEST(Kinematics, PseudoInverseProjectorMatchesEq57)
 {
   DiffDriveKinematics k(kR, kL);
-  for (double th : {0.0, 0.4, M_PI / 2, 2.0, -2.9})
+  for (double th : { 0.0, 0.4, M_PI / 2, 2.0, -2.9 })
   {
     const Eigen::Matrix3d P = k.inputMatrix(th) * k.pseudoInverse(th);
     // Eq 5.7 in REP-103 form: the direction along the heading and the heading itself
@@ -201,7 +201,7 @@ TEST(SlidingMode, EquivalentControlReproducesFeasibleDesiredRate)
   SlidingModeController c(p);
   const double th = 0.6, v = 0.3;
   ASSERT_TRUE(c.setDesired(desired(0.0, 1.0, 2.0, th, v)));
-  const ControlOutput o = c.update(0.0, Pose2D{1.0, 2.0, th});
+  const ControlOutput o = c.update(0.0, Pose2D{ 1.0, 2.0, th });
   ASSERT_TRUE(o.valid);
   const Eigen::Vector3d xdot = c.kinematics().inputMatrix(th) * o.u_eq;
   EXPECT_NEAR(xdot.x(), v * std::cos(th), 1e-9);
@@ -209,7 +209,7 @@ TEST(SlidingMode, EquivalentControlReproducesFeasibleDesiredRate)
   EXPECT_NEAR(xdot.z(), 0.0, 1e-9);
   EXPECT_NEAR(o.sliding_surface.norm(), 0.0, 1e-12);
   EXPECT_NEAR(o.v, 0.0, 1e-12) << "first cycle after start is braked (ramp from zero, dt = 0)";
-  const ControlOutput o2 = c.update(0.1, Pose2D{1.0, 2.0, th});
+  const ControlOutput o2 = c.update(0.1, Pose2D{ 1.0, 2.0, th });
   EXPECT_GT(o2.v, 0.0);
 }
 
@@ -240,9 +240,9 @@ TEST(SlidingMode, MatchesHandComputedEq59)
   SlidingModeController c(p);
   const double th = 0.0;
   c.setDesired(desired(0.0, 0.0, 0.0, th, 0.2));
-  c.update(0.0, Pose2D{-0.1, 0.05, 0.02});
+  c.update(0.0, Pose2D{ -0.1, 0.05, 0.02 });
   c.setDesired(desired(0.1, 0.0, 0.0, th, 0.2));
-  const ControlOutput o = c.update(0.1, Pose2D{-0.1, 0.05, 0.02});
+  const ControlOutput o = c.update(0.1, Pose2D{ -0.1, 0.05, 0.02 });
   // desired point extrapolated by v_d * 0 (stamp = t); error and integral after one step
   const Eigen::Vector3d e(-0.1, 0.05, 0.02);
   EXPECT_TRUE(o.error.isApprox(e, 1e-12));
@@ -262,11 +262,11 @@ TEST(SlidingMode, NonFiniteInputGivesZeroCommand)
 {
   SlidingModeController c;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(c.update(0.0, Pose2D{0, 0, 0}).valid) << "no desired state yet";
+  EXPECT_FALSE(c.update(0.0, Pose2D{ 0, 0, 0 }).valid) << "no desired state yet";
   EXPECT_FALSE(c.setDesired(desired(0.0, nan, 0.0, 0.0, 0.1)));
   EXPECT_FALSE(c.hasDesired());
   ASSERT_TRUE(c.setDesired(desired(1.0, 1.0, 0.0, 0.0, 0.1)));
-  const ControlOutput o = c.update(1.0, Pose2D{0, nan, 0});
+  const ControlOutput o = c.update(1.0, Pose2D{ 0, nan, 0 });
   EXPECT_FALSE(o.valid);
   EXPECT_EQ(o.v, 0.0);
   EXPECT_EQ(o.omega, 0.0);
@@ -278,15 +278,15 @@ TEST(BothLaws, OverflowingDesiredStateGivesZeroCommandAndRecovers)
   // found by fuzz_controller: a finite desired point 1.8e308 m away gave a "valid" cycle whose
   // published fields (u_eq, surfaces, ...) were infinite
   const double big = std::numeric_limits<double>::max();
-  for (ControlLaw law : {ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC})
+  for (ControlLaw law : { ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC })
   {
-    for (double th : {0.0, 0.5, 3.8})
+    for (double th : { 0.0, 0.5, 3.8 })
     {
       SlidingModeController c(noLimits(law));
       ASSERT_TRUE(c.setDesired(desired(0.0, -1.6, big, th, 0.1)));
       for (int i = 0; i < 3; ++i)
       {
-        const ControlOutput o = c.update(i / 30.0, Pose2D{0.0, 0.0, th});
+        const ControlOutput o = c.update(i / 30.0, Pose2D{ 0.0, 0.0, th });
         const bool finite = o.error.allFinite() && o.error_integral.allFinite() && o.sliding_surface.allFinite() &&
                             o.desired_rate.allFinite() && o.u_eq.allFinite() && o.wheel_rates.allFinite() &&
                             o.desired_position.allFinite() && std::isfinite(o.v) && std::isfinite(o.omega);
@@ -299,8 +299,8 @@ TEST(BothLaws, OverflowingDesiredStateGivesZeroCommandAndRecovers)
       }
       // a real desired state afterwards is tracked again
       ASSERT_TRUE(c.setDesired(desired(1.0, 1.0, 0.0, 0.0, 0.1)));
-      c.update(1.0, Pose2D{0.0, 0.0, 0.0});
-      const ControlOutput o = c.update(1.0 + 1.0 / 30.0, Pose2D{0.0, 0.0, 0.0});
+      c.update(1.0, Pose2D{ 0.0, 0.0, 0.0 });
+      const ControlOutput o = c.update(1.0 + 1.0 / 30.0, Pose2D{ 0.0, 0.0, 0.0 });
       EXPECT_TRUE(o.valid) << lawName(law);
       EXPECT_GT(o.v, 0.0) << lawName(law);
     }
@@ -326,7 +326,7 @@ TEST(AntiWindup, IntegralStaysBounded)
 {
   // a lateral offset the faithful law cannot remove: without anti-windup the integral grows
   // without bound (Fig 6.12); with it, |Lambda_i I_i| <= max_integral_term_i
-  for (bool aw : {true, false})
+  for (bool aw : { true, false })
   {
     ControllerParams p;
     p.law = ControlLaw::SLIDING_MODE;
@@ -337,7 +337,7 @@ TEST(AntiWindup, IntegralStaysBounded)
     for (int i = 0; i < 30 * 60; ++i)
     {
       c.setDesired(desired(i * dt, 0.0, 0.0, 0.0, 0.0));
-      last = c.update(i * dt, Pose2D{0.0, 0.3, 0.0}).error_integral;
+      last = c.update(i * dt, Pose2D{ 0.0, 0.3, 0.0 }).error_integral;
     }
     if (aw)
     {
@@ -360,7 +360,7 @@ TEST(AntiWindup, NoIntegrationWhileSaturated)
   for (int i = 0; i < 60; ++i)
   {
     c.setDesired(desired(i * dt, 2.0, 0.0, 0.0, 0.0));
-    o = c.update(i * dt, Pose2D{0.0, 0.0, 0.0});
+    o = c.update(i * dt, Pose2D{ 0.0, 0.0, 0.0 });
   }
   EXPECT_TRUE(o.saturated);
   EXPECT_LT(std::abs(o.error_integral.x()), 2.0 * dt + 1e-9) << "integrates only until the first clipped command";
@@ -484,26 +484,27 @@ SimResult run(const std::string& name, ControlLaw law)
   ControllerParams p;
   p.law = law;
   const SimResult r = runClosedLoop(scenario(name), p);
-  std::printf("[ closed loop ] %-27s %-14s settled %d at %4.1f s  from settling: max %.2f cm RMS %.2f cm  "
-              "steady: max %.2f cm RMS %.2f cm  final %.2f cm  max |th-th_p| %.1f deg\n",
-              name.c_str(), lawName(law).c_str(), r.settled, r.settle_time_s, 100 * r.max_error_m,
-              100 * r.rms_error_m, 100 * r.steady_max_error_m, 100 * r.steady_rms_error_m, 100 * r.final_error_m,
-              r.max_heading_dev_rad * 180 / M_PI);
+  std::printf(
+      "[ closed loop ] %-27s %-14s settled %d at %4.1f s  from settling: max %.2f cm RMS %.2f cm  "
+      "steady: max %.2f cm RMS %.2f cm  final %.2f cm  max |th-th_p| %.1f deg\n",
+      name.c_str(), lawName(law).c_str(), r.settled, r.settle_time_s, 100 * r.max_error_m, 100 * r.rms_error_m,
+      100 * r.steady_max_error_m, 100 * r.steady_rms_error_m, 100 * r.final_error_m,
+      r.max_heading_dev_rad * 180 / M_PI);
   return r;
 }
 
 // named tolerances of the closed-loop checks
-constexpr double kMaxErrorSlowM = 0.02;   // issue 5's goal for the 5 cm/s circle: < 2 cm max
-constexpr double kRmsErrorSlowM = 0.01;   // and < 1 cm RMS
-constexpr double kMaxErrorFastM = 0.05;   // 0.5 m/s circle: < 5 cm max
-constexpr double kMaxHeadingDevRad = 0.5; // the camera keeps the target in view: no sharp heading excursions
+constexpr double kMaxErrorSlowM = 0.02;    // issue 5's goal for the 5 cm/s circle: < 2 cm max
+constexpr double kRmsErrorSlowM = 0.01;    // and < 1 cm RMS
+constexpr double kMaxErrorFastM = 0.05;    // 0.5 m/s circle: < 5 cm max
+constexpr double kMaxHeadingDevRad = 0.5;  // the camera keeps the target in view: no sharp heading excursions
 }  // namespace
 
 TEST(ClosedLoop, BothLawsConvergeFromBehindOnLineAndCircle)
 {
-  for (ControlLaw law : {ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC})
+  for (ControlLaw law : { ControlLaw::SLIDING_MODE, ControlLaw::PATH_FRAME_SMC })
   {
-    for (const char* name : {"line_5cm_s", "circle_5cm_s"})
+    for (const char* name : { "line_5cm_s", "circle_5cm_s" })
     {
       const SimResult r = run(name, law);
       EXPECT_TRUE(r.settled) << name;
@@ -512,7 +513,7 @@ TEST(ClosedLoop, BothLawsConvergeFromBehindOnLineAndCircle)
       EXPECT_LT(r.steady_rms_error_m, kRmsErrorSlowM) << name;
       EXPECT_LT(r.max_heading_dev_rad, kMaxHeadingDevRad) << name;
     }
-    for (const char* name : {"line_0.5m_s", "circle_0.5m_s"})
+    for (const char* name : { "line_0.5m_s", "circle_0.5m_s" })
     {
       const SimResult r = run(name, law);
       EXPECT_TRUE(r.settled) << name;
@@ -529,7 +530,7 @@ TEST(ClosedLoop, BothLawsConvergeFromBehindOnLineAndCircle)
 
 TEST(ClosedLoop, ImprovedLawBeatsTheFaithfulOne)
 {
-  for (const char* name : {"circle_5cm_s", "circle_0.5m_s", "circle_5cm_s_jitter", "circle_0.5m_s_jitter"})
+  for (const char* name : { "circle_5cm_s", "circle_0.5m_s", "circle_5cm_s_jitter", "circle_0.5m_s_jitter" })
   {
     const SimResult f = run(name, ControlLaw::SLIDING_MODE);
     const SimResult i = run(name, ControlLaw::PATH_FRAME_SMC);
@@ -537,7 +538,7 @@ TEST(ClosedLoop, ImprovedLawBeatsTheFaithfulOne)
     EXPECT_LE(i.steady_rms_error_m, f.steady_rms_error_m) << name << ": path_frame_smc steady RMS";
   }
   // a lateral offset: the faithful law never corrects the error across its heading (Eq 5.7)
-  for (const char* name : {"circle_5cm_s_lateral_0.1m", "circle_0.5m_s_lateral_0.1m"})
+  for (const char* name : { "circle_5cm_s_lateral_0.1m", "circle_0.5m_s_lateral_0.1m" })
   {
     const SimResult f = run(name, ControlLaw::SLIDING_MODE);
     const SimResult i = run(name, ControlLaw::PATH_FRAME_SMC);

@@ -81,8 +81,8 @@ void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
   FUZZ_CHECK(std::isfinite(o.t) && o.position.allFinite() && std::isfinite(o.path_angle) && std::isfinite(o.speed) &&
                  std::isfinite(o.filtered_speed) && std::isfinite(o.path_angle_rate) && std::isfinite(o.tau) &&
                  std::isfinite(o.statistical_speed),
-             "%s: non-finite output: t %g position (%g, %g) angle %g speed %g v_f %g rate %g tau %g v_stat %g", what, o.t,
-             o.position.x(), o.position.y(), o.path_angle, o.speed, o.filtered_speed, o.path_angle_rate, o.tau,
+             "%s: non-finite output: t %g position (%g, %g) angle %g speed %g v_f %g rate %g tau %g v_stat %g", what,
+             o.t, o.position.x(), o.position.y(), o.path_angle, o.speed, o.filtered_speed, o.path_angle_rate, o.tau,
              o.statistical_speed);
   FUZZ_CHECK(o.filtered_speed >= 0.0, "%s: filtered speed %g", what, o.filtered_speed);
   FUZZ_CHECK(o.statistical_speed >= 0.0, "%s: statistical speed %g", what, o.statistical_speed);
@@ -91,8 +91,8 @@ void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
   FUZZ_CHECK(pl.buffer().size() <= static_cast<std::size_t>(p.capacity), "%s: %zu crumbs, capacity %d", what,
              pl.buffer().size(), p.capacity);
   if (!g_output_predates_params)
-    FUZZ_CHECK(pl.buffer().size() == o.crumbs_in_buffer, "%s: buffer size %zu vs output %zu", what,
-               pl.buffer().size(), o.crumbs_in_buffer);
+    FUZZ_CHECK(pl.buffer().size() == o.crumbs_in_buffer, "%s: buffer size %zu vs output %zu", what, pl.buffer().size(),
+               o.crumbs_in_buffer);
   FUZZ_CHECK(o.status == pl.status(), "%s: output status differs from the planner's", what);
   if (o.status == PathPlanner::Status::Idle)
     FUZZ_CHECK(o.speed == 0.0 && o.position.isZero(0.0), "%s: idle with speed %g", what, o.speed);
@@ -102,8 +102,8 @@ void checkOutput(const Output& o, const PathPlanner& pl, const char* what)
   if (o.status == PathPlanner::Status::Initializing)
     FUZZ_CHECK(o.filtered_speed == 0.0, "%s: initializing with v_f %g", what, o.filtered_speed);
   for (double t : { pl.closestTau(), pl.followTau(), pl.desiredTau() })
-    FUZZ_CHECK(std::isfinite(t) && t >= 0.0 && t <= tau_max, "%s: tau %g (closest %g follow %g desired %g)",
-               what, t, pl.closestTau(), pl.followTau(), pl.desiredTau());
+    FUZZ_CHECK(std::isfinite(t) && t >= 0.0 && t <= tau_max, "%s: tau %g (closest %g follow %g desired %g)", what, t,
+               pl.closestTau(), pl.followTau(), pl.desiredTau());
   if (pl.path().valid())
     FUZZ_CHECK(pl.path().coefficients().allFinite(), "%s: valid cubic with non-finite coefficients", what);
   FUZZ_CHECK(pl.forgotten().size() <= PathPlanner::kForgottenKept, "%s: %zu forgotten crumbs kept", what,
@@ -212,7 +212,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (rep.result == PathPlanner::CrumbResult::Initialized)
           {
             FUZZ_CHECK(idle, "initialized twice");
-            const std::size_t fill = std::min<std::size_t>(planner.params().initial_fill + 1, planner.params().capacity);
+            const std::size_t fill = std::min<std::size_t>(planner.params().initial_fill + 1,
+                                                           planner.params().capacity);
             FUZZ_CHECK(planner.buffer().size() == fill, "%zu crumbs after the first, want %zu", planner.buffer().size(),
                        fill);
           }

@@ -5,9 +5,7 @@
 
 namespace convoy_planner
 {
-BreadcrumbBuffer::BreadcrumbBuffer(std::size_t capacity) : storage_(std::max<std::size_t>(capacity, 1))
-{
-}
+BreadcrumbBuffer::BreadcrumbBuffer(std::size_t capacity) : storage_(std::max<std::size_t>(capacity, 1)) {}
 
 bool BreadcrumbBuffer::push(const Crumb& c)
 {

@@ -2,7 +2,10 @@
 
 namespace convoy_planner
 {
-bool holdsStillAtFollower(PathPlanner::Status status) { return status == PathPlanner::Status::Idle; }
+bool holdsStillAtFollower(PathPlanner::Status status)
+{
+  return status == PathPlanner::Status::Idle;
+}
 
 DesiredPose desiredPose(const PathPlanner::Output& out, const Eigen::Vector2d& follower_position, double follower_yaw)
 {
@@ -20,6 +23,9 @@ DesiredPose desiredPose(const PathPlanner::Output& out, const Eigen::Vector2d& f
   return d;
 }
 
-bool forgetsFromImagePose(PathPlanner::Status status) { return status == PathPlanner::Status::Idle; }
+bool forgetsFromImagePose(PathPlanner::Status status)
+{
+  return status == PathPlanner::Status::Idle;
+}
 
 }  // namespace convoy_planner

@@ -32,7 +32,10 @@ bool usablePosition(const Eigen::Vector2d& p)
 }
 
 PathPlanner::PathPlanner(const PlannerParams& params)
-  : params_(params), buffer_(static_cast<std::size_t>(params.capacity)), t_start_(kNaN), last_cycle_t_(kNaN)
+  : params_(params)
+  , buffer_(static_cast<std::size_t>(params.capacity))
+  , t_start_(kNaN)
+  , last_cycle_t_(kNaN)
   , track_(params.leader)
 {
   convoy_common::throwIfInvalid(params_.validate(), "PathPlanner");
@@ -175,8 +178,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
     // Sec 4.1.5: the first crumb and INITIAL_FILL artificial ones; speed 0 until a second real crumb
     const double t1 = std::clamp(t - t_start_, params_.initial_time_min_s, params_.initial_time_max_s);
     buffer_.clear();
-    for (const Crumb& c : initialFill(t, crumb, follower, follower_yaw, params_.forget_distance_m, t1,
-                                      params_.initial_fill))
+    for (const Crumb& c :
+         initialFill(t, crumb, follower, follower_yaw, params_.forget_distance_m, t1, params_.initial_fill))
     {
       report.overflow |= !buffer_.push(c);
     }
@@ -294,7 +297,8 @@ PathPlanner::CrumbReport PathPlanner::addCrumb(double t, const Eigen::Vector2d& 
   const Eigen::Vector2d closest = path_.position(tau_closest_);
   // after a stop the leader stood within the radius of the last accepted crumb until the previous
   // crumb: measured from there, not from the last accepted crumb (which may be long before)
-  const double since = params_.restart_speed_after_stop && stopped_ ? std::max(prev_closest_t_, prev_rx_t) : prev_closest_t_;
+  const double since = params_.restart_speed_after_stop && stopped_ ? std::max(prev_closest_t_, prev_rx_t)
+                                                                    : prev_closest_t_;
   const double dt = t - since;
   v_stat_ = dt > kMinSpeedDtS ? (closest - prev_closest_).norm() / dt : 0.0;
   stopped_ = false;
@@ -317,7 +321,8 @@ bool PathPlanner::reacquirable(double t, const Eigen::Vector2d& p) const
   if (!lost_ || !have_seen_ || t < lost_t0_)
     return true;
   // where the leader can have driven since it was last seen, plus the gate's measurement noise
-  const double reach = params_.lost_max_leader_speed_mps * std::max(0.0, t - last_seen_t_) + 4.0 * params_.leader.sigma_m;
+  const double reach = params_.lost_max_leader_speed_mps * std::max(0.0, t - last_seen_t_) +
+                       4.0 * params_.leader.sigma_m;
   return (p - last_seen_).norm() <= reach;
 }
 
@@ -530,7 +535,8 @@ PathPlanner::Output PathPlanner::propagate(double t)
     {
       // the time headway's speed: first-order low-pass of the point's (or the odometry's) speed
       const double source = params_.headway_on_odometry ? follower_speed_ : point_speed_;
-      headway_speed_ += (1.0 - std::exp(-dt * 2.0 * M_PI * params_.headway_speed_cutoff_hz)) * (source - headway_speed_);
+      headway_speed_ += (1.0 - std::exp(-dt * 2.0 * M_PI * params_.headway_speed_cutoff_hz)) *
+                        (source - headway_speed_);
     }
   }
   fillOutput(t);

@@ -14,8 +14,15 @@ class PlannerNodelet : public nodelet::Nodelet
   // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
   void onInit() override
   {
-    try { planner_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName()); }
-    catch (const std::exception& e) { NODELET_FATAL("planner not started: %s", e.what()); throw; }
+    try
+    {
+      planner_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("planner not started: %s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<PlannerRos> planner_;
 };

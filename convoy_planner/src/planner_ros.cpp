@@ -90,9 +90,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   convoy_common::writeParams(pnh_, ros_params_);
   input_cycles_ = ros_params_.cycle == "leader_position";
   ROS_INFO_STREAM(name_ << ": " << planner_.params().describe() << "; cycle " << ros_params_.cycle << ", rate "
-                        << ros_params_.rate_hz << " Hz, frames "
-                        << ros_params_.odom_frame << " <- " << ros_params_.base_frame << ", path_samples "
-                        << ros_params_.path_samples << ", tf_wait " << ros_params_.tf_wait_s << " s");
+                        << ros_params_.rate_hz << " Hz, frames " << ros_params_.odom_frame << " <- "
+                        << ros_params_.base_frame << ", path_samples " << ros_params_.path_samples << ", tf_wait "
+                        << ros_params_.tf_wait_s << " s");
   planner_.reset(ros::Time::now().toSec());
   last_cycle_ = ros::Time::now();
 
@@ -104,8 +104,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
 
   // the server reads the starting values from the parameter server and calls reconfigure() once
   reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<PlannerConfig>>(reconfigure_mutex_, pnh_);
-  reconfigure_server_->setCallback(
-      [this](PlannerConfig& config, uint32_t level) { reconfigure(config, level); });
+  reconfigure_server_->setCallback([this](PlannerConfig& config, uint32_t level) { reconfigure(config, level); });
 
   diagnostics_.setHardwareID(name_);
   diagnostics_.add("planner", this, &PlannerRos::diagnose);
@@ -131,8 +130,8 @@ void PlannerRos::reconfigure(PlannerConfig& config, uint32_t /*level*/)
   {
     planner_.setParams(p);
     ROS_INFO_STREAM(name_ << ": reconfigured: follow " << p.follow_distance_m << " m, forget " << p.forget_distance_m
-                          << " m, cutoff " << p.cutoff_hz << " Hz, uniqueness " << p.uniqueness_radius_m << " m, headway "
-                          << p.time_headway_s << " s (" << spacingPolicyName(p.spacing) << ")");
+                          << " m, cutoff " << p.cutoff_hz << " Hz, uniqueness " << p.uniqueness_radius_m
+                          << " m, headway " << p.time_headway_s << " s (" << spacingPolicyName(p.spacing) << ")");
   }
   catch (const std::invalid_argument& e)
   {
@@ -185,8 +184,8 @@ void PlannerRos::crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(planner_mutex_);
     ++rejected_nonfinite_;
-    ROS_WARN_THROTTLE(2.0, "%s: %s: non-finite position or zero stamp in a valid breadcrumb: rejected",
-                      name_.c_str(), crumb_sub_.getTopic().c_str());
+    ROS_WARN_THROTTLE(2.0, "%s: %s: non-finite position or zero stamp in a valid breadcrumb: rejected", name_.c_str(),
+                      crumb_sub_.getTopic().c_str());
     return;
   }
   if (check == CrumbCheck::NoFrame)
@@ -357,9 +356,11 @@ void PlannerRos::processPending(const ros::Time& now)
         ++not_unique_;
         break;
       case PathPlanner::CrumbResult::Refused:
-        ROS_WARN_THROTTLE(2.0, "%s: breadcrumb at %.3f s (%.2f, %.2f) refused: not where the vehicle ahead can be "
-                          "(NIS %.1f > %.1f, or older than leader_late_s): another vehicle's plate?", name_.c_str(), stamp.toSec(), crumb.x(),
-                          crumb.y(), planner_.leaderTrack().lastNis(), planner_.params().leader.gate_nis);
+        ROS_WARN_THROTTLE(2.0,
+                          "%s: breadcrumb at %.3f s (%.2f, %.2f) refused: not where the vehicle ahead can be "
+                          "(NIS %.1f > %.1f, or older than leader_late_s): another vehicle's plate?",
+                          name_.c_str(), stamp.toSec(), crumb.x(), crumb.y(), planner_.leaderTrack().lastNis(),
+                          planner_.params().leader.gate_nis);
         break;
       default:
         break;
@@ -496,9 +497,12 @@ void PlannerRos::publishMarkers(const ros::Time& now, const PathPlanner::Output&
     q.y = p.y();
     return q;
   };
-  visualization_msgs::Marker accepted = make("accepted", visualization_msgs::Marker::SPHERE_LIST, colour(0.1f, 0.8f, 0.2f), 0.05);
-  visualization_msgs::Marker artificial = make("artificial", visualization_msgs::Marker::SPHERE_LIST, colour(0.6f, 0.6f, 0.6f), 0.04);
-  visualization_msgs::Marker forgotten = make("forgotten", visualization_msgs::Marker::SPHERE_LIST, colour(0.9f, 0.1f, 0.1f, 0.6f), 0.03);
+  visualization_msgs::Marker accepted = make("accepted", visualization_msgs::Marker::SPHERE_LIST,
+                                             colour(0.1f, 0.8f, 0.2f), 0.05);
+  visualization_msgs::Marker artificial = make("artificial", visualization_msgs::Marker::SPHERE_LIST,
+                                               colour(0.6f, 0.6f, 0.6f), 0.04);
+  visualization_msgs::Marker forgotten = make("forgotten", visualization_msgs::Marker::SPHERE_LIST,
+                                              colour(0.9f, 0.1f, 0.1f, 0.6f), 0.03);
   const BreadcrumbBuffer& b = planner_.buffer();
   for (std::size_t i = 0; i < b.size(); ++i)
   {
@@ -516,8 +520,10 @@ void PlannerRos::publishMarkers(const ros::Time& now, const PathPlanner::Output&
     }
     array->markers.push_back(*m);
   }
-  visualization_msgs::Marker desired = make("desired", visualization_msgs::Marker::ARROW, colour(1.0f, 0.85f, 0.0f), 0.05);
-  visualization_msgs::Marker leader = make("leader_point", visualization_msgs::Marker::SPHERE, colour(0.2f, 0.4f, 1.0f), 0.08);
+  visualization_msgs::Marker desired = make("desired", visualization_msgs::Marker::ARROW, colour(1.0f, 0.85f, 0.0f),
+                                            0.05);
+  visualization_msgs::Marker leader = make("leader_point", visualization_msgs::Marker::SPHERE, colour(0.2f, 0.4f, 1.0f),
+                                           0.08);
   if (out.status == PathPlanner::Status::Idle || !planner_.path().valid())
   {
     desired.action = leader.action = visualization_msgs::Marker::DELETE;

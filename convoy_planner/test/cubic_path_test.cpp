@@ -13,9 +13,9 @@ using convoy_planner::CubicPath;
 
 namespace
 {
-constexpr double kCoefTol = 1e-9;     // exact data: coefficients recovered to round-off
-constexpr double kArcTol = 1e-6;      // quadrature vs closed form / stepping, m
-constexpr double kPointTol = 1e-3;    // issue: the same point as 1e-6 stepping to < 1 mm
+constexpr double kCoefTol = 1e-9;   // exact data: coefficients recovered to round-off
+constexpr double kArcTol = 1e-6;    // quadrature vs closed form / stepping, m
+constexpr double kPointTol = 1e-3;  // issue: the same point as 1e-6 stepping to < 1 mm
 
 CubicPath::Coefficients curvy()
 {

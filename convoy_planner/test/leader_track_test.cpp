@@ -133,7 +133,8 @@ TEST(LeaderTrack, AMeasurementOlderThanLateSIsRefused)
   LeaderTrack tr(p);
   for (int k = 0; k <= 60; ++k)  // 2 s
     ASSERT_TRUE(tr.update(k * kDt, Eigen::Vector2d(0.2 * k * kDt, 0.0)));
-  EXPECT_TRUE(tr.update(1.61, Eigen::Vector2d(0.322, 0.0))) << "0.39 s late, on the path (not a frame time: those are remembered)";
+  EXPECT_TRUE(tr.update(1.61, Eigen::Vector2d(0.322, 0.0)))
+      << "0.39 s late, on the path (not a frame time: those are remembered)";
   EXPECT_FALSE(tr.update(1.39, Eigen::Vector2d(0.278, 0.0))) << "0.61 s late: older than late_s";
   p.late_s = 0.0;
   EXPECT_NE(p.validate().find("leader_late_s = 0 s"), std::string::npos) << p.validate();

@@ -36,7 +36,7 @@ PlannerParams thesisPoint()
 /// leader's true position plus Gaussian noise at 1 Hz, planner cycles at 30 Hz.
 struct LoopRun
 {
-  std::function<Eigen::Vector2d(double)> leader;    // true leader position at t
+  std::function<Eigen::Vector2d(double)> leader;           // true leader position at t
   std::function<double(const Eigen::Vector2d&)> off_path;  // distance of a point from the true path
   // true arc length from a point back on the path to the crumb's projection onto the true path
   std::function<double(const Eigen::Vector2d&, const Eigen::Vector2d&)> arc_behind;
@@ -46,9 +46,9 @@ struct LoopRun
   PlannerParams params = thesisPoint();
 
   // results
-  double max_off = 0.0, rms_off = 0.0;        // desired point from the true path, m (after each crumb)
+  double max_off = 0.0, rms_off = 0.0;          // desired point from the true path, m (after each crumb)
   double max_gap_err = 0.0, rms_gap_err = 0.0;  // |arc behind newest crumb - follow distance|, m
-  double mean_speed = 0.0;                    // mean v_f over the evaluation cycles, m/s
+  double mean_speed = 0.0;                      // mean v_f over the evaluation cycles, m/s
   double max_buffer = 0.0;
   std::size_t accepted = 0;
 
@@ -101,9 +101,10 @@ struct LoopRun
     rms_gap_err = std::sqrt(sum_gap2 / std::max(n_eval, 1));
     mean_speed = sum_speed / std::max(n_speed, 1);
     accepted = planner.crumbsAccepted();
-    std::printf("  off path max %.2f rms %.2f mm | gap err max %.2f rms %.2f mm | mean speed %.4f m/s | "
-                "buffer max %.0f | accepted %zu\n",
-                1e3 * max_off, 1e3 * rms_off, 1e3 * max_gap_err, 1e3 * rms_gap_err, mean_speed, max_buffer, accepted);
+    std::printf(
+        "  off path max %.2f rms %.2f mm | gap err max %.2f rms %.2f mm | mean speed %.4f m/s | "
+        "buffer max %.0f | accepted %zu\n",
+        1e3 * max_off, 1e3 * rms_off, 1e3 * max_gap_err, 1e3 * rms_gap_err, mean_speed, max_buffer, accepted);
   }
 };
 
@@ -152,9 +153,9 @@ TEST(PathPlanner, InitialFillMatchesEq49To412)
   const Eigen::Vector2d first(1.5, 0.3);
   const auto fill = PathPlanner::initialFill(t_first, first, Eigen::Vector2d::Zero(), 0.0, d, t1, 10);
   ASSERT_EQ(fill.size(), 10u);
-  const double m = first.y() / first.x();                     // Eq 4.9
-  const double xs = -std::sqrt(d * d / (1.0 + m * m));        // Eq 4.12, sign opposite to x1
-  const double ys = m * xs;                                   // Eq 4.10
+  const double m = first.y() / first.x();               // Eq 4.9
+  const double xs = -std::sqrt(d * d / (1.0 + m * m));  // Eq 4.12, sign opposite to x1
+  const double ys = m * xs;                             // Eq 4.10
   EXPECT_NEAR(fill[0].p.x(), xs, 1e-12);
   EXPECT_NEAR(fill[0].p.y(), ys, 1e-12);
   EXPECT_NEAR(fill[0].p.norm(), d, 1e-12) << "Eq 4.11";
@@ -308,7 +309,8 @@ TEST(PathPlanner, StopKeepsTheFollowDistance)
 {
   const double kept = finalGapAfterStop(true);
   const double thesis = finalGapAfterStop(false);
-  std::printf("  gap error after the stop: keep_follow_distance %.1f mm, without (thesis coasting) %.1f mm\n", 1e3 * kept, 1e3 * thesis);
+  std::printf("  gap error after the stop: keep_follow_distance %.1f mm, without (thesis coasting) %.1f mm\n",
+              1e3 * kept, 1e3 * thesis);
   EXPECT_LT(std::abs(kept), 0.015) << "one follow distance behind the stopped leader";
   EXPECT_LT(thesis, -0.03) << "the thesis's coasting parks the desired point closer (this test can tell them apart)";
 }
@@ -524,8 +526,7 @@ TEST(PathPlanner, TimeGoingBackwardsResets)
   EXPECT_TRUE(out.time_reset);
   EXPECT_EQ(out.status, Status::Idle);
   EXPECT_EQ(planner.buffer().size(), 0u);
-  EXPECT_EQ(planner.addCrumb(5.5, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d::Zero(), 0.0).result,
-            Result::Initialized);
+  EXPECT_EQ(planner.addCrumb(5.5, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d::Zero(), 0.0).result, Result::Initialized);
 }
 
 TEST(PathPlanner, PropagationAdvancesVfDtOfArcLength)
@@ -549,8 +550,8 @@ TEST(PathPlanner, PropagationAdvancesVfDtOfArcLength)
   EXPECT_NEAR(s, out.speed * kCycleDt, 1e-9) << "Eq 4.13 by quadrature";
   const double tau_step = planner.path().tauAtArcLengthStepping(tau0, out.speed * kCycleDt, 0.0, 1.1);
   EXPECT_LT((planner.path().position(tau_step) - out.position).norm(), 1e-3) << "same point as 1e-6 stepping";
-  EXPECT_NEAR(out.path_angle, std::atan2(planner.path().derivative(out.tau).y(), planner.path().derivative(out.tau).x()),
-              1e-12);
+  EXPECT_NEAR(out.path_angle,
+              std::atan2(planner.path().derivative(out.tau).y(), planner.path().derivative(out.tau).x()), 1e-12);
 }
 
 TEST(PathPlanner, ReprojectOptionKeepsTheDesiredPointContinuous)
@@ -606,14 +607,14 @@ struct StartStopRun
   bool observe_leader = false;  // observeLeader() every cycle (the tracker's every-frame position)
 
   // results
-  double max_off = 0.0;          // published point from the true path (line behind the start + circle), m
-  double max_jump = 0.0;         // largest move of the published point in one cycle, m
+  double max_off = 0.0;             // published point from the true path (line behind the start + circle), m
+  double max_jump = 0.0;            // largest move of the published point in one cycle, m
   double max_speed_mismatch = 0.0;  // |speed - distance moved / dt| over cycles without a crumb, m/s
-  double max_accel = 0.0;        // |d speed / dt| over cycles without a crumb, m/s^2
-  double t_speed_80 = -1.0;      // first time since t_go the filtered speed reaches 80 % of v_max, s
-  double max_lag = 0.0;          // largest (leader arc - point arc - follow distance): too far behind, m
-  double min_gap = 1e9;          // smallest (leader arc - point arc - follow distance): too close if < 0, m
-  double final_gap = 0.0;        // the same at t_end, m
+  double max_accel = 0.0;           // |d speed / dt| over cycles without a crumb, m/s^2
+  double t_speed_80 = -1.0;         // first time since t_go the filtered speed reaches 80 % of v_max, s
+  double max_lag = 0.0;             // largest (leader arc - point arc - follow distance): too far behind, m
+  double min_gap = 1e9;             // smallest (leader arc - point arc - follow distance): too close if < 0, m
+  double final_gap = 0.0;           // the same at t_end, m
 
   double arcOfLeader(double t) const
   {
@@ -703,10 +704,11 @@ struct StartStopRun
       prev_speed = out.speed;
       have_prev = true;
     }
-    std::printf("  off path max %.1f mm | jump max %.1f mm | speed vs motion %.4f m/s | accel max %.3f m/s^2 | "
-                "80 %% speed after %.2f s | lag max %.0f mm | gap min %.0f mm, final %.0f mm\n",
-                1e3 * max_off, 1e3 * max_jump, max_speed_mismatch, max_accel, t_speed_80, 1e3 * max_lag,
-                1e3 * min_gap, 1e3 * final_gap);
+    std::printf(
+        "  off path max %.1f mm | jump max %.1f mm | speed vs motion %.4f m/s | accel max %.3f m/s^2 | "
+        "80 %% speed after %.2f s | lag max %.0f mm | gap min %.0f mm, final %.0f mm\n",
+        1e3 * max_off, 1e3 * max_jump, max_speed_mismatch, max_accel, t_speed_80, 1e3 * max_lag, 1e3 * min_gap,
+        1e3 * final_gap);
   }
 };
 
@@ -813,8 +815,7 @@ TEST(PathPlanner, InputsBeyondAnyRealRangeAreRejectedLikeNonFinite)
   planner.propagate(1.5);
   const PathPlanner::Output before = planner.output();
   EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(-2e307, -2e307), f, 0.0).result, Result::NonFinite);
-  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), Eigen::Vector2d(1e7, 0.0), 0.0).result,
-            Result::NonFinite);
+  EXPECT_EQ(planner.addCrumb(2.0, Eigen::Vector2d(1.6, 0.0), Eigen::Vector2d(1e7, 0.0), 0.0).result, Result::NonFinite);
   EXPECT_EQ(planner.addCrumb(1e300, Eigen::Vector2d(1.6, 0.0), f, 0.0).result, Result::NonFinite);
   EXPECT_FALSE(planner.observeLeader(1e300, Eigen::Vector2d(1.6, 0.0)));
   const PathPlanner::Output after = planner.propagate(1e300);
@@ -835,9 +836,9 @@ TEST(PathPlanner, CrumbsADenormalApartGiveAFiniteSpeed)
     gated.reset(-20.0);
     ASSERT_EQ(gated.addCrumb(0.0, Eigen::Vector2d(1.5, 0.0), Eigen::Vector2d(0.0, 0.0), 0.0).result,
               Result::Initialized);
-    EXPECT_EQ(gated.addCrumb(7.2627649938663242e-322, Eigen::Vector2d(-100.0, -100.0), Eigen::Vector2d(0.0, 0.0), 0.0)
-                  .result,
-              Result::Refused);
+    EXPECT_EQ(
+        gated.addCrumb(7.2627649938663242e-322, Eigen::Vector2d(-100.0, -100.0), Eigen::Vector2d(0.0, 0.0), 0.0).result,
+        Result::Refused);
   }
   // without it (gate_leader false) the crumb is accepted, and the statistical speed stays finite
   PlannerParams p;
@@ -897,17 +898,17 @@ struct LossRun
   double remaining_at_loss = 0.0;  // arc to the stop point when the loss began, m
   double speed_at_loss = 0.0;      // the point's speed then, m/s
   double x_at_loss = 0.0;
-  double newest_crumb_x = 0.0;     // the last crumb before the loss
-  double max_x_lost = -1e9;        // farthest the point got while lost
+  double newest_crumb_x = 0.0;  // the last crumb before the loss
+  double max_x_lost = -1e9;     // farthest the point got while lost
   double max_abs_y_lost = 0.0;
-  double max_accel_lost = 0.0;     // |d speed / dt| while lost, m/s^2
-  double max_accel_after = 0.0;    // the same in the 5 s after the re-acquisition
+  double max_accel_lost = 0.0;   // |d speed / dt| while lost, m/s^2
+  double max_accel_after = 0.0;  // the same in the 5 s after the re-acquisition
   double final_x = 0.0, final_speed = 0.0;
   Status status_lost_first = Status::Idle;  // the status in the first lost cycle
   Status status_before_back = Status::Idle;
   Status final_status = Status::Idle;
   Result far_result = Result::Accepted;
-  double stopped_at = -1.0;        // first time LostStopped
+  double stopped_at = -1.0;  // first time LostStopped
   double max_time_seen_lost = 0.0;
 
   double leader(double t) const
@@ -1045,8 +1046,8 @@ TEST(PathPlanner, LostMemoryLimitsBrakeEarly)
   LossRun none = free_run;
   none.params.lost_max_time_s = 0.0;
   none.go();
-  std::printf("  final x: free %.4f, 0.2 s %.4f (x at loss %.4f, v %.3f), 2 cm %.4f\n", free_run.final_x,
-              timed.final_x, timed.x_at_loss, timed.speed_at_loss, dist.final_x);
+  std::printf("  final x: free %.4f, 0.2 s %.4f (x at loss %.4f, v %.3f), 2 cm %.4f\n", free_run.final_x, timed.final_x,
+              timed.x_at_loss, timed.speed_at_loss, dist.final_x);
   const double a = timed.params.max_point_accel_mps2;
   // from the position of the cycle before the loss: one cycle at speed, then 0.2 s (the limit is seen the
   // cycle after it passed: one more) or 2 cm, then braking

@@ -130,7 +130,8 @@ protected:
     const std::string suffix = ": planner";
     std::lock_guard<std::mutex> l(mutex_);
     for (const auto& st : m->status)
-      if (st.name.size() >= suffix.size() && st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      if (st.name.size() >= suffix.size() &&
+          st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0)
         for (const auto& kv : st.values)
           if (kv.key == "dropped (tf)")
             tf_dropped_ = std::stoul(kv.value);
@@ -273,8 +274,8 @@ TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
 
   // --- crumbs again: tracking again
   crumbs_on_ = true;
-  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING && state_.speed > 0.05; },
-                      10.0))
+  ASSERT_TRUE(
+      waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_TRACKING && state_.speed > 0.05; }, 10.0))
       << "no recovery after the crumbs came back: status " << int(state_.status) << ", speed " << state_.speed;
 
   // --- tf lost (issue 14): crumbs cannot be placed in odom: dropped after tf_wait_s and counted in the
@@ -311,8 +312,12 @@ TEST_F(PlannerRosTest, ContractRatesAndSafeBehaviour)
       << "status " << int(state_.status);
   ros::WallDuration(2.0).sleep();
   target_lost_ = true;
-  ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_LOST_FOLLOWING_PATH ||
-                                   state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED; }, 5.0))
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return state_.status == convoy_msgs::DesiredState::STATUS_LOST_FOLLOWING_PATH ||
+               state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED;
+      },
+      5.0))
       << "status " << int(state_.status);
   ASSERT_TRUE(waitFor([&] { return state_.status == convoy_msgs::DesiredState::STATUS_LOST_STOPPED; }, 10.0))
       << "the point must come to rest (status " << int(state_.status) << ", speed " << state_.speed << ")";

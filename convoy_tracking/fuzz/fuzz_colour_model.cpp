@@ -73,8 +73,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                "sigma below its floor");
     const double r = pickInRange(in, 0.0, 255.0), g = pickInRange(in, 0.0, 255.0), b = pickInRange(in, 0.0, 255.0);
     const double e = given.eps(r, g, b);
-    FUZZ_CHECK(e >= 0.0, "eps %g of rgb (%g %g %g) for a given model (mean h %g s %g v %g)", e, r, g, b, mean.h,
-               mean.s, mean.v);
+    FUZZ_CHECK(e >= 0.0, "eps %g of rgb (%g %g %g) for a given model (mean h %g s %g v %g)", e, r, g, b, mean.h, mean.s,
+               mean.v);
   }
 
   // learning from a ROI of an arbitrary small image
@@ -99,17 +99,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool inside = w > 0 && h > 0 && roi.w > 0 && roi.h > 0 && roi.x >= 0 && roi.y >= 0 &&
                       static_cast<long long>(roi.x) + roi.w <= static_cast<long long>(w) &&
                       static_cast<long long>(roi.y) + roi.h <= static_cast<long long>(h);
-  FUZZ_CHECK(ok == inside, "learnColourModel returned %d for ROI [%d %d %d %d] of a %ux%u image (error '%s')", ok, roi.x,
-             roi.y, roi.w, roi.h, w, h, err.c_str());
+  FUZZ_CHECK(ok == inside, "learnColourModel returned %d for ROI [%d %d %d %d] of a %ux%u image (error '%s')", ok,
+             roi.x, roi.y, roi.w, roi.h, w, h, err.c_str());
   if (!ok)
   {
     FUZZ_CHECK(!err.empty(), "learnColourModel failed without an error");
     return 0;
   }
   FUZZ_CHECK(m.valid && m.mode == mode, "learned model not valid");
-  FUZZ_CHECK(m.mean.h >= 0.0 && m.mean.h < 360.0 && m.mean.s >= 0.0 && m.mean.s <= 1.0 && m.mean.v >= 0.0 &&
-                 m.mean.v <= 1.0,
-             "learned mean (%g %g %g)", m.mean.h, m.mean.s, m.mean.v);
+  FUZZ_CHECK(
+      m.mean.h >= 0.0 && m.mean.h < 360.0 && m.mean.s >= 0.0 && m.mean.s <= 1.0 && m.mean.v >= 0.0 && m.mean.v <= 1.0,
+      "learned mean (%g %g %g)", m.mean.h, m.mean.s, m.mean.v);
   FUZZ_CHECK(m.sigma.h >= sp.sigma_floor.hue_deg && std::isfinite(m.sigma.h) && m.sigma.s >= sp.sigma_floor.sat &&
                  m.sigma.v >= sp.sigma_floor.val && std::isfinite(m.sigma.s) && std::isfinite(m.sigma.v),
              "learned sigma (%g %g %g)", m.sigma.h, m.sigma.s, m.sigma.v);

@@ -37,7 +37,8 @@ bool isYuv(const std::string& e)
 
 void convertOnce(FuzzedDataProvider& in, ImageView& view)
 {
-  static const char* kEncodings[] = { "rgba8", "bgra8", "rgb8", "bgr8", "mono8", "8UC1", "yuv422", "yuv422_yuy2", "rgb16", "bayer_rggb8", "" };
+  static const char* kEncodings[] = { "rgba8",  "bgra8",       "rgb8",  "bgr8",        "mono8", "8UC1",
+                                      "yuv422", "yuv422_yuy2", "rgb16", "bayer_rggb8", "" };
   std::string enc = in.PickValueInArray(kEncodings);
   if (in.ConsumeIntegralInRange<int>(0, 31) == 0)
     enc = in.ConsumeRandomLengthString(10);
@@ -68,13 +69,14 @@ void convertOnce(FuzzedDataProvider& in, ImageView& view)
   const std::uint8_t* data = buf.empty() && in.ConsumeBool() ? nullptr : exact.get();
 
   const bool ok = view.set(data, buf.size(), width, height, step, enc);
-  const unsigned __int128 need =
-      height > 0 ? static_cast<unsigned __int128>(step) * (height - 1) + static_cast<unsigned __int128>(width) * bpp : 0;
+  const unsigned __int128 need = height > 0 ? static_cast<unsigned __int128>(step) * (height - 1) +
+                                                  static_cast<unsigned __int128>(width) * bpp
+                                            : 0;
   const bool should = width > 0 && height > 0 && data != nullptr && !buf.empty() && bpp > 0 &&
                       step >= static_cast<std::size_t>(width) * bpp && need <= buf.size() &&
                       !(isYuv(enc) && width % 2 != 0);
-  FUZZ_CHECK(ok == should, "set(%zu bytes, %u x %u, step %zu, '%s') returned %d (error '%s')", buf.size(), width, height,
-             step, enc.c_str(), ok, view.error().c_str());
+  FUZZ_CHECK(ok == should, "set(%zu bytes, %u x %u, step %zu, '%s') returned %d (error '%s')", buf.size(), width,
+             height, step, enc.c_str(), ok, view.error().c_str());
   if (!ok)
   {
     FUZZ_CHECK(!view.error().empty(), "failed set() without an error");
@@ -83,13 +85,13 @@ void convertOnce(FuzzedDataProvider& in, ImageView& view)
     return;
   }
   FUZZ_CHECK(view.error().empty(), "successful set() with error '%s'", view.error().c_str());
-  FUZZ_CHECK(view.width() == width && view.height() == height, "view %ux%u for %ux%u", view.width(), view.height(), width,
-             height);
+  FUZZ_CHECK(view.width() == width && view.height() == height, "view %ux%u for %ux%u", view.width(), view.height(),
+             width, height);
   FUZZ_CHECK(view.zeroCopy() && view.pixelAddress() == data, "view not on the caller's buffer");
   if (const vpImage<vpRGBa>* img = view.rgbaImage())
-    FUZZ_CHECK(img->bitmap == reinterpret_cast<const vpRGBa*>(data) && img->getWidth() == width &&
-                   img->getHeight() == height,
-               "vpImage<vpRGBa> not a %ux%u wrap of the buffer", width, height);
+    FUZZ_CHECK(
+        img->bitmap == reinterpret_cast<const vpRGBa*>(data) && img->getWidth() == width && img->getHeight() == height,
+        "vpImage<vpRGBa> not a %ux%u wrap of the buffer", width, height);
   if (isYuv(enc))
   {
     // chroma is shared by pixel pairs: only check every read stays in range (ASan checks the bounds)

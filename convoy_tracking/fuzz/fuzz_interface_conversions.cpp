@@ -70,8 +70,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   const double age = pickDouble(in, -1, 2), max_age = pickDouble(in, 0, 1);
   const StateGate g = gateState(s, age, max_age);
   const StateGate ge = s.status != S::STATUS_TRACKING ? StateGate::NotTracking
-                       : age > max_age               ? StateGate::TooOld
-                                                     : StateGate::Ok;
+                       : age > max_age                ? StateGate::TooOld
+                                                      : StateGate::Ok;
   FUZZ_CHECK(g == ge, "gate %d, expected %d", int(g), int(ge));
 
   const double focal = pickDouble(in, 1, 5000);

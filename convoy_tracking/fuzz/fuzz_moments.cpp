@@ -15,8 +15,8 @@ namespace
 {
 bool allFinite(const ContourMoments& m)
 {
-  const double v[] = { m.m00, m.m10, m.m01, m.m20, m.m11, m.m02, m.xc, m.yc, m.mu20,
-                       m.mu11, m.mu02, m.i1, m.i2, m.l, m.h, m.phi, m.signed_area };
+  const double v[] = { m.m00,  m.m10,  m.m01, m.m20, m.m11, m.m02, m.xc,  m.yc,         m.mu20,
+                       m.mu11, m.mu02, m.i1,  m.i2,  m.l,   m.h,   m.phi, m.signed_area };
   return std::all_of(std::begin(v), std::end(v), [](double x) { return std::isfinite(x); });
 }
 
@@ -80,8 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       sum_abs = std::max(sum_abs, sum);
     }
     if (std::isfinite(sum_abs))
-      FUZZ_CHECK(std::fabs(m.m00 - mr.m00) <= 1e-9 * sum_abs + 1e-300, "area %.17g reversed %.17g (sum of |products| %g)",
-                 m.m00, mr.m00, sum_abs);
+      FUZZ_CHECK(std::fabs(m.m00 - mr.m00) <= 1e-9 * sum_abs + 1e-300,
+                 "area %.17g reversed %.17g (sum of |products| %g)", m.m00, mr.m00, sum_abs);
   }
   return 0;
 }

@@ -38,9 +38,11 @@ void checkPosition(const RelativePosition& r, const SnakeMeasurement& s, const I
   FUZZ_CHECK(std::isfinite(r.b_px) && r.b_px > 0.0, "b %g", r.b_px);
   // (an offset of 1e17 px rounds atan to pi/2 itself)
   FUZZ_CHECK(std::isfinite(r.bearing_rad) && std::fabs(r.bearing_rad) <= M_PI / 2, "bearing %g", r.bearing_rad);
-  FUZZ_CHECK(r.camera.allFinite() && r.body.allFinite(), "camera (%g %g %g) body (%g %g %g) from xc %g yc %g l %g h %g, "
-             "f %g %g c %g %g, gamma %g", r.camera.x(), r.camera.y(), r.camera.z(), r.body.x(), r.body.y(), r.body.z(),
-             s.xc, s.yc, s.l, s.h, k.fx, k.fy, k.cx, k.cy, p.depth_gain);
+  FUZZ_CHECK(r.camera.allFinite() && r.body.allFinite(),
+             "camera (%g %g %g) body (%g %g %g) from xc %g yc %g l %g h %g, "
+             "f %g %g c %g %g, gamma %g",
+             r.camera.x(), r.camera.y(), r.camera.z(), r.body.x(), r.body.y(), r.body.z(), s.xc, s.yc, s.l, s.h, k.fx,
+             k.fy, k.cx, k.cy, p.depth_gain);
   FUZZ_CHECK(r.camera.z() == r.depth_m, "camera z %g depth %g", r.camera.z(), r.depth_m);
   FUZZ_CHECK(r.body.x() == p.camera_in_body.x() + r.depth_m, "body x %g", r.body.x());
   const double b = 2.0 * (r.axis == DepthAxis::Minor ? s.h : s.l);

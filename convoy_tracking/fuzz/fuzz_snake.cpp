@@ -148,8 +148,8 @@ void checkMoments(const ContourMoments& m, const char* what)
 {
   if (!m.valid)
     return;
-  const double v[] = { m.m00, m.m10, m.m01, m.m20, m.m11, m.m02, m.xc, m.yc, m.mu20, m.mu11, m.mu02, m.i1, m.i2, m.l, m.h,
-                       m.phi };
+  const double v[] = { m.m00,  m.m10,  m.m01,  m.m20, m.m11, m.m02, m.xc, m.yc,
+                       m.mu20, m.mu11, m.mu02, m.i1,  m.i2,  m.l,   m.h,  m.phi };
   for (double x : v)
     FUZZ_CHECK(std::isfinite(x), "%s: valid moments with a non-finite field", what);
   FUZZ_CHECK(m.m00 > 0.0 && m.i1 >= m.i2 && m.i2 >= 0.0 && m.l >= m.h && m.h >= 0.0, "%s: A %g I1 %g I2 %g l %g h %g",

@@ -112,7 +112,6 @@ ColourModel makeColourModel(const Hsv& mean, const Hsv& sigma, ColourMode mode, 
   return m;
 }
 
-
 bool learnColourModel(const ImageView& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,
                       const SigmaFloor& floor, ColourModel* model, std::string* error)
 {
@@ -122,7 +121,8 @@ bool learnColourModel(const ImageView& image, const Roi& roi, ColourMode mode, c
       *error = "empty image";
     return false;
   }
-  return pixels::visit(image, [&](const auto& px) { return learnColourModelFrom(px, roi, mode, gains, floor, model, error); });
+  return pixels::visit(image,
+                       [&](const auto& px) { return learnColourModelFrom(px, roi, mode, gains, floor, model, error); });
 }
 
 bool learnColourModel(const vpImage<vpRGBa>& image, const Roi& roi, ColourMode mode, const std::array<double, 3>& gains,

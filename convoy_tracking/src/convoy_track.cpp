@@ -114,7 +114,10 @@ int main(int argc, char** argv)
       m.convertTo(m, CV_8U, m.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
     if (ok)
     {
-      const std::string enc = m.channels() == 1 ? "mono8" : m.channels() == 3 ? "bgr8" : m.channels() == 4 ? "bgra8" : "";
+      const std::string enc = m.channels() == 1   ? "mono8"
+                              : m.channels() == 3 ? "bgr8"
+                              : m.channels() == 4 ? "bgra8"
+                                                  : "";
       ok = view.set(m.data, m.step * m.rows, m.cols, m.rows, m.step, enc);
       if (!ok)
         std::cerr << "convoy_track: '" << files[k] << "': " << view.error() << "\n";
@@ -133,9 +136,9 @@ int main(int argc, char** argv)
       ++failures;
     const bool tracking = r.status == SnakeStatus::Tracking;
     char line[512];
-    std::snprintf(line, sizeof(line), "%zu,%s,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f\n", k, tracking ? "tracking" : "lost",
-                  tracking ? r.moments.m00 : NAN, tracking ? r.moments.xc : NAN, tracking ? r.moments.yc : NAN,
-                  tracking ? r.moments.l : NAN, tracking ? r.moments.h : NAN,
+    std::snprintf(line, sizeof(line), "%zu,%s,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f\n", k,
+                  tracking ? "tracking" : "lost", tracking ? r.moments.m00 : NAN, tracking ? r.moments.xc : NAN,
+                  tracking ? r.moments.yc : NAN, tracking ? r.moments.l : NAN, tracking ? r.moments.h : NAN,
                   tracking ? r.moments.phi * 180.0 / M_PI : NAN, r.iterations, r.time_ms);
     out << line;
   }

@@ -45,8 +45,8 @@ void ImageView::clear()
   mono_.destroy();
 }
 
-bool ImageView::set(const std::uint8_t* data, std::size_t data_size, unsigned width, unsigned height,
-                    std::size_t step, const std::string& encoding)
+bool ImageView::set(const std::uint8_t* data, std::size_t data_size, unsigned width, unsigned height, std::size_t step,
+                    const std::string& encoding)
 {
   clear();
   error_.clear();
@@ -66,8 +66,9 @@ bool ImageView::set(const std::uint8_t* data, std::size_t data_size, unsigned wi
     err << "row step " << step << " is smaller than width * bytes per pixel = " << row_bytes << " (" << encoding << ")";
   else if (data_size < row_bytes || (height > 1 && step > (data_size - row_bytes) / (height - 1)))
     // (not data_size < step * (height - 1) + row_bytes: the product wraps around size_t, found by fuzz_image_view)
-    err << "buffer of " << data_size << " bytes is shorter than step * (height - 1) + width * bytes per pixel = "
-        << step << " * " << height - 1 << " + " << row_bytes;
+    err << "buffer of " << data_size
+        << " bytes is shorter than step * (height - 1) + width * bytes per pixel = " << step << " * " << height - 1
+        << " + " << row_bytes;
   else if ((format == PixelFormat::Uyvy || format == PixelFormat::Yuyv) && width % 2 != 0)
     err << encoding << " needs an even width (pixel pairs share their chroma); width is " << width;
   if (!err.str().empty())
@@ -113,7 +114,8 @@ std::string ImageView::describe() const
     return "no image";
   std::ostringstream o;
   if (rgbaImage())
-    o << "vpImage<vpRGBa> on the buffer (" << encoding_ << (format_ == PixelFormat::Bgra8 ? ", R/B swapped" : "") << ")";
+    o << "vpImage<vpRGBa> on the buffer (" << encoding_ << (format_ == PixelFormat::Bgra8 ? ", R/B swapped" : "")
+      << ")";
   else if (monoImage())
     o << "vpImage<unsigned char> on the buffer (" << encoding_ << ")";
   else

@@ -10,9 +10,16 @@ class InterfaceNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    try { interface_.reset(new InterfaceRos(getNodeHandle(), getPrivateNodeHandle())); }
+    try
+    {
+      interface_.reset(new InterfaceRos(getNodeHandle(), getPrivateNodeHandle()));
+    }
     // a bad parameter: FATAL naming it, and the load fails (rethrown out of onInit: roslaunch shows it)
-    catch (const std::exception& e) { NODELET_FATAL("interface not started: %s", e.what()); throw; }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("interface not started: %s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<InterfaceRos> interface_;
 };

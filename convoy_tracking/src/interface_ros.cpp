@@ -116,12 +116,11 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
     errors.merge(convoy_common::unknownNames(convoy_common::namesUnder(given, pnh_.getNamespace()), known));
     convoy_common::throwIfInvalid(errors.str(), "interface " + pnh_.getNamespace() + ": invalid parameters");
   }
-  ROS_INFO_STREAM("interface: depth gain " << p.depth_gain << " m px, focal length " << p.focal_length_px
-                                           << " px (from " << calibration_source << "; a CameraInfo fx more than "
-                                           << 100 * p.focal_tolerance << " % off it is refused), depth axis "
-                                           << p.depth_axis
-                                           << ", switch at " << switch_deg << " deg, breadcrumbs at "
-                                           << p.breadcrumb_rate_hz << " Hz in " << base_frame_);
+  ROS_INFO_STREAM("interface: depth gain "
+                  << p.depth_gain << " m px, focal length " << p.focal_length_px << " px (from " << calibration_source
+                  << "; a CameraInfo fx more than " << 100 * p.focal_tolerance << " % off it is refused), depth axis "
+                  << p.depth_axis << ", switch at " << switch_deg << " deg, breadcrumbs at " << p.breadcrumb_rate_hz
+                  << " Hz in " << base_frame_);
 
   diagnostics_.setHardwareID("interface");
   diagnostics_.add("breadcrumbs", this, &InterfaceRos::diagnose);
@@ -142,7 +141,8 @@ InterfaceRos::InterfaceRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   reconfigure_server_->setCallback([this](InterfaceConfig& c, uint32_t level) { reconfigure(c, level); });
 
   ros::AdvertiseServiceOptions opts = ros::AdvertiseServiceOptions::create<convoy_msgs::Calibrate>(
-      "calibrate", [this](convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res) {
+      "calibrate",
+      [this](convoy_msgs::Calibrate::Request& req, convoy_msgs::Calibrate::Response& res) {
         return calibrate(req, res);
       },
       ros::VoidConstPtr(), &service_queue_);
@@ -298,11 +298,11 @@ void InterfaceRos::applyCameraInfo(const sensor_msgs::CameraInfo& msg, const std
     changed = was_refused != info_refused_ || had_info != have_info_ || old_error != info_error_;
   }
   if (refused)
-    ROS_ERROR_STREAM_THROTTLE(5.0, "interface: " << source << " refused: " << err
-                                                 << "; no breadcrumbs until a plausible CameraInfo arrives");
+    ROS_ERROR_STREAM_THROTTLE(
+        5.0, "interface: " << source << " refused: " << err << "; no breadcrumbs until a plausible CameraInfo arrives");
   else if (changed)
-    ROS_INFO_STREAM("interface: intrinsics from " << source << ": fx " << k.fx << ", fy " << k.fy << ", principal point ("
-                                                  << k.cx << ", " << k.cy << ") px");
+    ROS_INFO_STREAM("interface: intrinsics from " << source << ": fx " << k.fx << ", fy " << k.fy
+                                                  << ", principal point (" << k.cx << ", " << k.cy << ") px");
   if (changed)
     diagnostics_.force_update();  // an ERROR (or its end) is seen at once, not at the next breadcrumb
 }
@@ -336,8 +336,8 @@ Intrinsics InterfaceRos::currentIntrinsics(const convoy_msgs::SnakeState& s, std
   return nominalIntrinsics(params_.focal_length_px, s.image_width, s.image_height);
 }
 
-void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Breadcrumb* crumb, std::string* camera_frame,
-                             Eigen::Vector3d* camera_point) const
+void InterfaceRos::fillCrumb(const convoy_msgs::SnakeState& s, convoy_msgs::Breadcrumb* crumb,
+                             std::string* camera_frame, Eigen::Vector3d* camera_point) const
 {
   crumb->header.stamp = s.header.stamp;
   crumb->header.frame_id = base_frame_;
@@ -423,9 +423,9 @@ void InterfaceRos::toBase(convoy_msgs::Breadcrumb* crumb, const std::string& cam
     }
     if (!fixed)
     {
-      ROS_WARN_STREAM_THROTTLE(2.0, "interface: no tf " << base_frame_ << " <- " << camera_frame << " at the image stamp "
-                                                        << crumb->header.stamp << " (" << e.what()
-                                                        << ") and the camera moves: invalid breadcrumb");
+      ROS_WARN_STREAM_THROTTLE(2.0, "interface: no tf " << base_frame_ << " <- " << camera_frame
+                                                        << " at the image stamp " << crumb->header.stamp << " ("
+                                                        << e.what() << ") and the camera moves: invalid breadcrumb");
       crumb->valid = false;
       const double nan = std::numeric_limits<double>::quiet_NaN();
       crumb->position.x = crumb->position.y = crumb->position.z = nan;

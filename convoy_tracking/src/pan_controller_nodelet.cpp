@@ -10,8 +10,14 @@ class PanControllerNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    try { pan_.reset(new PanControllerRos(getNodeHandle(), getPrivateNodeHandle())); }
-    catch (const std::exception& e) { NODELET_FATAL("pan controller not started: %s", e.what()); }
+    try
+    {
+      pan_.reset(new PanControllerRos(getNodeHandle(), getPrivateNodeHandle()));
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("pan controller not started: %s", e.what());
+    }
   }
   std::unique_ptr<PanControllerRos> pan_;
 };

@@ -43,9 +43,11 @@ PanControllerRos::PanControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   pnh.param("base_frame", base_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
   pnh.param("focal_length_px", focal_length_px_, focal_length_px_);
   if (base_frame_.empty() || base_frame_.front() == '/')
-    throw std::invalid_argument("parameter 'base_frame' = '" + base_frame_ + "' must be non-empty and not start with '/'");
+    throw std::invalid_argument("parameter 'base_frame' = '" + base_frame_ +
+                                "' must be non-empty and not start with '/'");
   if (!(focal_length_px_ > 0.0 && std::isfinite(focal_length_px_)))
-    throw std::invalid_argument("parameter 'focal_length_px' = " + std::to_string(focal_length_px_) + " must be > 0 px");
+    throw std::invalid_argument("parameter 'focal_length_px' = " + std::to_string(focal_length_px_) +
+                                " must be > 0 px");
   controller_.reset(new PanController(p));
   ROS_INFO_STREAM("pan controller: deadband " << p.deadband_rad / kDeg << " deg, slew " << p.max_rate_rps / kDeg
                                               << " deg/s, limits +-" << p.limit_rad / kDeg << " deg, search sweep "
@@ -70,8 +72,7 @@ void PanControllerRos::infoCallback(const sensor_msgs::CameraInfo::ConstPtr& msg
     }
   }
   catch (const std::exception&)
-  {
-  }
+  {}
   ROS_WARN_THROTTLE(10.0, "pan controller: camera/camera_info without a usable fx, cx: using focal_length_px");
 }
 
@@ -86,8 +87,8 @@ void PanControllerRos::stateCallback(const convoy_msgs::SnakeState::ConstPtr& ms
   bool have_pan = false;
   try
   {
-    const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(base_frame_, msg->header.frame_id, msg->header.stamp);
+    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(base_frame_, msg->header.frame_id,
+                                                                         msg->header.stamp);
     const Eigen::Quaterniond q(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
                                t.transform.rotation.z);
     const Eigen::Vector3d axis = q * Eigen::Vector3d::UnitZ();  // the optical axis in the body

@@ -58,10 +58,10 @@ std::string checkIntrinsics(const Intrinsics& k, unsigned width, unsigned height
     o << "principal point (" << k.cx << ", " << k.cy << ") px is outside the " << width << "x" << height << " image";
   else if (std::fabs(k.fx / p.focal_length_px - 1.0) > p.focal_tolerance)
     o << "fx = " << k.fx << " px is inconsistent with the calibrated depth gain: gamma = " << p.depth_gain
-      << " m px was calibrated with f = " << p.focal_length_px << " px (target side L = gamma / f = "
-      << p.depth_gain / p.focal_length_px << " m), fx is " << std::setprecision(3)
-      << 100.0 * std::fabs(k.fx / p.focal_length_px - 1.0) << " % off (tolerance " << 100.0 * p.focal_tolerance
-      << " %): recalibrate (./convoy calibrate) or fix the camera's camera_info";
+      << " m px was calibrated with f = " << p.focal_length_px
+      << " px (target side L = gamma / f = " << p.depth_gain / p.focal_length_px << " m), fx is "
+      << std::setprecision(3) << 100.0 * std::fabs(k.fx / p.focal_length_px - 1.0) << " % off (tolerance "
+      << 100.0 * p.focal_tolerance << " %): recalibrate (./convoy calibrate) or fix the camera's camera_info";
   else if (std::fabs(k.fy / k.fx - 1.0) > p.focal_tolerance)
     o << "fy = " << k.fy << " px differs from fx = " << k.fx << " px by more than " << std::setprecision(3)
       << 100.0 * p.focal_tolerance << " % (not a plausible pixel aspect)";
@@ -108,10 +108,10 @@ RelativePosition computeRelativePosition(const SnakeMeasurement& s, const Intrin
     r.error = "target side b is zero";
     return r;
   }
-  r.depth_m = p.depth_gain / r.b_px;                // Eq 3.16
-  const double u = (s.xc - k.cx) / k.fx;            // tan(theta), theta to the right (Eq 3.10)
+  r.depth_m = p.depth_gain / r.b_px;      // Eq 3.16
+  const double u = (s.xc - k.cx) / k.fx;  // tan(theta), theta to the right (Eq 3.10)
   const double v = (s.yc - k.cy) / k.fy;
-  r.bearing_rad = -std::atan(u);                    // REP-103: positive to the left
+  r.bearing_rad = -std::atan(u);  // REP-103: positive to the left
   r.camera = Eigen::Vector3d(r.depth_m * u, r.depth_m * v, r.depth_m);
   // optical (x right, y down, z forward) -> body (x forward, y left, z up)
   r.body = p.camera_in_body + Eigen::Vector3d(r.camera.z(), -r.camera.x(), -r.camera.y());
@@ -129,8 +129,7 @@ RelativePosition computeRelativePosition(const SnakeMeasurement& s, const Intrin
 
 Calibrator::Calibrator(double depth_m, double lateral_m, const Intrinsics& k, const InterfaceParams& p)
   : depth_(depth_m), lateral_(lateral_m), k_(k), p_(p)
-{
-}
+{}
 
 void Calibrator::add(const SnakeMeasurement& s)
 {
@@ -258,7 +257,8 @@ bool readCalibrationYaml(const std::string& path, double* focal_length_px, doubl
     const std::string value = line.substr(colon + 1);
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    const bool number = end != value.c_str() && value.find_first_not_of(" \t\r", end - value.c_str()) == std::string::npos;
+    const bool number = end != value.c_str() &&
+                        value.find_first_not_of(" \t\r", end - value.c_str()) == std::string::npos;
     if (key == "focal_length_px")
       f = number ? v : NAN;
     else if (key == "depth_gain")

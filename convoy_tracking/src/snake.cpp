@@ -75,7 +75,8 @@ inline void sampleRgb(const Px& img, double x, double y, double* rgb)
     rgb[k] = wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
 }
 
-bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d)
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d)
 {
   // bounding-box rejection first (almost every pair of a contour's segments is far apart)
   if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
@@ -167,8 +168,7 @@ void Snake::startContour(const Roi& box)
   // screen counter-clockwise: down the left side, along the bottom, up the right, along the top
   const Eigen::Vector2d corners[4] = { { x0, y0 }, { x0, y1 }, { x1, y1 }, { x1, y0 } };
   const double perimeter = 2.0 * ((x1 - x0) + (y1 - y0));
-  const double spacing =
-      std::max(0.5, std::min(params_.spacing_px, perimeter / std::max(4, params_.min_points)));
+  const double spacing = std::max(0.5, std::min(params_.spacing_px, perimeter / std::max(4, params_.min_points)));
   for (int k = 0; k < 4; ++k)
   {
     const Eigen::Vector2d& a = corners[k];

@@ -10,9 +10,16 @@ class SnakeTrackerNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    try { tracker_.reset(new SnakeTrackerRos(getNodeHandle(), getPrivateNodeHandle())); }
+    try
+    {
+      tracker_.reset(new SnakeTrackerRos(getNodeHandle(), getPrivateNodeHandle()));
+    }
     // a bad parameter: FATAL naming it, and the load fails (rethrown out of onInit: roslaunch shows it)
-    catch (const std::exception& e) { NODELET_FATAL("snake tracker not started: %s", e.what()); throw; }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("snake tracker not started: %s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<SnakeTrackerRos> tracker_;
 };

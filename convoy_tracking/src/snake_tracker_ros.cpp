@@ -41,8 +41,8 @@ std::string TrackerOptions::validate() const
     s << "]";
     return s.str();
   };
-  e.require(roi.empty() || (roi.size() == 4 && roi[0] >= 0 && roi[1] >= 0 && roi[2] > 0 && roi[3] > 0), "roi", list(roi),
-            "[] or [x, y, w, h] px with x, y >= 0 and w, h > 0");
+  e.require(roi.empty() || (roi.size() == 4 && roi[0] >= 0 && roi[1] >= 0 && roi[2] > 0 && roi[3] > 0), "roi",
+            list(roi), "[] or [x, y, w, h] px with x, y >= 0 and w, h > 0");
   e.require(target_rgb.size() == 3, "target_rgb", list(target_rgb), "3 values (sRGB 0..255)");
   e.require(target_hsv_std.size() == 3, "target_hsv_std", list(target_hsv_std), "3 values (hue deg, S, V)");
   for (std::size_t i = 0; i < target_rgb.size() && i < 3; ++i)
@@ -131,11 +131,12 @@ void SnakeTrackerRos::cameraInfoCallback(const sensor_msgs::CameraInfoConstPtr& 
   std::string err;
   rectifier_.setCameraInfo(*msg, &err);
   if (!err.empty())
-    ROS_WARN_STREAM_THROTTLE(5.0, "snake tracker: camera/camera_info not usable for undistortion (" << err
-                                                                                                   << "): moments of the raw contour");
+    ROS_WARN_STREAM_THROTTLE(5.0, "snake tracker: camera/camera_info not usable for undistortion ("
+                                      << err << "): moments of the raw contour");
   else if (rectifier_.active() != was_active)
-    ROS_INFO_STREAM("snake tracker: " << (rectifier_.active() ? "undistorting the contour through camera/camera_info's D"
-                                                              : "camera/camera_info has no distortion: raw contour"));
+    ROS_INFO_STREAM("snake tracker: " << (rectifier_.active()
+                                              ? "undistorting the contour through camera/camera_info's D"
+                                              : "camera/camera_info has no distortion: raw contour"));
 }
 
 void SnakeTrackerRos::reconfigure(SnakeTrackerConfig& c, uint32_t)
@@ -228,8 +229,8 @@ void SnakeTrackerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
     s->contour[i].y = static_cast<float>(r.contour[i].y());
   }
   // the measurement in the undistorted (rectified) image when the camera has lens distortion
-  const ContourMoments m =
-      rectifier_.active() && r.status == SnakeStatus::Tracking ? rectifier_.moments(r.contour) : r.moments;
+  const ContourMoments m = rectifier_.active() && r.status == SnakeStatus::Tracking ? rectifier_.moments(r.contour)
+                                                                                    : r.moments;
   s->area_px2 = m.m00;
   s->xc_px = m.xc;
   s->yc_px = m.yc;

@@ -55,7 +55,8 @@ void fillPolygon(vpImage<vpRGBa>& img, const std::vector<Eigen::Vector2d>& poly,
   bool convex = true;
   for (size_t i = 0; i < poly.size() && convex; ++i)
   {
-    const Eigen::Vector2d e1 = poly[(i + 1) % poly.size()] - poly[i], e2 = poly[(i + 2) % poly.size()] - poly[(i + 1) % poly.size()];
+    const Eigen::Vector2d e1 = poly[(i + 1) % poly.size()] - poly[i],
+                          e2 = poly[(i + 2) % poly.size()] - poly[(i + 1) % poly.size()];
     convex = (e1.x() * e2.y() - e1.y() * e2.x()) * sa >= 0;
   }
   for (int y = y0; y <= y1; ++y)
@@ -98,8 +99,9 @@ void fillPolygon(vpImage<vpRGBa>& img, const std::vector<Eigen::Vector2d>& poly,
 
 vpImage<vpRGBa> plainImage(unsigned w, unsigned h, const Colour& bg)
 {
-  vpImage<vpRGBa> img(h, w, vpRGBa(static_cast<unsigned char>(bg[0]), static_cast<unsigned char>(bg[1]),
-                                   static_cast<unsigned char>(bg[2]), 255));
+  vpImage<vpRGBa> img(h, w,
+                      vpRGBa(static_cast<unsigned char>(bg[0]), static_cast<unsigned char>(bg[1]),
+                             static_cast<unsigned char>(bg[2]), 255));
   return img;
 }
 

@@ -73,7 +73,8 @@ protected:
       {
         std::lock_guard<std::mutex> lock(mutex_);
         // (follower6 has no CameraInfo: its crumbs turn valid after camera_info_wait_s; follower7 valid at once)
-        bool all = f_["follower3"].overlays > 0 && f_["follower6"].valid_crumbs >= 2 && f_["follower7"].valid_crumbs >= 2;
+        bool all = f_["follower3"].overlays > 0 && f_["follower6"].valid_crumbs >= 2 &&
+                   f_["follower7"].valid_crumbs >= 2;
         for (const std::string& ns : kFollowers)
           all = all && f_[ns].crumbs >= crumbs && f_[ns].states >= 3;
         if (all)
@@ -145,11 +146,11 @@ TEST_F(BadInput, EveryFollowerGivesADefinedResult)
 TEST_F(BadInput, InterfaceSurvivesNaNAndTimeGoingBackwards)
 {
   ros::Publisher pub = nh_.advertise<convoy_msgs::SnakeState>("/follower5/snake_state", 10);
-  ros::Subscriber sub = nh_.subscribe<convoy_msgs::Breadcrumb>(
-      "/follower5/breadcrumb", 20, [this](const convoy_msgs::BreadcrumbConstPtr& b) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        phase_crumbs_.push_back(*b);
-      });
+  ros::Subscriber sub = nh_.subscribe<convoy_msgs::Breadcrumb>("/follower5/breadcrumb", 20,
+                                                               [this](const convoy_msgs::BreadcrumbConstPtr& b) {
+                                                                 std::lock_guard<std::mutex> lock(mutex_);
+                                                                 phase_crumbs_.push_back(*b);
+                                                               });
   auto state = [](double h_px, ros::Time stamp) {
     convoy_msgs::SnakeStatePtr s(new convoy_msgs::SnakeState);
     s->header.stamp = stamp;
@@ -193,21 +194,26 @@ TEST_F(BadInput, InterfaceSurvivesNaNAndTimeGoingBackwards)
   };
   const double h_at_1m = 0.5 * 50.067;  // h = L f / 2 at 1.0 m
   Crumbs good, nan, back, again;
-  ASSERT_TRUE(phase(h_at_1m, 0.0, [](const Crumbs& c) { return c.size() >= 5 && c.back().valid; }, &good))
+  ASSERT_TRUE(phase(
+      h_at_1m, 0.0, [](const Crumbs& c) { return c.size() >= 5 && c.back().valid; }, &good))
       << "no valid breadcrumb from good states (" << good.size() << " crumbs)";
   EXPECT_NEAR(good.back().depth_m, 1.0, 1e-3);
-  ASSERT_TRUE(phase(std::nan(""), 0.0, [](const Crumbs& c) { return c.size() >= 3; }, &nan))
+  ASSERT_TRUE(phase(
+      std::nan(""), 0.0, [](const Crumbs& c) { return c.size() >= 3; }, &nan))
       << "the interface keeps publishing";
   EXPECT_TRUE(allInvalid(nan)) << "a NaN snake state gives an invalid breadcrumb";
   // stamps 10 s in the past: time went backwards
-  ASSERT_TRUE(phase(h_at_1m, 10.0, [](const Crumbs& c) { return c.size() >= 3; }, &back));
+  ASSERT_TRUE(phase(
+      h_at_1m, 10.0, [](const Crumbs& c) { return c.size() >= 3; }, &back));
   EXPECT_TRUE(allInvalid(back)) << "a state older than max_state_age_s is not used";
-  ASSERT_TRUE(phase(h_at_1m, 0.0,
-                    [](const Crumbs& c) { return c.size() >= 3 && c.back().valid && c[c.size() - 2].valid; }, &again))
+  ASSERT_TRUE(phase(
+      h_at_1m, 0.0, [](const Crumbs& c) { return c.size() >= 3 && c.back().valid && c[c.size() - 2].valid; }, &again))
       << "recovers";
-  const auto first_valid = std::find_if(again.begin(), again.end(), [](const convoy_msgs::Breadcrumb& b) { return b.valid; });
+  const auto first_valid = std::find_if(again.begin(), again.end(),
+                                        [](const convoy_msgs::Breadcrumb& b) { return b.valid; });
   ASSERT_NE(first_valid, again.end());
-  EXPECT_TRUE(first_valid->flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "the first crumb after a loss is flagged";
+  EXPECT_TRUE(first_valid->flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED)
+      << "the first crumb after a loss is flagged";
   EXPECT_FALSE(again.back().flags & convoy_msgs::Breadcrumb::FLAG_REACQUIRED) << "later ones are not";
 }
 

@@ -30,7 +30,8 @@ std::string writeImage(const std::string& dir, int k, double cx, double cy, bool
 {
   cv::Mat img(240, 320, CV_8UC3, cv::Scalar(110, 110, 110));
   cv::rectangle(img, cv::Point2d(cx - 40, cy - 30), cv::Point2d(cx + 40, cy + 30), cv::Scalar(60, 170, 30), cv::FILLED);
-  cv::rectangle(img, cv::Point2d(cx - 30, cy - 20), cv::Point2d(cx + 30, cy + 20), cv::Scalar(140, 40, 230), cv::FILLED);
+  cv::rectangle(img, cv::Point2d(cx - 30, cy - 20), cv::Point2d(cx + 30, cy + 20), cv::Scalar(140, 40, 230),
+                cv::FILLED);
   if (grey)
   {
     // a bright plate on a dark ground: the colours above are all ~110 grey

@@ -77,9 +77,11 @@ class TestImagePublisherNodelet : public nodelet::Nodelet
       padding = 64;
     }
     if (!(depth_ > 0.1) || padding < 0 || cycle < 1 ||
-        (camera_info_ != "calibrated" && camera_info_ != "placeholder" && camera_info_ != "nan" && camera_info_ != "none"))
-      throw std::invalid_argument("TestImagePublisherNodelet: need depth_m > 0.1, row_padding_bytes >= 0, "
-                                  "cycle_frames >= 1, camera_info calibrated|placeholder|nan|none");
+        (camera_info_ != "calibrated" && camera_info_ != "placeholder" && camera_info_ != "nan" &&
+         camera_info_ != "none"))
+      throw std::invalid_argument(
+          "TestImagePublisherNodelet: need depth_m > 0.1, row_padding_bytes >= 0, "
+          "cycle_frames >= 1, camera_info calibrated|placeholder|nan|none");
     std::string ns = nh.getNamespace();
     while (!ns.empty() && ns.front() == '/')
       ns.erase(0, 1);

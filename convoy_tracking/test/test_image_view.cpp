@@ -43,7 +43,8 @@ TEST(ImageView, EveryRgbLayoutReadsThePixelsInPlaceAtAnyStep)
       ImageView v;
       ASSERT_TRUE(v.set(buf.data(), buf.size(), 6, 4, step, e)) << e << ": " << v.error();
       EXPECT_TRUE(v.zeroCopy()) << e;
-      EXPECT_EQ(v.pixelAddress(), static_cast<const void*>(buf.data())) << e << ": the view must read the buffer itself";
+      EXPECT_EQ(v.pixelAddress(), static_cast<const void*>(buf.data()))
+          << e << ": the view must read the buffer itself";
       EXPECT_EQ(v.step(), step);
       for (unsigned y = 0; y < 4; ++y)
         for (unsigned x = 0; x < 6; ++x)

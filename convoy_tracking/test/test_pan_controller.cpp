@@ -12,7 +12,7 @@ using convoy_tracking::PanControllerParams;
 namespace
 {
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kTol = 1e-9;  // rad
+constexpr double kTol = 1e-9;          // rad
 constexpr double kFrame = 1.0 / 30.0;  // s
 
 PanController::Input seen(double t, double bearing, double pan)

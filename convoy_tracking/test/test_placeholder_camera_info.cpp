@@ -22,10 +22,10 @@
 
 namespace
 {
-const double kPlateDepthM = 1.5;       // plate_1p5m.png
-const double kDepthTolM = 0.05;        // the rendered plate through the snake, at 1.5 m
-const double kZeroCommand = 1e-9;      // m/s, rad/s: "the follower does not move"
-const double kMovingCommand = 1e-3;    // m/s: the positive control commands more than this
+const double kPlateDepthM = 1.5;     // plate_1p5m.png
+const double kDepthTolM = 0.05;      // the rendered plate through the snake, at 1.5 m
+const double kZeroCommand = 1e-9;    // m/s, rad/s: "the follower does not move"
+const double kMovingCommand = 1e-3;  // m/s: the positive control commands more than this
 
 struct Seen
 {
@@ -51,46 +51,52 @@ class PlaceholderCameraInfo : public ::testing::Test
 protected:
   void SetUp() override
   {
-    subs_.push_back(nh_.subscribe<convoy_msgs::Breadcrumb>("/follower0/breadcrumb", 20, [this](const convoy_msgs::BreadcrumbConstPtr& b) {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      ++seen_.crumbs;
-      if (b->valid)
-      {
-        ++seen_.valid_crumbs;
-        seen_.last_valid_depth = b->depth_m;
-      }
-    }));
-    subs_.push_back(nh_.subscribe<convoy_msgs::Breadcrumb>("/follower0/leader_position", 50, [this](const convoy_msgs::BreadcrumbConstPtr& b) {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      ++seen_.positions;
-      seen_.valid_positions += b->valid ? 1 : 0;
-    }));
-    subs_.push_back(nh_.subscribe<convoy_msgs::SnakeState>("/follower0/snake_state", 50, [this](const convoy_msgs::SnakeStateConstPtr& s) {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      ++seen_.states;
-      seen_.tracking_states += s->status == convoy_msgs::SnakeState::STATUS_TRACKING ? 1 : 0;
-    }));
-    subs_.push_back(nh_.subscribe<geometry_msgs::Twist>("/follower0/cmd_vel", 50, [this](const geometry_msgs::TwistConstPtr& t) {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      ++seen_.commands;
-      const double m = std::max({ std::fabs(t->linear.x), std::fabs(t->linear.y), std::fabs(t->angular.z) });
-      seen_.max_abs_command = std::max(seen_.max_abs_command, m);
-      seen_.moving_commands += std::fabs(t->linear.x) > kMovingCommand ? 1 : 0;
-    }));
-    subs_.push_back(nh_.subscribe<convoy_msgs::DesiredState>("/follower0/desired_state", 50, [this](const convoy_msgs::DesiredStateConstPtr& d) {
-      std::lock_guard<std::mutex> lock(seen_.mutex);
-      ++seen_.desired;
-      seen_.non_idle_desired += d->status != convoy_msgs::DesiredState::STATUS_IDLE ? 1 : 0;
-    }));
-    subs_.push_back(nh_.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 50, [this](const diagnostic_msgs::DiagnosticArrayConstPtr& a) {
-      for (const auto& st : a->status)
-        if (st.hardware_id == "interface")
-        {
+    subs_.push_back(nh_.subscribe<convoy_msgs::Breadcrumb>("/follower0/breadcrumb", 20,
+                                                           [this](const convoy_msgs::BreadcrumbConstPtr& b) {
+                                                             std::lock_guard<std::mutex> lock(seen_.mutex);
+                                                             ++seen_.crumbs;
+                                                             if (b->valid)
+                                                             {
+                                                               ++seen_.valid_crumbs;
+                                                               seen_.last_valid_depth = b->depth_m;
+                                                             }
+                                                           }));
+    subs_.push_back(nh_.subscribe<convoy_msgs::Breadcrumb>("/follower0/leader_position", 50,
+                                                           [this](const convoy_msgs::BreadcrumbConstPtr& b) {
+                                                             std::lock_guard<std::mutex> lock(seen_.mutex);
+                                                             ++seen_.positions;
+                                                             seen_.valid_positions += b->valid ? 1 : 0;
+                                                           }));
+    subs_.push_back(nh_.subscribe<convoy_msgs::SnakeState>(
+        "/follower0/snake_state", 50, [this](const convoy_msgs::SnakeStateConstPtr& s) {
           std::lock_guard<std::mutex> lock(seen_.mutex);
-          seen_.diag_level = st.level;
-          seen_.diag_message = st.message;
-        }
-    }));
+          ++seen_.states;
+          seen_.tracking_states += s->status == convoy_msgs::SnakeState::STATUS_TRACKING ? 1 : 0;
+        }));
+    subs_.push_back(
+        nh_.subscribe<geometry_msgs::Twist>("/follower0/cmd_vel", 50, [this](const geometry_msgs::TwistConstPtr& t) {
+          std::lock_guard<std::mutex> lock(seen_.mutex);
+          ++seen_.commands;
+          const double m = std::max({ std::fabs(t->linear.x), std::fabs(t->linear.y), std::fabs(t->angular.z) });
+          seen_.max_abs_command = std::max(seen_.max_abs_command, m);
+          seen_.moving_commands += std::fabs(t->linear.x) > kMovingCommand ? 1 : 0;
+        }));
+    subs_.push_back(nh_.subscribe<convoy_msgs::DesiredState>(
+        "/follower0/desired_state", 50, [this](const convoy_msgs::DesiredStateConstPtr& d) {
+          std::lock_guard<std::mutex> lock(seen_.mutex);
+          ++seen_.desired;
+          seen_.non_idle_desired += d->status != convoy_msgs::DesiredState::STATUS_IDLE ? 1 : 0;
+        }));
+    subs_.push_back(nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 50, [this](const diagnostic_msgs::DiagnosticArrayConstPtr& a) {
+          for (const auto& st : a->status)
+            if (st.hardware_id == "interface")
+            {
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              seen_.diag_level = st.level;
+              seen_.diag_message = st.message;
+            }
+        }));
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("/follower0/odom", 10);
     geometry_msgs::TransformStamped t;  // the planner's odom <- base_link (the robot does not move)
     t.header.stamp = ros::Time::now();
@@ -172,11 +178,12 @@ TEST_F(PlaceholderCameraInfo, RefusedWithAnErrorAndZeroCommandThenAcceptedWithAC
     EXPECT_EQ(seen_.diag_level, diagnostic_msgs::DiagnosticStatus::ERROR) << seen_.diag_message;
     EXPECT_NE(seen_.diag_message.find("placeholder"), std::string::npos) << seen_.diag_message;
     EXPECT_NE(seen_.diag_message.find("camera/camera_info"), std::string::npos) << seen_.diag_message;
-    std::printf("placeholder: %d breadcrumbs (%d valid), %d leader positions (%d valid), %d/%d snake states tracking, "
-                "%d desired states (%d not IDLE), %d cmd_vel (max |command| %g)\ndiagnostic level %d: \"%s\"\n",
-                seen_.crumbs, seen_.valid_crumbs, seen_.positions, seen_.valid_positions, seen_.tracking_states,
-                seen_.states, seen_.desired, seen_.non_idle_desired, seen_.commands, seen_.max_abs_command,
-                seen_.diag_level, seen_.diag_message.c_str());
+    std::printf(
+        "placeholder: %d breadcrumbs (%d valid), %d leader positions (%d valid), %d/%d snake states tracking, "
+        "%d desired states (%d not IDLE), %d cmd_vel (max |command| %g)\ndiagnostic level %d: \"%s\"\n",
+        seen_.crumbs, seen_.valid_crumbs, seen_.positions, seen_.valid_positions, seen_.tracking_states, seen_.states,
+        seen_.desired, seen_.non_idle_desired, seen_.commands, seen_.max_abs_command, seen_.diag_level,
+        seen_.diag_message.c_str());
   }
 
   // --- 2. positive control: the same image_publisher with a camera_info_url ---
@@ -204,9 +211,11 @@ TEST_F(PlaceholderCameraInfo, RefusedWithAnErrorAndZeroCommandThenAcceptedWithAC
                      << ", non-idle desired states " << seen_.non_idle_desired << ", diagnostic level "
                      << seen_.diag_level << " \"" << seen_.diag_message << "\"";
   EXPECT_NEAR(seen_.last_valid_depth, kPlateDepthM, kDepthTolM);
-  std::printf("camera_info_url: %d breadcrumbs (%d valid, last depth %.3f m), %d cmd_vel (%d moving, max |command| %g), "
-              "diagnostic level %d: \"%s\"\n", seen_.crumbs, seen_.valid_crumbs, seen_.last_valid_depth, seen_.commands,
-              seen_.moving_commands, seen_.max_abs_command, seen_.diag_level, seen_.diag_message.c_str());
+  std::printf(
+      "camera_info_url: %d breadcrumbs (%d valid, last depth %.3f m), %d cmd_vel (%d moving, max |command| %g), "
+      "diagnostic level %d: \"%s\"\n",
+      seen_.crumbs, seen_.valid_crumbs, seen_.last_valid_depth, seen_.commands, seen_.moving_commands,
+      seen_.max_abs_command, seen_.diag_level, seen_.diag_message.c_str());
 }
 
 int main(int argc, char** argv)

@@ -171,7 +171,8 @@ TEST(RelativePosition, OverflowingResultIsInvalid)
   EXPECT_FALSE(r.valid);
   EXPECT_NE(r.error.find("overflow"), std::string::npos) << r.error;
   // and underflow: a side of 1e308 px puts the target at depth 0 (found by fuzz_relative_position)
-  const RelativePosition r0 = computeRelativePosition(SnakeMeasurement{ 320.0, 240.0, 1e308, 1e308, 0.0 }, Intrinsics(), p);
+  const RelativePosition r0 = computeRelativePosition(SnakeMeasurement{ 320.0, 240.0, 1e308, 1e308, 0.0 }, Intrinsics(),
+                                                      p);
   EXPECT_FALSE(r0.valid) << "depth " << r0.depth_m;
 }
 

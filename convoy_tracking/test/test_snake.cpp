@@ -32,8 +32,8 @@ std::vector<vpImage<vpRGBa>> movingPlate(int n)
 {
   std::vector<vpImage<vpRGBa>> frames;
   for (int f = 0; f < n; ++f)
-    frames.push_back(targetImage(640, 480, Eigen::Vector2d(300 + 1.3 * f, 220 + 0.6 * f), 100, 67, 0.01 * f, 16.0,
-                                 1.0, 2.0, 300 + f));
+    frames.push_back(targetImage(640, 480, Eigen::Vector2d(300 + 1.3 * f, 220 + 0.6 * f), 100, 67, 0.01 * f, 16.0, 1.0,
+                                 2.0, 300 + f));
   return frames;
 }
 
@@ -213,7 +213,7 @@ TEST(SnakeIdentity, ATrackNeverJumpsToAnotherPlateInOneFrame)
   auto other = twoPlates(nullptr, &b, 90, 30, 4);
   SnakeResult r = snake.track(other);
   EXPECT_EQ(r.status, SnakeStatus::Lost) << "the frame the track fails is lost, not the other plate: "
-                                        << statusName(r.status);
+                                         << statusName(r.status);
   // the other plate is a candidate, never the target before confirm_frames frames of it
   int tracking_on_b = 0, acquiring = 0;
   for (int f = 0; f < p.confirm_frames + 3; ++f)
@@ -339,7 +339,8 @@ TEST(SnakeIdentity, AnEdgeOnPlateThatShakesIsSearchedAsFarAsTheReacquireRadius)
   {
     c.x() += (k % 2 ? -jump_px : jump_px);  // right, back, right...
     const SnakeResult r = snake.track(thin(c, 22 + k));
-    ASSERT_EQ(r.status, SnakeStatus::Tracking) << "jump " << k << ": " << statusName(r.status) << ", " << reasonName(r.reason);
+    ASSERT_EQ(r.status, SnakeStatus::Tracking)
+        << "jump " << k << ": " << statusName(r.status) << ", " << reasonName(r.reason);
     EXPECT_NEAR(r.moments.xc, c.x(), 1.0);
   }
   // the other side of the rule: a plate beyond the radius is not taken on that frame
@@ -458,8 +459,8 @@ TEST(Snake, CoarseSearchBoxStaysInsideTheImage)
   p.search_step_px = 6;
   p.min_search_cells = 1;
   Snake snake(p);
-  snake.setColourModel(makeColourModel(rgbToHsv(kPink[0], kPink[1], kPink[2]), Hsv(), ColourMode::Hsv,
-                                       { { 3, 3, 3 } }, SigmaFloor()));
+  snake.setColourModel(
+      makeColourModel(rgbToHsv(kPink[0], kPink[1], kPink[2]), Hsv(), ColourMode::Hsv, { { 3, 3, 3 } }, SigmaFloor()));
   for (unsigned size : { 7u, 8u, 13u, 40u })
   {
     const vpImage<vpRGBa> img = plainImage(size, size + 1, kPink);
@@ -585,7 +586,8 @@ TEST(SnakeEncodings, ATrackingFrameReadsOnlyRowsNearTheContour)
   ASSERT_TRUE(v.set(buf, bytes, 640, 480, step, "bgr8")) << v.error();
   ASSERT_EQ(snake.track(v).status, SnakeStatus::Tracking) << "acquisition";
   ASSERT_EQ(snake.track(v).status, SnakeStatus::Tracking);
-  const int margin = 60, y0 = static_cast<int>(c.y() - h / 2 - 16 - margin), y1 = static_cast<int>(c.y() + h / 2 + 16 + margin);
+  const int margin = 60, y0 = static_cast<int>(c.y() - h / 2 - 16 - margin),
+            y1 = static_cast<int>(c.y() + h / 2 + 16 + margin);
   ASSERT_EQ(mprotect(buf, y0 * step, PROT_NONE), 0);
   ASSERT_EQ(mprotect(buf + (y1 + 1) * step, (479 - y1) * step, PROT_NONE), 0);
   SnakeResult r;

@@ -149,7 +149,8 @@ protected:
 TEST_F(ZeroCopy, TrackerWrapsThePublishedBufferAndTheCopyIsDetected)
 {
   int compared = 0;
-  ASSERT_TRUE(waitFor(rec_, [&] { return matches(rec_.published, rec_.viewed, &compared) >= 0 && compared >= 10; }, 30.0))
+  ASSERT_TRUE(waitFor(
+      rec_, [&] { return matches(rec_.published, rec_.viewed, &compared) >= 0 && compared >= 10; }, 30.0))
       << "no view addresses to compare with the published ones";
   std::lock_guard<std::mutex> lock(rec_.mutex);
   const int same = matches(rec_.published, rec_.viewed, &compared);
@@ -197,7 +198,8 @@ TEST_F(ZeroCopy, EveryEncodingIsReadInPlaceAndTheCopiesAreDetected)
 
 TEST_F(ZeroCopy, SnakeStatesAndBreadcrumbsOfAPlateAtOneMetre)
 {
-  ASSERT_TRUE(waitFor(rec_, [&] { return rec_.valid_crumbs >= 2 && rec_.states >= 5; }, 30.0))
+  ASSERT_TRUE(waitFor(
+      rec_, [&] { return rec_.valid_crumbs >= 2 && rec_.states >= 5; }, 30.0))
       << "no valid breadcrumbs";
   std::lock_guard<std::mutex> lock(rec_.mutex);
   EXPECT_EQ(rec_.last_state.status, convoy_msgs::SnakeState::STATUS_TRACKING);

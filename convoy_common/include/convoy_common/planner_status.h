@@ -10,10 +10,10 @@ namespace convoy_common
 /// Same values as convoy_msgs/DesiredState's STATUS_* constants.
 enum class PlannerStatus : std::uint8_t
 {
-  Idle = 0,          ///< no crumb yet
-  Initializing = 1,  ///< first crumb + artificial fill only: speed 0 (Sec 4.1.5)
-  Tracking = 2,      ///< fitted on real crumbs
-  Stale = 3,         ///< no crumb for longer than stale_timeout_s: speed decaying to 0
+  Idle = 0,               ///< no crumb yet
+  Initializing = 1,       ///< first crumb + artificial fill only: speed 0 (Sec 4.1.5)
+  Tracking = 2,           ///< fitted on real crumbs
+  Stale = 3,              ///< no crumb for longer than stale_timeout_s: speed decaying to 0
   LostFollowingPath = 4,  ///< target lost: the point goes on along the remembered cubic to the stop point
                           ///< (one follow distance behind where the leader was last seen, never past the
                           ///< newest crumb) and brakes to rest there

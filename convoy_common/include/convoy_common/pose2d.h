@@ -40,7 +40,10 @@ inline double quaternionToYaw(double x, double y, double z, double w)
   return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
 }
 
-inline double quaternionToYaw(const Quaternion& q) { return quaternionToYaw(q.x, q.y, q.z, q.w); }
+inline double quaternionToYaw(const Quaternion& q)
+{
+  return quaternionToYaw(q.x, q.y, q.z, q.w);
+}
 
 /// Minimum quaternion norm that still names a rotation (an all-zero quaternion does not).
 constexpr double kMinQuaternionNorm = 1e-6;

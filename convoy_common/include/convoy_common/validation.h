@@ -124,8 +124,7 @@ public:
   }
   template <typename T>
   void operator()(const std::string& /*name*/, const T& /*value*/, const std::string& /*unit*/)
-  {
-  }
+  {}
 
   bool ok() const { return text_.empty(); }
   /// Every error, "; "-separated; empty when valid.

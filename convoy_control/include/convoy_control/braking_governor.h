@@ -18,12 +18,12 @@ namespace convoy_control
 {
 struct GovernorParams
 {
-  double min_range_m = 0.8;         ///< range to the plate ahead it must stand at, m (0.8: ~0.29 m between Pioneer bodies)
-  double decel_mps2 = 0.3;          ///< the follower's own braking, m/s^2 (> 0: its max_accel_mps2)
-  double leader_decel_mps2 = 1.0;   ///< the worst braking assumed of the vehicle ahead, m/s^2 (> 0; inf: it stops dead)
-  double latency_s = 0.1;           ///< frame to command at the wheels, s (>= 0)
-  double stop_range_m = 1.0;        ///< range to the plate to stand at behind a leader seen braking, m (the planner's
-                                    ///< follow distance d0: follower.launch passes its follow_distance)
+  double min_range_m = 0.8;  ///< range to the plate ahead it must stand at, m (0.8: ~0.29 m between Pioneer bodies)
+  double decel_mps2 = 0.3;   ///< the follower's own braking, m/s^2 (> 0: its max_accel_mps2)
+  double leader_decel_mps2 = 1.0;  ///< the worst braking assumed of the vehicle ahead, m/s^2 (> 0; inf: it stops dead)
+  double latency_s = 0.1;          ///< frame to command at the wheels, s (>= 0)
+  double stop_range_m = 1.0;       ///< range to the plate to stand at behind a leader seen braking, m (the planner's
+                                   ///< follow distance d0: follower.launch passes its follow_distance)
 };
 
 /// The fastest speed from which a follower at decel_mps2 after latency_s stands within free_m, m/s:

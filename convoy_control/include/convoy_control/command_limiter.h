@@ -29,7 +29,11 @@ public:
              double speed_cap_mps = std::numeric_limits<double>::infinity());
 
   /// Forget the last command: the next one ramps from zero (call whenever the robot was stopped).
-  void reset() { last_v_ = 0.0; last_omega_ = 0.0; }
+  void reset()
+  {
+    last_v_ = 0.0;
+    last_omega_ = 0.0;
+  }
 
   void setLimits(const CommandLimits& limits) { limits_ = limits; }
   const CommandLimits& limits() const { return limits_; }

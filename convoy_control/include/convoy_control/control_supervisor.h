@@ -49,14 +49,14 @@ struct SupervisorInput
 {
   bool have_desired = false;
   bool have_odom = false;
-  double desired_age_s = 0.0;  ///< now - arrival of the latest desired state, s
-  double odom_age_s = 0.0;     ///< now - arrival of the latest odometry, s
+  double desired_age_s = 0.0;    ///< now - arrival of the latest desired state, s
+  double odom_age_s = 0.0;       ///< now - arrival of the latest odometry, s
   bool desired_invalid = false;  ///< the latest desired state was rejected (non-finite)
   bool odom_invalid = false;     ///< the latest odometry was rejected (non-finite)
   PlannerStatus planner_status = PlannerStatus::Idle;
   bool have_snake = false;
-  bool snake_lost = false;     ///< latest SnakeState.status is STATUS_LOST or STATUS_ACQUIRING
-  double snake_age_s = 0.0;    ///< now - arrival of the latest SnakeState, s (with have_snake)
+  bool snake_lost = false;   ///< latest SnakeState.status is STATUS_LOST or STATUS_ACQUIRING
+  double snake_age_s = 0.0;  ///< now - arrival of the latest SnakeState, s (with have_snake)
 };
 
 /// @param timeout_s watchdog timeout of desired state and odometry (> 0), s.

@@ -24,8 +24,8 @@ struct DesiredConversion
   PlannerStatus status = PlannerStatus::Idle;
   /// The planner has a path: any status byte but STATUS_IDLE (the plausibility gate's input).
   bool has_path = false;
-  double leader_speed_mps = 0.0;  ///< msg.leader_speed, 0 when not finite
-  double leader_accel_mps2 = 0.0; ///< msg.leader_accel, 0 (not braking) when not finite
+  double leader_speed_mps = 0.0;   ///< msg.leader_speed, 0 when not finite
+  double leader_accel_mps2 = 0.0;  ///< msg.leader_accel, 0 (not braking) when not finite
 };
 
 /// Converts a desired state; now_s (s) stands for a zero header stamp.

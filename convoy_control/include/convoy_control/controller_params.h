@@ -53,40 +53,42 @@ struct ControllerParams
   /// Heading loop of path_frame_smc: Lambda_theta and K_theta of its own. Table 6.1's (3, 3, eps 0.2) make
   /// an ~18 1/s heading loop that limit-cycles with a real base's turn acceleration limit and ~0.1 s of
   /// loop delay (docs/control.md, docs/closed_loop.md); 1 and 0.5 give ~3.5 1/s.
-  double path_lambda_theta = 1.0;         ///< 1/s
-  double path_k_theta = 0.5;              ///< rad/s
-  double cross_track_gain = 3.0;          ///< heading offset per cross-track error at small errors, rad/m
-  double max_heading_offset_rad = 0.2;    ///< bound of the cross-track heading offset (keeps the target in view), rad
-  double offset_speed_scale_mps = 0.02;   ///< heading offset fades in with |v| up to this speed, m/s (no turning on the spot)
+  double path_lambda_theta = 1.0;       ///< 1/s
+  double path_k_theta = 0.5;            ///< rad/s
+  double cross_track_gain = 3.0;        ///< heading offset per cross-track error at small errors, rad/m
+  double max_heading_offset_rad = 0.2;  ///< bound of the cross-track heading offset (keeps the target in view), rad
+  double offset_speed_scale_mps =
+      0.02;  ///< heading offset fades in with |v| up to this speed, m/s (no turning on the spot)
 
   // --- pursuit (the baseline) ---
-  double pursuit_distance_m = 1.0;    ///< range to the leader's plate it keeps, m (the follow distance), (0, 50]
-  double pursuit_speed_gain = 0.8;    ///< v = gain * (range - distance), 1/s, (0, 100]
-  double pursuit_turn_gain = 2.0;     ///< omega = gain * bearing, 1/s, (0, 100]
+  double pursuit_distance_m = 1.0;  ///< range to the leader's plate it keeps, m (the follow distance), (0, 50]
+  double pursuit_speed_gain = 0.8;  ///< v = gain * (range - distance), 1/s, (0, 100]
+  double pursuit_turn_gain = 2.0;   ///< omega = gain * bearing, 1/s, (0, 100]
 
   // --- desired state handling ---
-  bool extrapolate_desired = true;  ///< move the desired point by v_d * age along the path angle between planner updates
-  double max_extrapolation_s = 0.5; ///< never extrapolate further than this, s
+  bool extrapolate_desired =
+      true;  ///< move the desired point by v_d * age along the path angle between planner updates
+  double max_extrapolation_s = 0.5;  ///< never extrapolate further than this, s
 
   // --- base (Pioneer 3-DX) ---
   double wheel_radius_m = 0.0975;  ///< R, m
   double axle_track_m = 0.33;      ///< L, distance between the wheels, m
 
   // --- limits, all applied in one place (CommandLimiter) ---
-  double max_speed_mps = 0.75;          ///< forward speed limit, m/s
-  double max_reverse_speed_mps = 0.2;   ///< reverse speed limit (>= 0), m/s
-  double max_turn_rate_radps = 1.0;     ///< |omega| limit, rad/s
-  double max_accel_mps2 = 0.3;          ///< |dv/dt| limit, m/s^2 (the Pioneer 3-DX: ARIA TransAccel 300 mm/s^2)
-  double max_angular_accel_radps2 = 1.7;///< |domega/dt| limit, rad/s^2 (just under ARIA RotAccel 100 deg/s^2)
-  bool preserve_curvature = true;       ///< scale v and omega together when a speed limit clips
+  double max_speed_mps = 0.75;            ///< forward speed limit, m/s
+  double max_reverse_speed_mps = 0.2;     ///< reverse speed limit (>= 0), m/s
+  double max_turn_rate_radps = 1.0;       ///< |omega| limit, rad/s
+  double max_accel_mps2 = 0.3;            ///< |dv/dt| limit, m/s^2 (the Pioneer 3-DX: ARIA TransAccel 300 mm/s^2)
+  double max_angular_accel_radps2 = 1.7;  ///< |domega/dt| limit, rad/s^2 (just under ARIA RotAccel 100 deg/s^2)
+  bool preserve_curvature = true;         ///< scale v and omega together when a speed limit clips
 
   // --- braking governor (braking_governor.h; the leader_position range of every frame) ---
-  bool governor = false;                   ///< cap the speed so the follower can always stop short of the vehicle ahead
-  double governor_min_range_m = 0.8;       ///< range to the plate ahead to stand at, m
-  double governor_leader_decel_mps2 = 1.0; ///< worst braking assumed of the vehicle ahead, m/s^2
-  double governor_latency_s = 0.1;         ///< frame to wheels, s
-  double governor_stop_range_m = 1.0;      ///< range to the plate to stand at behind a leader seen braking, m (the
-                                           ///< follow distance: follower.launch sets it to its follow_distance)
+  bool governor = false;              ///< cap the speed so the follower can always stop short of the vehicle ahead
+  double governor_min_range_m = 0.8;  ///< range to the plate ahead to stand at, m
+  double governor_leader_decel_mps2 = 1.0;  ///< worst braking assumed of the vehicle ahead, m/s^2
+  double governor_latency_s = 0.1;          ///< frame to wheels, s
+  double governor_stop_range_m = 1.0;       ///< range to the plate to stand at behind a leader seen braking, m (the
+                                            ///< follow distance: follower.launch sets it to its follow_distance)
 
   /// The governor's parameters: these fields, with max_accel_mps2 as the follower's own braking.
   GovernorParams governorParams() const;
@@ -129,7 +131,8 @@ void ControllerParams::forEachParam(F&& f)
   std::string source_name = headingRateSourceName(heading_rate_source);
   f("heading_rate_source", source_name, "");
   if (!parseHeadingRateSource(source_name, &heading_rate_source))
-    throw std::invalid_argument("heading_rate_source = '" + source_name + "': allowed one of finite_difference | planner");
+    throw std::invalid_argument("heading_rate_source = '" + source_name +
+                                "': allowed one of finite_difference | planner");
   f("anti_windup", anti_windup, "");
   vec("max_integral_term", max_integral_term, kLengths, Range::closed(0.0, 100.0));
   f("path_lambda_theta", path_lambda_theta, "1/s", Range::closed(0.0, 100.0));

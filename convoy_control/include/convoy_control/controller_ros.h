@@ -43,11 +43,11 @@ namespace convoy_control
 {
 struct RosParams
 {
-  double rate_hz = 30.0;    ///< control (cmd_vel) rate, Hz, >= 10 (cycle "timer"; the watchdog's rate otherwise)
-  double timeout_s = 0.5;   ///< watchdog: zero command when desired state or odometry is older, s
+  double rate_hz = 30.0;          ///< control (cmd_vel) rate, Hz, >= 10 (cycle "timer"; the watchdog's rate otherwise)
+  double timeout_s = 0.5;         ///< watchdog: zero command when desired state or odometry is older, s
   double camera_timeout_s = 0.3;  ///< watchdog: zero command when snake_state (once seen) is older, s
-  std::string cycle = "timer";  ///< "timer" (rate_hz) | "desired_state" (one cycle per desired state)
-  bool cmd_vel_stamped = false; ///< publish geometry_msgs/TwistStamped instead of Twist
+  std::string cycle = "timer";    ///< "timer" (rate_hz) | "desired_state" (one cycle per desired state)
+  bool cmd_vel_stamped = false;   ///< publish geometry_msgs/TwistStamped instead of Twist
 
   /// Every parameter once, f(name, field, unit[, range]) (as ControllerParams::forEachParam).
   template <typename F>
@@ -109,8 +109,8 @@ private:
   bool have_desired_ = false, have_odom_ = false, have_snake_ = false;
   bool desired_invalid_ = false, odom_invalid_ = false, snake_lost_ = false;
   ros::Time desired_arrival_, odom_arrival_, last_cycle_;
-  ros::Time desired_source_;  // the desired state's source_stamp (or stamp): the camera image behind it
-  bool input_cycles_ = false; // cycle == "desired_state"
+  ros::Time desired_source_;   // the desired state's source_stamp (or stamp): the camera image behind it
+  bool input_cycles_ = false;  // cycle == "desired_state"
   PlannerStatus planner_status_ = PlannerStatus::Idle;
   std::string desired_frame_, odom_frame_;
   Pose2D pose_;
@@ -122,13 +122,14 @@ private:
   DesiredStateGate desired_gate_;
   OdometryGate odom_gate_;
   uint64_t desired_nonfinite_ = 0, odom_nonfinite_ = 0;  // non-finite ones, refused before the gates
-  std::string last_refusal_;  // the latest refusal, with the topic, field, value and limit
+  std::string last_refusal_;                             // the latest refusal, with the topic, field, value and limit
 
   ros::Subscriber desired_sub_, odom_sub_, snake_sub_, leader_sub_;
   bool have_leader_ = false;  // pursuit: the latest valid leader position (base_link) and its stamp
   Eigen::Vector2d leader_ = Eigen::Vector2d::Zero();
   double leader_speed_ = 0.0;  ///< the vehicle ahead's speed estimate (DesiredState.leader_speed), m/s
-  double leader_accel_ = 0.0;  ///< its acceleration along its heading (DesiredState.leader_accel, negative: braking), m/s^2
+  double leader_accel_ =
+      0.0;  ///< its acceleration along its heading (DesiredState.leader_accel, negative: braking), m/s^2
   ros::Time leader_stamp_;
   ros::Time snake_arrival_;  ///< of the latest snake_state (its stamp under input cycles)
   ros::Publisher cmd_pub_, state_pub_, timing_pub_;

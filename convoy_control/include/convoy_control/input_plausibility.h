@@ -29,16 +29,16 @@ namespace convoy_control
 struct PlausibilityParams
 {
   // desired state (convoy_msgs/DesiredState from the planner)
-  double max_desired_distance_m = 5.0;    ///< desired point to follower, m (follow distance 1 m + the tracker's range)
-  double max_desired_speed_mps = 2.0;     ///< |speed| of the desired point, m/s (the base's ARIA ceiling 2.2 m/s)
+  double max_desired_distance_m = 5.0;  ///< desired point to follower, m (follow distance 1 m + the tracker's range)
+  double max_desired_speed_mps = 2.0;   ///< |speed| of the desired point, m/s (the base's ARIA ceiling 2.2 m/s)
   double max_desired_path_angle_rate_radps = 5.0;  ///< |path_angle_rate|, rad/s (ARIA ceiling 500 deg/s = 8.7)
-  double desired_jump_m = 0.5;            ///< jump of the point beyond max_desired_speed_mps * elapsed, m
+  double desired_jump_m = 0.5;                     ///< jump of the point beyond max_desired_speed_mps * elapsed, m
   // odometry (nav_msgs/Odometry from the base)
-  double max_odom_age_s = 0.5;            ///< |receive time - header.stamp|, s
-  double max_odom_speed_mps = 2.5;        ///< position change per elapsed stamp time, m/s
-  double odom_jump_m = 0.2;               ///< position change beyond max_odom_speed_mps * elapsed, m
-  double max_odom_turn_rate_radps = 10.0; ///< yaw change per elapsed stamp time, rad/s
-  double odom_yaw_jump_rad = 0.3;         ///< yaw change beyond max_odom_turn_rate_radps * elapsed, rad
+  double max_odom_age_s = 0.5;             ///< |receive time - header.stamp|, s
+  double max_odom_speed_mps = 2.5;         ///< position change per elapsed stamp time, m/s
+  double odom_jump_m = 0.2;                ///< position change beyond max_odom_speed_mps * elapsed, m
+  double max_odom_turn_rate_radps = 10.0;  ///< yaw change per elapsed stamp time, rad/s
+  double odom_yaw_jump_rad = 0.3;          ///< yaw change beyond max_odom_turn_rate_radps * elapsed, rad
 
   /// "" when valid, else "name = value unit: allowed range unit" for every bad field, "; "-separated.
   std::string validate() const;

@@ -57,17 +57,17 @@ struct DesiredPoint
 /// has no integral); error and desired_rate are always in the odometry frame.
 struct ControlOutput
 {
-  Eigen::Vector3d error = Eigen::Vector3d::Zero();            ///< x~ = x - x_d: m, m, rad
-  Eigen::Vector3d error_integral = Eigen::Vector3d::Zero();   ///< m s, m s, rad s
-  Eigen::Vector3d sliding_surface = Eigen::Vector3d::Zero();  ///< m, m, rad
-  Eigen::Vector3d desired_rate = Eigen::Vector3d::Zero();     ///< xdot_d: m/s, m/s, rad/s
-  Eigen::Vector2d u_eq = Eigen::Vector2d::Zero();             ///< equivalent control, wheel rates [r, l], rad/s
-  Eigen::Vector2d wheel_rates = Eigen::Vector2d::Zero();      ///< commanded wheel rates [r, l], rad/s
-  Eigen::Vector2d desired_position = Eigen::Vector2d::Zero(); ///< the (extrapolated) desired point used, m
-  double v = 0.0;       ///< m/s
-  double omega = 0.0;   ///< rad/s
+  Eigen::Vector3d error = Eigen::Vector3d::Zero();             ///< x~ = x - x_d: m, m, rad
+  Eigen::Vector3d error_integral = Eigen::Vector3d::Zero();    ///< m s, m s, rad s
+  Eigen::Vector3d sliding_surface = Eigen::Vector3d::Zero();   ///< m, m, rad
+  Eigen::Vector3d desired_rate = Eigen::Vector3d::Zero();      ///< xdot_d: m/s, m/s, rad/s
+  Eigen::Vector2d u_eq = Eigen::Vector2d::Zero();              ///< equivalent control, wheel rates [r, l], rad/s
+  Eigen::Vector2d wheel_rates = Eigen::Vector2d::Zero();       ///< commanded wheel rates [r, l], rad/s
+  Eigen::Vector2d desired_position = Eigen::Vector2d::Zero();  ///< the (extrapolated) desired point used, m
+  double v = 0.0;                                              ///< m/s
+  double omega = 0.0;                                          ///< rad/s
   bool saturated = false;
-  bool valid = false;   ///< false: no desired state yet or a non-finite input; the command is zero
+  bool valid = false;  ///< false: no desired state yet or a non-finite input; the command is zero
 };
 
 class SlidingModeController

@@ -20,7 +20,11 @@ public:
   double value() const { return y_; }
   void setCutoff(double cutoff_hz) { cutoff_hz_ = cutoff_hz; }
   double cutoff() const { return cutoff_hz_; }
-  void reset() { y_ = 0.0; u_prev_ = 0.0; }
+  void reset()
+  {
+    y_ = 0.0;
+    u_prev_ = 0.0;
+  }
 
 private:
   double cutoff_hz_;

@@ -20,7 +20,7 @@ constexpr std::size_t kMaxCrumbsAwaitingTf = 10;
 struct DesiredPose
 {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m
-  double path_angle = 0.0;                              ///< rad
+  double path_angle = 0.0;                             ///< rad
 };
 
 /// True when the published desired pose is the follower's own (Idle: no crumb yet, no path): the

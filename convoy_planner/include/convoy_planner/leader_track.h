@@ -30,15 +30,16 @@ namespace convoy_planner
 {
 struct LeaderTrackParams
 {
-  double sigma_m = 0.03;          ///< measurement noise of a leader position in odom, m, (0, 10]; never below the
-                                  ///< true noise, or true measurements get refused
-  double jerk_sigma_mps3 = 0.5;   ///< white jerk of the leader (the process noise), m/s^3, (0, 1000]
-  double gate_nis = 16.0;         ///< innovation gate, normalised squared (chi-square, 2 dof: 16 ~ 0.03 % false refusals), (0, 1e6]
-  double reinit_s = 5.0;          ///< no accepted measurement for this long: the next one starts a new track, s, (0, 3600]
-  double init_speed_sigma_mps = 1.0;  ///< prior std of the leader's velocity at a new track, m/s, (0, 100]
-  double init_accel_sigma_mps2 = 1.0; ///< prior std of its acceleration, m/s^2, (0, 100]
-  double late_s = 1.0;            ///< how much older than the newest accepted one a measurement may be and still be
-                                  ///< gated (out of order), s, (0, 60]; older ones are refused
+  double sigma_m = 0.03;         ///< measurement noise of a leader position in odom, m, (0, 10]; never below the
+                                 ///< true noise, or true measurements get refused
+  double jerk_sigma_mps3 = 0.5;  ///< white jerk of the leader (the process noise), m/s^3, (0, 1000]
+  double gate_nis =
+      16.0;  ///< innovation gate, normalised squared (chi-square, 2 dof: 16 ~ 0.03 % false refusals), (0, 1e6]
+  double reinit_s = 5.0;  ///< no accepted measurement for this long: the next one starts a new track, s, (0, 3600]
+  double init_speed_sigma_mps = 1.0;   ///< prior std of the leader's velocity at a new track, m/s, (0, 100]
+  double init_accel_sigma_mps2 = 1.0;  ///< prior std of its acceleration, m/s^2, (0, 100]
+  double late_s = 1.0;  ///< how much older than the newest accepted one a measurement may be and still be
+                        ///< gated (out of order), s, (0, 60]; older ones are refused
 
   /// Empty when valid, else every bad field as "name = value unit: allowed range unit" ('; '-separated).
   std::string validate() const;
@@ -75,11 +76,11 @@ public:
   bool update(double t, const Eigen::Vector2d& p);
 
   bool initialized() const { return initialized_; }
-  double time() const { return t_; }                       ///< of the last accepted measurement, s
-  Eigen::Vector2d position() const { return x_.head<2>(); } ///< filtered, at time(), m
+  double time() const { return t_; }                             ///< of the last accepted measurement, s
+  Eigen::Vector2d position() const { return x_.head<2>(); }      ///< filtered, at time(), m
   Eigen::Vector2d velocity() const { return x_.segment<2>(2); }  ///< m/s
   Eigen::Vector2d acceleration() const { return x_.tail<2>(); }  ///< m/s^2
-  double speed() const { return velocity().norm(); }        ///< m/s
+  double speed() const { return velocity().norm(); }             ///< m/s
   /// Acceleration along the velocity (negative: braking), m/s^2; 0 while the speed is below 1 cm/s.
   double accelAlong() const;
   /// Predicted position at time t (>= time()), m.
@@ -112,7 +113,7 @@ private:
   double t_ = 0.0;
   Vec6 x_ = Vec6::Zero();  // [px, py, vx, vy, ax, ay]
   Mat6 P_ = Mat6::Identity();
-  std::deque<Snapshot> history_;                  // the track after each accepted measurement, newest last
+  std::deque<Snapshot> history_;                   // the track after each accepted measurement, newest last
   std::deque<std::pair<double, bool>> decisions_;  // recent stamps offered and what was decided
   double last_nis_ = 0.0;
   std::size_t accepted_ = 0, refused_ = 0;

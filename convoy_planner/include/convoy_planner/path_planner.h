@@ -30,16 +30,16 @@ public:
     Initialized,  ///< first crumb: artificial fill laid, cubic fitted
     Accepted,     ///< unique crumb: added, old ones forgotten, refitted, speed updated
     NotUnique,    ///< within uniqueness_radius_m of the last accepted crumb: dropped, speed input 0 (Eq 4.8)
-    NonFinite,    ///< NaN / inf in time or position, or beyond kMaxAbsTimeS / kMaxAbsPositionM: rejected, state untouched
-    OutOfOrder,   ///< not newer than the last crumb: rejected, state untouched
-    Refused       ///< not where the vehicle ahead can be (gate_leader, LeaderTrack): rejected, state untouched
+    NonFinite,  ///< NaN / inf in time or position, or beyond kMaxAbsTimeS / kMaxAbsPositionM: rejected, state untouched
+    OutOfOrder,  ///< not newer than the last crumb: rejected, state untouched
+    Refused      ///< not where the vehicle ahead can be (gate_leader, LeaderTrack): rejected, state untouched
   };
 
   struct CrumbReport
   {
     CrumbResult result = CrumbResult::NonFinite;
-    bool overflow = false;       ///< the buffer was full: the oldest crumb was dropped
-    std::size_t forgotten = 0;   ///< crumbs forgotten by the forget distance this time
+    bool overflow = false;      ///< the buffer was full: the oldest crumb was dropped
+    std::size_t forgotten = 0;  ///< crumbs forgotten by the forget distance this time
   };
 
   /// One cycle's desired state (what convoy_msgs/DesiredState carries).
@@ -49,20 +49,20 @@ public:
     double t = 0.0;                                      ///< cycle time, s
     Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< desired point in odom, m
     double path_angle = 0.0;                             ///< atan2(dy/dtau, dx/dtau), rad
-    double speed = 0.0;           ///< speed of the published point along the path (the controller's feed-forward),
-                                  ///< m/s: v_f (Eq 4.7) without smooth_desired; with it v_f plus the catch-up,
-                                  ///< acceleration-limited, negative while the point backs off
-    double filtered_speed = 0.0;  ///< v_f of Eq 4.7, m/s, >= 0 (0 while initializing)
-    double path_angle_rate = 0.0; ///< curvature * speed, rad/s
-    double tau = 0.0;                                    ///< normalised time of the desired point
-    double statistical_speed = 0.0;                      ///< v of Eq 4.6 (the filter input), m/s
+    double speed = 0.0;              ///< speed of the published point along the path (the controller's feed-forward),
+                                     ///< m/s: v_f (Eq 4.7) without smooth_desired; with it v_f plus the catch-up,
+                                     ///< acceleration-limited, negative while the point backs off
+    double filtered_speed = 0.0;     ///< v_f of Eq 4.7, m/s, >= 0 (0 while initializing)
+    double path_angle_rate = 0.0;    ///< curvature * speed, rad/s
+    double tau = 0.0;                ///< normalised time of the desired point
+    double statistical_speed = 0.0;  ///< v of Eq 4.6 (the filter input), m/s
     std::size_t crumbs_in_buffer = 0;
     std::size_t crumbs_accepted = 0;
-    std::size_t crumbs_refused = 0;      ///< breadcrumbs refused by the gate since the reset
-    std::size_t positions_refused = 0;   ///< leader positions refused by the gate since the reset
-    double leader_speed = 0.0;           ///< the leader's speed (LeaderTrack), m/s
-    double leader_accel = 0.0;           ///< its acceleration along its heading (negative: braking), m/s^2
-    bool time_reset = false;  ///< this cycle's time was before the previous one: the planner was reset
+    std::size_t crumbs_refused = 0;     ///< breadcrumbs refused by the gate since the reset
+    std::size_t positions_refused = 0;  ///< leader positions refused by the gate since the reset
+    double leader_speed = 0.0;          ///< the leader's speed (LeaderTrack), m/s
+    double leader_accel = 0.0;          ///< its acceleration along its heading (negative: braking), m/s^2
+    bool time_reset = false;            ///< this cycle's time was before the previous one: the planner was reset
   };
 
   /// Forgotten crumbs kept for display (the newest ones).
@@ -108,7 +108,10 @@ public:
   /// Arc length from the published point to the stop point while lost (0 otherwise), m.
   double lostRemainingM() const;
   /// Time since the loss began (0 when not lost), s, at the last cycle.
-  double lostElapsedS() const { return lost_ && std::isfinite(last_cycle_t_) ? std::max(0.0, last_cycle_t_ - lost_t0_) : 0.0; }
+  double lostElapsedS() const
+  {
+    return lost_ && std::isfinite(last_cycle_t_) ? std::max(0.0, last_cycle_t_ - lost_t0_) : 0.0;
+  }
   /// The follower's own speed now (its odometry), m/s: the time-headway spacing policy's v with
   /// headway_on_odometry (spacing_policy.h). Non-finite values are ignored; unused otherwise.
   void observeFollowerSpeed(double speed_mps);
@@ -173,14 +176,14 @@ private:
   Output out_;
 
   Status status_ = Status::Idle;
-  double t_start_;            // NaN until known
-  double last_cycle_t_;       // NaN before the first cycle
-  double last_rx_t_ = 0.0;    // stamp of the last crumb received (unique or not)
-  Crumb last_accepted_;       // last accepted real crumb (t: fit time, see time_offset_)
+  double t_start_;                // NaN until known
+  double last_cycle_t_;           // NaN before the first cycle
+  double last_rx_t_ = 0.0;        // stamp of the last crumb received (unique or not)
+  Crumb last_accepted_;           // last accepted real crumb (t: fit time, see time_offset_)
   double last_accepted_t_ = 0.0;  // its real stamp
-  double time_offset_ = 0.0;  // real time minus fit time: the waits cut to max_crumb_gap_s
-  std::size_t accepted_ = 0;  // real crumbs accepted since the reset
-  LeaderTrack track_;         // where the leader can be (gate_leader)
+  double time_offset_ = 0.0;      // real time minus fit time: the waits cut to max_crumb_gap_s
+  std::size_t accepted_ = 0;      // real crumbs accepted since the reset
+  LeaderTrack track_;             // where the leader can be (gate_leader)
   std::size_t crumbs_refused_ = 0, positions_refused_ = 0;
 
   Eigen::Vector2d prev_closest_ = Eigen::Vector2d::Zero();  // closest point at the last accepted crumb
@@ -192,27 +195,27 @@ private:
   bool stopped_ = false;      // the speed input was zeroed by speed_hold_s: the leader stood (restart_speed_after_stop)
   double point_speed_ = 0.0;  // speed of the published point in the last cycle, m/s (signed)
 
-  double t_oldest_ = 0.0;     // tau normalisation of the current cubic (time or chord length at tau 0)
-  double t_span_ = 1.0;       // and its span (s or m)
+  double t_oldest_ = 0.0;  // tau normalisation of the current cubic (time or chord length at tau 0)
+  double t_span_ = 1.0;    // and its span (s or m)
   double tau_closest_ = 1.0;
   double tau_follow_ = 0.0;
   /// Highest tau a desired point at tau_from may advance to at time t (leader's point, follow-distance cap).
   double advanceLimit(double t, double tau_from) const;
 
-  double tau_out_ = 0.0;      // the published (smoothed) desired point; tau_desired_ is the thesis's
-  double tau_cap_ = 0.0;      // follow point of the latest crumb received (unique or not): keep_follow_distance
-  double cap_t_ = 0.0;        // its stamp
-  double cap_speed_ = 0.0;    // the leader's speed bound since then: after a unique crumb Eq 4.6's speed, after a
-                              // non-unique one its mean speed since the last accepted crumb
+  double tau_out_ = 0.0;    // the published (smoothed) desired point; tau_desired_ is the thesis's
+  double tau_cap_ = 0.0;    // follow point of the latest crumb received (unique or not): keep_follow_distance
+  double cap_t_ = 0.0;      // its stamp
+  double cap_speed_ = 0.0;  // the leader's speed bound since then: after a unique crumb Eq 4.6's speed, after a
+                            // non-unique one its mean speed since the last accepted crumb
   double tau_desired_ = 0.0;
-  double path_angle_ = 0.0;   // last valid path angle (fallback where the derivative vanishes)
+  double path_angle_ = 0.0;  // last valid path angle (fallback where the derivative vanishes)
 
   // path memory on loss (markLost)
   bool lost_ = false;
-  bool lost_limit_ = false;   // a memory limit was hit (or the point came to rest): it stays where it stops
-  double lost_t0_ = 0.0;      // when the loss began, s
-  double lost_moved_ = 0.0;   // arc the published point moved since, m
-  double tau_stop_ = 0.0;     // where the point stops
+  bool lost_limit_ = false;  // a memory limit was hit (or the point came to rest): it stays where it stops
+  double lost_t0_ = 0.0;     // when the loss began, s
+  double lost_moved_ = 0.0;  // arc the published point moved since, m
+  double tau_stop_ = 0.0;    // where the point stops
   bool have_seen_ = false;
   Eigen::Vector2d last_seen_ = Eigen::Vector2d::Zero();  // last accepted leader measurement, odom, m
   double last_seen_t_ = 0.0;

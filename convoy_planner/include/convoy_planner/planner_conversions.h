@@ -24,16 +24,15 @@ enum class OdomCheck
 /// The follower's planar pose from odometry: *position (m) and *yaw (rad, (-pi, pi]; tf2::getYaw,
 /// wrapped when it is not: at pitch +-90 deg), written only when Ok.
 /// An empty header.frame_id is taken to be odom_frame.
-OdomCheck fromMsg(const nav_msgs::Odometry& msg, const std::string& odom_frame, Eigen::Vector2d* position,
-                  double* yaw);
+OdomCheck fromMsg(const nav_msgs::Odometry& msg, const std::string& odom_frame, Eigen::Vector2d* position, double* yaw);
 
 /// What a Breadcrumb (or a leader position, the same message) is to the planner.
 enum class CrumbCheck
 {
-  Ok,                 ///< a measurement to transform into odom
-  Lost,               ///< valid = false: no measurement (target lost or not confirmed): path memory
+  Ok,                    ///< a measurement to transform into odom
+  Lost,                  ///< valid = false: no measurement (target lost or not confirmed): path memory
   NonFiniteOrZeroStamp,  ///< valid but a non-finite position.x/y or a zero stamp: rejected
-  NoFrame,            ///< valid but header.frame_id empty (no tf can place it): rejected
+  NoFrame,               ///< valid but header.frame_id empty (no tf can place it): rejected
 };
 
 /// Checked in this order: Lost, NonFiniteOrZeroStamp, NoFrame.

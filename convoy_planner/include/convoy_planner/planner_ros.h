@@ -33,15 +33,15 @@ namespace convoy_planner
 /// ROS-side parameters (the core's are in PlannerParams).
 struct RosParams
 {
-  double rate_hz = 30.0;             ///< planner cycle and output rate, (0, 1000] Hz
-  std::string odom_frame = "odom";   ///< the follower's odometry frame (inertial frame N)
+  double rate_hz = 30.0;                 ///< planner cycle and output rate, (0, 1000] Hz
+  std::string odom_frame = "odom";       ///< the follower's odometry frame (inertial frame N)
   std::string base_frame = "base_link";  ///< the follower's body frame
-  int path_samples = 50;             ///< poses in planned_path, [2, 10000]
-  double tf_wait_s = 0.5;            ///< a crumb waits this long for its tf before it is dropped, [0, 10] s
-  double odom_timeout_s = 0.5;       ///< odometry older than this is not used for the follower's position, (0, 60] s
-  bool use_leader_position = true;   ///< also subscribe leader_position (the tracker's relative position every
-                                     ///< frame) and re-anchor the follow-distance cap on it (PathPlanner::observeLeader)
-  std::string cycle = "timer";       ///< "timer" (rate_hz) | "leader_position" (one cycle per leader_position message)
+  int path_samples = 50;                 ///< poses in planned_path, [2, 10000]
+  double tf_wait_s = 0.5;                ///< a crumb waits this long for its tf before it is dropped, [0, 10] s
+  double odom_timeout_s = 0.5;      ///< odometry older than this is not used for the follower's position, (0, 60] s
+  bool use_leader_position = true;  ///< also subscribe leader_position (the tracker's relative position every
+                                    ///< frame) and re-anchor the follow-distance cap on it (PathPlanner::observeLeader)
+  std::string cycle = "timer";      ///< "timer" (rate_hz) | "leader_position" (one cycle per leader_position message)
 
   /// Empty when valid, else every bad field in convoy_common/validation.h's format.
   std::string validate() const;
@@ -77,11 +77,11 @@ private:
 
   void crumbCallback(const convoy_msgs::BreadcrumbConstPtr& msg);  // subscriber thread(s)
   void leaderPositionCallback(const convoy_msgs::BreadcrumbConstPtr& msg);
-  void odomCallback(const nav_msgs::OdometryConstPtr& msg);        // subscriber thread(s)
-  void timerCallback(const ros::TimerEvent& ev);                   // timer thread
+  void odomCallback(const nav_msgs::OdometryConstPtr& msg);  // subscriber thread(s)
+  void timerCallback(const ros::TimerEvent& ev);             // timer thread
   /// One planner cycle at `now` (the newest camera image behind it: `source`). Call with planner_mutex_ held.
   void cycle(const ros::Time& now, const ros::Time& source);
-  void reconfigure(PlannerConfig& config, uint32_t level);         // dynamic_reconfigure thread
+  void reconfigure(PlannerConfig& config, uint32_t level);  // dynamic_reconfigure thread
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   // with planner_mutex_ held
@@ -108,8 +108,8 @@ private:
   ros::Time odom_stamp_;
   Pose2 odom_pose_;
   ros::Time last_cycle_;
-  ros::Time source_;          // newest stamp of a breadcrumb or leader position received (DesiredState.source_stamp)
-  bool input_cycles_ = false; // cycle == "leader_position"
+  ros::Time source_;           // newest stamp of a breadcrumb or leader position received (DesiredState.source_stamp)
+  bool input_cycles_ = false;  // cycle == "leader_position"
   std::size_t rejected_nonfinite_ = 0, rejected_tf_ = 0, not_unique_ = 0, overflows_ = 0;
 
   tf2_ros::Buffer tf_buffer_;

@@ -51,8 +51,8 @@ struct Roi
 /// Target colour statistics (tau_i, sigma_i of Eq 3.4) and the gains k_i.
 struct ColourModel
 {
-  Hsv mean;                    ///< tau: circular mean hue (deg), mean S, mean V
-  Hsv sigma;                   ///< sigma: circular std of hue (deg), std S, std V (each >= its floor)
+  Hsv mean;   ///< tau: circular mean hue (deg), mean S, mean V
+  Hsv sigma;  ///< sigma: circular std of hue (deg), std S, std V (each >= its floor)
   std::array<double, 3> gains{ { 3.0, 3.0, 3.0 } };  ///< k_H, k_S, k_V (> 0); mode decides which are infinite
   ColourMode mode = ColourMode::Hsv;
   /// In the hue-using modes a pixel with S below this has an undefined hue and counts as a
@@ -101,7 +101,8 @@ bool learnColourModelFrom(const Px& image, const Roi& roi, ColourMode mode, cons
   else if (roi.w <= 0 || roi.h <= 0)
     err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] has zero area";
   else if (roi.x < 0 || roi.y < 0 || static_cast<long long>(roi.x) + roi.w > static_cast<long long>(image.width()) ||
-           static_cast<long long>(roi.y) + roi.h > static_cast<long long>(image.height()))  // (int + int overflowed: fuzz_colour_model)
+           static_cast<long long>(roi.y) + roi.h >
+               static_cast<long long>(image.height()))  // (int + int overflowed: fuzz_colour_model)
     err << "ROI [" << roi.x << "," << roi.y << "," << roi.w << "," << roi.h << "] is not inside the " << image.width()
         << "x" << image.height() << " image";
   if (!err.str().empty())

@@ -105,14 +105,14 @@ private:
   convoy_msgs::SnakeStateConstPtr latest_;
   std::unique_ptr<BreadcrumbSchedule> schedule_;
   bool was_lost_ = false;
-  bool have_info_ = false;     // a CameraInfo was accepted and is in use
-  bool info_refused_ = false;  // the latest CameraInfo was refused: no valid breadcrumbs
-  std::string info_error_;     // why (checkIntrinsics), with its source
-  std::string info_source_;    // "camera/camera_info" or "camera_info_url <url>"
+  bool have_info_ = false;                    // a CameraInfo was accepted and is in use
+  bool info_refused_ = false;                 // the latest CameraInfo was refused: no valid breadcrumbs
+  std::string info_error_;                    // why (checkIntrinsics), with its source
+  std::string info_source_;                   // "camera/camera_info" or "camera_info_url <url>"
   Intrinsics info_intrinsics_, last_info_k_;  // accepted / latest received
   unsigned last_info_w_ = 0, last_info_h_ = 0;
   bool have_last_info_ = false;
-  double camera_info_wait_s_ = 1.0;    // no CameraInfo yet: wait this long (image time) before guessing
+  double camera_info_wait_s_ = 1.0;      // no CameraInfo yet: wait this long (image time) before guessing
   mutable ros::Time first_state_stamp_;  // of the first snake state asking for intrinsics
   unsigned long state_count_ = 0;
   unsigned long crumbs_ = 0, valid_crumbs_ = 0;

@@ -21,12 +21,12 @@ namespace convoy_tracking
 {
 struct PanControllerParams
 {
-  double deadband_rad = 0.035;       ///< rad (2 deg, ~29 px at f = 835 px): a bearing within it leaves the command
-  double max_rate_rps = 1.571;       ///< rad/s (90 deg/s, the VC-C4's fastest): the command's slew limit
-  double limit_rad = 1.710;          ///< rad (98 deg, the VC-C4's): commands stay within +-limit_rad
-  double search_rate_rps = 0.524;    ///< rad/s (30 deg/s): the sweep's speed while the target is lost
-  double search_delay_s = 0.5;       ///< s: lost this long before the sweep starts (short losses hold the pan)
-  double max_step_s = 0.5;           ///< s: a longer gap between frames counts as this long (a stall moves nothing far)
+  double deadband_rad = 0.035;     ///< rad (2 deg, ~29 px at f = 835 px): a bearing within it leaves the command
+  double max_rate_rps = 1.571;     ///< rad/s (90 deg/s, the VC-C4's fastest): the command's slew limit
+  double limit_rad = 1.710;        ///< rad (98 deg, the VC-C4's): commands stay within +-limit_rad
+  double search_rate_rps = 0.524;  ///< rad/s (30 deg/s): the sweep's speed while the target is lost
+  double search_delay_s = 0.5;     ///< s: lost this long before the sweep starts (short losses hold the pan)
+  double max_step_s = 0.5;         ///< s: a longer gap between frames counts as this long (a stall moves nothing far)
 
   /// Empty when valid, else names the parameter, its value and the allowed range.
   std::string validate() const;
@@ -74,10 +74,10 @@ private:
   bool have_t_ = false, seen_ = false;
   double last_t_ = 0.0;
   double command_ = 0.0;
-  double last_direction_ = 0.0;     ///< rad in the body: pan + bearing when last seen
-  double direction_rate_ = 0.0;     ///< rad/s: how the direction was changing when last seen (low-passed)
+  double last_direction_ = 0.0;  ///< rad in the body: pan + bearing when last seen
+  double direction_rate_ = 0.0;  ///< rad/s: how the direction was changing when last seen (low-passed)
   double last_seen_t_ = 0.0;
-  double sweep_sign_ = 1.0;         ///< +1: sweeping left
+  double sweep_sign_ = 1.0;  ///< +1: sweeping left
   bool sweeping_ = false;
 };
 

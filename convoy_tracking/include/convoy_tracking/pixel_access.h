@@ -103,7 +103,10 @@ struct Mono
   int w, h;
   int width() const { return w; }
   int height() const { return h; }
-  void rgb(int x, int y, double out[3]) const { out[0] = out[1] = out[2] = data[static_cast<std::size_t>(y) * step + x]; }
+  void rgb(int x, int y, double out[3]) const
+  {
+    out[0] = out[1] = out[2] = data[static_cast<std::size_t>(y) * step + x];
+  }
 };
 
 /// yuv422: UYVY (kUyvy = true: U Y0 V Y1) or YUYV (false: Y0 U Y1 V); a pixel pair shares U and V.

@@ -24,12 +24,12 @@ struct Intrinsics
 
 struct InterfaceParams
 {
-  double depth_gain = 50.067;        ///< gamma = D b = L f (Eq 3.15), m px, (0, 1e6]
-  double focal_length_px = 835.235;  ///< calibrated f (Eq 3.10), px; used when no CameraInfo, (0, 1e6]
+  double depth_gain = 50.067;          ///< gamma = D b = L f (Eq 3.15), m px, (0, 1e6]
+  double focal_length_px = 835.235;    ///< calibrated f (Eq 3.10), px; used when no CameraInfo, (0, 1e6]
   double switch_angle_rad = M_PI / 4;  ///< Eq 3.17: minor axis below |Phi| < this, major at and above, (0, pi/2)
-  std::string depth_axis = "switch"; ///< "switch" (Eq 3.17), "minor" or "major" (for the Fig 3.6/3.7 study)
+  std::string depth_axis = "switch";   ///< "switch" (Eq 3.17), "minor" or "major" (for the Fig 3.6/3.7 study)
   Eigen::Vector3d camera_in_body{ 0.1, 0.0, 0.3 };  ///< optical centre in base_link, m
-  double breadcrumb_rate_hz = 1.0;   ///< Table 6.1, (0, 1000]
+  double breadcrumb_rate_hz = 1.0;                  ///< Table 6.1, (0, 1000]
   /// A CameraInfo fx more than this fraction away from focal_length_px (the f the depth gain was
   /// calibrated with, gamma = L f) is refused (checkIntrinsics), (0, 1]
   double focal_tolerance = 0.2;
@@ -69,11 +69,11 @@ struct SnakeMeasurement
 struct RelativePosition
 {
   bool valid = false;
-  std::string error;                  ///< why not valid
-  double depth_m = 0.0;               ///< D along the optical axis (Eq 3.16-3.17)
-  double bearing_rad = 0.0;           ///< from the optical axis, positive to the left (REP-103)
+  std::string error;         ///< why not valid
+  double depth_m = 0.0;      ///< D along the optical axis (Eq 3.16-3.17)
+  double bearing_rad = 0.0;  ///< from the optical axis, positive to the left (REP-103)
   DepthAxis axis = DepthAxis::Minor;
-  double b_px = 0.0;                  ///< the side length used: 2h or 2l (l, h of Eq 3.9 are half-sides)
+  double b_px = 0.0;                                 ///< the side length used: 2h or 2l (l, h of Eq 3.9 are half-sides)
   Eigen::Vector3d camera = Eigen::Vector3d::Zero();  ///< in the camera optical frame, m
   Eigen::Vector3d body = Eigen::Vector3d::Zero();    ///< in base_link, m
 };

@@ -39,8 +39,8 @@ enum class LostReason : std::uint8_t
   SelfIntersection = 4,
   BadImage = 5,
   NoModel = 6,
-  Identity = 7,     ///< the contour jumped (area or centroid changed more in a frame than the target can)
-  Unconfirmed = 8   ///< (Acquiring) the candidate does not match the last known target yet
+  Identity = 7,    ///< the contour jumped (area or centroid changed more in a frame than the target can)
+  Unconfirmed = 8  ///< (Acquiring) the candidate does not match the last known target yet
 };
 enum SnakeFlags : std::uint8_t
 {
@@ -63,7 +63,7 @@ struct SnakeResult
   ContourMoments moments;     ///< while lost: the last good moments
   double colour_match = 0.0;  ///< mean eps of the interior samples
   int iterations = 0;
-  double time_ms = 0.0;       ///< wall time of track(), ms
+  double time_ms = 0.0;  ///< wall time of track(), ms
 };
 
 class Snake
@@ -151,11 +151,11 @@ private:
   std::vector<int> last_sign_;  // per-point sign of the last pressure
   std::vector<double> scratch_steps_;
   std::vector<int> scratch_signs_;
-  bool tracking_ = false;    // the contour is on the confirmed target
-  bool acquiring_ = false;   // the contour is on a candidate being confirmed
-  int confirm_count_ = 0;    // frames the candidate has been tracked
-  ContourMoments candidate_; // the candidate's moments in the last frame
-  int frames_lost_ = 0;      // frames since the last Tracking frame
+  bool tracking_ = false;     // the contour is on the confirmed target
+  bool acquiring_ = false;    // the contour is on a candidate being confirmed
+  int confirm_count_ = 0;     // frames the candidate has been tracked
+  ContourMoments candidate_;  // the candidate's moments in the last frame
+  int frames_lost_ = 0;       // frames since the last Tracking frame
   bool have_good_ = false;
   ContourMoments last_good_;
   Roi last_good_box_;

@@ -34,13 +34,14 @@ namespace convoy_tracking
 /// Wrapper-only options (the snake's own parameters are SnakeParams).
 struct TrackerOptions
 {
-  std::vector<int> roi;              ///< [x, y, w, h] px of the first image; empty: auto-acquire
+  std::vector<int> roi;                            ///< [x, y, w, h] px of the first image; empty: auto-acquire
   std::vector<double> target_rgb{ 230, 40, 140 };  ///< colour to auto-acquire, sRGB 0..255 (scenario Target::colour)
   std::vector<double> target_hsv_std{ 3.0, 0.05, 0.05 };  ///< its spread: hue deg, S, V
-  bool publish_view_address = false; ///< test hook: publish ~view_address
-  bool force_copy = false;           ///< test hook (negative control): copy every image before wrapping it
-  bool publish_timing = false;       ///< benchmark hook: publish ~callback_cpu
-  double overlay_rate_hz = 10.0;     ///< most overlay images per second of image time (a debug view; each costs a frame copy)
+  bool publish_view_address = false;                      ///< test hook: publish ~view_address
+  bool force_copy = false;      ///< test hook (negative control): copy every image before wrapping it
+  bool publish_timing = false;  ///< benchmark hook: publish ~callback_cpu
+  double overlay_rate_hz =
+      10.0;  ///< most overlay images per second of image time (a debug view; each costs a frame copy)
   std::string validate() const;
 };
 

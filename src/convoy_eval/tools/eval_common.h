@@ -35,9 +35,9 @@ Errors compare(const ContourMoments& measured, const ContourMoments& truth);
 struct DepthPoint
 {
   double yaw_deg = 0, pitch_deg = 0, roll_deg = 0;
-  bool tracked = false;          ///< the snake tracked the rendered image
-  double phi_deg = 0;            ///< snake principal angle
-  double err_major = NAN, err_minor = NAN, err_switch = NAN;        ///< from the snake, relative (0.1 = 10 %)
+  bool tracked = false;                                                ///< the snake tracked the rendered image
+  double phi_deg = 0;                                                  ///< snake principal angle
+  double err_major = NAN, err_minor = NAN, err_switch = NAN;           ///< from the snake, relative (0.1 = 10 %)
   double an_err_major = NAN, an_err_minor = NAN, an_err_switch = NAN;  ///< from the analytic polygon moments
 };
 

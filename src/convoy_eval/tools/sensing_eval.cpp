@@ -113,8 +113,9 @@ sensor_msgs::CameraInfo cameraInfo(const convoy_sim::PinholeCamera& c)
 
 struct Result
 {
-  double crumb_scatter_m = NAN, crumb_robust_m = NAN, frame_scatter_m = NAN, mean_depth_error_m = NAN, mean_lateral_error_m = NAN;
-  double rms_error_m = NAN;          ///< every frame's position against the true target position
+  double crumb_scatter_m = NAN, crumb_robust_m = NAN, frame_scatter_m = NAN, mean_depth_error_m = NAN,
+         mean_lateral_error_m = NAN;
+  double rms_error_m = NAN;              ///< every frame's position against the true target position
   double fixed_mount_rms_error_m = NAN;  ///< the same frames through the fixed mount (ignoring the pan)
   int crumbs = 0, frames = 0, lost_frames = 0;
 };
@@ -193,8 +194,8 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
     if (r.status != SnakeStatus::Tracking)
     {
       if (trace)
-        std::printf("    lost  t %6.2f s  target yaw %5.1f deg  %s: %s  area %.0f px2\n", t, target.pose.yaw * 180.0 / M_PI,
-                    statusName(r.status), reasonName(r.reason), r.moments.m00);
+        std::printf("    lost  t %6.2f s  target yaw %5.1f deg  %s: %s  area %.0f px2\n", t,
+                    target.pose.yaw * 180.0 / M_PI, statusName(r.status), reasonName(r.reason), r.moments.m00);
       ++out.lost_frames;
       continue;
     }
@@ -220,8 +221,8 @@ Result run(const convoy_sim::Scenario& scenario, bool yaw_study, double distance
     {
       crumbs.push_back(p);
       if (trace)
-        std::printf("    crumb t %6.2f s  target yaw %5.1f deg  x %.4f m  y %+.4f m\n", t, target.pose.yaw * 180.0 / M_PI,
-                    p.x(), p.y());
+        std::printf("    crumb t %6.2f s  target yaw %5.1f deg  x %.4f m  y %+.4f m\n", t,
+                    target.pose.yaw * 180.0 / M_PI, p.x(), p.y());
     }
   }
   out.crumbs = static_cast<int>(crumbs.size());
@@ -258,11 +259,14 @@ int sensingEval(int argc, char** argv)
     std::fprintf(stderr, "tracking_eval sensing: --pan-amplitude-deg must be in [0, 60] deg, --pan-period-s >= 1 s\n");
     return 2;
   }
-  if (file.empty() || !(distance > 0.3) || !(seconds >= 5.0) || (study != "stationary" && study != "yaw" && study != "both"))
+  if (file.empty() || !(distance > 0.3) || !(seconds >= 5.0) ||
+      (study != "stationary" && study != "yaw" && study != "both"))
   {
-    std::fprintf(stderr, "usage: tracking_eval sensing --scenario FILE [--realism clean|thesis_hardware] [--only EFFECT]\n"
-                         "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv] [--trace]\n"
-                         "       [--pan-amplitude-deg A (the camera pans A sin(2 pi t / T))] [--pan-period-s T]\n");
+    std::fprintf(
+        stderr,
+        "usage: tracking_eval sensing --scenario FILE [--realism clean|thesis_hardware] [--only EFFECT]\n"
+        "       [--study stationary|yaw|both] [--distance M (> 0.3)] [--seconds S (>= 5)] [--seed N] [--csv] [--trace]\n"
+        "       [--pan-amplitude-deg A (the camera pans A sin(2 pi t / T))] [--pan-period-s T]\n");
     return 2;
   }
   convoy_sim::Scenario s = convoy_sim::loadScenario(file, realism);
@@ -270,7 +274,8 @@ int sensingEval(int argc, char** argv)
   std::string config = convoy_sim::realismName(s.realism);
   if (!only.empty())
   {
-    convoy_sim::keepOnlyEffect(&s, realism.empty() ? convoy_sim::kDefaultRealism : convoy_sim::parseRealism(realism), only);
+    convoy_sim::keepOnlyEffect(&s, realism.empty() ? convoy_sim::kDefaultRealism : convoy_sim::parseRealism(realism),
+                               only);
     config = "clean+" + only;
   }
   if (!csv)
@@ -287,13 +292,15 @@ int sensingEval(int argc, char** argv)
                   100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m, 100.0 * r.crumb_robust_m,
                   pan.amplitude_rad * 180.0 / M_PI, 100.0 * r.rms_error_m, 100.0 * r.fixed_mount_rms_error_m);
     else
-      std::printf("  %-10s breadcrumb scatter %.3f cm (robust %.3f cm; %d crumbs at 1 Hz), every frame %.3f cm (%d frames, %d lost), "
-                  "mean error depth %+.2f cm lateral %+.2f cm\n",
-                  st, 100.0 * r.crumb_scatter_m, 100.0 * r.crumb_robust_m, r.crumbs, 100.0 * r.frame_scatter_m, r.frames, r.lost_frames,
-                  100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m);
+      std::printf(
+          "  %-10s breadcrumb scatter %.3f cm (robust %.3f cm; %d crumbs at 1 Hz), every frame %.3f cm (%d frames, %d lost), "
+          "mean error depth %+.2f cm lateral %+.2f cm\n",
+          st, 100.0 * r.crumb_scatter_m, 100.0 * r.crumb_robust_m, r.crumbs, 100.0 * r.frame_scatter_m, r.frames,
+          r.lost_frames, 100.0 * r.mean_depth_error_m, 100.0 * r.mean_lateral_error_m);
     if (!csv && pan.amplitude_rad > 0.0)
-      std::printf("  %-10s pan %.1f deg amplitude, %.1f s period: rms error %.3f cm (through the fixed mount %.3f cm)\n", st,
-                  pan.amplitude_rad * 180.0 / M_PI, pan.period_s, 100.0 * r.rms_error_m, 100.0 * r.fixed_mount_rms_error_m);
+      std::printf(
+          "  %-10s pan %.1f deg amplitude, %.1f s period: rms error %.3f cm (through the fixed mount %.3f cm)\n", st,
+          pan.amplitude_rad * 180.0 / M_PI, pan.period_s, 100.0 * r.rms_error_m, 100.0 * r.fixed_mount_rms_error_m);
   }
   return 0;
 }

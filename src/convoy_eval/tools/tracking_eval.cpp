@@ -308,8 +308,8 @@ int bench(int argc, char** argv)
       }
       char line[256];
       std::snprintf(line, sizeof(line), "snake_encoding,%s,640,480,%zu,%.4f,%.4f,%.4f,%d,%.4f\n",
-                    grey ? "mono8 (mode value; ROI)" : enc.c_str(), times.size(),
-                    percentile(times, 0.5), mean(times), percentile(times, 0.95), tracked, mean(errs));
+                    grey ? "mono8 (mode value; ROI)" : enc.c_str(), times.size(), percentile(times, 0.5), mean(times),
+                    percentile(times, 0.95), tracked, mean(errs));
       csv << line;
       std::printf("%-22s %-9s %10.4f %10.4f %10.4f %8d %10.3f\n", "snake 640x480", enc.c_str(), percentile(times, 0.5),
                   mean(times), percentile(times, 0.95), tracked, mean(errs));
@@ -460,8 +460,8 @@ int accuracy(int argc, char** argv)
       const SnakeResult r = snake.track(view);
       if (f == 0 || r.status != SnakeStatus::Tracking)
         continue;
-      const RelativePosition rp =
-          computeRelativePosition({ r.moments.xc, r.moments.yc, r.moments.l, r.moments.h, r.moments.phi }, k, ip);
+      const RelativePosition rp = computeRelativePosition(
+          { r.moments.xc, r.moments.yc, r.moments.l, r.moments.h, r.moments.phi }, k, ip);
       depth.push_back(rp.depth_m);
       x.push_back(rp.body.x());
       y.push_back(rp.body.y());
@@ -507,8 +507,8 @@ int accuracy(int argc, char** argv)
         ++lost;
         continue;
       }
-      const RelativePosition rp =
-          computeRelativePosition({ r.moments.xc, r.moments.yc, r.moments.l, r.moments.h, r.moments.phi }, k, ip);
+      const RelativePosition rp = computeRelativePosition(
+          { r.moments.xc, r.moments.yc, r.moments.l, r.moments.h, r.moments.phi }, k, ip);
       x.push_back(rp.body.x());
       y.push_back(rp.body.y());
     }
@@ -746,9 +746,9 @@ int snapshot(int argc, char** argv)
     cv::Mat big;
     cv::resize(full(crop & cv::Rect(0, 0, full.cols, full.rows)), big, cv::Size(480, 360), 0, 0, cv::INTER_NEAREST);
     char text[160];
-    std::snprintf(text, sizeof(text), "%s  %s%s  A=%.0f px2  Phi=%.1f deg", k == 0 ? "yaw 35, roll 8 deg" : "30 % occluded",
-                  statusName(r.status), (r.flags & kFlagPartial) ? " (partial)" : "", r.moments.m00,
-                  r.moments.phi * 180 / M_PI);
+    std::snprintf(text, sizeof(text), "%s  %s%s  A=%.0f px2  Phi=%.1f deg",
+                  k == 0 ? "yaw 35, roll 8 deg" : "30 % occluded", statusName(r.status),
+                  (r.flags & kFlagPartial) ? " (partial)" : "", r.moments.m00, r.moments.phi * 180 / M_PI);
     cv::putText(big, text, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     panels.push_back(big);
   }
@@ -820,6 +820,7 @@ int main(int argc, char** argv)
     std::cerr << "tracking_eval: " << e.what() << "\n";
     return 2;
   }
-  std::cerr << "usage: tracking_eval bench|accuracy|depth-study|snapshot|video|sensing [--out FILE.csv] [--frames N] [--step DEG]\n";
+  std::cerr
+      << "usage: tracking_eval bench|accuracy|depth-study|snapshot|video|sensing [--out FILE.csv] [--frames N] [--step DEG]\n";
   return 2;
 }

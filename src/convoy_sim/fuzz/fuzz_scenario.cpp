@@ -44,8 +44,8 @@ void checkScenario(const Scenario& s)
                    p.length_m, p.speed_mps);
         break;
       case PathSegment::Kind::Arc:
-        FUZZ_CHECK(fin(p.angle_rad) && p.angle_rad != 0.0 && fin(p.radius_m) && p.radius_m > 0.0 &&
-                       fin(p.speed_mps) && p.speed_mps > 0.0,
+        FUZZ_CHECK(fin(p.angle_rad) && p.angle_rad != 0.0 && fin(p.radius_m) && p.radius_m > 0.0 && fin(p.speed_mps) &&
+                       p.speed_mps > 0.0,
                    "arc %g radius %g at %g", p.angle_rad, p.radius_m, p.speed_mps);
         break;
       case PathSegment::Kind::Stop:
@@ -72,23 +72,23 @@ void checkScenario(const Scenario& s)
     FUZZ_CHECK(f.follows == "leader" || names.count(f.follows), "'%s' follows '%s'", f.name.c_str(), f.follows.c_str());
     FUZZ_CHECK(names.insert(f.name).second, "duplicate follower '%s'", f.name.c_str());
     FUZZ_CHECK(fin(f.start.x) && fin(f.start.y) && fin(f.start.yaw), "follower start not finite");
-    FUZZ_CHECK(fin(f.follow_distance_m) && f.follow_distance_m > 0 && fin(f.forget_distance_m) &&
-                   f.forget_distance_m > 0,
-               "follow %g forget %g", f.follow_distance_m, f.forget_distance_m);
+    FUZZ_CHECK(
+        fin(f.follow_distance_m) && f.follow_distance_m > 0 && fin(f.forget_distance_m) && f.forget_distance_m > 0,
+        "follow %g forget %g", f.follow_distance_m, f.forget_distance_m);
     const OdometryErrors& o = f.odometry;
     FUZZ_CHECK(std::fabs(o.wheel_radius_error_right) < 0.5 && std::fabs(o.wheel_radius_error_left) < 0.5 &&
                    o.slip_noise >= 0.0 && o.slip_noise < 1.0,
                "odometry errors out of range");
   }
   const Camera& c = s.camera;
-  FUZZ_CHECK(c.width > 0 && c.height > 0 && fin(c.rate_hz) && c.rate_hz > 0 && fin(c.fx) && c.fx > 0 && fin(c.fy) &&
-                 c.fy > 0,
-             "camera %d x %d at %g Hz, f %g %g", c.width, c.height, c.rate_hz, c.fx, c.fy);
+  FUZZ_CHECK(
+      c.width > 0 && c.height > 0 && fin(c.rate_hz) && c.rate_hz > 0 && fin(c.fx) && c.fx > 0 && fin(c.fy) && c.fy > 0,
+      "camera %d x %d at %g Hz, f %g %g", c.width, c.height, c.rate_hz, c.fx, c.fy);
   FUZZ_CHECK(c.cx == -1.0 || (c.cx >= 0.0 && c.cx <= c.width), "cx %g", c.cx);
   FUZZ_CHECK(c.cy == -1.0 || (c.cy >= 0.0 && c.cy <= c.height), "cy %g", c.cy);
-  FUZZ_CHECK(fin(c.noise_std) && c.noise_std >= 0 && fin(c.mount_x) && fin(c.mount_y) && fin(c.mount_z) &&
-                 c.mount_z > 0,
-             "camera noise %g mount (%g %g %g)", c.noise_std, c.mount_x, c.mount_y, c.mount_z);
+  FUZZ_CHECK(
+      fin(c.noise_std) && c.noise_std >= 0 && fin(c.mount_x) && fin(c.mount_y) && fin(c.mount_z) && c.mount_z > 0,
+      "camera noise %g mount (%g %g %g)", c.noise_std, c.mount_x, c.mount_y, c.mount_z);
   double gmin = 1.0, gmax = 1.0;
   for (std::size_t i = 0; i < s.lighting.size(); ++i)
   {
@@ -119,8 +119,8 @@ void checkScenario(const Scenario& s)
   for (double tt : times)
   {
     const double g = s.lightingGain(tt);
-    FUZZ_CHECK(fin(g) && g >= gmin * (1 - 1e-12) && g <= gmax * (1 + 1e-12), "lighting gain %g at t %g, keys in [%g, %g]",
-               g, tt, gmin, gmax);
+    FUZZ_CHECK(fin(g) && g >= gmin * (1 - 1e-12) && g <= gmax * (1 + 1e-12),
+               "lighting gain %g at t %g, keys in [%g, %g]", g, tt, gmin, gmax);
   }
 }
 }  // namespace

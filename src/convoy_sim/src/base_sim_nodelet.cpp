@@ -13,8 +13,15 @@ class BaseSimNodelet : public nodelet::Nodelet
   // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
   void onInit() override
   {
-    try { base_ = std::make_unique<BaseSimRos>(getNodeHandle(), getPrivateNodeHandle()); }
-    catch (const std::exception& e) { NODELET_FATAL("base_sim not started: %s", e.what()); throw; }
+    try
+    {
+      base_ = std::make_unique<BaseSimRos>(getNodeHandle(), getPrivateNodeHandle());
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("base_sim not started: %s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<BaseSimRos> base_;
 };

@@ -44,7 +44,8 @@ void BaseSimParams::validate() const
           std::to_string(integration_rate_hz), "in [100, 1000] Hz");
   require(std::isfinite(initial_pose.x) && std::isfinite(initial_pose.y) && std::isfinite(initial_pose.yaw),
           "initial_pose", "non-finite", "finite");
-  require(scenario_file.empty() || !vehicle.empty(), "vehicle", vehicle, "\"leader\" or a follower name when scenario_file is set");
+  require(scenario_file.empty() || !vehicle.empty(), "vehicle", vehicle,
+          "\"leader\" or a follower name when scenario_file is set");
 }
 
 void readDiffDriveParams(const ros::NodeHandle& nh, DiffDriveParams& d)
@@ -105,7 +106,8 @@ BaseSimParams loadBaseSimParams(const ros::NodeHandle& pnh)
           index = static_cast<int>(i) + 1;
         }
       if (index < 0)
-        throw std::invalid_argument("vehicle = '" + p.vehicle + "': not \"leader\" nor a follower of " + p.scenario_file);
+        throw std::invalid_argument("vehicle = '" + p.vehicle + "': not \"leader\" nor a follower of " +
+                                    p.scenario_file);
     }
     // one RNG stream per vehicle, fixed by the scenario's seed, unless ~seed is given
     if (!seed_given)
@@ -121,10 +123,11 @@ BaseSimRos::BaseSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadBa
   const bool p2os = params_.contract == "p2os";
   core_->setEnabled(!p2os);  // p2os: motors start disabled
   ROS_INFO_STREAM("base_sim [" << nh_.getNamespace() << "]: contract " << params_.contract << ", frames "
-                  << params_.odom_frame << " -> " << params_.base_frame << " (truth in " << params_.world_frame
-                  << "), start (" << params_.initial_pose.x << " m, " << params_.initial_pose.y << " m, "
-                  << params_.initial_pose.yaw << " rad), publish " << params_.publish_rate_hz << " Hz, integrate "
-                  << params_.integration_rate_hz << " Hz; " << params_.drive.describe());
+                               << params_.odom_frame << " -> " << params_.base_frame << " (truth in "
+                               << params_.world_frame << "), start (" << params_.initial_pose.x << " m, "
+                               << params_.initial_pose.y << " m, " << params_.initial_pose.yaw << " rad), publish "
+                               << params_.publish_rate_hz << " Hz, integrate " << params_.integration_rate_hz << " Hz; "
+                               << params_.drive.describe());
 
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>(p2os ? "pose" : "odom", 10);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
@@ -135,7 +138,8 @@ BaseSimRos::BaseSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadBa
     publishMotorState();
   }
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BaseSimRos::cmdVelCallback, this, ros::TransportHints().tcpNoDelay());
-  integrate_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.integration_rate_hz), &BaseSimRos::integrateTimer, this);
+  integrate_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.integration_rate_hz), &BaseSimRos::integrateTimer,
+                                     this);
   publish_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &BaseSimRos::publishTimer, this);
 }
 
@@ -151,8 +155,8 @@ bool BaseSimRos::syncTime(const ros::Time& now)
   }
   if (now.toSec() < core_->time())
   {
-    ROS_WARN_STREAM_THROTTLE(1.0, "base_sim [" << nh_.getNamespace() << "]: time went backwards ("
-                                               << core_->time() << " s -> " << now.toSec()
+    ROS_WARN_STREAM_THROTTLE(1.0, "base_sim [" << nh_.getNamespace() << "]: time went backwards (" << core_->time()
+                                               << " s -> " << now.toSec()
                                                << " s); keeping the pose, dropping the command");
     core_->resetTime(now.toSec());
   }
@@ -170,18 +174,20 @@ void BaseSimRos::cmdVelCallback(const geometry_msgs::Twist::ConstPtr& msg)
   const unsigned long clipped_before = core_->clippedCommands();
   if (!core_->setCommand(now.toSec(), msg->linear.x, msg->angular.z))
     ROS_WARN_STREAM_THROTTLE(1.0, "base_sim [" << nh_.getNamespace() << "]: ignoring cmd_vel with non-finite "
-                                               << "linear.x = " << msg->linear.x << " / angular.z = " << msg->angular.z);
+                                               << "linear.x = " << msg->linear.x
+                                               << " / angular.z = " << msg->angular.z);
   else if (core_->clippedCommands() != clipped_before)
     ROS_WARN_STREAM_THROTTLE(1.0, "base_sim [" << nh_.getNamespace() << "]: cmd_vel linear.x = " << msg->linear.x
                                                << " m/s / angular.z = " << msg->angular.z << " rad/s beyond the limits "
-                                               << core_->params().max_speed_mps << " m/s / " << core_->params().maxYawRate()
-                                               << " rad/s: clipped (" << core_->clippedCommands() << " so far)");
+                                               << core_->params().max_speed_mps << " m/s / "
+                                               << core_->params().maxYawRate() << " rad/s: clipped ("
+                                               << core_->clippedCommands() << " so far)");
   if (msg->linear.y != 0.0 || msg->linear.z != 0.0 || msg->angular.x != 0.0 || msg->angular.y != 0.0)
-    ROS_WARN_STREAM_THROTTLE(5.0, "base_sim [" << nh_.getNamespace()
-                                               << "]: cmd_vel linear.y/z, angular.x/y ignored (differential drive)");
+    ROS_WARN_STREAM_THROTTLE(
+        5.0, "base_sim [" << nh_.getNamespace() << "]: cmd_vel linear.y/z, angular.x/y ignored (differential drive)");
   if (!core_->enabled())
-    ROS_WARN_STREAM_THROTTLE(5.0, "base_sim [" << nh_.getNamespace()
-                                               << "]: motors disabled: publish 1 on cmd_motor_state to enable");
+    ROS_WARN_STREAM_THROTTLE(
+        5.0, "base_sim [" << nh_.getNamespace() << "]: motors disabled: publish 1 on cmd_motor_state to enable");
 }
 
 void BaseSimRos::motorStateCallback(const std_msgs::Int32::ConstPtr& msg)

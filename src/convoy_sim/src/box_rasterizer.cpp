@@ -183,12 +183,15 @@ BoxRasterizer::Prepared BoxRasterizer::prepare(const BoxObstacle& box, const Eig
     double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
     for (int k = 0; k < q.n; ++k)
     {
-      umin = std::min(umin, q.p[k].x()); umax = std::max(umax, q.p[k].x());
-      vmin = std::min(vmin, q.p[k].y()); vmax = std::max(vmax, q.p[k].y());
+      umin = std::min(umin, q.p[k].x());
+      umax = std::max(umax, q.p[k].x());
+      vmin = std::min(vmin, q.p[k].y());
+      vmax = std::max(vmax, q.p[k].y());
     }
     if (!(umax >= -1.0 && vmax >= -1.0 && umin <= camera_.width && vmin <= camera_.height))
       continue;  // out of view (or not finite)
-    const PixelRect fr{ static_cast<int>(std::floor(std::max(umin, -1.0))) - 1, static_cast<int>(std::floor(std::max(vmin, -1.0))) - 1,
+    const PixelRect fr{ static_cast<int>(std::floor(std::max(umin, -1.0))) - 1,
+                        static_cast<int>(std::floor(std::max(vmin, -1.0))) - 1,
                         static_cast<int>(std::ceil(std::min(umax, camera_.width + 1.0))) + 1,
                         static_cast<int>(std::ceil(std::min(vmax, camera_.height + 1.0))) + 1 };
     p.bounds.unite(fr.intersect(image));

@@ -28,11 +28,11 @@ public:
   /// One face of a box turned towards the camera, projected.
   struct Face
   {
-    int f = 0;               ///< 0..5: +x -x +y -y +z -z
-    EdgePoly poly;           ///< its image (px), clipped to the near plane
-    int v0 = 0, v1 = -1;     ///< rows it may cover
-    double plane = 0.0;      ///< (+-half - o) along its axis: the ray's t is plane / d[axis]
-    Rgb plain, banded;       ///< its colour away from and on the 2 cm edge bands
+    int f = 0;            ///< 0..5: +x -x +y -y +z -z
+    EdgePoly poly;        ///< its image (px), clipped to the near plane
+    int v0 = 0, v1 = -1;  ///< rows it may cover
+    double plane = 0.0;   ///< (+-half - o) along its axis: the ray's t is plane / d[axis]
+    Rgb plain, banded;    ///< its colour away from and on the 2 cm edge bands
   };
   /// A box seen from a camera pose: what drawRow() needs, computed once per frame.
   struct Prepared
@@ -44,7 +44,7 @@ public:
     bool camera_inside = false;
     std::array<Face, 3> faces;  ///< at most three faces of a box are turned towards a camera outside it
     int n_faces = 0;
-    PixelRect bounds;         ///< pixels it can cover (empty: none)
+    PixelRect bounds;  ///< pixels it can cover (empty: none)
   };
   Prepared prepare(const BoxObstacle& box, const Eigen::Isometry3d& T_world_camera) const;
   /// Moves the principal point's row (px), as RoomRasterizer::setPrincipalRow.

@@ -17,8 +17,10 @@ void fitRoom(const Scenario& s, double margin_m, Backdrop* room)
 {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   auto add = [&](double x, double y) {
-    x0 = std::min(x0, x); x1 = std::max(x1, x);
-    y0 = std::min(y0, y); y1 = std::max(y1, y);
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
   };
   // the leader's path, integrated in 0.1 m steps
   double x = s.leader.start.x, y = s.leader.start.y, th = s.leader.start.yaw;
@@ -106,15 +108,19 @@ CameraSetup cameraSetupFromScenario(const Scenario& s, const std::string& follow
   for (const auto& o : s.obstacles)
   {
     BoxObstacle b;
-    b.x = o.x; b.y = o.y; b.yaw = o.yaw;
-    b.size_x = o.size_x; b.size_y = o.size_y; b.height = o.height;
+    b.x = o.x;
+    b.y = o.y;
+    b.yaw = o.yaw;
+    b.size_x = o.size_x;
+    b.size_y = o.size_y;
+    b.height = o.height;
     c.scene.obstacles.push_back(b);
   }
   c.scene.backdrop.textured = s.background.texture;
   fitRoom(s, 4.0, &c.scene.backdrop);
   // `distractors` patches spread over the four walls by the seed
-  c.scene.backdrop.patches =
-      makeDistractors(c.scene.backdrop, c.scene.plate.colour, s.background.distractors, static_cast<std::uint64_t>(s.seed));
+  c.scene.backdrop.patches = makeDistractors(c.scene.backdrop, c.scene.plate.colour, s.background.distractors,
+                                             static_cast<std::uint64_t>(s.seed));
   // different followers get different noise; the same follower the same noise on every run
   std::uint64_t h = static_cast<std::uint64_t>(s.seed) * 1000003u;
   for (char ch : follower)

@@ -95,7 +95,9 @@ struct EdgePoly
       const double len = e.norm();
       if (len < 1e-12)
       {
-        a[i] = 0.0; b[i] = 0.0; c[i] = 1.0;  // degenerate edge: never excludes
+        a[i] = 0.0;
+        b[i] = 0.0;
+        c[i] = 1.0;  // degenerate edge: never excludes
         continue;
       }
       // For orient > 0 (shoelace > 0) the interior is on the left of e in (u, v) maths orientation.

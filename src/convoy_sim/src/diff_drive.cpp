@@ -10,7 +10,10 @@ namespace
 /// Slip noise is specified per this much travel time, so its effect does not depend on the substep.
 constexpr double kSlipReferenceStep = 0.01;
 
-double clampAbs(double x, double limit) { return std::max(-limit, std::min(limit, x)); }
+double clampAbs(double x, double limit)
+{
+  return std::max(-limit, std::min(limit, x));
+}
 
 /// Moves `current` towards `target` by at most rate*h (rate 0 = jump at the start of the step).
 /// Returns the new value; `mean` gets the exact mean over the step of the piecewise-linear ramp.
@@ -34,7 +37,8 @@ double ramp(double current, double target, double rate, double h, double& mean)
 }
 }  // namespace
 
-DiffDrive::DiffDrive(const DiffDriveParams& params, const Pose2D& start) : params_(params), truth_(start), rng_(params.seed)
+DiffDrive::DiffDrive(const DiffDriveParams& params, const Pose2D& start)
+  : params_(params), truth_(start), rng_(params.seed)
 {
   params_.validate();
 }

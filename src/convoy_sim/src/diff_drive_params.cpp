@@ -21,8 +21,14 @@ void require(bool ok, const char* name, double value, const char* range)
 }
 }  // namespace
 
-double DiffDriveParams::maxYawRate() const { return max_yaw_rate_dps * kDegToRad; }
-double DiffDriveParams::maxYawAccel() const { return max_yaw_accel_dps2 * kDegToRad; }
+double DiffDriveParams::maxYawRate() const
+{
+  return max_yaw_rate_dps * kDegToRad;
+}
+double DiffDriveParams::maxYawAccel() const
+{
+  return max_yaw_accel_dps2 * kDegToRad;
+}
 
 void DiffDriveParams::validate() const
 {
@@ -45,11 +51,11 @@ void DiffDriveParams::validate() const
 std::string DiffDriveParams::describe() const
 {
   std::ostringstream s;
-  s << "axle_track " << axle_track_m << " m, wheel_diameter " << wheel_diameter_m << " m, max_speed "
-    << max_speed_mps << " m/s, max_yaw_rate " << max_yaw_rate_dps << " deg/s, max_accel " << max_accel_mps2
-    << " m/s^2, max_yaw_accel " << max_yaw_accel_dps2 << " deg/s^2, cmd_timeout " << cmd_timeout_s
-    << " s, wheel_radius_error R/L " << wheel_radius_error_right << "/" << wheel_radius_error_left
-    << ", slip_noise " << slip_noise << ", encoder_ticks_per_m " << encoder_ticks_per_m << ", seed " << seed;
+  s << "axle_track " << axle_track_m << " m, wheel_diameter " << wheel_diameter_m << " m, max_speed " << max_speed_mps
+    << " m/s, max_yaw_rate " << max_yaw_rate_dps << " deg/s, max_accel " << max_accel_mps2 << " m/s^2, max_yaw_accel "
+    << max_yaw_accel_dps2 << " deg/s^2, cmd_timeout " << cmd_timeout_s << " s, wheel_radius_error R/L "
+    << wheel_radius_error_right << "/" << wheel_radius_error_left << ", slip_noise " << slip_noise
+    << ", encoder_ticks_per_m " << encoder_ticks_per_m << ", seed " << seed;
   return s.str();
 }
 

@@ -69,9 +69,9 @@ void checkFrameArguments(const PinholeCamera& camera, const FrameInput& in, cons
     check(std::isfinite(w) && w > 0.0 && w <= 10.0, "white_balance must be in (0, 10]", w);
   check(std::isfinite(s.defocus_px) && s.defocus_px >= 0.0 && s.defocus_px <= kMaxBlurSigmaPx,
         "defocus_px must be in [0, 8] px", s.defocus_px);
-  check(std::isfinite(s.analog_bandwidth_px) && s.analog_bandwidth_px >= 0.0 &&
-            s.analog_bandwidth_px <= kMaxBlurSigmaPx,
-        "analog_bandwidth_px must be in [0, 8] px", s.analog_bandwidth_px);
+  check(
+      std::isfinite(s.analog_bandwidth_px) && s.analog_bandwidth_px >= 0.0 && s.analog_bandwidth_px <= kMaxBlurSigmaPx,
+      "analog_bandwidth_px must be in [0, 8] px", s.analog_bandwidth_px);
   check(s.jpeg_quality >= 0 && s.jpeg_quality <= 100, "jpeg_quality must be in [0, 100]", s.jpeg_quality);
 }
 

@@ -22,7 +22,10 @@ void require(bool ok, const std::string& name, double value, const char* range)
   }
 }
 
-double clampAbs(double x, double limit) { return std::max(-limit, std::min(limit, x)); }
+double clampAbs(double x, double limit)
+{
+  return std::max(-limit, std::min(limit, x));
+}
 }  // namespace
 
 void LeaderDriverParams::validate() const
@@ -252,9 +255,8 @@ BodyTwist trackReference(const Pose2D& ref, const BodyTwist& ref_twist, const Po
   if (v_r != 0.0 && cmd.v * v_r < 0.0)
     cmd.v = 0.0;  // never drive against the reference's direction
   const double sign = v_r < 0.0 ? -1.0 : 1.0;
-  cmd.omega = curvature * cmd.v +
-              clampAbs(std::fabs(cmd.v) * (params.k_y * ey * sign + params.k_theta * std::sin(eth)),
-                       params.max_correction_radps);
+  cmd.omega = curvature * cmd.v + clampAbs(std::fabs(cmd.v) * (params.k_y * ey * sign + params.k_theta * std::sin(eth)),
+                                           params.max_correction_radps);
   if (v_r == 0.0)
     cmd.omega = ref_twist.omega + clampAbs(params.k_theta * std::sin(eth), params.max_correction_radps);
   return cmd;

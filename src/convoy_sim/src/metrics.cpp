@@ -38,8 +38,8 @@ void MetricsParams::validate() const
           backward_extension_m, ">= 0 m");
   require(std::isfinite(min_point_spacing_m) && min_point_spacing_m > 0.0 && min_point_spacing_m <= 1.0,
           "min_point_spacing_m", min_point_spacing_m, "in (0, 1] m");
-  require(std::isfinite(gap_search_window_m) && gap_search_window_m > 0.0, "gap_search_window_m",
-          gap_search_window_m, "> 0 m");
+  require(std::isfinite(gap_search_window_m) && gap_search_window_m > 0.0, "gap_search_window_m", gap_search_window_m,
+          "> 0 m");
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -121,7 +121,8 @@ std::optional<Eigen::Vector2d> plateInImage(const Eigen::Isometry3d& T_world_opt
                                             const Pose2D& vehicle)
 {
   // the plate centre (the vehicle's origin at the camera's mount height) in the optical frame
-  const Eigen::Vector3d p = T_world_optical.inverse(Eigen::Isometry) * Eigen::Vector3d(vehicle.x, vehicle.y, camera.mount_z);
+  const Eigen::Vector3d p = T_world_optical.inverse(Eigen::Isometry) *
+                            Eigen::Vector3d(vehicle.x, vehicle.y, camera.mount_z);
   if (p.z() < 0.05)
     return std::nullopt;
   const double cx = camera.cx < 0.0 ? 0.5 * camera.width : camera.cx;
@@ -154,8 +155,8 @@ std::vector<SeenPlate> seenPlates(const Eigen::Isometry3d& T_world_optical, cons
   {
     const auto px = plateInImage(T_world_optical, camera, o.second);
     if (px)
-      seen.push_back({ &o.first, px->x(), (T_optical_world * Eigen::Vector3d(o.second.x, o.second.y, camera.mount_z)).z(),
-                       false });
+      seen.push_back({ &o.first, px->x(),
+                       (T_optical_world * Eigen::Vector3d(o.second.x, o.second.y, camera.mount_z)).z(), false });
   }
   std::sort(seen.begin(), seen.end(), [](const SeenPlate& a, const SeenPlate& b) { return a.forward < b.forward; });
   for (std::size_t i = 0; i < seen.size(); ++i)
@@ -417,12 +418,12 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
         deviation_.add(nearest.distance);
       // the follower's place along the leader's path, followed from row to row so that a path
       // crossing itself (a full circle) does not make it jump to an earlier lap
-      const LeaderPath::Projection along =
-          follower_s_ ? leader.project(p, *follower_s_ - params_.gap_search_window_m,
-                                       *follower_s_ + params_.gap_search_window_m) :
-                        nearest;
+      const LeaderPath::Projection along = follower_s_ ? leader.project(p, *follower_s_ - params_.gap_search_window_m,
+                                                                        *follower_s_ + params_.gap_search_window_m)
+                                                       : nearest;
       follower_s_ = along.s;
-      const double v = sample.truth_speed && std::isfinite(*sample.truth_speed) ? std::max(0.0, *sample.truth_speed) : 0.0;
+      const double v = sample.truth_speed && std::isfinite(*sample.truth_speed) ? std::max(0.0, *sample.truth_speed)
+                                                                                : 0.0;
       const double gap = leader.length() - along.s - follow_distance_m_ - time_headway_s_ * v;
       row.gap_error = gap;
       gap_.add(gap);
@@ -456,8 +457,8 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
     }
     // another vehicle's plate in view: what an identity swap would need
     if (camera_ && sample.truth_yaw)
-      for (const std::string& v : visiblePlates(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
-                                                plate_half_width_m_))
+      for (const std::string& v :
+           visiblePlates(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others, plate_half_width_m_))
         if (v != follows_)
         {
           other_in_view_s_ += dt;
@@ -468,12 +469,12 @@ FollowerRowMetrics FollowerMetrics::update(const FollowerSample& sample, const L
     {
       // through the camera that took the image when the simulator says where it was (the shaking mount,
       // the latency), else through the nominal camera at this row
-      row.tracked_vehicle =
-          sample.image_truth ?
-              trackedVehicle(sample.image_truth->T_world_optical, *camera_, sample.image_truth->others,
-                             *sample.snake_centroid_px, plate_half_width_m_) :
-              trackedVehicle(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
-                             *sample.snake_centroid_px, plate_half_width_m_);
+      row.tracked_vehicle = sample.image_truth
+                                ? trackedVehicle(sample.image_truth->T_world_optical, *camera_,
+                                                 sample.image_truth->others, *sample.snake_centroid_px,
+                                                 plate_half_width_m_)
+                                : trackedVehicle(Pose2D{ p.x(), p.y(), *sample.truth_yaw }, *camera_, sample.others,
+                                                 *sample.snake_centroid_px, plate_half_width_m_);
       const bool swapped = row.tracked_vehicle && *row.tracked_vehicle != follows_;
       if (swapped && !swapped_)
         ++swaps_;

@@ -14,8 +14,8 @@ PlateGroundTruth plateGroundTruth(const PinholeCamera& camera, const PlateSpec& 
     return gt;
   gt.T_camera_plate = in.T_world_camera.inverse(Eigen::Isometry) * in.T_world_plate;
   const auto inner = detail::plateCorners(gt.T_camera_plate, 0.5 * ps.width_m, 0.5 * ps.height_m);
-  const auto outer =
-      detail::plateCorners(gt.T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m);
+  const auto outer = detail::plateCorners(gt.T_camera_plate, 0.5 * ps.width_m + ps.border_m,
+                                          0.5 * ps.height_m + ps.border_m);
   const Eigen::Vector3d p0 = gt.T_camera_plate.translation();
   const Eigen::Vector3d n = gt.T_camera_plate.linear().col(0);
   gt.front_facing = n.dot(p0) > 0.0;
@@ -45,7 +45,8 @@ PlateGroundTruth plateGroundTruth(const PinholeCamera& camera, const PlateSpec& 
     cx += (p0.x() + p1.x()) * cr;
     cy += (p0.y() + p1.y()) * cr;
   }
-  gt.inner_centroid_px = std::fabs(a2) > 0.0 ? Eigen::Vector2d(cx / (3.0 * a2), cy / (3.0 * a2)) : Eigen::Vector2d(0, 0);
+  gt.inner_centroid_px = std::fabs(a2) > 0.0 ? Eigen::Vector2d(cx / (3.0 * a2), cy / (3.0 * a2))
+                                             : Eigen::Vector2d(0, 0);
   gt.inner_area_px = std::fabs(0.5 * a2);
   gt.centre_px = detail::distortClamped(camera, camera.project(p0));
   return gt;

@@ -30,15 +30,18 @@ Poly PlateRasterizer::project(const std::array<Eigen::Vector3d, 4>& corners) con
 PixelRect PlateRasterizer::bounds(const Eigen::Isometry3d& T_camera_plate) const
 {
   const PlateSpec& ps = plate_;
-  const Poly outer = project(plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
+  const Poly outer = project(
+      plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
   PixelRect r;
   if (outer.n < 3)
     return r;
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
   for (int k = 0; k < outer.n; ++k)
   {
-    umin = std::min(umin, outer.p[k].x()); umax = std::max(umax, outer.p[k].x());
-    vmin = std::min(vmin, outer.p[k].y()); vmax = std::max(vmax, outer.p[k].y());
+    umin = std::min(umin, outer.p[k].x());
+    umax = std::max(umax, outer.p[k].x());
+    vmin = std::min(vmin, outer.p[k].y());
+    vmax = std::max(vmax, outer.p[k].y());
   }
   if (!(umax >= -0.5 && vmax >= -0.5 && umin <= camera_.width - 0.5 && vmin <= camera_.height - 0.5))
     return r;  // outside the image (or not finite)
@@ -83,7 +86,8 @@ void PlateRasterizer::draw(const Eigen::Isometry3d& Tcp, const PixelRect& rect, 
       const double t = std::fabs(nr) > 1e-15 ? np0 / nr : static_cast<double>(kInfDepth);
       if (!(t > 0.0) || layer->z[i] < t)
         continue;
-      const float a_bg = static_cast<float>(1.0 - co), a_edge = static_cast<float>(co - ci), a_in = static_cast<float>(ci);
+      const float a_bg = static_cast<float>(1.0 - co), a_edge = static_cast<float>(co - ci),
+                  a_in = static_cast<float>(ci);
       layer->r[i] = a_bg * layer->r[i] + a_edge * edge.r + a_in * fill.r;
       layer->g[i] = a_bg * layer->g[i] + a_edge * edge.g + a_in * fill.g;
       layer->b[i] = a_bg * layer->b[i] + a_edge * edge.b + a_in * fill.b;

@@ -14,9 +14,10 @@ Eigen::Isometry3d plateFacingCamera(double distance_m, double yaw, double pitch,
       0, 0, -1,    //
       1, 0, 0;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R0 * (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
+  T.linear() = R0 *
+               (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
   T.translation() = Eigen::Vector3d(right_m, down_m, distance_m);
   return T;
 }

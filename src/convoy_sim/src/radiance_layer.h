@@ -29,8 +29,10 @@ struct PixelRect
       *this = o;
       return;
     }
-    u0 = std::min(u0, o.u0); v0 = std::min(v0, o.v0);
-    u1 = std::max(u1, o.u1); v1 = std::max(v1, o.v1);
+    u0 = std::min(u0, o.u0);
+    v0 = std::min(v0, o.v0);
+    u1 = std::max(u1, o.u1);
+    v1 = std::max(v1, o.v1);
   }
   PixelRect intersect(const PixelRect& o) const
   {
@@ -48,7 +50,10 @@ struct RowView
   float* z;
   void set(int u, float cr, float cg, float cb, float depth)
   {
-    r[u] = cr; g[u] = cg; b[u] = cb; z[u] = depth;
+    r[u] = cr;
+    g[u] = cg;
+    b[u] = cb;
+    z[u] = depth;
   }
 };
 
@@ -56,7 +61,13 @@ struct RowView
 struct RadianceRow
 {
   std::vector<float> r, g, b, z;
-  void resize(int w) { r.assign(w, 0.f); g.assign(w, 0.f); b.assign(w, 0.f); z.assign(w, kInfDepth); }
+  void resize(int w)
+  {
+    r.assign(w, 0.f);
+    g.assign(w, 0.f);
+    b.assign(w, 0.f);
+    z.assign(w, kInfDepth);
+  }
   RowView view() { return { r.data(), g.data(), b.data(), z.data() }; }
 };
 
@@ -72,7 +83,10 @@ struct RadianceLayer
     width = w;
     height = h;
     const std::size_t n = static_cast<std::size_t>(w) * h;
-    r.assign(n, 0.f); g.assign(n, 0.f); b.assign(n, 0.f); z.assign(n, kInfDepth);
+    r.assign(n, 0.f);
+    g.assign(n, 0.f);
+    b.assign(n, 0.f);
+    z.assign(n, kInfDepth);
   }
   std::size_t index(int u, int v) const { return static_cast<std::size_t>(v) * width + u; }
   RowView row(int v)
@@ -93,7 +107,10 @@ struct RadianceLayer
   }
   void set(std::size_t i, float cr, float cg, float cb, float depth)
   {
-    r[i] = cr; g[i] = cg; b[i] = cb; z[i] = depth;
+    r[i] = cr;
+    g[i] = cg;
+    b[i] = cb;
+    z[i] = depth;
   }
   /// Copies the pixels of `rect` from `src` (same size).
   void copyRect(const RadianceLayer& src, const PixelRect& rect)

@@ -24,14 +24,51 @@ static_assert(int(convoy_msgs::SnakeState::STATUS_ACQUIRING) == int(SNAKE_ACQUIR
 
 namespace
 {
-const char* const kFollowerColumns[] = {
-  "x", "y", "yaw", "odom_x", "odom_y", "odom_yaw", "odom_v", "odom_omega", "des_status", "des_x", "des_y",
-  "des_path_angle", "des_speed", "des_path_angle_rate", "desired_error", "path_deviation", "gap_error", "clearance",
-  "snake_status", "snake_phi", "snake_area", "crumb_new", "crumb_valid", "crumb_x", "crumb_y", "crumb_odom_x",
-  "crumb_odom_y", "cmd_v", "cmd_omega", "ctrl_status", "ctrl_err_x", "ctrl_err_y", "ctrl_err_th", "ctrl_s_x",
-  "ctrl_s_y", "ctrl_s_th", "ctrl_ueq_r", "ctrl_ueq_l", "ctrl_wr", "ctrl_wl", "snake_x", "snake_y", "tracked_ahead",
-  "vehicle_gap", "leader_path_deviation"
-};
+const char* const kFollowerColumns[] = { "x",
+                                         "y",
+                                         "yaw",
+                                         "odom_x",
+                                         "odom_y",
+                                         "odom_yaw",
+                                         "odom_v",
+                                         "odom_omega",
+                                         "des_status",
+                                         "des_x",
+                                         "des_y",
+                                         "des_path_angle",
+                                         "des_speed",
+                                         "des_path_angle_rate",
+                                         "desired_error",
+                                         "path_deviation",
+                                         "gap_error",
+                                         "clearance",
+                                         "snake_status",
+                                         "snake_phi",
+                                         "snake_area",
+                                         "crumb_new",
+                                         "crumb_valid",
+                                         "crumb_x",
+                                         "crumb_y",
+                                         "crumb_odom_x",
+                                         "crumb_odom_y",
+                                         "cmd_v",
+                                         "cmd_omega",
+                                         "ctrl_status",
+                                         "ctrl_err_x",
+                                         "ctrl_err_y",
+                                         "ctrl_err_th",
+                                         "ctrl_s_x",
+                                         "ctrl_s_y",
+                                         "ctrl_s_th",
+                                         "ctrl_ueq_r",
+                                         "ctrl_ueq_l",
+                                         "ctrl_wr",
+                                         "ctrl_wl",
+                                         "snake_x",
+                                         "snake_y",
+                                         "tracked_ahead",
+                                         "vehicle_gap",
+                                         "leader_path_deviation" };
 
 void require(bool ok, const char* name, double value, const char* range)
 {
@@ -204,11 +241,13 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
         [fp](const convoy_sim::CameraPoseConstPtr& m) { fp->camera_pose.add(m->header.stamp.toSec(), m); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<convoy_msgs::ControllerState>(
-        ns + "controller_state", kQueue, [this, fp](const convoy_msgs::ControllerStateConstPtr& m) {
+        ns + "controller_state", kQueue,
+        [this, fp](const convoy_msgs::ControllerStateConstPtr& m) {
           fp->ctrl.add(m->header.stamp.toSec(), m);
           fp->last_ctrl = std::max(fp->last_ctrl, m->header.stamp);
           ackFrames();
-        }, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     f->subs.push_back(nh.subscribe<topic_tools::ShapeShifter>(
         ns + "cmd_vel", kQueue,
         boost::function<void(const topic_tools::ShapeShifter::ConstPtr&)>(
@@ -222,10 +261,11 @@ Recorder::Recorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
     followers_.push_back(std::move(f));
   }
   gate_timer_ = nh.createWallTimer(ros::WallDuration(0.05), &Recorder::gateTimer, this);
-  ROS_INFO("recorder: scenario '%s' (%zu follower(s), %.1f s of sim time), %.1f rows/s of sim time into %s, "
-           "%.2f s behind the world's state, footprint radius %.3f m",
-           scenario_.name.c_str(), followers_.size(), scenario_.duration_s, params_.rate_hz, trace_path.c_str(),
-           params_.lag_s, params_.footprint_radius_m);
+  ROS_INFO(
+      "recorder: scenario '%s' (%zu follower(s), %.1f s of sim time), %.1f rows/s of sim time into %s, "
+      "%.2f s behind the world's state, footprint radius %.3f m",
+      scenario_.name.c_str(), followers_.size(), scenario_.duration_s, params_.rate_hz, trace_path.c_str(),
+      params_.lag_s, params_.footprint_radius_m);
   ok_ = true;
 }
 
@@ -259,7 +299,8 @@ void Recorder::gateTimer(const ros::WallTimerEvent&)
   }
   gate_timer_.stop();
   gate_sub_ = pnh_.subscribe<geometry_msgs::Twist>(
-      "start_gate", 1, boost::function<void(const geometry_msgs::TwistConstPtr&)>([](const geometry_msgs::TwistConstPtr&) {}));
+      "start_gate", 1,
+      boost::function<void(const geometry_msgs::TwistConstPtr&)>([](const geometry_msgs::TwistConstPtr&) {}));
   ROS_INFO("recorder: every input connected: ~start_gate open");
 }
 
@@ -584,7 +625,8 @@ void Recorder::writeProgress(double t, bool force)
   progress_percent_ = percent;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   char buf[200];
-  std::snprintf(buf, sizeof buf, "{\"sim_t\": %.3f, \"elapsed_s\": %.3f, \"duration_s\": %.3f, \"wall_s\": %.3f, "
+  std::snprintf(buf, sizeof buf,
+                "{\"sim_t\": %.3f, \"elapsed_s\": %.3f, \"duration_s\": %.3f, \"wall_s\": %.3f, "
                 "\"real_time_factor\": %s}\n",
                 t, elapsed, scenario_.duration_s, wall, wall > 0.0 ? std::to_string(elapsed / wall).c_str() : "null");
   writeFileAtomically(params_.out_dir + "/progress", buf);

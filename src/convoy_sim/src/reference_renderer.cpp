@@ -27,7 +27,10 @@ struct Clock
     return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
   }
 };
-double msSince(double t0) { return Clock::now() - t0; }
+double msSince(double t0)
+{
+  return Clock::now() - t0;
+}
 
 using detail::EdgePoly;
 using detail::kNear;
@@ -60,7 +63,10 @@ inline float lines(double x, double p, double w, double fp)
   return m < 0.5 * ww ? static_cast<float>(w / ww) : 0.f;
 }
 
-inline Rgb scale(const Rgb& c, float k) { return { c.r * k, c.g * k, c.b * k }; }
+inline Rgb scale(const Rgb& c, float k)
+{
+  return { c.r * k, c.g * k, c.b * k };
+}
 
 Rgb floorColour(const Backdrop& b, const Eigen::Vector3d& p, double fp)
 {
@@ -137,7 +143,8 @@ ReferenceRenderer::ReferenceRenderer(const PinholeCamera& camera, const Scene& s
   detail::gaussTable();  // build the table now, not in the first frame
 }
 
-PlateGroundTruth ReferenceRenderer::render(const FrameInput& in, std::uint8_t* data, int width, int height, std::size_t step)
+PlateGroundTruth ReferenceRenderer::render(const FrameInput& in, std::uint8_t* data, int width, int height,
+                                           std::size_t step)
 {
   checkFrameArguments(camera_, in, data, width, height, step);
 
@@ -215,8 +222,8 @@ void ReferenceRenderer::renderStatic(const Eigen::Isometry3d& T)
   const Eigen::Vector3d c = T.translation();
   const int W = camera_.width, H = camera_.height;
   const double fpx = 1.0 / std::min(camera_.fx, camera_.fy);
-  const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y &&
-                           c.z() > 0.0 && c.z() < b.wall_height;
+  const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y && c.z() > 0.0 &&
+                           c.z() < b.wall_height;
   for (int v = 0; v < H; ++v)
   {
     const Eigen::Vector3d row = R.col(2) + R.col(1) * ((v - camera_.cy) / camera_.fy);
@@ -226,7 +233,9 @@ void ReferenceRenderer::renderStatic(const Eigen::Isometry3d& T)
       float* px = &static_rgb_[3 * i];
       if (!b.textured)
       {
-        px[0] = b.plain_colour.r; px[1] = b.plain_colour.g; px[2] = b.plain_colour.b;
+        px[0] = b.plain_colour.r;
+        px[1] = b.plain_colour.g;
+        px[2] = b.plain_colour.b;
         static_depth_[i] = kInf;
         continue;
       }
@@ -241,8 +250,11 @@ void ReferenceRenderer::renderStatic(const Eigen::Isometry3d& T)
         const double gx = c.x() + tg * d.x(), gy = c.y() + tg * d.y();
         if (inside_room && gx > b.min_x && gx < b.max_x && gy > b.min_y && gy < b.max_y)
         {
-          const Rgb col = scale(floorColour(b, Eigen::Vector3d(gx, gy, 0.0), tg * dn2 * fpx / std::max(-d.z(), 0.03)), 0.92f);
-          px[0] = col.r; px[1] = col.g; px[2] = col.b;
+          const Rgb col = scale(floorColour(b, Eigen::Vector3d(gx, gy, 0.0), tg * dn2 * fpx / std::max(-d.z(), 0.03)),
+                                0.92f);
+          px[0] = col.r;
+          px[1] = col.g;
+          px[2] = col.b;
           static_depth_[i] = static_cast<float>(tg);
           continue;
         }
@@ -251,13 +263,33 @@ void ReferenceRenderer::renderStatic(const Eigen::Isometry3d& T)
       int wall = -1;
       if (inside_room)
       {
-        if (d.x() > 1e-12) { tw = (b.max_x - c.x()) / d.x(); wall = 0; }
-        else if (d.x() < -1e-12) { tw = (b.min_x - c.x()) / d.x(); wall = 2; }
+        if (d.x() > 1e-12)
+        {
+          tw = (b.max_x - c.x()) / d.x();
+          wall = 0;
+        }
+        else if (d.x() < -1e-12)
+        {
+          tw = (b.min_x - c.x()) / d.x();
+          wall = 2;
+        }
         double ty = std::numeric_limits<double>::infinity();
         int wy = -1;
-        if (d.y() > 1e-12) { ty = (b.max_y - c.y()) / d.y(); wy = 1; }
-        else if (d.y() < -1e-12) { ty = (b.min_y - c.y()) / d.y(); wy = 3; }
-        if (ty < tw) { tw = ty; wall = wy; }
+        if (d.y() > 1e-12)
+        {
+          ty = (b.max_y - c.y()) / d.y();
+          wy = 1;
+        }
+        else if (d.y() < -1e-12)
+        {
+          ty = (b.min_y - c.y()) / d.y();
+          wy = 3;
+        }
+        if (ty < tw)
+        {
+          tw = ty;
+          wall = wy;
+        }
       }
       Rgb col = b.plain_colour;
       double t = std::numeric_limits<double>::infinity();
@@ -273,7 +305,8 @@ void ReferenceRenderer::renderStatic(const Eigen::Isometry3d& T)
         if (zw <= b.wall_height)
         {
           t = tw;
-          col = wallColour(b, wall, c + t * d, t * dn2 * fpx / std::max(std::fabs(wall % 2 == 0 ? d.x() : d.y()), 0.03));
+          col = wallColour(b, wall, c + t * d,
+                           t * dn2 * fpx / std::max(std::fabs(wall % 2 == 0 ? d.x() : d.y()), 0.03));
         }
         else if (d.z() > 1e-12)
         {
@@ -281,7 +314,9 @@ void ReferenceRenderer::renderStatic(const Eigen::Isometry3d& T)
           col = ceilingColour(c + t * d, t * dn2 * fpx / std::max(d.z(), 0.03));
         }
       }
-      px[0] = col.r; px[1] = col.g; px[2] = col.b;
+      px[0] = col.r;
+      px[1] = col.g;
+      px[2] = col.b;
       static_depth_[i] = static_cast<float>(t);
     }
   }
@@ -298,8 +333,10 @@ void ReferenceRenderer::PixelRect::unite(const PixelRect& o)
     *this = o;
     return;
   }
-  u0 = std::min(u0, o.u0); v0 = std::min(v0, o.v0);
-  u1 = std::max(u1, o.u1); v1 = std::max(v1, o.v1);
+  u0 = std::min(u0, o.u0);
+  v0 = std::min(v0, o.v0);
+  u1 = std::max(u1, o.u1);
+  v1 = std::max(v1, o.v1);
 }
 
 ReferenceRenderer::PixelRect ReferenceRenderer::boxRect(const BoxObstacle& box, const Eigen::Isometry3d& T) const
@@ -314,13 +351,16 @@ ReferenceRenderer::PixelRect ReferenceRenderer::boxRect(const BoxObstacle& box, 
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
   for (int k = 0; k < 8; ++k)
   {
-    const Eigen::Vector3d corner_box((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z());
+    const Eigen::Vector3d corner_box((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(),
+                                     (k & 4 ? 1 : -1) * half.z());
     const Eigen::Vector3d pc = T_cam_world * (centre + Rb * corner_box);
     if (pc.z() <= kNear)
       return PixelRect{ 0, 0, camera_.width - 1, camera_.height - 1 };  // a corner behind the camera: test everything
     const Eigen::Vector2d uv = camera_.project(pc);
-    umin = std::min(umin, uv.x()); umax = std::max(umax, uv.x());
-    vmin = std::min(vmin, uv.y()); vmax = std::max(vmax, uv.y());
+    umin = std::min(umin, uv.x());
+    umax = std::max(umax, uv.x());
+    vmin = std::min(vmin, uv.y());
+    vmax = std::max(vmax, uv.y());
   }
   if (umax < -1.0 || vmax < -1.0 || umin > camera_.width || vmin > camera_.height)
     return r;
@@ -332,7 +372,7 @@ ReferenceRenderer::PixelRect ReferenceRenderer::boxRect(const BoxObstacle& box, 
 }
 
 void ReferenceRenderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3d& T, const PixelRect& rect, float* rgb,
-                         float* depth) const
+                                  float* depth) const
 {
   if (rect.empty())
     return;
@@ -344,7 +384,8 @@ void ReferenceRenderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3
   const Eigen::Matrix3d Rcb = Rb.transpose() * T.linear();  // optical-frame direction -> box frame
   const Eigen::Vector3d o = Rb.transpose() * (T.translation() - centre);
   static const float face_shade[6] = { 0.86f, 0.66f, 0.76f, 0.58f, 1.0f, 0.5f };  // +x -x +y -y +z -z
-  const float tint = 0.92f + 0.16f * hash01(static_cast<std::int64_t>(box.x * 100), static_cast<std::int64_t>(box.y * 100), 5);
+  const float tint = 0.92f +
+                     0.16f * hash01(static_cast<std::int64_t>(box.x * 100), static_cast<std::int64_t>(box.y * 100), 5);
   for (int v = rect.v0; v <= rect.v1; ++v)
   {
     for (int u = rect.u0; u <= rect.u1; ++u)
@@ -401,16 +442,18 @@ void ReferenceRenderer::renderBox(const BoxObstacle& box, const Eigen::Isometry3
 ReferenceRenderer::PixelRect ReferenceRenderer::plateRect(const Eigen::Isometry3d& T_camera_plate) const
 {
   const PlateSpec& ps = scene_.plate;
-  const Poly outer =
-      projectClipped(camera_, plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
+  const Poly outer = projectClipped(
+      camera_, plateCorners(T_camera_plate, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m));
   PixelRect r;
   if (outer.n < 3)
     return r;
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
   for (int k = 0; k < outer.n; ++k)
   {
-    umin = std::min(umin, outer.p[k].x()); umax = std::max(umax, outer.p[k].x());
-    vmin = std::min(vmin, outer.p[k].y()); vmax = std::max(vmax, outer.p[k].y());
+    umin = std::min(umin, outer.p[k].x());
+    umax = std::max(umax, outer.p[k].x());
+    vmin = std::min(vmin, outer.p[k].y());
+    vmax = std::max(vmax, outer.p[k].y());
   }
   if (!(umax >= -0.5 && vmax >= -0.5 && umin <= camera_.width - 0.5 && vmin <= camera_.height - 0.5))
     return r;  // outside the image (or not finite)
@@ -425,7 +468,8 @@ void ReferenceRenderer::renderPlate(const Eigen::Isometry3d& Tcp, const PixelRec
 {
   const PlateSpec& ps = scene_.plate;
   EdgePoly outer, inner;
-  outer.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m)));
+  outer.build(
+      projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m + ps.border_m, 0.5 * ps.height_m + ps.border_m)));
   inner.build(projectClipped(camera_, plateCorners(Tcp, 0.5 * ps.width_m, 0.5 * ps.height_m)));
   if (!outer.valid)
     return;
@@ -450,7 +494,8 @@ void ReferenceRenderer::renderPlate(const Eigen::Isometry3d& Tcp, const PixelRec
       if (!(t > 0.0) || work_depth_[i] < t)
         continue;
       float* px = &work_rgb_[3 * i];
-      const float a_bg = static_cast<float>(1.0 - co), a_edge = static_cast<float>(co - ci), a_in = static_cast<float>(ci);
+      const float a_bg = static_cast<float>(1.0 - co), a_edge = static_cast<float>(co - ci),
+                  a_in = static_cast<float>(ci);
       px[0] = a_bg * px[0] + a_edge * edge.r + a_in * fill.r;
       px[1] = a_bg * px[1] + a_edge * edge.g + a_in * fill.g;
       px[2] = a_bg * px[2] + a_edge * edge.b + a_in * fill.b;
@@ -460,7 +505,8 @@ void ReferenceRenderer::renderPlate(const Eigen::Isometry3d& Tcp, const PixelRec
   }
 }
 
-void ReferenceRenderer::writeOutput(const FrameInput& in, const PixelRect& dirty, std::uint8_t* data, std::size_t step) const
+void ReferenceRenderer::writeOutput(const FrameInput& in, const PixelRect& dirty, std::uint8_t* data,
+                                    std::size_t step) const
 {
   const int W = camera_.width, H = camera_.height;
   const float gain = static_cast<float>(in.gain);

@@ -98,16 +98,18 @@ int runRenderBench(const RenderBenchSetup& s)
   };
   const Case moving = run(true), still = run(false);
 
-  std::printf("render_frame bench: %s, %dx%d, %zu obstacles, %zu distractors, noise %.1f, %zu other vehicles, %d frames each\n",
-              s.title.c_str(), w, h, s.scene.obstacles.size(), s.scene.backdrop.patches.size(), s.frame.noise_std,
-              s.frame.other_plates_in_world.size(), s.frames);
-  std::printf("  CPU time per frame, ms (thread clock); old = ReferenceRenderer (the first renderer), new = Renderer;\n"
-              "  the same frames, rendered by both in turn in this process\n");
+  std::printf(
+      "render_frame bench: %s, %dx%d, %zu obstacles, %zu distractors, noise %.1f, %zu other vehicles, %d frames each\n",
+      s.title.c_str(), w, h, s.scene.obstacles.size(), s.scene.backdrop.patches.size(), s.frame.noise_std,
+      s.frame.other_plates_in_world.size(), s.frames);
+  std::printf(
+      "  CPU time per frame, ms (thread clock); old = ReferenceRenderer (the first renderer), new = Renderer;\n"
+      "  the same frames, rendered by both in turn in this process\n");
   std::printf("                                 old: mean   p50   p95 |  new: mean   p50   p95 | old/new (means)\n");
   auto line = [](const char* name, const Case& c) {
     const Timing o = summarise(c.old_ms), n = summarise(c.new_ms);
-    std::printf("    %-28s %9.2f %5.2f %5.2f | %9.2f %5.2f %5.2f | %5.1fx\n", name, o.mean, o.median, o.p95, n.mean, n.median,
-                n.p95, n.mean > 0.0 ? o.mean / n.mean : 0.0);
+    std::printf("    %-28s %9.2f %5.2f %5.2f | %9.2f %5.2f %5.2f | %5.1fx\n", name, o.mean, o.median, o.p95, n.mean,
+                n.median, n.p95, n.mean > 0.0 ? o.mean / n.mean : 0.0);
   };
   line("follower moving (full frame)", moving);
   line("follower still (static cached)", still);

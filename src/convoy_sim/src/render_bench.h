@@ -13,14 +13,14 @@ namespace convoy_sim
 {
 struct RenderBenchSetup
 {
-  std::string title;        ///< scenario and follower, for the header line
+  std::string title;  ///< scenario and follower, for the header line
   PinholeCamera camera;
   CameraMount mount;
   Scene scene;
-  FrameInput frame;         ///< the first frame; the benchmark moves the follower or the plate from it
-  PlanarPose follower;      ///< the follower's pose in that frame
+  FrameInput frame;     ///< the first frame; the benchmark moves the follower or the plate from it
+  PlanarPose follower;  ///< the follower's pose in that frame
   double rate_hz = 30.0;
-  int frames = 200;         ///< per case
+  int frames = 200;  ///< per case
 };
 
 /// Renders `frames` frames with the follower moving (0.3 m/s, 0.2 rad/s: the static scene is redrawn

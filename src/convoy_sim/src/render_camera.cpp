@@ -29,11 +29,16 @@ void PinholeCamera::validate() const
   require(std::isfinite(cy), "cy", cy, "finite px");
   // a lens far outside what a camera has is a typo, and a radial factor that turns over inside the
   // image would fold it: keep every coefficient moderate
-  require(std::isfinite(distortion.k1) && std::fabs(distortion.k1) <= 1.0, "distortion.k1", distortion.k1, "in [-1, 1]");
-  require(std::isfinite(distortion.k2) && std::fabs(distortion.k2) <= 1.0, "distortion.k2", distortion.k2, "in [-1, 1]");
-  require(std::isfinite(distortion.p1) && std::fabs(distortion.p1) <= 0.1, "distortion.p1", distortion.p1, "in [-0.1, 0.1]");
-  require(std::isfinite(distortion.p2) && std::fabs(distortion.p2) <= 0.1, "distortion.p2", distortion.p2, "in [-0.1, 0.1]");
-  require(std::isfinite(distortion.k3) && std::fabs(distortion.k3) <= 1.0, "distortion.k3", distortion.k3, "in [-1, 1]");
+  require(std::isfinite(distortion.k1) && std::fabs(distortion.k1) <= 1.0, "distortion.k1", distortion.k1,
+          "in [-1, 1]");
+  require(std::isfinite(distortion.k2) && std::fabs(distortion.k2) <= 1.0, "distortion.k2", distortion.k2,
+          "in [-1, 1]");
+  require(std::isfinite(distortion.p1) && std::fabs(distortion.p1) <= 0.1, "distortion.p1", distortion.p1,
+          "in [-0.1, 0.1]");
+  require(std::isfinite(distortion.p2) && std::fabs(distortion.p2) <= 0.1, "distortion.p2", distortion.p2,
+          "in [-0.1, 0.1]");
+  require(std::isfinite(distortion.k3) && std::fabs(distortion.k3) <= 1.0, "distortion.k3", distortion.k3,
+          "in [-1, 1]");
 }
 
 std::string PinholeCamera::describe() const

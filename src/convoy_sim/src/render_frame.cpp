@@ -85,25 +85,66 @@ int main(int argc, char** argv)
     };
     try
     {
-      if (a == "--scenario") scenario_file = next();
-      else if (a == "--follower") follower = next();
-      else if (a == "--leader") { if (!parsePose(next(), &leader)) return usage("--leader wants X,Y,YAW"); leader_given = true; }
-      else if (a == "--follower-pose") { if (!parsePose(next(), &follower_pose)) return usage("--follower-pose wants X,Y,YAW"); follower_given = true; }
-      else if (a == "--other") { PlanarPose o; if (!parsePose(next(), &o)) return usage("--other wants X,Y,YAW"); others.push_back(o); }
-      else if (a == "--t") t = std::stod(next());
-      else if (a == "--gain") gain = std::stod(next());
-      else if (a == "--noise") noise = std::stod(next());
-      else if (a == "--no-body") body = false;
-      else if (a == "--no-texture") texture = false;
-      else if (a == "--out") out = next();
-      else if (a == "--bench") bench = std::stoi(next());
-      else if (a == "--realism") realism = next();
-      else if (a == "--only") only = next();
-      else if (a == "--warmup") warmup = std::stoi(next());
-      else if (a == "--speed") { if (!parseTwist(next(), &v_self, &w_self)) return usage("--speed wants V,OMEGA"); }
-      else if (a == "--leader-speed") { if (!parseTwist(next(), &v_leader, &w_leader)) return usage("--leader-speed wants V,OMEGA"); }
-      else if (a == "-h" || a == "--help") { usage("help"); return 0; }
-      else return usage(("unknown argument " + a).c_str());
+      if (a == "--scenario")
+        scenario_file = next();
+      else if (a == "--follower")
+        follower = next();
+      else if (a == "--leader")
+      {
+        if (!parsePose(next(), &leader))
+          return usage("--leader wants X,Y,YAW");
+        leader_given = true;
+      }
+      else if (a == "--follower-pose")
+      {
+        if (!parsePose(next(), &follower_pose))
+          return usage("--follower-pose wants X,Y,YAW");
+        follower_given = true;
+      }
+      else if (a == "--other")
+      {
+        PlanarPose o;
+        if (!parsePose(next(), &o))
+          return usage("--other wants X,Y,YAW");
+        others.push_back(o);
+      }
+      else if (a == "--t")
+        t = std::stod(next());
+      else if (a == "--gain")
+        gain = std::stod(next());
+      else if (a == "--noise")
+        noise = std::stod(next());
+      else if (a == "--no-body")
+        body = false;
+      else if (a == "--no-texture")
+        texture = false;
+      else if (a == "--out")
+        out = next();
+      else if (a == "--bench")
+        bench = std::stoi(next());
+      else if (a == "--realism")
+        realism = next();
+      else if (a == "--only")
+        only = next();
+      else if (a == "--warmup")
+        warmup = std::stoi(next());
+      else if (a == "--speed")
+      {
+        if (!parseTwist(next(), &v_self, &w_self))
+          return usage("--speed wants V,OMEGA");
+      }
+      else if (a == "--leader-speed")
+      {
+        if (!parseTwist(next(), &v_leader, &w_leader))
+          return usage("--leader-speed wants V,OMEGA");
+      }
+      else if (a == "-h" || a == "--help")
+      {
+        usage("help");
+        return 0;
+      }
+      else
+        return usage(("unknown argument " + a).c_str());
     }
     catch (const std::exception& e)
     {
@@ -224,13 +265,13 @@ int main(int argc, char** argv)
         std::cerr << "render_frame: cannot write " << out << "\n";
         return 1;
       }
-      std::printf("wrote %s (camera %s%s): plate at (%.3f, %.3f, %.3f) m in the optical frame, inner area %.1f px^2, "
-                  "centroid (%.2f, %.2f) px%s; gain %.2f, %d exposure samples, row blur %.1f px\n",
-                  out.c_str(), realismName(scenario.realism).c_str(), only.empty() ? "" : (" + " + only).c_str(),
-                  gt.T_camera_plate.translation().x(), gt.T_camera_plate.translation().y(),
-                  gt.T_camera_plate.translation().z(), gt.inner_area_px, gt.inner_centroid_px.x(), gt.inner_centroid_px.y(),
-                  gt.in_front ? "" : " (behind the camera)", f.analog_gain, f.stats.exposure_samples,
-                  f.stats.static_blur_px);
+      std::printf(
+          "wrote %s (camera %s%s): plate at (%.3f, %.3f, %.3f) m in the optical frame, inner area %.1f px^2, "
+          "centroid (%.2f, %.2f) px%s; gain %.2f, %d exposure samples, row blur %.1f px\n",
+          out.c_str(), realismName(scenario.realism).c_str(), only.empty() ? "" : (" + " + only).c_str(),
+          gt.T_camera_plate.translation().x(), gt.T_camera_plate.translation().y(), gt.T_camera_plate.translation().z(),
+          gt.inner_area_px, gt.inner_centroid_px.x(), gt.inner_centroid_px.y(),
+          gt.in_front ? "" : " (behind the camera)", f.analog_gain, f.stats.exposure_samples, f.stats.static_blur_px);
     }
   }
   catch (const std::exception& e)

@@ -32,7 +32,10 @@ std::uint64_t splitmix(std::uint64_t& s)
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
-double uniform(std::uint64_t& s) { return (splitmix(s) >> 11) * (1.0 / 9007199254740992.0); }
+double uniform(std::uint64_t& s)
+{
+  return (splitmix(s) >> 11) * (1.0 / 9007199254740992.0);
+}
 
 Rgb fromHsv(double h_deg, double s, double v)
 {
@@ -43,12 +46,30 @@ Rgb fromHsv(double h_deg, double s, double v)
   double r = 0, g = 0, b = 0;
   switch (static_cast<int>(h_deg / 60.0))
   {
-    case 0: r = c; g = x; break;
-    case 1: r = x; g = c; break;
-    case 2: g = c; b = x; break;
-    case 3: g = x; b = c; break;
-    case 4: r = x; b = c; break;
-    default: r = c; b = x; break;
+    case 0:
+      r = c;
+      g = x;
+      break;
+    case 1:
+      r = x;
+      g = c;
+      break;
+    case 2:
+      g = c;
+      b = x;
+      break;
+    case 3:
+      g = x;
+      b = c;
+      break;
+    case 4:
+      r = x;
+      b = c;
+      break;
+    default:
+      r = c;
+      b = x;
+      break;
   }
   return { static_cast<float>(255.0 * (r + m)), static_cast<float>(255.0 * (g + m)),
            static_cast<float>(255.0 * (b + m)) };

@@ -29,7 +29,10 @@ struct Clock
     return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
   }
 };
-double msSince(double t0) { return Clock::now() - t0; }
+double msSince(double t0)
+{
+  return Clock::now() - t0;
+}
 }  // namespace
 
 struct Renderer::Impl
@@ -46,11 +49,12 @@ struct Renderer::Impl
   detail::RadianceLayer work_layer;    ///< this frame's moving things, valid inside the dirty rectangle (with
                                        ///< the optics: the unblurred static scene around them too)
   detail::RadianceLayer under_layer;   ///< motion blur: the static scene under the plates
-  detail::RadianceLayer blur_layer;    ///< the optics' horizontal pass around the moving things; motion blur: the sum of the samples
+  detail::RadianceLayer
+      blur_layer;  ///< the optics' horizontal pass around the moving things; motion blur: the sum of the samples
   Eigen::Isometry3d cached_pose = Eigen::Isometry3d::Identity();  ///< the pose static_layer was drawn for
-  double cached_cy = 0.0, cached_row_blur = 0.0;                   ///< ... with this principal row and row blur
+  double cached_cy = 0.0, cached_row_blur = 0.0;                  ///< ... with this principal row and row blur
   bool cache_valid = false;
-  Eigen::Isometry3d last_pose = Eigen::Isometry3d::Identity();    ///< the static camera pose of the last frame
+  Eigen::Isometry3d last_pose = Eigen::Isometry3d::Identity();  ///< the static camera pose of the last frame
   double last_cy = 0.0, last_row_blur = 0.0;
   bool have_last_pose = false;
   RenderStats stats;
@@ -65,18 +69,23 @@ struct Renderer::Impl
     std::vector<detail::BoxRasterizer::Prepared> vehicles;
     std::vector<std::pair<double, Eigen::Isometry3d>> others;  ///< other plates in the camera frame, by depth
     std::vector<detail::PixelRect> other_rects;
-    Eigen::Vector3d lamp = Eigen::Vector3d::Zero();           ///< the glare lamp in the camera frame
+    Eigen::Vector3d lamp = Eigen::Vector3d::Zero();  ///< the glare lamp in the camera frame
   };
-  Sample main_sample;          ///< the exposure's middle (boxes; and the plates without motion blur)
-  std::vector<Sample> samples; ///< motion blur: the plates at each instant of the exposure
+  Sample main_sample;           ///< the exposure's middle (boxes; and the plates without motion blur)
+  std::vector<Sample> samples;  ///< motion blur: the plates at each instant of the exposure
   const std::vector<Eigen::Isometry3d> no_plates;
   std::vector<float> row_scratch;
   detail::CachedKernel row_kernel_cache, defocus_kernel_cache;
   std::vector<const float*> tap_rows;
 
   Impl(const PinholeCamera& c, const Scene& s)
-    : camera((c.validate(), c)), scene((s.validate(), s)), room(camera, scene.backdrop), boxes(camera),
-      static_boxes(camera), plates(camera, scene.plate), sensor(camera.width)
+    : camera((c.validate(), c))
+    , scene((s.validate(), s))
+    , room(camera, scene.backdrop)
+    , boxes(camera)
+    , static_boxes(camera)
+    , plates(camera, scene.plate)
+    , sensor(camera.width)
   {
     static_layer.resize(camera.width, camera.height);
     work_layer.resize(camera.width, camera.height);
@@ -114,8 +123,8 @@ struct Renderer::Impl
     const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
     Eigen::Matrix3d R;
     R.col(0) = Eigen::Vector3d(std::sin(heading), -std::cos(heading), 0.0);  // right
-    R.col(1) = Eigen::Vector3d(0.0, 0.0, -1.0);                             // down
-    R.col(2) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);  // forward
+    R.col(1) = Eigen::Vector3d(0.0, 0.0, -1.0);                              // down
+    R.col(2) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);   // forward
     *level = Eigen::Isometry3d::Identity();
     level->linear() = R;
     level->translation() = T.translation();
@@ -257,8 +266,8 @@ struct Renderer::Impl
     int next_out = 0;                 ///< the next row to finish
   };
   Optics optics;
-  std::vector<float> ring;          ///< 2R + 1 horizontally blurred rows, 3 planes each
-  std::vector<float> out_row;       ///< one finished row, 3 planes
+  std::vector<float> ring;            ///< 2R + 1 horizontally blurred rows, 3 planes each
+  std::vector<float> out_row;         ///< one finished row, 3 planes
   detail::RadianceLayer optic_layer;  ///< finished rows kept for the moving things
 
   float* ringRow(int v, int c)
@@ -333,7 +342,8 @@ struct Renderer::Impl
       for (int o = k.v0; o <= k.v1; ++o)
       {
         for (int j = -R; j <= R; ++j)
-          tap_rows[static_cast<std::size_t>(j + R)] = hb.data() + work_layer.index(k.u0, std::min(s.v1, std::max(s.v0, o + j)));
+          tap_rows[static_cast<std::size_t>(j + R)] = hb.data() +
+                                                      work_layer.index(k.u0, std::min(s.v1, std::max(s.v0, o + j)));
         detail::combineRows(tap_rows.data(), dst.data() + optic_layer.index(k.u0, o), kw, *optics.kernel);
       }
     }
@@ -400,8 +410,9 @@ struct Renderer::Impl
       const int R = optics.radius;
       const detail::PixelRect image{ 0, 0, W - 1, H - 1 };
       auto grow = [&](int by) {
-        return dirty.empty() ? detail::PixelRect()
-                             : detail::PixelRect{ dirty.u0 - by, dirty.v0 - by, dirty.u1 + by, dirty.v1 + by }.intersect(image);
+        return dirty.empty()
+                   ? detail::PixelRect()
+                   : detail::PixelRect{ dirty.u0 - by, dirty.v0 - by, dirty.u1 + by, dirty.v1 + by }.intersect(image);
       };
       optics.reach = grow(R);
       optics.source = grow(2 * R);
@@ -420,8 +431,8 @@ struct Renderer::Impl
     // from that cache. With the optics, every row goes through them on its way (pushStaticRow).
     const bool cached = cache_valid && cached_pose.matrix() == T.matrix() && cached_cy == static_cy &&
                         cached_row_blur == row_blur;
-    const bool store =
-        !cached && have_last_pose && last_pose.matrix() == T.matrix() && last_cy == static_cy && last_row_blur == row_blur;
+    const bool store = !cached && have_last_pose && last_pose.matrix() == T.matrix() && last_cy == static_cy &&
+                       last_row_blur == row_blur;
     stats.static_cached = cached;
     if (cached)
     {
@@ -490,7 +501,8 @@ struct Renderer::Impl
     else if (fx.active())
       sensor.exposeLayers(static_layer, work_layer, dirty, data, step);
     else
-      sensor.expose(static_layer, work_layer, dirty, in.gain, in.noise_std, scene.noise_seed, in.frame_index, data, step);
+      sensor.expose(static_layer, work_layer, dirty, in.gain, in.noise_std, scene.noise_seed, in.frame_index, data,
+                    step);
     stats.metered_mean = sensor.meteredMean();
     stats.output_ms = msSince(t0);
 
@@ -524,9 +536,18 @@ PlateGroundTruth Renderer::groundTruth(const FrameInput& in) const
 {
   return plateGroundTruth(impl_->camera, impl_->scene.plate, in);
 }
-const PinholeCamera& Renderer::camera() const { return impl_->camera; }
-const Scene& Renderer::scene() const { return impl_->scene; }
-const RenderStats& Renderer::lastStats() const { return impl_->stats; }
+const PinholeCamera& Renderer::camera() const
+{
+  return impl_->camera;
+}
+const Scene& Renderer::scene() const
+{
+  return impl_->scene;
+}
+const RenderStats& Renderer::lastStats() const
+{
+  return impl_->stats;
+}
 void Renderer::invalidateCache()
 {
   impl_->cache_valid = false;

@@ -24,13 +24,33 @@ inline void nearestWall(const Backdrop& b, const Eigen::Vector3d& c, double dx, 
 {
   *tw = kInf;
   *wall = -1;
-  if (dx > 1e-12) { *tw = (b.max_x - c.x()) / dx; *wall = 0; }
-  else if (dx < -1e-12) { *tw = (b.min_x - c.x()) / dx; *wall = 2; }
+  if (dx > 1e-12)
+  {
+    *tw = (b.max_x - c.x()) / dx;
+    *wall = 0;
+  }
+  else if (dx < -1e-12)
+  {
+    *tw = (b.min_x - c.x()) / dx;
+    *wall = 2;
+  }
   double ty = kInf;
   int wy = -1;
-  if (dy > 1e-12) { ty = (b.max_y - c.y()) / dy; wy = 1; }
-  else if (dy < -1e-12) { ty = (b.min_y - c.y()) / dy; wy = 3; }
-  if (ty < *tw) { *tw = ty; *wall = wy; }
+  if (dy > 1e-12)
+  {
+    ty = (b.max_y - c.y()) / dy;
+    wy = 1;
+  }
+  else if (dy < -1e-12)
+  {
+    ty = (b.min_y - c.y()) / dy;
+    wy = 3;
+  }
+  if (ty < *tw)
+  {
+    *tw = ty;
+    *wall = wy;
+  }
 }
 /// Runs of columns [u, e] of one row along which the x key and the y key (each monotone along the
 /// row, see RunKey) stay the same: emit(first, end, kx, ky) for [first, end). A run ends where
@@ -77,16 +97,30 @@ RoomRasterizer::RoomRasterizer(const PinholeCamera& camera, const Backdrop& room
   for (int v = 0; v < camera_.height; ++v)
     ys_[v] = (v - camera_.cy) / camera_.fy;
   const std::size_t w = static_cast<std::size_t>(camera_.width);
-  col_dx_.resize(w); col_dy_.resize(w); col_dxy2_.resize(w); col_tw_.resize(w); col_wall_den_.resize(w);
-  col_fp_lo_.resize(w); col_fp_hi_.resize(w);
-  col_floor_row_.resize(w); col_wall_row_.resize(w); col_top_.resize(w);
-  wall_r_.resize(w); wall_g_.resize(w); wall_b_.resize(w); wall_depth_.resize(w);
+  col_dx_.resize(w);
+  col_dy_.resize(w);
+  col_dxy2_.resize(w);
+  col_tw_.resize(w);
+  col_wall_den_.resize(w);
+  col_fp_lo_.resize(w);
+  col_fp_hi_.resize(w);
+  col_floor_row_.resize(w);
+  col_wall_row_.resize(w);
+  col_top_.resize(w);
+  wall_r_.resize(w);
+  wall_g_.resize(w);
+  wall_b_.resize(w);
+  wall_depth_.resize(w);
   const std::size_t h = static_cast<std::size_t>(camera_.height);
   segments_.reserve(w * h / 8);  // a wall segment per 8 pixels: more than the rooms need
   row_first_segment_.resize(h);
   row_.resize(camera_.width);
-  row_floor_count_.resize(h); row_floor_first_.resize(h); row_floor_last_.resize(h);
-  row_dz_.resize(h); row_tg_.resize(h); row_tc_.resize(h);
+  row_floor_count_.resize(h);
+  row_floor_first_.resize(h);
+  row_floor_last_.resize(h);
+  row_dz_.resize(h);
+  row_tg_.resize(h);
+  row_tc_.resize(h);
   col_wall_.resize(w);
   col_line_.resize(w);
   patch_ids_.reserve(w * 4);
@@ -136,8 +170,8 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSin
   const Eigen::Vector3d c = T.translation();
   const int W = camera_.width, H = camera_.height;
   const double fpx = 1.0 / std::min(camera_.fx, camera_.fy);
-  const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y &&
-                           c.z() > 0.0 && c.z() < b.wall_height;
+  const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y && c.z() > 0.0 &&
+                           c.z() < b.wall_height;
   const Store store{ rv };
 
   // Per row: the ray's vertical component (R(2,0) = 0), so the floor and ceiling distances. With
@@ -271,10 +305,13 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSin
     for (int k = row_first_segment_[v]; k >= 0; k = segments_[k].next)
     {
       const Segment& sg = segments_[k];
-      wall_r_[sg.column] = sg.colour.r; wall_g_[sg.column] = sg.colour.g; wall_b_[sg.column] = sg.colour.b;
+      wall_r_[sg.column] = sg.colour.r;
+      wall_g_[sg.column] = sg.colour.g;
+      wall_b_[sg.column] = sg.colour.b;
     }
     // the columns' wall colours, but where the floor covers the row (one span [first, last])
-    const bool one_span = row_floor_count_[v] > 0 && row_floor_count_[v] == row_floor_last_[v] - row_floor_first_[v] + 1;
+    const bool one_span = row_floor_count_[v] > 0 &&
+                          row_floor_count_[v] == row_floor_last_[v] - row_floor_first_[v] + 1;
     auto copyWall = [&](int a, int e) {
       std::copy(wall_r_.data() + a, wall_r_.data() + e, rv.r + a);
       std::copy(wall_g_.data() + a, wall_g_.data() + e, rv.g + a);
@@ -363,7 +400,8 @@ void RoomRasterizer::renderLevel(const Eigen::Isometry3d& T, RowView& rv, RowSin
     auto gy = [&](int u) { return c.y() + tg * col_dy_[u]; };
     auto floorPartsAt = [&](int u) {
       const double dn2 = col_dxy2_[u] + dz2;
-      return texture_.floorParts(gx(u), gy(u), Footprint(floor_lo, floor_hi, [&] { return tg * dn2 * fpx / floor_den; }), memo);
+      return texture_.floorParts(gx(u), gy(u),
+                                 Footprint(floor_lo, floor_hi, [&] { return tg * dn2 * fpx / floor_den; }), memo);
     };
     const bool decided = texture_.floorRowDecided(floor_lo, floor_hi);
     const float tgf = static_cast<float>(tg);
@@ -435,8 +473,8 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, RowS
   const Eigen::Vector3d c = T.translation();
   const int W = camera_.width, H = camera_.height;
   const double fpx = 1.0 / std::min(camera_.fx, camera_.fy);
-  const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y &&
-                           c.z() > 0.0 && c.z() < b.wall_height;
+  const bool inside_room = c.x() > b.min_x && c.x() < b.max_x && c.y() > b.min_y && c.y() < b.max_y && c.z() > 0.0 &&
+                           c.z() < b.wall_height;
   const Store store{ rv };
   FloorMemos memo;
   LineMemo rail;
@@ -468,8 +506,9 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, RowS
       if (tg <= tw && std::isfinite(tg))
       {
         const double fp = tg * dn2 * fpx / std::max(std::fabs(d.z()), kMinSlope);
-        store(i, scale(texture_.floor(c.x() + tg * d.x(), c.y() + tg * d.y(), exactFootprint(fp), memo),
-                       RoomTexture::kFloorShade),
+        store(i,
+              scale(texture_.floor(c.x() + tg * d.x(), c.y() + tg * d.y(), exactFootprint(fp), memo),
+                    RoomTexture::kFloorShade),
               tg);
       }
       else if (wall >= 0)
@@ -486,7 +525,9 @@ void RoomRasterizer::renderGeneral(const Eigen::Isometry3d& T, RowView& rv, RowS
         else if (d.z() > 1e-12)
         {
           const double t = (b.wall_height - c.z()) / d.z();
-          store(i, RoomTexture::ceiling(c.x() + t * d.x(), c.y() + t * d.y(), t * dn2 * fpx / std::max(d.z(), kMinSlope)), t);
+          store(i,
+                RoomTexture::ceiling(c.x() + t * d.x(), c.y() + t * d.y(), t * dn2 * fpx / std::max(d.z(), kMinSlope)),
+                t);
         }
         else
           store(i, b.plain_colour, kInf);

@@ -60,7 +60,7 @@ private:
   std::vector<double> xs_, ys_;  ///< (u - cx) / fx per column, (v - cy) / fy per row
   // level path, per column: ray direction (x, y), dx^2 + dy^2, the wall hit and its data
   std::vector<double> col_dx_, col_dy_, col_dxy2_, col_tw_, col_wall_den_;
-  std::vector<double> col_fp_lo_, col_fp_hi_;  ///< bounds of the wall footprint over the column's rows
+  std::vector<double> col_fp_lo_, col_fp_hi_;      ///< bounds of the wall footprint over the column's rows
   std::vector<int> col_floor_row_, col_wall_row_;  ///< first row of floor, of wall (height when none)
   std::vector<int> col_top_;                       ///< first row below the ceiling (wall or floor)
   struct Segment  ///< rows of one wall colour in a column, from the row it starts at on
@@ -70,9 +70,9 @@ private:
     Rgb colour;
   };
   std::vector<Segment> segments_;
-  std::vector<int> row_first_segment_;  ///< per row: the first segment starting there (-1: none)
+  std::vector<int> row_first_segment_;                        ///< per row: the first segment starting there (-1: none)
   std::vector<float> wall_r_, wall_g_, wall_b_, wall_depth_;  ///< each column's wall at the current row
-  std::vector<double> row_dz_, row_tg_, row_tc_;   ///< per row: ray z, floor and ceiling distance
+  std::vector<double> row_dz_, row_tg_, row_tc_;              ///< per row: ray z, floor and ceiling distance
   std::vector<int> row_floor_count_, row_floor_first_, row_floor_last_;  ///< per row: floor columns
   std::vector<int> col_wall_;
   std::vector<RoomTexture::WallColumn> col_line_;

@@ -35,7 +35,10 @@ inline float hash01(std::int64_t i, std::int64_t j, std::uint64_t salt)
                                 (static_cast<std::uint64_t>(j) + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full ^ salt);
   return static_cast<float>((h >> 40) * (1.0 / 16777216.0));
 }
-inline Rgb scale(const Rgb& c, float k) { return { c.r * k, c.g * k, c.b * k }; }
+inline Rgb scale(const Rgb& c, float k)
+{
+  return { c.r * k, c.g * k, c.b * k };
+}
 
 /// Periodic lines of width w and period p: the distance of x to the nearest line centre.
 inline double lineDistance(double x, double p, double inv_p)
@@ -314,7 +317,10 @@ public:
   {
     std::int64_t tile = 0, speckle = 0, line = 0;
     std::uint64_t bits = 0;
-    bool operator==(const AxisKey& o) const { return tile == o.tile && speckle == o.speckle && line == o.line && bits == o.bits; }
+    bool operator==(const AxisKey& o) const
+    {
+      return tile == o.tile && speckle == o.speckle && line == o.line && bits == o.bits;
+    }
     bool operator!=(const AxisKey& o) const { return !(*this == o); }
     /// the grout of this axis depends on each pixel's exact footprint
     bool varying() const { return (bits & kLineVarying) != 0; }
@@ -420,8 +426,8 @@ public:
   static Rgb ceiling(double x, double y, double fp)
   {
     constexpr double kInvGrid = 1.0 / 1.2;
-    const float grid =
-        std::max(lineDarkness(lineDistance(x, 1.2, kInvGrid), 1.2, 0.02, fp), lineDarkness(lineDistance(y, 1.2, kInvGrid), 1.2, 0.02, fp));
+    const float grid = std::max(lineDarkness(lineDistance(x, 1.2, kInvGrid), 1.2, 0.02, fp),
+                                lineDarkness(lineDistance(y, 1.2, kInvGrid), 1.2, 0.02, fp));
     return scale(Rgb{ 228.f, 228.f, 224.f }, 1.f - 0.25f * grid);
   }
 
@@ -541,7 +547,8 @@ public:
 
   /// Rows until wallKey() may change from `key` at height z moving by `step` per row: the nearest
   /// patch edge, skirting, door or rail edge ahead (a prediction, for the search).
-  double wallRunLength(const WallColumn& col, const int* ids, const RunKey& key, double z, double step, double fp_hi) const
+  double wallRunLength(const WallColumn& col, const int* ids, const RunKey& key, double z, double step,
+                       double fp_hi) const
   {
     double n = pixelsUntil(z, step, { 0.12, 2.0, 2.05 });
     for (int k = 0; k < col.n_patches; ++k)

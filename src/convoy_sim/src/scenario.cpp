@@ -76,10 +76,7 @@ public:
       fail(path_, "must be a map of keys");
   }
 
-  bool has(const std::string& key) const
-  {
-    return static_cast<bool>(node_[key]);
-  }
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
   YAML::Node get(const std::string& key)
   {
@@ -87,14 +84,8 @@ public:
     return node_[key];
   }
 
-  std::string keyPath(const std::string& key) const
-  {
-    return join(path_, key);
-  }
-  const std::string& path() const
-  {
-    return path_;
-  }
+  std::string keyPath(const std::string& key) const { return join(path_, key); }
+  const std::string& path() const { return path_; }
 
   double number(const std::string& key, double def, const std::function<bool(double)>& ok = nullptr,
                 const char* range = nullptr)
@@ -160,8 +151,7 @@ public:
         return n.as<bool>();
     }
     catch (const YAML::Exception&)
-    {
-    }
+    {}
     fail(keyPath(key), "must be true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
   }
 
@@ -250,13 +240,15 @@ PathSegment readSegment(const YAML::Node& n, const std::string& path)
   if (r.has("straight"))
   {
     s.kind = PathSegment::Kind::Straight;
-    s.length_m = r.requiredNumber("straight", [](double v) { return v != 0.0; }, "!= 0 (m; negative reverses)");
+    s.length_m = r.requiredNumber(
+        "straight", [](double v) { return v != 0.0; }, "!= 0 (m; negative reverses)");
     s.speed_mps = r.requiredNumber("speed", positive, "> 0 (m/s)");
   }
   else if (r.has("arc"))
   {
     s.kind = PathSegment::Kind::Arc;
-    s.angle_rad = r.requiredNumber("arc", [](double v) { return v != 0.0; }, "!= 0 (rad, + turns left)");
+    s.angle_rad = r.requiredNumber(
+        "arc", [](double v) { return v != 0.0; }, "!= 0 (rad, + turns left)");
     s.radius_m = r.requiredNumber("radius", positive, "> 0 (m)");
     s.speed_mps = r.requiredNumber("speed", positive, "> 0 (m/s)");
   }
@@ -289,8 +281,9 @@ Leader readLeader(const YAML::Node& n, const std::string& path)
   }
   if (l.mode == "cmd_vel" && !l.path.empty())
     fail(r.keyPath("path"), "must be empty when leader.mode is 'cmd_vel'");
-  l.accel_mps2 = r.number("accel", l.accel_mps2, [](double v) { return v >= 0.0 && v <= 100.0; },
-                          "in [0, 100] (m/s^2; 0: the world's leader_accel_mps2)");
+  l.accel_mps2 = r.number(
+      "accel", l.accel_mps2, [](double v) { return v >= 0.0 && v <= 100.0; },
+      "in [0, 100] (m/s^2; 0: the world's leader_accel_mps2)");
   if (r.has("target"))
   {
     MapReader t(r.get("target"), r.keyPath("target"));
@@ -328,20 +321,19 @@ Follower readFollower(const YAML::Node& n, const std::string& path, std::size_t 
     f.start = readPose(r.get("start"), r.keyPath("start"), f.start);
   f.follow_distance_m = r.number("follow_distance", f.follow_distance_m, positive, "> 0 (m)");
   f.forget_distance_m = r.number("forget_distance", f.forget_distance_m, positive, "> 0 (m)");
-  f.time_headway_s = r.number("time_headway", f.time_headway_s, [](double v) { return v >= 0.0 && v <= 10.0; },
-                              "in [0, 10] (s; 0: constant distance)");
+  f.time_headway_s = r.number(
+      "time_headway", f.time_headway_s, [](double v) { return v >= 0.0 && v <= 10.0; },
+      "in [0, 10] (s; 0: constant distance)");
   f.controller = r.string("controller", f.controller);
   f.follows = r.string("follows", f.follows);
   if (r.has("odometry"))
   {
     MapReader o(r.get("odometry"), r.keyPath("odometry"));
     const auto small = [](double v) { return std::abs(v) < 0.5; };
-    f.odometry.wheel_radius_error_right =
-        o.number("wheel_radius_error_right", 0.0, small, "in (-0.5, 0.5) (relative)");
-    f.odometry.wheel_radius_error_left =
-        o.number("wheel_radius_error_left", 0.0, small, "in (-0.5, 0.5) (relative)");
-    f.odometry.slip_noise = o.number("slip_noise", 0.0, [](double v) { return v >= 0.0 && v < 1.0; },
-                                     "in [0, 1) (relative std)");
+    f.odometry.wheel_radius_error_right = o.number("wheel_radius_error_right", 0.0, small, "in (-0.5, 0.5) (relative)");
+    f.odometry.wheel_radius_error_left = o.number("wheel_radius_error_left", 0.0, small, "in (-0.5, 0.5) (relative)");
+    f.odometry.slip_noise = o.number(
+        "slip_noise", 0.0, [](double v) { return v >= 0.0 && v < 1.0; }, "in [0, 1) (relative std)");
     o.finish();
   }
   r.finish();
@@ -352,16 +344,20 @@ Camera readCamera(const YAML::Node& n, const std::string& path, const Camera& de
 {
   MapReader r(n, path);
   Camera c = def;
-  c.width = r.integer("width", c.width, [](int v) { return v > 0; }, "> 0 (px)");
-  c.height = r.integer("height", c.height, [](int v) { return v > 0; }, "> 0 (px)");
+  c.width = r.integer(
+      "width", c.width, [](int v) { return v > 0; }, "> 0 (px)");
+  c.height = r.integer(
+      "height", c.height, [](int v) { return v > 0; }, "> 0 (px)");
   c.rate_hz = r.number("rate_hz", c.rate_hz, positive, "> 0 (Hz)");
   c.fx = r.number("fx", c.fx, positive, "> 0 (px)");
   c.fy = r.number("fy", c.fy, positive, "> 0 (px)");
   const double w = c.width, h = c.height;
-  c.cx = r.number("cx", c.cx, [w](double v) { return v == -1.0 || (v >= 0.0 && v <= w); },
-                  "-1 (image centre) or in [0, width] (px)");
-  c.cy = r.number("cy", c.cy, [h](double v) { return v == -1.0 || (v >= 0.0 && v <= h); },
-                  "-1 (image centre) or in [0, height] (px)");
+  c.cx = r.number(
+      "cx", c.cx, [w](double v) { return v == -1.0 || (v >= 0.0 && v <= w); },
+      "-1 (image centre) or in [0, width] (px)");
+  c.cy = r.number(
+      "cy", c.cy, [h](double v) { return v == -1.0 || (v >= 0.0 && v <= h); },
+      "-1 (image centre) or in [0, height] (px)");
   c.noise_std = r.number("noise_std", c.noise_std, non_negative, ">= 0 (grey levels)");
   if (r.has("mount"))
   {
@@ -375,8 +371,8 @@ Camera readCamera(const YAML::Node& n, const std::string& path, const Camera& de
   {
     MapReader m(r.get("pan"), r.keyPath("pan"));
     c.pan.enabled = m.boolean("enabled", c.pan.enabled);
-    c.pan.limit_deg = m.number("limit_deg", c.pan.limit_deg, [](double v) { return v > 0.0 && v <= 180.0; },
-                               "in (0, 180] (deg)");
+    c.pan.limit_deg = m.number(
+        "limit_deg", c.pan.limit_deg, [](double v) { return v > 0.0 && v <= 180.0; }, "in (0, 180] (deg)");
     c.pan.max_rate_dps = m.number("max_rate_dps", c.pan.max_rate_dps, positive, "> 0 (deg/s)");
     m.finish();
   }
@@ -408,7 +404,8 @@ Sensing readSensing(const YAML::Node& n, const std::string& path, const Sensing&
     x.band_low_hz = v.number("band_low_hz", x.band_low_hz, in(0.01, 200.0), "in [0.01, 200] (Hz)");
     x.band_high_hz = v.number("band_high_hz", x.band_high_hz, in(0.01, 200.0), "in [0.01, 200] (Hz)");
     if (x.band_high_hz < x.band_low_hz)
-      fail(v.keyPath("band_high_hz"), "must be >= band_low_hz (" + fmt(x.band_low_hz) + "), got " + fmt(x.band_high_hz));
+      fail(v.keyPath("band_high_hz"),
+           "must be >= band_low_hz (" + fmt(x.band_low_hz) + "), got " + fmt(x.band_high_hz));
     v.finish();
   }
   if (r.has("distortion"))
@@ -447,8 +444,8 @@ Sensing readSensing(const YAML::Node& n, const std::string& path, const Sensing&
   }
   s.defocus_px = r.number("defocus_px", s.defocus_px, in(0.0, 8.0), "in [0, 8] (px)");
   s.analog_bandwidth_px = r.number("analog_bandwidth_px", s.analog_bandwidth_px, in(0.0, 8.0), "in [0, 8] (px)");
-  s.jpeg_quality = r.integer("jpeg_quality", s.jpeg_quality, [](int v) { return v >= 0 && v <= 100; },
-                             "in [0, 100] (0: no compression)");
+  s.jpeg_quality = r.integer(
+      "jpeg_quality", s.jpeg_quality, [](int v) { return v >= 0 && v <= 100; }, "in [0, 100] (0: no compression)");
   if (r.has("plate"))
   {
     MapReader p(r.get("plate"), r.keyPath("plate"));
@@ -506,13 +503,14 @@ Scenario readScenario(const YAML::Node& root, const std::string& realism_overrid
   if (r.has("rate_factor") && r.get("rate_factor").IsScalar() && r.get("rate_factor").Scalar() == "max")
     s.rate_factor = std::numeric_limits<double>::infinity();
   else
-    s.rate_factor = r.number("rate_factor", s.rate_factor, [](double v) { return v > 0.0 && v <= 1000.0; },
-                             "in (0, 1000] (sim time / wall time) or max");
+    s.rate_factor = r.number(
+        "rate_factor", s.rate_factor, [](double v) { return v > 0.0 && v <= 1000.0; },
+        "in (0, 1000] (sim time / wall time) or max");
   s.lockstep = r.boolean("lockstep", s.lockstep);
   if (std::isinf(s.rate_factor) && !s.lockstep)
     fail("rate_factor", "max needs lockstep: true (a free-running world is paced by the wall clock)");
-  s.pipeline_latency_s = r.number("pipeline_latency_s", s.pipeline_latency_s,
-                                  [](double v) { return v >= 0.0 && v <= 1.0; }, "in [0, 1] (s)");
+  s.pipeline_latency_s = r.number(
+      "pipeline_latency_s", s.pipeline_latency_s, [](double v) { return v >= 0.0 && v <= 1.0; }, "in [0, 1] (s)");
   s.seed = r.integer("seed", s.seed);
 
   if (!r.has("leader"))
@@ -521,9 +519,8 @@ Scenario readScenario(const YAML::Node& root, const std::string& realism_overrid
 
   if (!r.has("followers"))
     fail("followers", "missing (required)");
-  s.followers = readList<Follower>(r, "followers", [](const YAML::Node& n, const std::string& p, std::size_t i) {
-    return readFollower(n, p, i);
-  });
+  s.followers = readList<Follower>(
+      r, "followers", [](const YAML::Node& n, const std::string& p, std::size_t i) { return readFollower(n, p, i); });
   if (s.followers.empty())
     fail("followers", "must list at least one follower");
   std::set<std::string> names;
@@ -555,8 +552,8 @@ Scenario readScenario(const YAML::Node& root, const std::string& realism_overrid
   });
   for (std::size_t i = 1; i < s.lighting.size(); ++i)
     if (!(s.lighting[i].t_s > s.lighting[i - 1].t_s))
-      fail(indexed("lighting", i) + ".t", "times must increase strictly, got " + fmt(s.lighting[i].t_s) +
-                                              " after " + fmt(s.lighting[i - 1].t_s));
+      fail(indexed("lighting", i) + ".t",
+           "times must increase strictly, got " + fmt(s.lighting[i].t_s) + " after " + fmt(s.lighting[i - 1].t_s));
 
   s.obstacles = readList<Obstacle>(r, "obstacles", [](const YAML::Node& n, const std::string& p, std::size_t) {
     MapReader o(n, p);
@@ -585,8 +582,8 @@ Scenario readScenario(const YAML::Node& root, const std::string& realism_overrid
   {
     MapReader b(r.get("background"), "background");
     s.background.texture = b.boolean("texture", s.background.texture);
-    s.background.distractors = b.integer("distractors", s.background.distractors,
-                                         [](int v) { return v >= 0 && v <= 100; }, "in [0, 100]");
+    s.background.distractors = b.integer(
+        "distractors", s.background.distractors, [](int v) { return v >= 0 && v <= 100; }, "in [0, 100]");
     b.finish();
   }
   r.finish();
@@ -672,9 +669,10 @@ Sensing sensingProfile(Realism r)
 
 const std::vector<std::string>& sensingEffects()
 {
-  static const std::vector<std::string> names{ "motion_blur",   "mount_jitter",  "vibration",  "latency",    "distortion",
-                                               "sensor_noise",  "auto_exposure", "white_balance",    "defocus",
-                                               "analog_bandwidth", "jpeg",       "plate_tilt",       "glare" };
+  static const std::vector<std::string> names{ "motion_blur", "mount_jitter",     "vibration",     "latency",
+                                               "distortion",  "sensor_noise",     "auto_exposure", "white_balance",
+                                               "defocus",     "analog_bandwidth", "jpeg",          "plate_tilt",
+                                               "glare" };
   return names;
 }
 

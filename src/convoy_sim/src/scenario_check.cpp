@@ -64,15 +64,16 @@ int main(int argc, char** argv)
               << ", \"lockstep\": " << (s.lockstep ? "true" : "false")
               << ", \"realism\": " << quoted(convoy_sim::realismName(s.realism))
               << ", \"pipeline_latency_s\": " << s.pipeline_latency_s
-              << ", \"pan\": " << (s.camera.pan.enabled ? "true" : "false") << ", \"seed\": " << s.seed << ", \"leader_mode\": "
-              << quoted(s.leader.mode) << ", \"obstacles\": " << s.obstacles.size() << ", \"followers\": [";
+              << ", \"pan\": " << (s.camera.pan.enabled ? "true" : "false") << ", \"seed\": " << s.seed
+              << ", \"leader_mode\": " << quoted(s.leader.mode) << ", \"obstacles\": " << s.obstacles.size()
+              << ", \"followers\": [";
     for (std::size_t i = 0; i < s.followers.size(); ++i)
     {
       const auto& f = s.followers[i];
-      std::cout << (i ? ", " : "") << "{\"name\": " << quoted(f.name) << ", \"follow_distance\": "
-                << f.follow_distance_m << ", \"forget_distance\": " << f.forget_distance_m
-                << ", \"time_headway\": " << f.time_headway_s
-                << ", \"controller\": " << quoted(f.controller) << ", \"follows\": " << quoted(f.follows) << "}";
+      std::cout << (i ? ", " : "") << "{\"name\": " << quoted(f.name)
+                << ", \"follow_distance\": " << f.follow_distance_m << ", \"forget_distance\": " << f.forget_distance_m
+                << ", \"time_headway\": " << f.time_headway_s << ", \"controller\": " << quoted(f.controller)
+                << ", \"follows\": " << quoted(f.follows) << "}";
     }
     std::cout << "]}" << std::endl;
     return 0;

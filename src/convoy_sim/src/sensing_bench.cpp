@@ -82,8 +82,8 @@ int runSensingBench(const SensingBenchSetup& s)
     {
       Case& c = cases[(i + static_cast<std::size_t>(k)) % cases.size()];  // rotate who goes first
       const double t0 = cpuMs();
-      const SimCameraFrame f = c.camera->render(self, &target, others, t, static_cast<std::uint64_t>(k), true, img.data(),
-                                                w, h, 4u * w);
+      const SimCameraFrame f = c.camera->render(self, &target, others, t, static_cast<std::uint64_t>(k), true,
+                                                img.data(), w, h, 4u * w);
       c.total.push_back(cpuMs() - t0);
       c.static_ms.push_back(f.stats.static_ms);
       c.dynamic_ms.push_back(f.stats.dynamic_ms);
@@ -93,18 +93,20 @@ int runSensingBench(const SensingBenchSetup& s)
       c.samples.push_back(f.stats.exposure_samples);
     }
   }
-  std::printf("\nsensing bench (docs/sensing.md): %s, the camera device (SimCamera) with each profile, the follower\n"
-              "  driving at 0.3 m/s and 0.2 rad/s past the standing target, %d frames each, CPU ms per frame (thread clock)\n",
-              s.title.c_str(), s.frames);
-  std::printf("  %-28s %6s %6s %7s | %6s %6s %6s %6s %6s | %7s\n", "camera", "mean", "p95", "+clean", "static", "moving",
-              "optics", "sensor", "jpeg", "samples");
+  std::printf(
+      "\nsensing bench (docs/sensing.md): %s, the camera device (SimCamera) with each profile, the follower\n"
+      "  driving at 0.3 m/s and 0.2 rad/s past the standing target, %d frames each, CPU ms per frame (thread clock)\n",
+      s.title.c_str(), s.frames);
+  std::printf("  %-28s %6s %6s %7s | %6s %6s %6s %6s %6s | %7s\n", "camera", "mean", "p95", "+clean", "static",
+              "moving", "optics", "sensor", "jpeg", "samples");
   const double base = mean(cases.front().total);
   for (const Case& c : cases)
     std::printf("  %-28s %6.2f %6.2f %+7.2f | %6.2f %6.2f %6.2f %6.2f %6.2f | %7.1f\n", c.name.c_str(), mean(c.total),
                 p95(c.total), mean(c.total) - base, mean(c.static_ms), mean(c.dynamic_ms), mean(c.optics_ms),
                 mean(c.output_ms), mean(c.jpeg_ms), mean(c.samples));
-  std::printf("  (+clean: the mean's difference from the clean camera; the effects' costs do not simply add: the optics\n"
-              "   compose the frame once for defocus and analog bandwidth together)\n");
+  std::printf(
+      "  (+clean: the mean's difference from the clean camera; the effects' costs do not simply add: the optics\n"
+      "   compose the frame once for defocus and analog bandwidth together)\n");
   return 0;
 }
 

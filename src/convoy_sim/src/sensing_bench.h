@@ -14,9 +14,9 @@ namespace convoy_sim
 struct SensingBenchSetup
 {
   std::string title;
-  Scenario scenario;             ///< the scene (its sensing is replaced per case)
+  Scenario scenario;  ///< the scene (its sensing is replaced per case)
   std::string follower;
-  PlanarPose self, target;       ///< the first frame's follower and tracked vehicle
+  PlanarPose self, target;  ///< the first frame's follower and tracked vehicle
   std::vector<PlanarPose> others;
   int frames = 200;
 };

@@ -22,7 +22,10 @@ inline std::uint32_t quantise(float x)
 {
   return static_cast<std::uint32_t>(std::min(255.f, std::max(0.f, x)) + 0.5f);
 }
-inline std::uint32_t rgba(std::uint32_t r, std::uint32_t g, std::uint32_t b) { return r | g << 8 | b << 16 | 0xFF000000u; }
+inline std::uint32_t rgba(std::uint32_t r, std::uint32_t g, std::uint32_t b)
+{
+  return r | g << 8 | b << 16 | 0xFF000000u;
+}
 
 /// Pixels [a, e) of one row: planes r, g, b (indexed by column), noise rows nr, ng, nb or null.
 void writeSpan(const float* r, const float* g, const float* b, const float* nr, const float* ng, const float* nb,
@@ -32,7 +35,8 @@ void writeSpan(const float* r, const float* g, const float* b, const float* nr, 
 #if defined(__SSE2__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
   // 4 pixels at a time; maxps(x, 0) and minps(y, 255) are std::max(0.f, x) and std::min(255.f, y)
   // operand for operand (NaN -> 0), cvttps the truncating conversion: the same bytes as below.
-  const __m128 k_gain = _mm_set1_ps(gain), k_zero = _mm_setzero_ps(), k_255 = _mm_set1_ps(255.f), k_half = _mm_set1_ps(0.5f);
+  const __m128 k_gain = _mm_set1_ps(gain), k_zero = _mm_setzero_ps(), k_255 = _mm_set1_ps(255.f),
+               k_half = _mm_set1_ps(0.5f);
   const __m128i k_alpha = _mm_set1_epi32(static_cast<int>(0xFF000000u));
   auto q = [&](__m128 x) { return _mm_cvttps_epi32(_mm_add_ps(_mm_min_ps(_mm_max_ps(x, k_zero), k_255), k_half)); };
   for (; u + 4 <= e; u += 4)
@@ -46,7 +50,8 @@ void writeSpan(const float* r, const float* g, const float* b, const float* nr, 
       vg = _mm_add_ps(vg, _mm_loadu_ps(ng + u));
       vb = _mm_add_ps(vb, _mm_loadu_ps(nb + u));
     }
-    const __m128i px = _mm_or_si128(_mm_or_si128(q(vr), _mm_slli_epi32(q(vg), 8)), _mm_or_si128(_mm_slli_epi32(q(vb), 16), k_alpha));
+    const __m128i px = _mm_or_si128(_mm_or_si128(q(vr), _mm_slli_epi32(q(vg), 8)),
+                                    _mm_or_si128(_mm_slli_epi32(q(vb), 16), k_alpha));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4 * u), px);
   }
 #endif
@@ -66,8 +71,14 @@ void writeSpan(const float* r, const float* g, const float* b, const float* nr, 
 }  // namespace
 
 SensorOutput::SensorOutput(int width)
-  : sig_r_(width), sig_g_(width), sig_b_(width), tmp_(width), noise_r_(width), noise_g_(width), noise_b_(width),
-    scaled_table_(65536)
+  : sig_r_(width)
+  , sig_g_(width)
+  , sig_b_(width)
+  , tmp_(width)
+  , noise_r_(width)
+  , noise_g_(width)
+  , noise_b_(width)
+  , scaled_table_(65536)
 {
   gaussTable();  // build the table now, not in the first frame
 }

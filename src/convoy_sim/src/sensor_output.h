@@ -60,7 +60,7 @@ private:
   const Kernel* analog_ = nullptr;
   double meter_sum_[3] = { 0.0, 0.0, 0.0 };
   long meter_count_ = 0;
-  std::vector<float> sig_r_, sig_g_, sig_b_, tmp_;   ///< one row of S (+ noise) per channel, filter scratch
+  std::vector<float> sig_r_, sig_g_, sig_b_, tmp_;  ///< one row of S (+ noise) per channel, filter scratch
   float gain_ = 1.f, sigma_ = 0.f;
   std::uint64_t frame_key_ = 0;
   std::vector<float> noise_r_, noise_g_, noise_b_;  ///< sigma * n of the current row

@@ -17,7 +17,8 @@ std::uint64_t mix(std::uint64_t z)
 /// Uniform in [0, 1) from (seed, stream, index).
 double uniform01(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
 {
-  const std::uint64_t z = mix(mix(seed * 0x9E3779B97F4A7C15ull + stream) ^ (index * 0xD1B54A32D192ED03ull + 0x5851F42D4C957F2Dull));
+  const std::uint64_t z = mix(mix(seed * 0x9E3779B97F4A7C15ull + stream) ^
+                              (index * 0xD1B54A32D192ED03ull + 0x5851F42D4C957F2Dull));
   return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
 }
 constexpr std::uint64_t kStreamJitter = 0x7A11;
@@ -64,8 +65,10 @@ Eigen::Vector4d SimCamera::vibration(double t, double speed) const
 {
   const Vibration& v = setup_.scenario.sensing.vibration;
   const double deg = M_PI / 180.0, s = std::fabs(speed);
-  const double std_dev[4] = { (v.idle_roll_deg + v.roll_deg_per_mps * s) * deg, (v.idle_pitch_deg + v.pitch_deg_per_mps * s) * deg,
-                              (v.idle_yaw_deg + v.yaw_deg_per_mps * s) * deg, v.idle_height_m + v.height_m_per_mps * s };
+  const double std_dev[4] = { (v.idle_roll_deg + v.roll_deg_per_mps * s) * deg,
+                              (v.idle_pitch_deg + v.pitch_deg_per_mps * s) * deg,
+                              (v.idle_yaw_deg + v.yaw_deg_per_mps * s) * deg,
+                              v.idle_height_m + v.height_m_per_mps * s };
   Eigen::Vector4d out = Eigen::Vector4d::Zero();
   const double amplitude = std::sqrt(2.0 / 8.0);  // 8 sinusoids of this amplitude: unit variance
   for (std::size_t a = 0; a < 4; ++a)
@@ -80,8 +83,9 @@ Eigen::Vector4d SimCamera::vibration(double t, double speed) const
   return out;
 }
 
-FrameInput SimCamera::instant(const VehicleMotion& self, const VehicleMotion* target, const std::vector<VehicleMotion>& others,
-                              double t, double tau, std::uint64_t index, bool bodies, Eigen::Isometry3d* vibration) const
+FrameInput SimCamera::instant(const VehicleMotion& self, const VehicleMotion* target,
+                              const std::vector<VehicleMotion>& others, double t, double tau, std::uint64_t index,
+                              bool bodies, Eigen::Isometry3d* vibration) const
 {
   const double dt = tau - t;
   auto at = [dt](const VehicleMotion& m) { return extrapolate(m.pose, m.v, 0.0, m.omega, dt); };
@@ -108,7 +112,8 @@ FrameInput SimCamera::instant(const VehicleMotion& self, const VehicleMotion* ta
     // camera_link about the nominal mount: height, then yaw, pitch, roll (body axes: x forward, y left, z up)
     const Eigen::Vector4d j = this->vibration(tau, self.v);
     vibration->translation() = Eigen::Vector3d(0.0, 0.0, j[3]);
-    vibration->linear() = (Eigen::AngleAxisd(j[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(j[1], Eigen::Vector3d::UnitY()) *
+    vibration->linear() = (Eigen::AngleAxisd(j[2], Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(j[1], Eigen::Vector3d::UnitY()) *
                            Eigen::AngleAxisd(j[0], Eigen::Vector3d::UnitX()))
                               .toRotationMatrix();
     Eigen::Isometry3d link_to_optical = Eigen::Isometry3d::Identity();
@@ -203,7 +208,8 @@ SimCameraFrame SimCamera::render(const VehicleMotion& self, const VehicleMotion*
   if (awb && m[0] > 1e-3 && m[1] > 1e-3 && m[2] > 1e-3)
   {
     // grey world: red and blue towards the green mean
-    const double alpha = 1.0 - std::exp(-(have_state_ ? dt : 1.0 / setup_.rate_hz) / sx.white_balance.awb_time_constant_s);
+    const double alpha = 1.0 -
+                         std::exp(-(have_state_ ? dt : 1.0 / setup_.rate_hz) / sx.white_balance.awb_time_constant_s);
     awb_[0] = std::min(4.0, std::max(0.25, awb_[0] * std::pow(m[1] / m[0], alpha)));
     awb_[2] = std::min(4.0, std::max(0.25, awb_[2] * std::pow(m[1] / m[2], alpha)));
   }

@@ -13,8 +13,15 @@ class VehicleSimNodelet : public nodelet::Nodelet
   // a bad parameter: FATAL naming it, and the load fails (the exception leaves onInit: roslaunch shows it)
   void onInit() override
   {
-    try { vehicle_ = std::make_unique<VehicleSimRos>(getNodeHandle(), getPrivateNodeHandle()); }
-    catch (const std::exception& e) { NODELET_FATAL("vehicle_sim not started: %s", e.what()); throw; }
+    try
+    {
+      vehicle_ = std::make_unique<VehicleSimRos>(getNodeHandle(), getPrivateNodeHandle());
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("vehicle_sim not started: %s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<VehicleSimRos> vehicle_;
 };

@@ -47,9 +47,9 @@ void VehicleSimParams::validate() const
   require(std::isfinite(setup.mount.z) && setup.mount.z > 0.0, "mount_z", setup.mount.z, "> 0 m");
   require(std::isfinite(setup.jitter.period_s) && setup.jitter.period_s > 0.0, "jitter period_s", setup.jitter.period_s,
           "> 0 s");
-  for (const auto& w : { std::make_pair("fault_camera_silent", std::make_pair(fault_camera_silent_from_s,
-                                                                              fault_camera_silent_to_s)),
-                         std::make_pair("fault_odom_old", std::make_pair(fault_odom_old_from_s, fault_odom_old_to_s)) })
+  for (const auto& w :
+       { std::make_pair("fault_camera_silent", std::make_pair(fault_camera_silent_from_s, fault_camera_silent_to_s)),
+         std::make_pair("fault_odom_old", std::make_pair(fault_odom_old_from_s, fault_odom_old_to_s)) })
   {
     require(std::isfinite(w.second.first) && w.second.first >= 0.0, std::string(w.first) + "_from_s", w.second.first,
             ">= 0 s");
@@ -66,8 +66,8 @@ std::string VehicleSimParams::describe() const
 {
   std::ostringstream os;
   os << "vehicle_sim '" << vehicle << "' (scenario " << (scenario_file.empty() ? "<built-in defaults>" : scenario_file)
-     << "): state from " << state_topic << "; odometry on " << odom_topic << " (" << odom_frame << " -> "
-     << base_frame << ")";
+     << "): state from " << state_topic << "; odometry on " << odom_topic << " (" << odom_frame << " -> " << base_frame
+     << ")";
   if (!camera)
     return os.str() + "; no camera";
   os << "\n  camera " << setup.camera.describe() << ", a frame whenever the world says so (" << setup.rate_hz
@@ -79,14 +79,16 @@ std::string VehicleSimParams::describe() const
      << " distractors; room x [" << setup.scene.backdrop.min_x << ", " << setup.scene.backdrop.max_x << "] y ["
      << setup.scene.backdrop.min_y << ", " << setup.scene.backdrop.max_y << "] m";
   if (fault_camera_silent_to_s > fault_camera_silent_from_s)
-    os << "\n  FAULT: camera silent from " << fault_camera_silent_from_s << " s to " << fault_camera_silent_to_s << " s";
+    os << "\n  FAULT: camera silent from " << fault_camera_silent_from_s << " s to " << fault_camera_silent_to_s
+       << " s";
   if (fault_odom_old_to_s > fault_odom_old_from_s)
     os << "\n  FAULT: odometry stamped " << fault_odom_age_s << " s in the past from " << fault_odom_old_from_s
        << " s to " << fault_odom_old_to_s << " s";
   const Sensing& x = setup.scenario.sensing;
-  os << "\n  sensing: realism " << realismName(setup.scenario.realism) << " (docs/sensing.md): exposure " << x.exposure_s
-     << " s, latency " << x.latency_s << " +- " << x.stamp_jitter_s << " s, mount jitter at rest roll/pitch/yaw " << x.vibration.idle_roll_deg << "/" << x.vibration.idle_pitch_deg << "/"
-     << x.vibration.idle_yaw_deg << " deg and height " << x.vibration.idle_height_m << " m, vibration ("
+  os << "\n  sensing: realism " << realismName(setup.scenario.realism) << " (docs/sensing.md): exposure "
+     << x.exposure_s << " s, latency " << x.latency_s << " +- " << x.stamp_jitter_s
+     << " s, mount jitter at rest roll/pitch/yaw " << x.vibration.idle_roll_deg << "/" << x.vibration.idle_pitch_deg
+     << "/" << x.vibration.idle_yaw_deg << " deg and height " << x.vibration.idle_height_m << " m, vibration ("
      << x.vibration.band_low_hz << "-" << x.vibration.band_high_hz << " Hz) roll/pitch/yaw "
      << x.vibration.roll_deg_per_mps << "/" << x.vibration.pitch_deg_per_mps << "/" << x.vibration.yaw_deg_per_mps
      << " deg and height " << x.vibration.height_m_per_mps << " m per m/s, distortion D [" << x.distortion.k1 << ", "

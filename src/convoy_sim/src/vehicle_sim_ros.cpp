@@ -139,7 +139,8 @@ VehicleSimRos::VehicleSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(
   const CameraPan& pan = params_.setup.scenario.camera.pan;
   if (params_.camera && pan.enabled)
   {
-    pan_ = std::make_unique<PanJoint>(PanJoint::Limits{ pan.limit_deg * M_PI / 180.0, pan.max_rate_dps * M_PI / 180.0 });
+    pan_ = std::make_unique<PanJoint>(
+        PanJoint::Limits{ pan.limit_deg * M_PI / 180.0, pan.max_rate_dps * M_PI / 180.0 });
     camera_->setPan(pan_.get());
   }
   ROS_INFO_STREAM(params_.describe());
@@ -179,8 +180,9 @@ void VehicleSimRos::publishStaticTf()
   link_to_optical.linear() = cameraLinkToOptical();
   if (pan_)
     // base_link -> camera_pan moves (published at every frame); camera_link sits on the pan joint
-    static_tf_.sendTransform({ toTransform(Eigen::Isometry3d::Identity(), params_.pan_frame, params_.camera_frame, ros::Time(0)),
-                               toTransform(link_to_optical, params_.camera_frame, params_.optical_frame, ros::Time(0)) });
+    static_tf_.sendTransform(
+        { toTransform(Eigen::Isometry3d::Identity(), params_.pan_frame, params_.camera_frame, ros::Time(0)),
+          toTransform(link_to_optical, params_.camera_frame, params_.optical_frame, ros::Time(0)) });
   else
     static_tf_.sendTransform(
         { toTransform(baseToCameraLink(params_.setup.mount), params_.base_frame, params_.camera_frame, ros::Time(0)),
@@ -232,8 +234,8 @@ void VehicleSimRos::stateCallback(const convoy_sim::WorldState::ConstPtr& msg)
   {
     if (stamp == last_stamp_)
       return;  // a repeated state
-    ROS_WARN_STREAM("vehicle_sim [" << params_.vehicle << "]: world state time went backwards (" << last_stamp_ << " -> "
-                                    << stamp << " s): the world restarted; following it");
+    ROS_WARN_STREAM("vehicle_sim [" << params_.vehicle << "]: world state time went backwards (" << last_stamp_
+                                    << " -> " << stamp << " s): the world restarted; following it");
   }
   const int self = find(*msg, params_.vehicle);
   if (self < 0 || !finite(msg->vehicles[static_cast<std::size_t>(self)].truth) ||

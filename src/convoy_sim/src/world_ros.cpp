@@ -74,10 +74,11 @@ void fillOdometry(nav_msgs::Odometry& m, const ros::Time& stamp, const std::stri
 /// The stages of a follower's chain in the order a frame passes them, with the nodelet that does each.
 const std::vector<std::pair<std::string, std::string>>& chainStages()
 {
-  static const std::vector<std::pair<std::string, std::string>> stages = {
-    { "camera", "vehicle_sim" }, { "tracker", "snake_tracker" }, { "interface", "interface" },
-    { "planner", "planner" },   { "controller", "controller" }
-  };
+  static const std::vector<std::pair<std::string, std::string>> stages = { { "camera", "vehicle_sim" },
+                                                                           { "tracker", "snake_tracker" },
+                                                                           { "interface", "interface" },
+                                                                           { "planner", "planner" },
+                                                                           { "controller", "controller" } };
   return stages;
 }
 }  // namespace
@@ -98,8 +99,8 @@ void WorldParams::validate() const
   require(leader_cmd_rate_hz >= 10.0 && leader_cmd_rate_hz <= 1000.0, "leader_cmd_rate_hz", leader_cmd_rate_hz,
           "in [10, 1000] Hz");
   require(reference_step_s > 0.0 && reference_step_s <= 0.01, "reference_step_s", reference_step_s, "in (0, 0.01] s");
-  require(std::isnan(pipeline_latency_s) || pipeline_latency_s < 0.0 || pipeline_latency_s <= 1.0,
-          "pipeline_latency_s", pipeline_latency_s, "in [0, 1] s, or < 0 for the scenario's");
+  require(std::isnan(pipeline_latency_s) || pipeline_latency_s < 0.0 || pipeline_latency_s <= 1.0, "pipeline_latency_s",
+          pipeline_latency_s, "in [0, 1] s, or < 0 for the scenario's");
   driver.validate();
   leader_base.validate();
   follower_base.validate();
@@ -231,13 +232,14 @@ WorldRos::WorldRos(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(loadWorldP
   leader_truth_pub_ = nh_.advertise<nav_msgs::Odometry>(leader + "/base_pose_ground_truth", 10);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   done_pub_ = pnh_.advertise<std_msgs::Bool>("done", 1, true);
-  ROS_INFO_STREAM("world: scenario '" << scenario_.name << "' (" << params_.scenario_file << "), duration "
-                  << scenario_.duration_s << " s, " << (lockstep_ ? "lock-step" : "free-running")
-                  << ", rate factor " << (std::isinf(rate_) ? std::string("max") : std::to_string(rate_))
-                  << ", pipeline latency " << latency_s_ << " s, camera frames at " << scenario_.camera.rate_hz
-                  << " Hz, states at " << params_.state_rate_hz << " Hz, leader mode " << scenario_.leader.mode
-                  << " (" << scenario_.leader.path.size() << " segments), " << scenario_.followers.size()
-                  << " follower(s)");
+  ROS_INFO_STREAM(
+      "world: scenario '" << scenario_.name << "' (" << params_.scenario_file << "), duration " << scenario_.duration_s
+                          << " s, " << (lockstep_ ? "lock-step" : "free-running") << ", rate factor "
+                          << (std::isinf(rate_) ? std::string("max") : std::to_string(rate_)) << ", pipeline latency "
+                          << latency_s_ << " s, camera frames at " << scenario_.camera.rate_hz << " Hz, states at "
+                          << params_.state_rate_hz << " Hz, leader mode " << scenario_.leader.mode << " ("
+                          << scenario_.leader.path.size() << " segments), " << scenario_.followers.size()
+                          << " follower(s)");
 }
 
 void WorldRos::cmdCallback(std::size_t index, const topic_tools::ShapeShifter::ConstPtr& msg)
@@ -280,8 +282,9 @@ void WorldRos::cmdCallback(std::size_t index, const topic_tools::ShapeShifter::C
   // (or an unstamped command): now, as it arrives
   const double apply = lockstep_ && stamped ? toSec(stamp_ns) + latency_s_ : now_s_;
   if (lockstep_ && !stamped)
-    ROS_WARN_THROTTLE(5.0, "world: /%s/cmd_vel is an unstamped Twist: lock-step cannot tell which frame it answers "
-                           "(run the controller with cmd_vel_stamped: true); applied as it arrives",
+    ROS_WARN_THROTTLE(5.0,
+                      "world: /%s/cmd_vel is an unstamped Twist: lock-step cannot tell which frame it answers "
+                      "(run the controller with cmd_vel_stamped: true); applied as it arrives",
                       f.name.c_str());
   if (apply < now_s_ - 1e-9)
     ++f.late;
@@ -428,8 +431,8 @@ bool WorldRos::waitForNodes()
   // The clock does not start before everything that must see t = 0 listens: the topics the
   // launch file names (the recorder's gate), one /world/state subscriber per follower (its vehicle
   // nodelet) and, in lock-step, every follower's whole chain and its command connection.
-  const std::size_t state_subs =
-      params_.state_subscribers >= 0 ? static_cast<std::size_t>(params_.state_subscribers) : followers_.size();
+  const std::size_t state_subs = params_.state_subscribers >= 0 ? static_cast<std::size_t>(params_.state_subscribers)
+                                                                : followers_.size();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.startup_timeout_s);
   std::string missing;
   while (ros::ok())
@@ -623,8 +626,7 @@ bool WorldRos::waitForCommands(std::int64_t t_ns)
   for (const Observer& o : observers_)
     if (o.acked_ns < t_ns)
       why += (why.empty() ? "" : "; ") + std::string("the frame at ") + std::to_string(toSec(t_ns)) +
-             " s was not acknowledged on " + o.topic + " within " + std::to_string(timeout_s) +
-             " s (wall)";
+             " s was not acknowledged on " + o.topic + " within " + std::to_string(timeout_s) + " s (wall)";
   lock.unlock();
   fail("lock-step: " + why);
   return false;
@@ -635,8 +637,7 @@ void WorldRos::writeLatency() const
   if (params_.latency_file.empty())
     return;
   std::ofstream out(params_.latency_file);
-  out << "{\"lockstep\": " << (lockstep_ ? "true" : "false") << ", \"rate_factor\": " << rate_
-      << ", \"followers\": {";
+  out << "{\"lockstep\": " << (lockstep_ ? "true" : "false") << ", \"rate_factor\": " << rate_ << ", \"followers\": {";
   std::lock_guard<std::mutex> lock(mutex_);
   for (std::size_t i = 0; i < followers_.size(); ++i)
   {
@@ -696,7 +697,8 @@ int WorldRos::run()
       else if (now - due > std::chrono::milliseconds(200))
       {
         if (!lockstep_)
-          ROS_WARN_THROTTLE(5.0, "world: %.0f ms behind the rate factor %.2f; not catching up (the machine is too slow)",
+          ROS_WARN_THROTTLE(5.0,
+                            "world: %.0f ms behind the rate factor %.2f; not catching up (the machine is too slow)",
                             std::chrono::duration<double, std::milli>(now - due).count(), rate_);
         wall_start = now;
         t_anchor_ns = t_ns;
@@ -750,8 +752,9 @@ int WorldRos::run()
         late += f.late;
       writeLatency();
       ROS_INFO_STREAM("world: scenario '" << scenario_.name << "' done at sim time " << toSec(t_ns) << " s"
-                                          << (late ? " (" + std::to_string(late) + " commands arrived after their "
-                                                                                   "apply time)"
+                                          << (late ? " (" + std::to_string(late) +
+                                                         " commands arrived after their "
+                                                         "apply time)"
                                                    : std::string()));
     }
   }

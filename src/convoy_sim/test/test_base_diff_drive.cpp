@@ -65,7 +65,8 @@ TEST(DiffDrive, CircleOfKnownRadius)
     d.setCommand(t - 0.05, v, w);
     d.advance(t);
     // centre of a left turn from the origin heading +x is (0, R)
-    max_radius_error = std::max(max_radius_error, std::fabs(std::hypot(d.truePose().x, d.truePose().y - radius) - radius));
+    max_radius_error = std::max(max_radius_error,
+                                std::fabs(std::hypot(d.truePose().x, d.truePose().y - radius) - radius));
   }
   d.advance(lap);
   EXPECT_LT(max_radius_error, kPoseTol) << "truth path must be a circle of radius v/omega = " << radius;

@@ -99,7 +99,8 @@ TEST(LeaderReference, StopsAtStopsAndReversals)
   {
     ref.step(kStep);
     const double v = ref.twist().v;
-    EXPECT_LE(std::fabs(v - prev_v), 0.25 * kStep * 4.0 + 1e-9) << "acceleration within the reference limit at t=" << ref.time();
+    EXPECT_LE(std::fabs(v - prev_v), 0.25 * kStep * 4.0 + 1e-9)
+        << "acceleration within the reference limit at t=" << ref.time();
     prev_v = v;
     if (ref.segment() == 2)
     {
@@ -165,7 +166,11 @@ double closedLoopMaxDeviation(unsigned seed, double max_latency_s, std::vector<P
   LeaderDriverParams p;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> latency(0.0, max_latency_s);
-  struct Pending { double t; BodyTwist cmd; };
+  struct Pending
+  {
+    double t;
+    BodyTwist cmd;
+  };
   std::deque<Pending> inflight;
   std::deque<std::pair<double, Pose2D>> truth_hist, ref_hist;
   double max_dev = 0.0;
@@ -227,9 +232,10 @@ TEST(LeaderClosedLoop, SamePathAtAnyLatency)
   EXPECT_LT(dev4, 0.5e-3) << "truth path off the primitives with 5 ms latency";
   EXPECT_LT(maxDistance(rate1, rate4), 1e-3) << "truth at equal sim times, 1 ms vs 5 ms latency";
   EXPECT_LT(dev_stress, 2.5e-3) << "truth path off the primitives with 30 ms latency";
-  printf("max deviation from the primitives: %.3f mm (1 ms), %.3f mm (5 ms), %.3f mm (30 ms); "
-         "1 vs 5 ms at equal times %.3f mm\n",
-         dev1 * 1e3, dev4 * 1e3, dev_stress * 1e3, maxDistance(rate1, rate4) * 1e3);
+  printf(
+      "max deviation from the primitives: %.3f mm (1 ms), %.3f mm (5 ms), %.3f mm (30 ms); "
+      "1 vs 5 ms at equal times %.3f mm\n",
+      dev1 * 1e3, dev4 * 1e3, dev_stress * 1e3, maxDistance(rate1, rate4) * 1e3);
 }
 
 int main(int argc, char** argv)

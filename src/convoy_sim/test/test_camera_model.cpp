@@ -77,7 +77,8 @@ TEST(CameraModel, ExtrapolationIntegratesTheTwistExactly)
   EXPECT_NEAR(q.y, -0.2, 1e-12);
   EXPECT_NEAR(q.yaw, 0.4, 1e-12);
   // tiny turn rate: the small-angle branch agrees with the exact one
-  const PlanarPose a = extrapolate({ 0, 0, 0 }, 1.0, 0.0, 1e-10, 1.0), b = extrapolate({ 0, 0, 0 }, 1.0, 0.0, 1e-6, 1.0);
+  const PlanarPose a = extrapolate({ 0, 0, 0 }, 1.0, 0.0, 1e-10, 1.0),
+                   b = extrapolate({ 0, 0, 0 }, 1.0, 0.0, 1e-6, 1.0);
   EXPECT_NEAR(a.x, b.x, 1e-9);
   EXPECT_NEAR(a.y, 0.5e-10, 1e-15);
 }
@@ -89,7 +90,8 @@ TEST(CameraModel, LeaderBodyStaysBelowThePlateAndTheMastBehindIt)
   const BoxObstacle& b = boxes[0];
   EXPECT_LE(b.z_min + b.height, 0.255 - 0.03 + 1e-12);
   const BoxObstacle& mast = boxes[1];
-  EXPECT_GT(mast.x - 0.5 * mast.size_x, 1.0) << "the mast stands in front of the plate plane (behind it for the follower)";
+  EXPECT_GT(mast.x - 0.5 * mast.size_x, 1.0)
+      << "the mast stands in front of the plate plane (behind it for the follower)";
   EXPECT_NEAR(mast.z_min + mast.height, 0.3, 1e-12);
   const auto low = leaderBody({ 1, 0, 0 }, 0.01, 0.04);
   EXPECT_GT(low[0].height, 0.0);

@@ -26,10 +26,10 @@
 namespace
 {
 constexpr double kRateHz = 30.0;
-constexpr double kLeaderSpeed = 0.1;   // m/s along world x
-constexpr double kLeaderX0 = 1.5;      // m at sim time kT0
-constexpr double kT0 = 1.0;            // s, first clock value
-constexpr double kMountX = 0.1;        // m (test_camera_sim.yaml)
+constexpr double kLeaderSpeed = 0.1;  // m/s along world x
+constexpr double kLeaderX0 = 1.5;     // m at sim time kT0
+constexpr double kT0 = 1.0;           // s, first clock value
+constexpr double kMountX = 0.1;       // m (test_camera_sim.yaml)
 
 class CameraSimTest : public ::testing::Test
 {
@@ -177,8 +177,8 @@ TEST_F(CameraSimTest, ImageAndInfoAt30HzWithTheContract)
   const double span = (images.back()->header.stamp - images.front()->header.stamp).toSec();
   if (fake_world_)
   {
-    EXPECT_NEAR(images.size(), std::llround(span * kRateHz) + 1, 0.5) << "an image for every frame state in "
-                                                                       << span << " s";
+    EXPECT_NEAR(images.size(), std::llround(span * kRateHz) + 1, 0.5)
+        << "an image for every frame state in " << span << " s";
   }
   else
   {
@@ -282,7 +282,8 @@ TEST_F(CameraSimTest, StaticTfFromTheMount)
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
   std::string err;
-  ASSERT_TRUE(buffer.canTransform(ns_ + "/base_link", ns_ + "/camera_optical_frame", ros::Time(0), ros::Duration(20.0), &err))
+  ASSERT_TRUE(
+      buffer.canTransform(ns_ + "/base_link", ns_ + "/camera_optical_frame", ros::Time(0), ros::Duration(20.0), &err))
       << err;
   const auto t = buffer.lookupTransform(ns_ + "/base_link", ns_ + "/camera_optical_frame", ros::Time(0));
   EXPECT_NEAR(t.transform.translation.x, 0.1, 1e-12);
@@ -298,7 +299,8 @@ TEST_F(CameraSimTest, StaticTfFromTheMount)
   if (!fake_world_)
   {
     // with the world running, the optical frame hangs off the world's tree
-    EXPECT_TRUE(buffer.canTransform("world", ns_ + "/camera_optical_frame", ros::Time(0), ros::Duration(20.0), &err)) << err;
+    EXPECT_TRUE(buffer.canTransform("world", ns_ + "/camera_optical_frame", ros::Time(0), ros::Duration(20.0), &err))
+        << err;
   }
 }
 }  // namespace

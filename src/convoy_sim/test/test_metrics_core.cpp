@@ -87,10 +87,10 @@ TEST(BoxClearance, OutsideInsideAndCorner)
   b.y = 0.0;
   b.size_x = 1.0;
   b.size_y = 2.0;
-  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(0.0, 0.0)), 1.5, kTol);            // in front of the -x face
-  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(2.0, 3.0)), 2.0, kTol);            // beside the +y face
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(0.0, 0.0)), 1.5, kTol);                   // in front of the -x face
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(2.0, 3.0)), 2.0, kTol);                   // beside the +y face
   EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(3.5, 4.0)), std::hypot(1.0, 3.0), kTol);  // past a corner
-  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(2.0, 0.0)), -0.5, kTol);           // centre: 0.5 to the x faces
+  EXPECT_NEAR(convoy_sim::boxDistance(b, Vector2d(2.0, 0.0)), -0.5, kTol);  // centre: 0.5 to the x faces
   EXPECT_NEAR(convoy_sim::footprintClearance(b, Vector2d(0.0, 0.0), 0.25), 1.25, kTol);
 }
 
@@ -365,7 +365,8 @@ TEST(PlateInImage, PinholeOfTheMountedCamera)
   const auto left = convoy_sim::plateInImage(self, cam, convoy_sim::Pose2D{ 1.1, 0.1, 0.0 });
   EXPECT_NEAR(left->x(), 320.0 - 83.5235, 1e-9);
   // the follower turned left by 90 degrees: a plate on its world +y axis is straight ahead
-  const auto turned = convoy_sim::plateInImage(convoy_sim::Pose2D{ 0, 0, M_PI / 2 }, cam, convoy_sim::Pose2D{ 0, 2, 0 });
+  const auto turned = convoy_sim::plateInImage(convoy_sim::Pose2D{ 0, 0, M_PI / 2 }, cam,
+                                               convoy_sim::Pose2D{ 0, 2, 0 });
   EXPECT_NEAR(turned->x(), 320.0, 1e-9);
   EXPECT_FALSE(convoy_sim::plateInImage(self, cam, convoy_sim::Pose2D{ -1.0, 0.0, 0.0 })) << "behind";
 }
@@ -386,8 +387,8 @@ TEST(TrackedVehicle, TheNearestVisiblePlateUnderTheCentroid)
   const double u_leader = 320.0 - cam.fx * 0.6 / 2.0;
   EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(u_leader + 3.0, 240.0), 0.06), "leader");
   EXPECT_EQ(*convoy_sim::trackedVehicle(self, cam, aside, Vector2d(322.0, 240.0), 0.06), "follower0");
-  EXPECT_FALSE(convoy_sim::trackedVehicle(self, cam, { { "behind", Pose2D{ -1.0, 0.0, 0.0 } } },
-                                          Vector2d(320.0, 240.0), 0.06));
+  EXPECT_FALSE(
+      convoy_sim::trackedVehicle(self, cam, { { "behind", Pose2D{ -1.0, 0.0, 0.0 } } }, Vector2d(320.0, 240.0), 0.06));
   // in view: the leader aside, follower0; the leader right behind follower0 is hidden
   EXPECT_EQ(convoy_sim::visiblePlates(self, cam, aside, 0.06).size(), 2u);
   const auto hidden = convoy_sim::visiblePlates(self, cam, line, 0.06);
@@ -540,8 +541,9 @@ TEST(MetricsJson, NullsAndKeys)
   EXPECT_NE(j.find("\"rms_gap_error_m\": 0.25"), std::string::npos) << j;
   EXPECT_NE(j.find("\"collisions\": 0"), std::string::npos) << j;
   EXPECT_NE(j.find("\"breadcrumbs_accepted\": null"), std::string::npos) << j;
-  for (const char* k : { "\"vehicle_collisions\": 0", "\"min_vehicle_gap_m\": null", "\"identity_swaps\": 0",
-                         "\"breadcrumbs_rejected\": null", "\"gap_error_ratio_l2\": null", "\"max_leader_path_deviation_m\": null" })
+  for (const char* k :
+       { "\"vehicle_collisions\": 0", "\"min_vehicle_gap_m\": null", "\"identity_swaps\": 0",
+         "\"breadcrumbs_rejected\": null", "\"gap_error_ratio_l2\": null", "\"max_leader_path_deviation_m\": null" })
     EXPECT_NE(j.find(k), std::string::npos) << k << " in " << j;
 }
 

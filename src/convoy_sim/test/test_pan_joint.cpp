@@ -11,7 +11,10 @@ namespace
 {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kTol = 1e-12;  // rad: the joint is piecewise linear, exact in double
-convoy_sim::PanJoint vcc4() { return convoy_sim::PanJoint(convoy_sim::PanJoint::Limits{ 98 * kDeg, 90 * kDeg }); }
+convoy_sim::PanJoint vcc4()
+{
+  return convoy_sim::PanJoint(convoy_sim::PanJoint::Limits{ 98 * kDeg, 90 * kDeg });
+}
 }  // namespace
 
 TEST(PanJoint, StartsAtZeroAndSlewsAtTheRate)

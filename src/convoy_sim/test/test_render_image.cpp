@@ -29,13 +29,22 @@ void* operator new(std::size_t n)
     return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept
+{
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept
+{
+  std::free(p);
+}
 #pragma GCC diagnostic pop
 
 namespace
 {
-bool isTarget(const std::uint8_t* p) { return p[0] == 230 && p[1] == 40 && p[2] == 140; }
+bool isTarget(const std::uint8_t* p)
+{
+  return p[0] == 230 && p[1] == 40 && p[2] == 140;
+}
 
 int countTarget(const RgbaImage& img)
 {
@@ -56,7 +65,11 @@ TEST(RenderImage, BoxInFrontHidesThePlate)
 
   // a box at 0.8 m ahead whose right face (world y = 0) runs along the optical axis: hides the image's left half
   BoxObstacle box;
-  box.x = 0.8; box.y = 0.5; box.size_x = 0.4; box.size_y = 1.0; box.height = 1.0;
+  box.x = 0.8;
+  box.y = 0.5;
+  box.size_x = 0.4;
+  box.size_y = 1.0;
+  box.height = 1.0;
   shot.obstacles = { box };
   PlateGroundTruth gt;
   const RgbaImage img = renderPlateShot(shot, &gt);
@@ -86,7 +99,9 @@ TEST(RenderImage, OtherVehiclesPlatesShowAndAreOccludedToo)
   plateShotScene(shot, &scene, &f);
   Renderer r(shot.camera, scene);
   RgbaImage img;
-  img.width = 640; img.height = 480; img.step = 2560;
+  img.width = 640;
+  img.height = 480;
+  img.step = 2560;
   img.data.resize(2560 * 480);
   r.render(f, img.data.data(), 640, 480, 2560);
   const int alone = countTarget(img);
@@ -261,7 +276,9 @@ TEST(RenderImage, TexturedBackgroundHasTextureAndDistractorHues)
     for (int u = 0; u < 640; ++u)
     {
       const double g = img.pixel(u, v)[1];
-      s += g; s2 += g * g; ++n;
+      s += g;
+      s2 += g * g;
+      ++n;
     }
   EXPECT_GT(std::sqrt(s2 / n - (s / n) * (s / n)), 3.0);
 
@@ -291,10 +308,17 @@ TEST(RenderImage, RenderAllocatesNothingOnceWarm)
   // a follower driving in a textured room with an obstacle, the leader's body and plate, another
   // vehicle: after a few frames, render() takes no memory, moving or standing still
   Scene scene;
-  scene.backdrop.min_x = -4.0; scene.backdrop.max_x = 9.5; scene.backdrop.min_y = -4.0; scene.backdrop.max_y = 7.0;
+  scene.backdrop.min_x = -4.0;
+  scene.backdrop.max_x = 9.5;
+  scene.backdrop.min_y = -4.0;
+  scene.backdrop.max_y = 7.0;
   scene.backdrop.patches = makeDistractors(scene.backdrop, scene.plate.colour, 6, 4);
   BoxObstacle box;
-  box.x = 4.0; box.y = 1.5; box.size_x = 0.8; box.size_y = 0.8; box.height = 0.8;
+  box.x = 4.0;
+  box.y = 1.5;
+  box.size_x = 0.8;
+  box.size_y = 0.8;
+  box.height = 0.8;
   scene.obstacles.push_back(box);
   Renderer r(PinholeCamera(), scene);
   const CameraMount mount;

@@ -12,9 +12,9 @@ using namespace convoy_sim;
 
 namespace
 {
-constexpr double kCentroidTolPx = 0.5;   // required by the issue
-constexpr double kAreaTolRel = 0.01;     // required by the issue
-constexpr double kCornerTolPx = 1e-9;    // ground truth vs hand projection
+constexpr double kCentroidTolPx = 0.5;  // required by the issue
+constexpr double kAreaTolRel = 0.01;    // required by the issue
+constexpr double kCornerTolPx = 1e-9;   // ground truth vs hand projection
 
 struct Measured
 {
@@ -84,8 +84,7 @@ struct Pose
 }  // namespace
 
 class ProjectionTest : public ::testing::TestWithParam<Pose>
-{
-};
+{};
 
 TEST_P(ProjectionTest, AreaCentroidCornersMatchPinhole)
 {
@@ -97,7 +96,8 @@ TEST_P(ProjectionTest, AreaCentroidCornersMatchPinhole)
   const RgbaImage img = renderPlateShot(shot, &gt);
   ASSERT_TRUE(gt.in_front && gt.front_facing && gt.inside_image);
 
-  const auto hand = handCorners(shot.camera, p.D, p.X, p.Y, p.yaw_deg * M_PI / 180.0, shot.plate.width_m, shot.plate.height_m);
+  const auto hand = handCorners(shot.camera, p.D, p.X, p.Y, p.yaw_deg * M_PI / 180.0, shot.plate.width_m,
+                                shot.plate.height_m);
   Eigen::Vector2d hand_centroid;
   const double hand_area = handArea(hand, &hand_centroid);
   for (int i = 0; i < 4; ++i)
@@ -118,7 +118,8 @@ TEST_P(ProjectionTest, AreaCentroidCornersMatchPinhole)
   // centre is more than half a diagonal, 0.71 px, inside every edge; rounding moves it by <= 0.71 px)
   for (int i = 0; i < 4; ++i)
   {
-    const Eigen::Vector2d e1 = (hand[(i + 1) % 4] - hand[i]).normalized(), e2 = (hand[(i + 3) % 4] - hand[i]).normalized();
+    const Eigen::Vector2d e1 = (hand[(i + 1) % 4] - hand[i]).normalized(),
+                          e2 = (hand[(i + 3) % 4] - hand[i]).normalized();
     const Eigen::Vector2d bis = (e1 + e2).normalized();
     const double half_angle = 0.5 * std::acos(std::max(-1.0, std::min(1.0, e1.dot(e2))));
     const double r = 1.5 / std::sin(half_angle);
@@ -150,8 +151,10 @@ TEST(Projection, BorderAroundPlateMeasuresToo)
   double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
   for (const auto& c : gt.inner_corners_px)
   {
-    umin = std::min(umin, c.x()); umax = std::max(umax, c.x());
-    vmin = std::min(vmin, c.y()); vmax = std::max(vmax, c.y());
+    umin = std::min(umin, c.x());
+    umax = std::max(umax, c.x());
+    vmin = std::min(vmin, c.y());
+    vmax = std::max(vmax, c.y());
   }
   const Measured m = measureCoverage(img, shot.plate.colour, shot.plate.border_colour, int(umin - 2), int(vmin - 2),
                                      int(umax + 2), int(vmax + 2));

@@ -20,7 +20,7 @@ using namespace convoy_sim;
 
 namespace
 {
-constexpr int kMaxAbsDiff = 0;       // grey levels: the fast renderer reproduces the reference exactly
+constexpr int kMaxAbsDiff = 0;         // grey levels: the fast renderer reproduces the reference exactly
 constexpr double kAreaTolRel = 1e-12;  // plate coverage measured from the two images
 constexpr double kCentroidTolPx = 1e-9;
 
@@ -76,7 +76,9 @@ void plateMoments(const std::vector<std::uint8_t>& img, int width, int height, c
       const double c = std::min(1.0, (Eigen::Vector3d(p[0], p[1], p[2]) - O).dot(d) / d.squaredNorm());
       if (c < 0.01)
         continue;
-      a += c; su += c * u; sv += c * v;
+      a += c;
+      su += c * u;
+      sv += c * v;
     }
   *area = a;
   *centroid = a > 0 ? Eigen::Vector2d(su / a, sv / a) : Eigen::Vector2d(0, 0);
@@ -111,13 +113,19 @@ Scene labScene(std::uint64_t seed, bool obstacle)
 {
   Scene s;
   s.noise_seed = seed;
-  s.backdrop.min_x = -4.0; s.backdrop.max_x = 9.5;
-  s.backdrop.min_y = -4.0; s.backdrop.max_y = 7.0;
+  s.backdrop.min_x = -4.0;
+  s.backdrop.max_x = 9.5;
+  s.backdrop.min_y = -4.0;
+  s.backdrop.max_y = 7.0;
   s.backdrop.patches = makeDistractors(s.backdrop, s.plate.colour, 6, seed);
   if (obstacle)
   {
     BoxObstacle box;
-    box.x = 4.0; box.y = 1.5; box.size_x = 0.8; box.size_y = 0.8; box.height = 0.8;
+    box.x = 4.0;
+    box.y = 1.5;
+    box.size_x = 0.8;
+    box.size_y = 0.8;
+    box.height = 0.8;
     s.obstacles.push_back(box);
   }
   return s;
@@ -154,19 +162,20 @@ TEST(RenderReference, PlateShotsOfTheAccuracyTests)
   {
     double d, yaw_deg, pitch_deg, roll_deg, right, down;
   };
-  const Pose poses[] = { { 1.5, 0, 0, 0, 0, 0 },     { 1.5, 45, 0, 0, 0, 0 },   { 1.0, 30, 5, -3, 0.1, -0.05 },
+  const Pose poses[] = { { 1.5, 0, 0, 0, 0, 0 },         { 1.5, 45, 0, 0, 0, 0 },        { 1.0, 30, 5, -3, 0.1, -0.05 },
                          { 2.5, -60, 0, 8, -0.3, 0.05 }, { 0.6, 75, -6, 0, 0.05, 0.02 }, { 4.0, 20, 0, 0, 0.5, -0.1 },
-                         { 0.3, 10, 0, 0, 0, 0 },     { 40.0, 0, 0, 0, 0.1, 0.05 }, { 1.5, 180, 0, 0, 0, 0 },
+                         { 0.3, 10, 0, 0, 0, 0 },        { 40.0, 0, 0, 0, 0.1, 0.05 },   { 1.5, 180, 0, 0, 0, 0 },
                          { 0.2, 85, 0, 0, 0, 0 } };
-  for (const auto bg : { PlateShot::Background::Plain, PlateShot::Background::Textured, PlateShot::Background::Distractors })
+  for (const auto bg :
+       { PlateShot::Background::Plain, PlateShot::Background::Textured, PlateShot::Background::Distractors })
   {
     for (const Pose& p : poses)
     {
       PlateShot shot;
       shot.background = bg;
       shot.noise_std = bg == PlateShot::Background::Plain ? 0.0 : 2.0;
-      shot.T_camera_plate = plateFacingCamera(p.d, p.yaw_deg * M_PI / 180, p.pitch_deg * M_PI / 180, p.roll_deg * M_PI / 180,
-                                              p.right, p.down);
+      shot.T_camera_plate = plateFacingCamera(p.d, p.yaw_deg * M_PI / 180, p.pitch_deg * M_PI / 180,
+                                              p.roll_deg * M_PI / 180, p.right, p.down);
       Scene scene;
       FrameInput frame;
       plateShotScene(shot, &scene, &frame);
@@ -226,7 +235,7 @@ TEST(RenderReference, CornerAndObstacleViews)
   // including the camera right beside a box corner (a corner behind the camera)
   const Scene scene = labScene(4, true);
   std::vector<FrameInput> frames;
-  const PlanarPose spots[] = { { 3.3, 1.0, 0.5 }, { 3.0, 0.7, 0.9 }, { 8.5, 6.0, 0.8 },  { -3.5, -3.5, -2.4 },
+  const PlanarPose spots[] = { { 3.3, 1.0, 0.5 },  { 3.0, 0.7, 0.9 },  { 8.5, 6.0, 0.8 },   { -3.5, -3.5, -2.4 },
                                { 4.0, 0.95, 1.6 }, { 3.45, 1.5, 0.0 }, { 9.0, -3.0, -0.5 }, { 0.0, 0.0, 3.0 } };
   for (const auto& p : spots)
     for (double dyaw : { 0.0, 1.3, 2.9, -1.7 })
@@ -283,7 +292,7 @@ TEST(RenderReference, TiltedUpsideDownAndOutsideCameras)
   std::vector<FrameInput> frames;
   const PlanarPose base{ 0.5, 0.3, 0.4 };
   for (const Eigen::Vector3d& rpy : { Eigen::Vector3d(0.05, 0.0, 0.0), Eigen::Vector3d(0.0, -0.08, 0.0),
-                                     Eigen::Vector3d(0.03, 0.1, -0.02), Eigen::Vector3d(M_PI, 0.0, 0.0) })
+                                      Eigen::Vector3d(0.03, 0.1, -0.02), Eigen::Vector3d(M_PI, 0.0, 0.0) })
   {
     FrameInput f = vehicleFrame(base, { 1.9, 0.4, 0.3 }, scene);
     const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
@@ -305,7 +314,12 @@ TEST(RenderReference, OtherCamerasAndPlainRooms)
 {
   // another size, focal lengths and principal point; a plain room; a small room with large tiles
   PinholeCamera cam;
-  cam.width = 321; cam.height = 203; cam.fx = 400.0; cam.fy = 380.0; cam.cx = 150.3; cam.cy = 99.8;
+  cam.width = 321;
+  cam.height = 203;
+  cam.fx = 400.0;
+  cam.fy = 380.0;
+  cam.cx = 150.3;
+  cam.cy = 99.8;
   Scene scene = labScene(9, true);
   std::vector<FrameInput> frames;
   for (int k = 0; k < 6; ++k)
@@ -314,7 +328,10 @@ TEST(RenderReference, OtherCamerasAndPlainRooms)
   scene.backdrop.textured = false;
   expectSameImages(cam, scene, frames, "plain room");
   Scene small = labScene(3, false);
-  small.backdrop.min_x = -1.0; small.backdrop.max_x = 3.0; small.backdrop.min_y = -1.5; small.backdrop.max_y = 1.5;
+  small.backdrop.min_x = -1.0;
+  small.backdrop.max_x = 3.0;
+  small.backdrop.min_y = -1.5;
+  small.backdrop.max_y = 1.5;
   small.backdrop.tile_m = 1.3;
   small.backdrop.wall_height = 1.1;
   small.backdrop.patches = makeDistractors(small.backdrop, small.plate.colour, 12, 3);

@@ -167,7 +167,8 @@ followers: [{time_headway: 2.0}]
 )");
   EXPECT_NEAR(s.followers[0].time_headway_s, 2.0, kTol);
   EXPECT_NEAR(s.leader.accel_mps2, 20.0, kTol);
-  EXPECT_NE(errorOf("leader: {}\nfollowers: [{time_headway: -1}]\n").find("followers[0].time_headway"), std::string::npos)
+  EXPECT_NE(errorOf("leader: {}\nfollowers: [{time_headway: -1}]\n").find("followers[0].time_headway"),
+            std::string::npos)
       << errorOf("leader: {}\nfollowers: [{time_headway: -1}]\n");
   EXPECT_NE(errorOf("leader: {accel: -1}\nfollowers: [{}]\n").find("leader.accel"), std::string::npos)
       << errorOf("leader: {accel: -1}\nfollowers: [{}]\n");
@@ -301,17 +302,18 @@ TEST(ScenarioParse, ThesisHardwareProfileAndOverrides)
   EXPECT_GT(p.sensing.exposure_s, 0.0);
   EXPECT_TRUE(p.sensing.vibration.any());
   // a sensing key overrides the profile's value, the others stay the profile's
-  const Scenario o = convoy_sim::parseScenario(std::string(kMinimal) +
-                                               "realism: thesis_hardware\n"
-                                               "sensing: {exposure_s: 0.005, vibration: {idle_yaw_deg: 0.0}, jpeg_quality: 60}\n");
+  const Scenario o = convoy_sim::parseScenario(
+      std::string(kMinimal) +
+      "realism: thesis_hardware\n"
+      "sensing: {exposure_s: 0.005, vibration: {idle_yaw_deg: 0.0}, jpeg_quality: 60}\n");
   EXPECT_EQ(o.sensing.exposure_s, 0.005);
   EXPECT_EQ(o.sensing.vibration.idle_yaw_deg, 0.0);
   EXPECT_EQ(o.sensing.vibration.idle_pitch_deg, th.vibration.idle_pitch_deg);
   EXPECT_EQ(o.sensing.jpeg_quality, 60);
   EXPECT_EQ(o.sensing.latency_s, th.latency_s);
   // the override replaces the file's profile; the file's sensing keys still apply on top
-  const Scenario c = convoy_sim::parseScenario(std::string(kMinimal) + "realism: thesis_hardware\nsensing: {latency_s: 0.1}\n",
-                                               "clean");
+  const Scenario c = convoy_sim::parseScenario(
+      std::string(kMinimal) + "realism: thesis_hardware\nsensing: {latency_s: 0.1}\n", "clean");
   EXPECT_EQ(c.realism, convoy_sim::Realism::Clean);
   EXPECT_EQ(c.sensing.exposure_s, 0.0);
   EXPECT_EQ(c.sensing.latency_s, 0.1);
@@ -341,8 +343,7 @@ struct BadCase
 };
 
 class ScenarioBad : public ::testing::TestWithParam<BadCase>
-{
-};
+{};
 
 TEST_P(ScenarioBad, GivesOneErrorNamingTheKey)
 {
@@ -360,14 +361,18 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCase{ "realism_unknown", kLeader + kFollowers + "realism: perfect\n",
                  "realism: must be 'clean' or 'thesis_hardware', got 'perfect'" },
-        BadCase{ "sensing_unknown_key", kLeader + kFollowers + "sensing: {exposure_ms: 10}\n", "sensing.exposure_ms: unknown key" },
+        BadCase{ "sensing_unknown_key", kLeader + kFollowers + "sensing: {exposure_ms: 10}\n",
+                 "sensing.exposure_ms: unknown key" },
         BadCase{ "sensing_negative_exposure", kLeader + kFollowers + "sensing: {exposure_s: -0.01}\n",
                  "sensing.exposure_s: must be in [0, 0.1], got -0.01 (s)" },
-        BadCase{ "sensing_exposure_over_frame", kLeader + kFollowers + "camera: {rate_hz: 30}\nsensing: {exposure_s: 0.05}\n",
+        BadCase{ "sensing_exposure_over_frame",
+                 kLeader + kFollowers + "camera: {rate_hz: 30}\nsensing: {exposure_s: 0.05}\n",
                  "sensing.exposure_s: must be <= one frame period" },
-        BadCase{ "sensing_jitter_over_latency", kLeader + kFollowers + "sensing: {latency_s: 0.01, stamp_jitter_s: 0.02}\n",
+        BadCase{ "sensing_jitter_over_latency",
+                 kLeader + kFollowers + "sensing: {latency_s: 0.01, stamp_jitter_s: 0.02}\n",
                  "sensing.stamp_jitter_s: must be <= latency_s" },
-        BadCase{ "sensing_vibration_band", kLeader + kFollowers + "sensing: {vibration: {band_low_hz: 5, band_high_hz: 2}}\n",
+        BadCase{ "sensing_vibration_band",
+                 kLeader + kFollowers + "sensing: {vibration: {band_low_hz: 5, band_high_hz: 2}}\n",
                  "sensing.vibration.band_high_hz: must be >= band_low_hz" },
         BadCase{ "sensing_distortion_key", kLeader + kFollowers + "sensing: {distortion: {k4: 0.1}}\n",
                  "sensing.distortion.k4: unknown key" },
@@ -379,7 +384,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "sensing.auto_exposure.max_gain: must be >= min_gain" },
         BadCase{ "unknown_top_key", kLeader + kFollowers + "durration_s: 5\n", "durration_s: unknown key" },
         BadCase{ "unknown_nested_key", "leader: {start: {x: 1, z: 2}}\n" + kFollowers, "leader.start.z: unknown key" },
-        BadCase{ "negative_radius", "leader: {path: [{straight: 1, speed: 1}, {arc: 1, radius: -1, speed: 1}]}\n" + kFollowers,
+        BadCase{ "negative_radius",
+                 "leader: {path: [{straight: 1, speed: 1}, {arc: 1, radius: -1, speed: 1}]}\n" + kFollowers,
                  "leader.path[1].radius: must be > 0, got -1" },
         BadCase{ "zero_speed", "leader: {path: [{straight: 1, speed: 0}]}\n" + kFollowers,
                  "leader.path[0].speed: must be > 0" },
@@ -394,7 +400,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{ "missing_leader", kFollowers, "leader: missing" },
         BadCase{ "missing_followers", kLeader, "followers: missing" },
         BadCase{ "empty_followers", kLeader + "followers: []\n", "followers: must list at least one" },
-        BadCase{ "non_numeric", kLeader + kFollowers + "duration_s: long\n", "duration_s: must be a number, got 'long'" },
+        BadCase{ "non_numeric", kLeader + kFollowers + "duration_s: long\n",
+                 "duration_s: must be a number, got 'long'" },
         BadCase{ "nan", kLeader + kFollowers + "duration_s: .nan\n", "duration_s: must be a finite number" },
         BadCase{ "zero_duration", kLeader + kFollowers + "duration_s: 0\n", "duration_s: must be > 0" },
         BadCase{ "bad_rate_factor", kLeader + kFollowers + "rate_factor: -2\n", "rate_factor: must be in (0, 1000]" },
@@ -404,14 +411,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{ "lockstep_not_bool", kLeader + kFollowers + "lockstep: sometimes\n", "lockstep:" },
         BadCase{ "latency_negative", kLeader + kFollowers + "pipeline_latency_s: -0.01\n",
                  "pipeline_latency_s: must be in [0, 1]" },
-        BadCase{ "lighting_not_increasing", kLeader + kFollowers + "lighting: [{t: 0, gain: 1}, {t: 10, gain: 1}, {t: 10, gain: 2}]\n",
+        BadCase{ "lighting_not_increasing",
+                 kLeader + kFollowers + "lighting: [{t: 0, gain: 1}, {t: 10, gain: 1}, {t: 10, gain: 2}]\n",
                  "lighting[2].t: times must increase strictly" },
         BadCase{ "lighting_missing_gain", kLeader + kFollowers + "lighting: [{t: 0}]\n", "lighting[0].gain: missing" },
         BadCase{ "camera_width_zero", kLeader + kFollowers + "camera: {width: 0}\n", "camera.width: must be > 0" },
-        BadCase{ "camera_height_negative", kLeader + kFollowers + "camera: {height: -480}\n", "camera.height: must be > 0" },
-        BadCase{ "camera_width_fraction", kLeader + kFollowers + "camera: {width: 640.5}\n", "camera.width: must be an integer" },
+        BadCase{ "camera_height_negative", kLeader + kFollowers + "camera: {height: -480}\n",
+                 "camera.height: must be > 0" },
+        BadCase{ "camera_width_fraction", kLeader + kFollowers + "camera: {width: 640.5}\n",
+                 "camera.width: must be an integer" },
         BadCase{ "camera_fx_zero", kLeader + kFollowers + "camera: {fx: 0}\n", "camera.fx: must be > 0" },
-        BadCase{ "camera_noise_negative", kLeader + kFollowers + "camera: {noise_std: -1}\n", "camera.noise_std: must be >= 0" },
+        BadCase{ "camera_noise_negative", kLeader + kFollowers + "camera: {noise_std: -1}\n",
+                 "camera.noise_std: must be >= 0" },
         BadCase{ "camera_cx_outside", kLeader + kFollowers + "camera: {cx: 700}\n", "camera.cx: must be -1" },
         BadCase{ "obstacle_size_zero", kLeader + kFollowers + "obstacles: [{x: 1, y: 1, size_x: 0}]\n",
                  "obstacles[0].size_x: must be > 0" },
@@ -419,11 +430,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{ "follow_distance_negative", kLeader + "followers: [{follow_distance: -1}]\n",
                  "followers[0].follow_distance: must be > 0" },
         BadCase{ "duplicate_names", kLeader + "followers: [{name: a}, {name: a}]\n", "followers[1].name: duplicate" },
-        BadCase{ "bad_name", kLeader + "followers: [{name: 'fol lower'}]\n", "followers[0].name: must be a plain ROS name" },
-        BadCase{ "follows_unknown", kLeader + "followers: [{name: a, follows: b}]\n", "followers[0].follows: must be 'leader' or" },
-        BadCase{ "follows_later", kLeader + "followers: [{name: a, follows: b}, {name: b}]\n", "followers[0].follows:" },
+        BadCase{ "bad_name", kLeader + "followers: [{name: 'fol lower'}]\n",
+                 "followers[0].name: must be a plain ROS name" },
+        BadCase{ "follows_unknown", kLeader + "followers: [{name: a, follows: b}]\n",
+                 "followers[0].follows: must be 'leader' or" },
+        BadCase{ "follows_later", kLeader + "followers: [{name: a, follows: b}, {name: b}]\n",
+                 "followers[0].follows:" },
         BadCase{ "follows_itself", kLeader + "followers: [{name: a, follows: a}]\n", "followers[0].follows:" },
-        BadCase{ "reserved_name", kLeader + "followers: [{name: leader}]\n", "followers[0].name: 'leader' is reserved" },
+        BadCase{ "reserved_name", kLeader + "followers: [{name: leader}]\n",
+                 "followers[0].name: 'leader' is reserved" },
         BadCase{ "cmd_vel_with_path", "leader: {mode: cmd_vel, path: [{stop: 1}]}\n" + kFollowers,
                  "leader.path: must be empty when leader.mode is 'cmd_vel'" },
         BadCase{ "bad_mode", "leader: {mode: teleport}\n" + kFollowers, "leader.mode: must be 'path' or 'cmd_vel'" },

@@ -91,8 +91,14 @@ Recorder* g_leader_truth = nullptr;
 bool g_done = false;
 std::mutex g_done_mutex;
 
-std::string scenarioFile() { return ros::NodeHandle("~").param<std::string>("scenario_file", ""); }
-double rateFactor() { return ros::NodeHandle("~").param("rate_factor", 4.0); }
+std::string scenarioFile()
+{
+  return ros::NodeHandle("~").param<std::string>("scenario_file", "");
+}
+double rateFactor()
+{
+  return ros::NodeHandle("~").param("rate_factor", 4.0);
+}
 }  // namespace
 
 TEST(WorldContract, ClockRunsAtTheRateFactor)
@@ -195,10 +201,13 @@ TEST(WorldContract, OdometryRateTfTreeAndWatchdog)
 TEST(WorldContract, LeaderRetracesThePrimitives)
 {
   const Scenario sc = loadScenario(scenarioFile());
-  ASSERT_TRUE(waitFor([&] {
-    std::lock_guard<std::mutex> l(g_done_mutex);
-    return g_done;
-  }, 3.0 * sc.duration_s / rateFactor() + 30.0)) << "/world/done never came";
+  ASSERT_TRUE(waitFor(
+      [&] {
+        std::lock_guard<std::mutex> l(g_done_mutex);
+        return g_done;
+      },
+      3.0 * sc.duration_s / rateFactor() + 30.0))
+      << "/world/done never came";
   const auto samples = g_leader_truth->samples();
   ASSERT_GT(samples.size(), 50u);
   const auto poly = LeaderReference::samplePath(sc.leader.start, sc.leader.path, 0.002);
@@ -221,7 +230,8 @@ TEST(WorldContract, LeaderRetracesThePrimitives)
   EXPECT_LT(max_dev, 0.5e-3) << "leader's true path off the primitives (m)";
   // along-track lag is the command latency times the speed: 1 mm at any rate factor here
   EXPECT_LT(max_lag, 1.0e-3) << "leader's true pose vs the reference at equal sim times (m)";
-  EXPECT_LT(std::hypot(samples.back().pose.x - end.x, samples.back().pose.y - end.y), 1e-3) << "leader did not reach the end";
+  EXPECT_LT(std::hypot(samples.back().pose.x - end.x, samples.back().pose.y - end.y), 1e-3)
+      << "leader did not reach the end";
   RecordProperty("leader_max_path_deviation_mm", std::to_string(max_dev * 1e3));
   RecordProperty("leader_max_lag_mm", std::to_string(max_lag * 1e3));
   printf("[ leader ] rate %.1f: max deviation from the primitives %.3f mm, from the reference at equal times %.3f mm\n",

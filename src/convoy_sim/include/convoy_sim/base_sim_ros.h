@@ -28,16 +28,16 @@ namespace convoy_sim
 struct BaseSimParams
 {
   DiffDriveParams drive;
-  Pose2D initial_pose;              ///< true start pose in world_frame (m, m, rad)
+  Pose2D initial_pose;  ///< true start pose in world_frame (m, m, rad)
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   std::string world_frame = "world";
-  std::string contract = "stage";   ///< "stage" or "p2os"
-  double publish_rate_hz = 50.0;    ///< odometry / ground truth / tf, Hz, (0, 1000]
+  std::string contract = "stage";      ///< "stage" or "p2os"
+  double publish_rate_hz = 50.0;       ///< odometry / ground truth / tf, Hz, (0, 1000]
   double integration_rate_hz = 200.0;  ///< internal integration timer, Hz, [100, 1000]
   bool publish_tf = true;
-  std::string scenario_file;        ///< optional: initial pose and encoder errors from this scenario
-  std::string vehicle;              ///< "leader" or a follower name (with scenario_file)
+  std::string scenario_file;  ///< optional: initial pose and encoder errors from this scenario
+  std::string vehicle;        ///< "leader" or a follower name (with scenario_file)
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;

@@ -19,7 +19,7 @@ struct CameraSetup
   PinholeCamera camera;  ///< cx, cy < 0 in the scenario mean width / 2, height / 2 (320, 240); with the
                          ///< scenario's lens distortion (sensing.distortion)
   CameraMount mount;
-  Scene scene;           ///< room around everything the scenario drives through, its obstacles, distractors
+  Scene scene;  ///< room around everything the scenario drives through, its obstacles, distractors
   PlateJitter jitter;
   std::uint64_t jitter_seed = 1;
   double rate_hz = 30.0;
@@ -27,7 +27,7 @@ struct CameraSetup
   /// The fixed lean of every plate on its vehicle (sensing.plate.tilt_*): roll, pitch, yaw, rad,
   /// added to the hand-held jitter.
   Eigen::Vector3d plate_tilt = Eigen::Vector3d::Zero();
-  Scenario scenario;     ///< for lightingGain(t) and the sensing profile (scenario.sensing)
+  Scenario scenario;  ///< for lightingGain(t) and the sensing profile (scenario.sensing)
 };
 
 /// Throws ScenarioError when `follower` is not one of the scenario's followers (an empty name

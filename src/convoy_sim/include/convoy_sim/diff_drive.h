@@ -60,11 +60,11 @@ public:
   bool enabled() const { return enabled_; }
 
   double time() const { return t_; }
-  const Pose2D& truePose() const { return truth_; }      ///< world frame
-  BodyTwist trueTwist() const { return vel_; }             ///< actual body velocity
-  const Pose2D& odomPose() const { return odom_; }       ///< odom frame (start = origin)
-  BodyTwist odomTwist() const { return odom_vel_; }        ///< velocity estimated from the encoders
-  BodyTwist command() const { return cmd_; }               ///< last accepted command (unlimited)
+  const Pose2D& truePose() const { return truth_; }  ///< world frame
+  BodyTwist trueTwist() const { return vel_; }       ///< actual body velocity
+  const Pose2D& odomPose() const { return odom_; }   ///< odom frame (start = origin)
+  BodyTwist odomTwist() const { return odom_vel_; }  ///< velocity estimated from the encoders
+  BodyTwist command() const { return cmd_; }         ///< last accepted command (unlimited)
   bool watchdogExpired() const { return !has_cmd_ || t_ >= cmd_deadline_; }
   double rightWheelRate() const;  ///< true right wheel rate, rad/s
   double leftWheelRate() const;   ///< true left wheel rate, rad/s
@@ -80,7 +80,7 @@ private:
   double t_ = 0.0;
   Pose2D truth_;
   Pose2D odom_;
-  BodyTwist vel_;       // current (limited) body velocity
+  BodyTwist vel_;  // current (limited) body velocity
   BodyTwist odom_vel_;
   BodyTwist cmd_;
   bool has_cmd_ = false;

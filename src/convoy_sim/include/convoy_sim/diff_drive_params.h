@@ -10,20 +10,22 @@ namespace convoy_sim
 {
 struct DiffDriveParams
 {
-  double axle_track_m = 0.33;        ///< distance between the drive wheels, m (> 0)
-  double wheel_diameter_m = 0.195;   ///< true drive wheel diameter, m (> 0)
-  double max_speed_mps = 1.2;        ///< |v| limit, m/s (> 0)
-  double max_yaw_rate_dps = 300.0;   ///< |omega| limit, deg/s (> 0)
-  double max_accel_mps2 = 0.3;       ///< |dv/dt| limit, m/s^2 (>= 0; 0 = unlimited, a kinematic base)
-  double max_yaw_accel_dps2 = 100.0; ///< |domega/dt| limit, deg/s^2 (>= 0; 0 = unlimited)
-  double cmd_timeout_s = 0.2;        ///< watchdog: command -> zero this long after the last one, s (> 0)
+  double axle_track_m = 0.33;         ///< distance between the drive wheels, m (> 0)
+  double wheel_diameter_m = 0.195;    ///< true drive wheel diameter, m (> 0)
+  double max_speed_mps = 1.2;         ///< |v| limit, m/s (> 0)
+  double max_yaw_rate_dps = 300.0;    ///< |omega| limit, deg/s (> 0)
+  double max_accel_mps2 = 0.3;        ///< |dv/dt| limit, m/s^2 (>= 0; 0 = unlimited, a kinematic base)
+  double max_yaw_accel_dps2 = 100.0;  ///< |domega/dt| limit, deg/s^2 (>= 0; 0 = unlimited)
+  double cmd_timeout_s = 0.2;         ///< watchdog: command -> zero this long after the last one, s (> 0)
 
   // Encoder errors: odometry integrates the *measured* wheel travel, so it drifts from truth.
-  double wheel_radius_error_right = 0.0;  ///< relative error of the right radius odometry assumes (0.01 = +1 %), (-0.5, 0.5)
-  double wheel_radius_error_left = 0.0;   ///< same, left wheel
-  double slip_noise = 0.0;                ///< std of the relative wheel-travel noise per 10 ms of travel, [0, 0.5]
-  double encoder_ticks_per_m = 0.0;       ///< encoder resolution, ticks per m of wheel travel (0 = no quantisation; P3-DX ~128000)
-  std::uint32_t seed = 1;                 ///< seed of the slip-noise RNG (fixed: runs are repeatable)
+  double wheel_radius_error_right =
+      0.0;  ///< relative error of the right radius odometry assumes (0.01 = +1 %), (-0.5, 0.5)
+  double wheel_radius_error_left = 0.0;  ///< same, left wheel
+  double slip_noise = 0.0;               ///< std of the relative wheel-travel noise per 10 ms of travel, [0, 0.5]
+  double encoder_ticks_per_m =
+      0.0;                 ///< encoder resolution, ticks per m of wheel travel (0 = no quantisation; P3-DX ~128000)
+  std::uint32_t seed = 1;  ///< seed of the slip-noise RNG (fixed: runs are repeatable)
 
   double max_substep_s = 0.001;  ///< internal integration step, s, (0, 0.01]
 

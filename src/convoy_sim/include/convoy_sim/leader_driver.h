@@ -21,10 +21,10 @@ namespace convoy_sim
 {
 struct LeaderDriverParams
 {
-  double accel_mps2 = 0.25;        ///< reference acceleration, m/s^2 (> 0; keep below the base's 0.3)
-  double k_x = 2.0;                ///< along-track feedback gain, 1/s (>= 0)
-  double k_y = 25.0;               ///< cross-track feedback gain, 1/m^2 (>= 0)
-  double k_theta = 7.0;            ///< heading feedback gain, 1/m (>= 0)
+  double accel_mps2 = 0.25;           ///< reference acceleration, m/s^2 (> 0; keep below the base's 0.3)
+  double k_x = 2.0;                   ///< along-track feedback gain, 1/s (>= 0)
+  double k_y = 25.0;                  ///< cross-track feedback gain, 1/m^2 (>= 0)
+  double k_theta = 7.0;               ///< heading feedback gain, 1/m (>= 0)
   double max_correction_mps = 0.05;   ///< |feedback on v| limit, m/s (>= 0)
   double max_correction_radps = 0.3;  ///< |feedback on omega| limit, rad/s (>= 0)
   /// Throws std::invalid_argument naming the parameter, value and range.
@@ -68,8 +68,8 @@ private:
   std::vector<Pose2D> starts_, ends_;
   double accel_;
   std::size_t seg_ = 0;
-  double s_ = 0.0;       // progress in the current segment: m, or s in a stop
-  double speed_ = 0.0;   // |v|, m/s
+  double s_ = 0.0;          // progress in the current segment: m, or s in a stop
+  double speed_ = 0.0;      // |v|, m/s
   double accel_now_ = 0.0;  // d|v|/dt over the last step, m/s^2
   double t_ = 0.0;
   Pose2D pose_;

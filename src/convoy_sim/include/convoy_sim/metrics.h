@@ -19,13 +19,16 @@ namespace convoy_sim
 /// Tuning of the metrics; defaults in one place.
 struct MetricsParams
 {
-  double footprint_radius_m = 0.25;     ///< follower footprint circle (Pioneer 3-DX body radius), m
-  double settle_threshold_m = 0.05;     ///< desired error / path deviation count from the first desired error below this, m
-  double backward_extension_m = 100.0;  ///< leader polyline extended backwards from its start along its start heading, m
-  double min_point_spacing_m = 0.01;    ///< leader truth points closer than this to the previous are not added, m
-  double gap_search_window_m = 1.0;     ///< the follower's arc-length projection is searched within +-this of the previous one, m
-  double body_length_m = 0.511;         ///< vehicle body for contacts (ARIA p3dx: 0.511 x 0.425 m, centred on base_link), m
-  double body_width_m = 0.425;          ///< m
+  double footprint_radius_m = 0.25;  ///< follower footprint circle (Pioneer 3-DX body radius), m
+  double settle_threshold_m =
+      0.05;  ///< desired error / path deviation count from the first desired error below this, m
+  double backward_extension_m =
+      100.0;                          ///< leader polyline extended backwards from its start along its start heading, m
+  double min_point_spacing_m = 0.01;  ///< leader truth points closer than this to the previous are not added, m
+  double gap_search_window_m =
+      1.0;  ///< the follower's arc-length projection is searched within +-this of the previous one, m
+  double body_length_m = 0.511;  ///< vehicle body for contacts (ARIA p3dx: 0.511 x 0.425 m, centred on base_link), m
+  double body_width_m = 0.425;   ///< m
 
   /// Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
@@ -105,17 +108,14 @@ public:
 
   /// Adds the leader's truth position (world, m) and heading (rad); the first call fixes the start.
   void add(const Eigen::Vector2d& p, double yaw_rad);
-  bool empty() const
-  {
-    return points_.empty();
-  }
+  bool empty() const { return points_.empty(); }
   /// Arc length from the start to the leader's newest position, m.
   double length() const;
 
   struct Projection
   {
-    double distance = 0.0;      ///< m
-    double s = 0.0;             ///< arc length of the closest point, m (negative on the extension)
+    double distance = 0.0;  ///< m
+    double s = 0.0;         ///< arc length of the closest point, m (negative on the extension)
     Eigen::Vector2d point{ 0.0, 0.0 };
   };
   /// Closest point of the whole polyline (extension included) to q. Requires !empty().
@@ -132,17 +132,17 @@ private:
   std::vector<Eigen::Vector2d> points_;  // committed truth points, >= min spacing apart
   std::vector<double> s_;                // arc length of each committed point
   Eigen::Vector2d start_dir_{ 1.0, 0.0 };
-  Eigen::Vector2d tip_{ 0.0, 0.0 };      // the newest position (may be closer than the spacing)
+  Eigen::Vector2d tip_{ 0.0, 0.0 };  // the newest position (may be closer than the spacing)
   bool has_tip_ = false;
 };
 
 /// What the recorder knows about one follower at one trace row. Positions: m.
 struct FollowerSample
 {
-  double t_s = 0.0;                         ///< sim time of the row
-  std::optional<Eigen::Vector2d> truth;     ///< ground truth, world
-  std::optional<double> truth_speed;        ///< its true forward speed, m/s (the time-headway gap error)
-  std::optional<double> truth_yaw;          ///< its heading, rad
+  double t_s = 0.0;                      ///< sim time of the row
+  std::optional<Eigen::Vector2d> truth;  ///< ground truth, world
+  std::optional<double> truth_speed;     ///< its true forward speed, m/s (the time-headway gap error)
+  std::optional<double> truth_yaw;       ///< its heading, rad
   /// every other vehicle's true pose (world), named: contacts, and which plate the tracker is on
   std::vector<std::pair<std::string, Pose2D>> others;
   std::optional<Eigen::Vector2d> snake_centroid_px;  ///< the tracked contour's centroid while TRACKING, px
@@ -156,8 +156,8 @@ struct FollowerSample
     std::vector<std::pair<std::string, Pose2D>> others;
   };
   std::optional<ImageTruth> image_truth;
-  bool leader_moving = false;               ///< the leader moves at this row (gap-error norms count from its first motion)
-  std::optional<Eigen::Vector2d> odom;      ///< odometry position, odom
+  bool leader_moving = false;           ///< the leader moves at this row (gap-error norms count from its first motion)
+  std::optional<Eigen::Vector2d> odom;  ///< odometry position, odom
   std::optional<Eigen::Vector2d> desired;   ///< planner desired point, odom
   std::optional<int> snake_status;          ///< latest SnakeState status
   std::optional<unsigned> crumbs_accepted;  ///< latest DesiredState crumbs_accepted
@@ -169,9 +169,9 @@ struct FollowerRowMetrics
 {
   std::optional<double> desired_error;   ///< |odom - desired|, m
   std::optional<double> path_deviation;  ///< distance of truth to the leader polyline, m
-  std::optional<double> gap_error;       ///< arc length leader - follower - follow distance (+ h v with time headway), m
-  std::optional<double> clearance;       ///< least footprint clearance to any obstacle, m
-  std::optional<double> vehicle_gap;     ///< least body-to-body distance to any other vehicle, m
+  std::optional<double> gap_error;    ///< arc length leader - follower - follow distance (+ h v with time headway), m
+  std::optional<double> clearance;    ///< least footprint clearance to any obstacle, m
+  std::optional<double> vehicle_gap;  ///< least body-to-body distance to any other vehicle, m
   std::optional<double> leader_path_deviation;  ///< distance of truth to the leader's own path (a convoy), m
   std::optional<std::string> tracked_vehicle;   ///< whose plate the tracked contour is on (nearest projection)
 };
@@ -216,19 +216,21 @@ struct FollowerSummary
   std::optional<double> max_path_deviation_m;
   std::optional<double> rms_gap_error_m;
   std::optional<double> min_clearance_m;
-  int collisions = 0;                          ///< number of contacts (clearance going <= 0)
+  int collisions = 0;  ///< number of contacts (clearance going <= 0)
   std::optional<double> target_lost_s;
   std::optional<unsigned> breadcrumbs_accepted;
-  std::optional<double> settle_time_s;         ///< sim time the desired error first fell below the threshold (extension)
-  std::optional<double> final_gap_error_m;     ///< gap error at the last row (extension)
-  std::optional<double> rms_leader_path_deviation_m;  ///< distance from the leader's true path (a convoy), after settling
+  std::optional<double> settle_time_s;      ///< sim time the desired error first fell below the threshold (extension)
+  std::optional<double> final_gap_error_m;  ///< gap error at the last row (extension)
+  std::optional<double>
+      rms_leader_path_deviation_m;  ///< distance from the leader's true path (a convoy), after settling
   std::optional<double> max_leader_path_deviation_m;
-  int vehicle_collisions = 0;                  ///< contacts with another vehicle's body (gap going <= 0)
-  std::optional<double> min_vehicle_gap_m;     ///< least body-to-body distance to any vehicle, m
-  std::optional<unsigned> breadcrumbs_rejected;  ///< breadcrumbs the planner refused (not where the vehicle ahead can be)
-  int identity_swaps = 0;                      ///< times the tracked plate became another vehicle's than the one followed
-  double identity_swap_s = 0.0;                ///< time spent tracking another vehicle's plate, s
-  double other_plate_in_view_s = 0.0;          ///< time another vehicle's plate (not the one followed) was in view, s
+  int vehicle_collisions = 0;               ///< contacts with another vehicle's body (gap going <= 0)
+  std::optional<double> min_vehicle_gap_m;  ///< least body-to-body distance to any vehicle, m
+  std::optional<unsigned>
+      breadcrumbs_rejected;            ///< breadcrumbs the planner refused (not where the vehicle ahead can be)
+  int identity_swaps = 0;              ///< times the tracked plate became another vehicle's than the one followed
+  double identity_swap_s = 0.0;        ///< time spent tracking another vehicle's plate, s
+  double other_plate_in_view_s = 0.0;  ///< time another vehicle's plate (not the one followed) was in view, s
   /// string stability: the gap error's L2 norm (sqrt of the integral of its square, m s^0.5) and peak |e|
   /// from the leader's first motion on, and their ratios to the vehicle ahead's (null for the first follower)
   std::optional<double> gap_error_l2;
@@ -304,7 +306,7 @@ private:
   bool swapped_ = false;
   double other_in_view_s_ = 0.0;
   bool leader_moved_ = false;
-  double gap_sq_dt_ = 0.0;   // integral of the gap error squared since the leader's first motion, m^2 s
+  double gap_sq_dt_ = 0.0;  // integral of the gap error squared since the leader's first motion, m^2 s
   double gap_peak_ = 0.0;
   bool have_gap_norm_ = false;
 };

@@ -25,20 +25,20 @@ struct PlateShot
 {
   enum class Background
   {
-    Plain,        ///< uniform grey (Backdrop::plain_colour)
-    Textured,     ///< the room: tiled floor, walls, no distractors
-    Distractors   ///< the room with distractor patches (default 8)
+    Plain,       ///< uniform grey (Backdrop::plain_colour)
+    Textured,    ///< the room: tiled floor, walls, no distractors
+    Distractors  ///< the room with distractor patches (default 8)
   };
   PinholeCamera camera;
   PlateSpec plate;
   Eigen::Isometry3d T_camera_plate = plateFacingCamera(1.5);
   Background background = Background::Plain;
   int distractors = 8;
-  double camera_height_m = 0.3;  ///< the camera stands at (0, 0, h) in the room, looking along world +x
+  double camera_height_m = 0.3;        ///< the camera stands at (0, 0, h) in the room, looking along world +x
   std::vector<BoxObstacle> obstacles;  ///< in that world frame
   double gain = 1.0;
   double noise_std = 0.0;
-  std::uint64_t seed = 1;        ///< noise and distractor seed
+  std::uint64_t seed = 1;  ///< noise and distractor seed
   std::uint64_t frame_index = 0;
 };
 

@@ -155,9 +155,9 @@ private:
   std::vector<std::unique_ptr<FollowerState>> followers_;
 
   std::FILE* trace_ = nullptr;
-  std::optional<double> start_t_;        // first state time, s
-  std::optional<double> last_state_t_;   // latest state time, s
-  long next_row_ = 0;                    // index of the next row on the grid k / rate_hz
+  std::optional<double> start_t_;       // first state time, s
+  std::optional<double> last_state_t_;  // latest state time, s
+  long next_row_ = 0;                   // index of the next row on the grid k / rate_hz
   int progress_percent_ = -1;
   std::chrono::steady_clock::time_point wall_start_;
 };

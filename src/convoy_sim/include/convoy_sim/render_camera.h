@@ -38,12 +38,12 @@ struct LensDistortion
 
 struct PinholeCamera
 {
-  int width = 640;       ///< px
-  int height = 480;      ///< px
-  double fx = 835.235;   ///< px
-  double fy = 835.235;   ///< px
-  double cx = 320.0;     ///< px, principal point (pixel-centre convention above)
-  double cy = 240.0;     ///< px
+  int width = 640;      ///< px
+  int height = 480;     ///< px
+  double fx = 835.235;  ///< px
+  double fy = 835.235;  ///< px
+  double cx = 320.0;    ///< px, principal point (pixel-centre convention above)
+  double cy = 240.0;    ///< px
   /// Lens distortion of the rendered image (published in CameraInfo D). The renderer applies it to
   /// the projected outline of the plates (the geometry the tracker measures); docs/sensing.md.
   LensDistortion distortion;

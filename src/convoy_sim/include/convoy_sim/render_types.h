@@ -54,7 +54,7 @@ struct SensorEffects
 struct FrameInput
 {
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();  ///< optical frame in the world
-  bool plate_present = true;                                          ///< false: no plate in the scene
+  bool plate_present = true;                                         ///< false: no plate in the scene
   Eigen::Isometry3d T_world_plate = Eigen::Isometry3d::Identity();   ///< plate frame P in the world
   /// Boxes that move with the vehicle carrying the plate (its body, the plate's mast; see
   /// leaderBody()); rendered every frame, occluding like obstacles. Empty: the plate floats.
@@ -62,9 +62,9 @@ struct FrameInput
   /// Plates of other vehicles in view (a convoy: the vehicles ahead of the one tracked), same
   /// PlateSpec, drawn exactly like the main plate and occluded the same way; no ground truth.
   std::vector<Eigen::Isometry3d> other_plates_in_world;
-  double gain = 1.0;             ///< lighting gain, multiplies the image (>= 0)
-  double noise_std = 0.0;        ///< Gaussian sensor noise std, grey levels (>= 0)
-  std::uint64_t frame_index = 0; ///< selects the noise of this frame
+  double gain = 1.0;              ///< lighting gain, multiplies the image (>= 0)
+  double noise_std = 0.0;         ///< Gaussian sensor noise std, grey levels (>= 0)
+  std::uint64_t frame_index = 0;  ///< selects the noise of this frame
   /// Motion blur: the moving things (plates, vehicle boxes) at K instants spread evenly over the
   /// exposure (at its (k + 1/2) / K fractions), each drawn with its own camera pose, averaged; the
   /// static scene is drawn from T_world_camera and blurred along the rows by the camera's turn over
@@ -95,9 +95,9 @@ struct PlateGroundTruth
   /// Valid when in_front.
   std::array<Eigen::Vector2d, 4> inner_corners_px;
   std::array<Eigen::Vector2d, 4> outer_corners_px;  ///< same for the outer edge of the border
-  double inner_area_px = 0.0;              ///< area of the projected inner quadrilateral, px^2 (whole, not clipped to the image)
+  double inner_area_px = 0.0;  ///< area of the projected inner quadrilateral, px^2 (whole, not clipped to the image)
   Eigen::Vector2d inner_centroid_px{ 0, 0 };  ///< its area centroid (what a region tracker measures)
-  Eigen::Vector2d centre_px{ 0, 0 };       ///< projection of the plate centre (differs slightly in perspective)
+  Eigen::Vector2d centre_px{ 0, 0 };          ///< projection of the plate centre (differs slightly in perspective)
   Eigen::Isometry3d T_camera_plate = Eigen::Isometry3d::Identity();  ///< plate frame in the optical frame
 };
 
@@ -113,8 +113,8 @@ struct RenderStats
   double optics_ms = 0.0;   ///< defocus blur of the composed frame (0 without it)
   double jpeg_ms = 0.0;     ///< JPEG compression and decompression (0 without it)
   bool static_cached = false;
-  int exposure_samples = 1;       ///< instants the moving things were drawn at (motion blur)
-  double static_blur_px = 0.0;    ///< length of the static scene's row blur (the camera's turn during the exposure)
+  int exposure_samples = 1;     ///< instants the moving things were drawn at (motion blur)
+  double static_blur_px = 0.0;  ///< length of the static scene's row blur (the camera's turn during the exposure)
   /// Mean value of each channel (R, G, B, DN, after gain and white balance, before noise) over every
   /// 4th pixel of every 4th row: the camera's own metering (auto-exposure, white balance).
   std::array<double, 3> metered_mean{ { 0.0, 0.0, 0.0 } };

@@ -38,9 +38,9 @@ struct PathSegment
 /// the follower camera's height (thesis Sec 3.1, Fig 3.3a). Colours are sRGB 0..255.
 struct Target
 {
-  double width_m = 0.09;    ///< inner (target-coloured) plate, horizontal side, m
-  double height_m = 0.06;   ///< inner plate, vertical side L, m (gamma / f = 50.067 / 835.235)
-  double border_m = 0.015;  ///< width of the border of a distinct hue around the plate, m
+  double width_m = 0.09;                   ///< inner (target-coloured) plate, horizontal side, m
+  double height_m = 0.06;                  ///< inner plate, vertical side L, m (gamma / f = 50.067 / 835.235)
+  double border_m = 0.015;                 ///< width of the border of a distinct hue around the plate, m
   int colour[3] = { 230, 40, 140 };        ///< target colour (magenta-pink)
   int border_colour[3] = { 30, 170, 60 };  ///< border colour (green), a distinctly different hue
 };
@@ -61,22 +61,24 @@ struct Leader
 /// Encoder errors of a simulated base, so odometry drifts from ground truth (thesis Fig 2.4).
 struct OdometryErrors
 {
-  double wheel_radius_error_right = 0.0;  ///< relative error of the right wheel radius the odometry assumes (0.01 = 1 %)
-  double wheel_radius_error_left = 0.0;   ///< relative error of the left wheel radius
-  double slip_noise = 0.0;                ///< std of the per-step relative wheel-travel noise (slip), unitless
+  double wheel_radius_error_right =
+      0.0;                               ///< relative error of the right wheel radius the odometry assumes (0.01 = 1 %)
+  double wheel_radius_error_left = 0.0;  ///< relative error of the left wheel radius
+  double slip_noise = 0.0;               ///< std of the per-step relative wheel-travel noise (slip), unitless
 };
 
 struct Follower
 {
-  std::string name;               ///< namespace; default "follower<i>"
+  std::string name;  ///< namespace; default "follower<i>"
   Pose2D start{ 0.0, 0.0, 0.0 };
-  double follow_distance_m = 1.0; ///< this follower's planner follow distance
-  double forget_distance_m = 0.5; ///< this follower's planner forget distance
-  double time_headway_s = 0.0;    ///< > 0: the planner's time-headway spacing (gap = follow distance + this * own speed), s;
-                                  ///< 0: constant distance. The gap error is measured against the same policy
-  std::string controller = "";    ///< control law name; empty: the controller's default
-  std::string follows = "leader"; ///< the vehicle whose plate this follower's camera tracks: "leader" or an
-                                  ///< earlier follower's name (a convoy)
+  double follow_distance_m = 1.0;  ///< this follower's planner follow distance
+  double forget_distance_m = 0.5;  ///< this follower's planner forget distance
+  double time_headway_s =
+      0.0;  ///< > 0: the planner's time-headway spacing (gap = follow distance + this * own speed), s;
+            ///< 0: constant distance. The gap error is measured against the same policy
+  std::string controller = "";     ///< control law name; empty: the controller's default
+  std::string follows = "leader";  ///< the vehicle whose plate this follower's camera tracks: "leader" or an
+                                   ///< earlier follower's name (a convoy)
   OdometryErrors odometry;
 };
 
@@ -97,14 +99,14 @@ struct Camera
   double rate_hz = 30.0;
   double fx = 835.235;
   double fy = 835.235;
-  double cx = -1.0;          ///< px; < 0 means width / 2 (the image centre, OpenCV pixel-centre convention)
-  double cy = -1.0;          ///< px; < 0 means height / 2
-  double noise_std = 2.0;    ///< std of additive Gaussian sensor noise (read noise at gain 1), grey levels 0..255;
-                             ///< the default is the profile's (cameraProfile)
-  double mount_x = 0.1;      ///< m, in base_link
+  double cx = -1.0;        ///< px; < 0 means width / 2 (the image centre, OpenCV pixel-centre convention)
+  double cy = -1.0;        ///< px; < 0 means height / 2
+  double noise_std = 2.0;  ///< std of additive Gaussian sensor noise (read noise at gain 1), grey levels 0..255;
+                           ///< the default is the profile's (cameraProfile)
+  double mount_x = 0.1;    ///< m, in base_link
   double mount_y = 0.0;
   double mount_z = 0.3;
-  CameraPan pan;             ///< `camera: {pan: {...}}`
+  CameraPan pan;  ///< `camera: {pan: {...}}`
 };
 
 /// Piecewise-linear brightness gain over sim time (constant before the first and after the last key).
@@ -130,15 +132,15 @@ struct TargetJitter
 {
   double roll_deg = 0.0;
   double pitch_deg = 0.0;
-  double yaw_deg = 0.0;     ///< extra yaw wander about the plate's vertical axis
-  double period_s = 4.0;    ///< main period of the wander
+  double yaw_deg = 0.0;   ///< extra yaw wander about the plate's vertical axis
+  double period_s = 4.0;  ///< main period of the wander
 };
 
 /// The rendered background behind the scene.
 struct Background
 {
-  bool texture = true;      ///< textured ground and walls (else flat grey)
-  int distractors = 6;      ///< coloured patches on the walls, some in the target's hue family
+  bool texture = true;  ///< textured ground and walls (else flat grey)
+  int distractors = 6;  ///< coloured patches on the walls, some in the target's hue family
 };
 
 /// Mount vibration (docs/sensing.md): roll, pitch, yaw and height of the camera relative to the body
@@ -148,16 +150,16 @@ struct Background
 /// vehicle's speed (driving).
 struct Vibration
 {
-  double idle_roll_deg = 0.0;       ///< std of the roll at rest, deg
-  double idle_pitch_deg = 0.0;      ///< std of the pitch at rest, deg
-  double idle_yaw_deg = 0.0;        ///< std of the yaw (pan) at rest, deg
-  double idle_height_m = 0.0;       ///< std of the height at rest, m
-  double roll_deg_per_mps = 0.0;    ///< std of the roll per m/s of speed, deg / (m/s)
-  double pitch_deg_per_mps = 0.0;   ///< std of the pitch per m/s, deg / (m/s)
-  double yaw_deg_per_mps = 0.0;     ///< std of the yaw per m/s, deg / (m/s)
-  double height_m_per_mps = 0.0;    ///< std of the height per m/s, m / (m/s)
-  double band_low_hz = 3.0;         ///< lowest frequency of the vibration, Hz
-  double band_high_hz = 12.0;       ///< highest frequency, Hz
+  double idle_roll_deg = 0.0;      ///< std of the roll at rest, deg
+  double idle_pitch_deg = 0.0;     ///< std of the pitch at rest, deg
+  double idle_yaw_deg = 0.0;       ///< std of the yaw (pan) at rest, deg
+  double idle_height_m = 0.0;      ///< std of the height at rest, m
+  double roll_deg_per_mps = 0.0;   ///< std of the roll per m/s of speed, deg / (m/s)
+  double pitch_deg_per_mps = 0.0;  ///< std of the pitch per m/s, deg / (m/s)
+  double yaw_deg_per_mps = 0.0;    ///< std of the yaw per m/s, deg / (m/s)
+  double height_m_per_mps = 0.0;   ///< std of the height per m/s, m / (m/s)
+  double band_low_hz = 3.0;        ///< lowest frequency of the vibration, Hz
+  double band_high_hz = 12.0;      ///< highest frequency, Hz
   bool any() const
   {
     return roll_deg_per_mps != 0.0 || pitch_deg_per_mps != 0.0 || yaw_deg_per_mps != 0.0 || height_m_per_mps != 0.0 ||
@@ -179,8 +181,8 @@ struct AutoExposure
 /// optional automatic white balance that moves the gains towards a grey-world mean.
 struct WhiteBalance
 {
-  double red_gain = 1.0;          ///< > 0
-  double blue_gain = 1.0;         ///< > 0
+  double red_gain = 1.0;             ///< > 0
+  double blue_gain = 1.0;            ///< > 0
   double awb_time_constant_s = 0.0;  ///< s; 0: no automatic white balance (the cast stays)
 };
 
@@ -195,9 +197,10 @@ struct PlateImperfection
 {
   double tilt_pitch_deg = 0.0;  ///< the plate's mount leans back by this (top away from the follower), deg
   double tilt_roll_deg = 0.0;   ///< ... and is turned in its plane by this, deg
-  double glare_strength = 0.0;  ///< grey levels of the lamp's highlight at its peak, the lamp glare_distance_m away; 0: matte
-  double glare_exponent = 20.0; ///< Blinn-Phong exponent of the gloss (larger: smaller, sharper highlight)
-  double glare_distance_m = 2.5; ///< lamp distance of glare_strength; the highlight falls as 1 / distance^2, m
+  double glare_strength =
+      0.0;  ///< grey levels of the lamp's highlight at its peak, the lamp glare_distance_m away; 0: matte
+  double glare_exponent = 20.0;   ///< Blinn-Phong exponent of the gloss (larger: smaller, sharper highlight)
+  double glare_distance_m = 2.5;  ///< lamp distance of glare_strength; the highlight falls as 1 / distance^2, m
   double lamp_x = 0.75, lamp_y = 0.0, lamp_z = 2.5;  ///< the lamp in the world, m
 };
 
@@ -206,17 +209,17 @@ struct PlateImperfection
 /// (sensingProfile), and the scenario's `sensing:` keys override those one by one.
 struct Sensing
 {
-  double exposure_s = 0.0;        ///< motion blur: the image integrates the scene over this, s
+  double exposure_s = 0.0;  ///< motion blur: the image integrates the scene over this, s
   Vibration vibration;
-  double latency_s = 0.0;         ///< exposure middle -> image stamp (the driver stamps at receipt), s
-  double stamp_jitter_s = 0.0;    ///< that delay varies by up to +- this per frame (uniform), s
+  double latency_s = 0.0;       ///< exposure middle -> image stamp (the driver stamps at receipt), s
+  double stamp_jitter_s = 0.0;  ///< that delay varies by up to +- this per frame (uniform), s
   Distortion distortion;
-  double shot_noise = 0.0;        ///< DN per photo-electron at gain 1 (shot-noise variance = gain shot_noise S)
+  double shot_noise = 0.0;  ///< DN per photo-electron at gain 1 (shot-noise variance = gain shot_noise S)
   AutoExposure auto_exposure;
   WhiteBalance white_balance;
-  double defocus_px = 0.0;        ///< Gaussian sigma of the optics' blur, px
+  double defocus_px = 0.0;           ///< Gaussian sigma of the optics' blur, px
   double analog_bandwidth_px = 0.0;  ///< Gaussian sigma of the horizontal low-pass after the noise, px
-  int jpeg_quality = 0;           ///< 1..100: every frame JPEG-compressed; 0: none
+  int jpeg_quality = 0;              ///< 1..100: every frame JPEG-compressed; 0: none
   PlateImperfection plate;
 };
 
@@ -257,7 +260,7 @@ struct Scenario
   double duration_s = 60.0;
   /// sim time / wall time: in lock-step a cap, free-running the pace; +infinity = "max" (lock-step only)
   double rate_factor = 1.0;
-  bool lockstep = true;       ///< sim time waits for every follower's command of each camera frame
+  bool lockstep = true;  ///< sim time waits for every follower's command of each camera frame
   /// image stamp -> command at the wheels in lock-step, s (docs/simulation.md: measured free-running)
   double pipeline_latency_s = kDefaultPipelineLatencyS;
   int seed = 1;
@@ -268,7 +271,8 @@ struct Scenario
   std::vector<Obstacle> obstacles;
   TargetJitter target_jitter;
   Background background;
-  Realism realism = Realism::Clean;  ///< the camera's profile (top-level `realism:`; a file without it: kDefaultRealism)
+  Realism realism =
+      Realism::Clean;  ///< the camera's profile (top-level `realism:`; a file without it: kDefaultRealism)
   Sensing sensing = sensingProfile(Realism::Clean);  ///< the camera's imperfections (`sensing:`)
 
   /// Brightness gain at sim time t (piecewise linear over `lighting`; 1 when empty).

@@ -52,9 +52,9 @@ struct SimCameraFrame
   /// camera_optical_frame in the world at exposure_mid_s: the camera the image was drawn with (the
   /// vibrating mount, the pan), what the identity judge projects through (camera/pose_truth)
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
-  double analog_gain = 1.0;     ///< the auto-exposure's gain of this frame
+  double analog_gain = 1.0;                                  ///< the auto-exposure's gain of this frame
   std::array<double, 3> white_balance{ { 1.0, 1.0, 1.0 } };  ///< R, G, B gains of this frame
-  RenderStats stats;            ///< the renderer's, of this frame
+  RenderStats stats;                                         ///< the renderer's, of this frame
 };
 
 class SimCamera
@@ -68,9 +68,9 @@ public:
   /// Renders the frame stamped t_s with index `index` into `data` (rgba8, row r at data + r * step):
   /// self and target (nullptr: no plate) and the other vehicles in view (bodies and plates, not
   /// tracked), each as the world has it at t_s. Throws std::invalid_argument as Renderer::render.
-  SimCameraFrame render(const VehicleMotion& self, const VehicleMotion* target, const std::vector<VehicleMotion>& others,
-                        double t_s, std::uint64_t index, bool bodies, std::uint8_t* data, int width, int height,
-                        std::size_t step);
+  SimCameraFrame render(const VehicleMotion& self, const VehicleMotion* target,
+                        const std::vector<VehicleMotion>& others, double t_s, std::uint64_t index, bool bodies,
+                        std::uint8_t* data, int width, int height, std::size_t step);
 
   /// The camera with its lens distortion: the CameraInfo to publish (K from fx..cy, D from distortion).
   const PinholeCamera& camera() const { return setup_.camera; }
@@ -96,8 +96,8 @@ private:
   std::uint64_t seed_ = 0;
   std::array<std::array<double, 8>, 4> freq_{}, phase_{};  ///< vibration: per axis, rad/s and rad
   bool have_state_ = false;
-  double gain_ = 1.0;                                        ///< auto-exposure
-  std::array<double, 3> awb_{ { 1.0, 1.0, 1.0 } };           ///< automatic white balance (times the cast)
+  double gain_ = 1.0;                               ///< auto-exposure
+  std::array<double, 3> awb_{ { 1.0, 1.0, 1.0 } };  ///< automatic white balance (times the cast)
   double last_t_ = 0.0;
   std::vector<VehicleMotion> scratch_;
   const PanJoint* pan_ = nullptr;

@@ -44,31 +44,31 @@ namespace convoy_sim
 {
 struct WorldParams
 {
-  std::string scenario_file;       ///< required
+  std::string scenario_file;  ///< required
   /// sim / wall; < 0: the scenario's; +inf: "max" (as fast as the machine allows; lock-step only)
   double rate_factor = -1.0;
-  int lockstep = -1;               ///< -1: the scenario's; 0 free-running; 1 lock-step
-  double pipeline_latency_s = -1;  ///< image -> command at the wheels, s; < 0: the scenario's
+  int lockstep = -1;                 ///< -1: the scenario's; 0 free-running; 1 lock-step
+  double pipeline_latency_s = -1;    ///< image -> command at the wheels, s; < 0: the scenario's
   double lockstep_timeout_s = 20.0;  ///< wall s a follower may take to answer one frame
   double startup_timeout_s = 120.0;  ///< wall s to wait for every node before the clock starts
-  double state_rate_hz = 50.0;     ///< /world/state (odometry) rate between frames, Hz, [1, 1000]
-  double leader_cmd_rate_hz = 100; ///< leader command rate, Hz, [10, 1000]
-  double reference_step_s = 0.001; ///< the leader reference's integration step, s, (0, 0.01]
+  double state_rate_hz = 50.0;       ///< /world/state (odometry) rate between frames, Hz, [1, 1000]
+  double leader_cmd_rate_hz = 100;   ///< leader command rate, Hz, [10, 1000]
+  double reference_step_s = 0.001;   ///< the leader reference's integration step, s, (0, 0.01]
   std::string leader_name = "leader";
   std::string world_frame = "world";
-  bool leader_feedback = true;     ///< correct the leader onto the primitives from its true pose
+  bool leader_feedback = true;  ///< correct the leader onto the primitives from its true pose
   LeaderDriverParams driver;
-  DiffDriveParams leader_base;     ///< ~leader_base/* (config/base_leader.yaml)
-  DiffDriveParams follower_base;   ///< ~follower_base/* (config/base_follower.yaml); encoder errors per scenario
+  DiffDriveParams leader_base;    ///< ~leader_base/* (config/base_leader.yaml)
+  DiffDriveParams follower_base;  ///< ~follower_base/* (config/base_follower.yaml); encoder errors per scenario
   std::vector<std::string> wait_for_subscribers;  ///< topics that need a subscriber before the clock starts
-  int state_subscribers = -1;      ///< /world/state subscribers to wait for; < 0: one per follower
+  int state_subscribers = -1;                     ///< /world/state subscribers to wait for; < 0: one per follower
   /// lock-step: per follower, topics (relative to its namespace) that must have a subscriber
   /// before the clock starts: the chain camera -> tracker -> interface -> planner -> controller
   std::vector<std::string> chain_topics{ "camera/image_raw", "snake_state", "leader_position", "desired_state" };
   /// lock-step: topics (std_msgs/Header) on which observers (the recorder) acknowledge each frame by
   /// its stamp; the world also waits for these, so they see every frame whatever the host's load
   std::vector<std::string> lockstep_observers;
-  std::string error_file;          ///< optional: the reason of a failed run is written here too
+  std::string error_file;  ///< optional: the reason of a failed run is written here too
   /// optional: free-running, the image stamp -> command-at-the-base latency of each follower is
   /// written here as JSON when the scenario is done (how pipeline_latency_s was measured)
   std::string latency_file;
@@ -92,12 +92,12 @@ private:
   struct FollowerLink
   {
     std::string name;
-    std::size_t plant = 0;            // index into plants_
+    std::size_t plant = 0;  // index into plants_
     ros::Subscriber cmd_sub, timing_sub;
-    std::int64_t last_cmd_ns = -1;    // stamp of the newest stamped command (guarded by mutex_)
+    std::int64_t last_cmd_ns = -1;                 // stamp of the newest stamped command (guarded by mutex_)
     std::map<std::string, std::int64_t> stage_ns;  // newest frame stamp each stage reported
     std::uint64_t commands = 0, late = 0;
-    std::vector<double> latency_s;    // free-running: arrival (sim time) - stamp of each stamped command
+    std::vector<double> latency_s;  // free-running: arrival (sim time) - stamp of each stamped command
   };
 
   void cmdCallback(std::size_t follower, const topic_tools::ShapeShifter::ConstPtr& msg);  // spinner thread
@@ -126,9 +126,9 @@ private:
   tf2_ros::TransformBroadcaster tf_;
   std::unique_ptr<LeaderReference> reference_;
 
-  mutable std::mutex mutex_;         // guards plants_ (callbacks queue commands), links' stamps
-  std::condition_variable answered_; // a stamped command arrived
-  std::vector<VehiclePlant> plants_; // leader first, then the followers in scenario order
+  mutable std::mutex mutex_;          // guards plants_ (callbacks queue commands), links' stamps
+  std::condition_variable answered_;  // a stamped command arrived
+  std::vector<VehiclePlant> plants_;  // leader first, then the followers in scenario order
   std::vector<FollowerLink> followers_;
   struct Observer
   {
@@ -137,9 +137,9 @@ private:
     std::int64_t acked_ns = -1;  // guarded by mutex_
   };
   std::vector<Observer> observers_;
-  double now_s_ = 0.0;               // the world's current time (free-running commands apply here)
+  double now_s_ = 0.0;                              // the world's current time (free-running commands apply here)
   std::chrono::steady_clock::time_point now_wall_;  // when the world got to now_s_
-  std::int64_t awaited_ns_ = -1;     // lock-step: the frame whose commands the world waits for
+  std::int64_t awaited_ns_ = -1;                    // lock-step: the frame whose commands the world waits for
 };
 
 }  // namespace convoy_sim
