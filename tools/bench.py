@@ -15,29 +15,35 @@ BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 # name: (description, command: ["devel:PKG/EXE" | "tool:SCRIPT.py", args...])
 BENCHES = {
     "closed-loop": ("the Ch. 6 scenarios in the simulated closed loop, faithful vs improved control law "
-                    "-> docs/closed_loop.md (takes minutes)", ["tool:compare_laws.py", "--leader-position", "off"]),
+                    "-> docs/generated/compare.md, shown in docs/closed_loop.md (takes minutes)",
+                    ["tool:compare_laws.py", "--leader-position", "off"]),
     "crumb-rate": ("the Ch. 6 scenarios and the 0.5 m/s stop at 1, 2 and 5 breadcrumbs/s, improved law "
-                   "-> docs/closed_loop.md (takes ~10 minutes)",
+                   "-> docs/generated/crumbrate.md, docs/images/crumbrate_*.png, shown in docs/closed_loop.md "
+                   "(takes ~10 minutes)",
                    ["tool:compare_laws.py", "--laws", "path_frame_smc", "--scenarios",
                     "fixed_target.yaml,circle_2p75.yaml,circle_fast.yaml,circle_fast_stop.yaml", "--breadcrumb-rates", "1,2,5",
-                    "--leader-position", "off", "--markers", "crumbrate", "--bench-name", "crumb-rate",
+                    "--leader-position", "off", "--table", "crumbrate", "--bench-name", "crumb-rate",
                                        "--out", os.path.join(ROOT, ".runs", "crumbrate")]),
     "leader-position": ("the Ch. 6 scenarios and the 0.5 m/s stop with the planner's cap on the tracker's every-frame "
-                        "relative position (leader_position:=true), 1 crumb/s -> docs/closed_loop.md (takes ~5 minutes)",
+                        "relative position (leader_position:=true), 1 crumb/s -> docs/generated/leaderpos.md, shown in "
+                        "docs/closed_loop.md (takes ~5 minutes)",
                         ["tool:compare_laws.py", "--laws", "path_frame_smc", "--scenarios",
                          "fixed_target.yaml,circle_2p75.yaml,circle_fast.yaml,circle_fast_stop.yaml", "--leader-position",
-                         "on", "--markers", "leaderpos", "--bench-name", "leader-position",
+                         "on", "--table", "leaderpos", "--bench-name", "leader-position",
                          "--out", os.path.join(ROOT, ".runs", "leaderpos")]),
     "convoy": ("convoys of three and five (corner, stop-and-go, figure eight), every follower, the thesis's law, "
-               "the improved law and the pursuit baseline -> docs/closed_loop.md (takes ~11 minutes)",
+               "the improved law and the pursuit baseline -> docs/generated/convoy.md, shown in docs/closed_loop.md "
+               "(takes ~11 minutes)",
                ["tool:compare_laws.py", "--convoy", "--laws", "sliding_mode,path_frame_smc,pursuit", "--scenarios",
-                "convoy_3.yaml,convoy_5.yaml,convoy_5_stop_go.yaml,convoy_5_figure8.yaml", "--markers", "convoy",
+                "convoy_3.yaml,convoy_5.yaml,convoy_5_stop_go.yaml,convoy_5_figure8.yaml", "--table", "convoy",
                 "--bench-name", "convoy", "--out", os.path.join(ROOT, ".runs", "convoy")]),
     "stops": ("issue 16's stops (while catching up, from 0.5 m/s, dead): closest approach against the braking-physics "
-              "limit, reverse; convoy mode (--mode lone: the thesis's lone follower) -> docs/spacing.md (~3 minutes)",
+              "limit, reverse; convoy mode (--mode lone: the thesis's lone follower) -> docs/generated/stops.md, "
+              "shown in docs/spacing.md (~3 minutes)",
               ["tool:bench_stops.py"]),
     "spacing": ("issue 16's string stability: the five-vehicle stop-and-go and corner convoys under constant spacing "
-                "and time headway, every follower's gap-error ratios -> docs/spacing.md (~6 minutes)",
+                "and time headway, every follower's gap-error ratios -> docs/generated/convoy_spacing.md, shown in "
+                "docs/spacing.md (~6 minutes)",
                 ["tool:bench_spacing.py"]),
     "spacing-analysis": ("issue 16's linearised gap dynamics: the string-stability gain of one follower for each time "
                          "headway and the smallest stable one, from the config files (docs/spacing.md; instant)",
@@ -60,11 +66,12 @@ BENCHES = {
                 ["tool:bench_realism.py"]),
     "tracking": ("snake vs OpenCV inRange+findContours+moments vs hue mask+vpDot2 at 320x240..1920x1080, the snake "
                  "in every encoding, and the tracker's CPU per frame through the nodelet (each encoding, image_publisher) "
-                 "-> docs/tracking_bench.csv, docs/tracking_bench_nodelet.csv, docs/images/tracking_bench.png "
-                 "(convoy_tracking; ~5 minutes)",
+                 "-> docs/generated/tracking_bench.csv, docs/generated/tracking_bench_nodelet.csv, "
+                 "docs/images/tracking_bench.png (convoy_tracking; ~5 minutes)",
                  ["tool:bench_tracking.py"]),
     "tracking-accuracy": ("snake accuracy and robustness on rendered sequences vs ground truth "
-                          "-> docs/tracking_accuracy.csv (convoy_tracking)", ["tool:bench_tracking_accuracy.py"]),
+                          "-> docs/generated/tracking_accuracy.csv (convoy_tracking)",
+                          ["tool:bench_tracking_accuracy.py"]),
     "planner": ("planner core: per-crumb / per-cycle time at 50, 200, 1000 crumbs; quadrature vs 1e-6 stepping "
                 "-> docs/planner_bench.md, docs/images/planner_bench.png (convoy_planner)",
                 ["/usr/bin/python3", os.path.join(ROOT, "convoy_planner", "tools", "planner_bench.py")]),

@@ -7,8 +7,8 @@ The five-vehicle convoys (stop-and-go, corner) under constant spacing (h = 0) an
 the vehicle ahead's (string stability: goal <= 1; the gap error of a time-headway follower is
 measured against its own policy, follow distance + h * its true speed), the closest body-to-body gap,
 contacts, identity swaps and the most negative speed commanded (reverse). Lock-step: the same numbers
-on every run. Writes DIR/spacing.md and the table into docs/spacing.md between
-<!-- convoy_spacing:begin --> and <!-- convoy_spacing:end -->.
+on every run. Writes DIR/spacing.md and the table to docs/generated/convoy_spacing.md (docs/spacing.md
+links to it).
 """
 import argparse
 import datetime
@@ -20,7 +20,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import trace_metrics  # noqa: E402
-from docs_table import write_between_markers  # noqa: E402
+from docs_table import write_generated  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -36,11 +36,12 @@ def main():
     ap.add_argument("--headways", default="0,2", help="comma-separated time headways, s (0: constant distance)")
     ap.add_argument("--scenarios", default="convoy_5_stop_go.yaml,convoy_5.yaml")
     ap.add_argument("--out", default=os.path.join(ROOT, ".runs", "spacing"))
-    ap.add_argument("--markers", default="convoy_spacing")
-    ap.add_argument("--no-docs", action="store_true")
+    ap.add_argument("--table", "--markers", dest="table", default="convoy_spacing",
+                    help="write the table to docs/generated/TABLE.md (--markers: the old name)")
+    ap.add_argument("--no-docs", action="store_true", help="do not write docs/generated/TABLE.md")
     opts = ap.parse_args()
-    lines = ["Measured by `./convoy bench spacing%s` (lock-step), %s." % (
-                 "" if opts.headways == "0,2" else " --headways " + opts.headways, datetime.date.today().isoformat()),
+    command = "./convoy bench spacing" + ("" if opts.headways == "0,2" else " --headways " + opts.headways)
+    lines = ["Measured by `%s` (lock-step), %s." % (command, datetime.date.today().isoformat()),
              "",
              "| scenario | spacing | follower | gap err L2 [m s^0.5] | gap err peak [cm] | L2 / vehicle ahead's "
              "| peak / vehicle ahead's | min vehicle gap [cm] | contacts | identity swaps | min cmd_v [m/s] |",
@@ -72,8 +73,7 @@ def main():
         f.write(table)
     print(table)
     if not opts.no_docs:
-        if write_between_markers(os.path.join(ROOT, "docs", "spacing.md"), opts.markers, table):
-            print("[spacing] table written into docs/spacing.md")
+        print("[spacing] table written to %s" % write_generated(opts.table, table, command))
     return 0
 
 

@@ -9,7 +9,8 @@ latency) and their ratio (goal <= 2), when the follower reacts (its command 1 cm
 onset's, s after the onset; trace rows at the recorder's rate), and whether the follower reversed (commanded or true speed
 below -1 mm/s). --mode convoy (default): reverse off and the braking governor on, as every follower of
 a convoy runs; lone: the thesis's lone follower (reverse allowed, no governor).
-Writes DIR/stops.md and the table into docs/spacing.md between <!-- stops:begin --> and <!-- stops:end -->.
+Writes DIR/stops_MODE.md; in convoy mode also the table to docs/generated/stops.md (docs/spacing.md
+links to it).
 """
 import argparse
 import datetime
@@ -24,7 +25,7 @@ import yaml  # Debian's python3-yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import braking_limit  # noqa: E402
 import trace_metrics  # noqa: E402
-from docs_table import write_between_markers  # noqa: E402
+from docs_table import write_generated  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIOS = ["stop_catch_up.yaml", "stop_from_0p5.yaml", "stop_dead.yaml"]
@@ -82,7 +83,8 @@ def main():
     ap.add_argument("--scenarios", default=",".join(SCENARIOS))
     ap.add_argument("--brake-for-leader", default="off,on",
                     help="comma-separated: the planner's brake_for_leader off (the cap alone) and / or on")
-    ap.add_argument("--no-docs", action="store_true", help="do not write docs/spacing.md")
+    ap.add_argument("--no-docs", action="store_true",
+                    help="do not write docs/generated/stops.md (--mode lone never does: no page shows its table)")
     opts = ap.parse_args()
     results = []
     for sc, brake in [(sc, b) for sc in opts.scenarios.split(",") for b in opts.brake_for_leader.split(",")]:
@@ -123,10 +125,8 @@ def main():
     with open(os.path.join(opts.out, "stops_%s.md" % opts.mode), "w") as f:
         f.write(table)
     print(table)
-    if not opts.no_docs:
-        marker = "stops" if opts.mode == "convoy" else "stops_lone"
-        if write_between_markers(os.path.join(ROOT, "docs", "spacing.md"), marker, table):
-            print("[stops] table written into docs/spacing.md")
+    if not opts.no_docs and opts.mode == "convoy":
+        print("[stops] table written to %s" % write_generated("stops", table, "./convoy bench stops"))
     return 0
 
 

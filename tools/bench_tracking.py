@@ -7,9 +7,9 @@
 2. Through the nodelet (tools/bench_tracking_nodelet.py): a manager with an image source and the
    SnakeTrackerNodelet, 640x480 at 30 Hz, per encoding and with Debian's image_publisher playing an MJPG
    video as bgr8: the thread CPU time of the image callback per frame, and the manager's CPU per frame
-   -> docs/tracking_bench_nodelet.csv; its callback rows are appended to docs/tracking_bench.csv as
-   method "nodelet_callback_cpu".
-Writes docs/tracking_bench.csv, docs/images/tracking_bench.png (and the contour snapshot
+   -> docs/generated/tracking_bench_nodelet.csv; its callback rows are appended to
+   docs/generated/tracking_bench.csv as method "nodelet_callback_cpu".
+Writes docs/generated/tracking_bench.csv, docs/images/tracking_bench.png (and the contour snapshot
 docs/images/tracking_overlay.png). Timings are this machine's, now.
 """
 import argparse
@@ -21,8 +21,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 EXE = os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval")
-CSV = os.path.join(ROOT, "docs", "tracking_bench.csv")
-NODELET_CSV = os.path.join(ROOT, "docs", "tracking_bench_nodelet.csv")
+CSV = os.path.join(ROOT, "docs", "generated", "tracking_bench.csv")
+NODELET_CSV = os.path.join(ROOT, "docs", "generated", "tracking_bench_nodelet.csv")
 PNG = os.path.join(ROOT, "docs", "images", "tracking_bench.png")
 
 
@@ -31,13 +31,15 @@ def main(argv):
     ap.add_argument("--frames", default="60", help="frames per size / encoding for the core bench")
     ap.add_argument("--nodelet-frames", default="300", help="frames per case through the nodelet")
     ap.add_argument("--no-nodelet", action="store_true", help="only the core bench")
-    ap.add_argument("--plot-only", action="store_true", help="only redraw the plot from docs/tracking_bench.csv")
+    ap.add_argument("--plot-only", action="store_true",
+                    help="only redraw the plot from docs/generated/tracking_bench.csv")
     a = ap.parse_args(argv)
     if a.plot_only:
         return plot()
     if not os.access(EXE, os.X_OK):
         sys.exit("bench_tracking: %s was not built (needs convoy_sim in the build)" % EXE)
     os.makedirs(os.path.dirname(PNG), exist_ok=True)
+    os.makedirs(os.path.dirname(CSV), exist_ok=True)
     rc = subprocess.call([EXE, "bench", "--out", CSV, "--frames", a.frames])
     if rc != 0:
         return rc

@@ -33,7 +33,7 @@ import xmlrpc.client
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 EVAL = os.environ.get("CONVOY_TRACKING_EVAL", os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval"))
-CSV = os.path.join(ROOT, "docs", "tracking_bench_nodelet.csv")
+CSV = os.path.join(ROOT, "docs", "generated", "tracking_bench_nodelet.csv")
 ENCODINGS = ["rgba8", "bgra8", "rgb8", "bgr8", "mono8", "yuv422", "yuv422_yuy2", "bgr8_pad64"]
 CASES = ["pub_" + e for e in ENCODINGS] + ["image_publisher_bgr8", "image_publisher_bgr8_overlay"]
 FIELDS = ["case", "source", "encoding", "width", "height", "frames", "callback_cpu_median_ms",
@@ -275,6 +275,7 @@ def main(argv):
             print("kept %s" % tmp)
         else:
             shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS)
         w.writeheader()

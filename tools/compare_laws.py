@@ -1,13 +1,12 @@
 #!/usr/bin/env python3
 """compare_laws.py [--rate-factor R] [--scenarios a.yaml,b.yaml] [--laws l1,l2] [--breadcrumb-rates 1,5]
-                 [--markers NAME] [--out DIR]
+                 [--table NAME] [--out DIR]
 
 `./convoy bench closed-loop`: the closed loop (camera -> snake -> breadcrumbs -> planner -> controller
 -> base) of each scenario run once per control law, in the simulated world, judged from ground truth
 with the recorder's metrics (docs/metrics.md). Writes DIR/compare.csv, DIR/compare.md, and the
-table into docs/closed_loop.md between the markers <!-- NAME:begin --> and <!-- NAME:end --> (NAME
-`compare` by default). `./convoy bench crumb-rate` runs the 0.5 m/s scenarios at several breadcrumb rates
-(markers `crumbrate`).
+table to docs/generated/NAME.md (NAME `compare` by default; docs/closed_loop.md links to it).
+`./convoy bench crumb-rate` runs the 0.5 m/s scenarios at several breadcrumb rates (table `crumbrate`).
 """
 import argparse
 import csv
@@ -18,7 +17,7 @@ import sys
 import time
 
 import trace_metrics
-from docs_table import write_between_markers
+from docs_table import write_generated
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_SCENARIOS = ["fixed_target.yaml", "circle_2p75.yaml", "circle_fast.yaml", "circle_fast_stop.yaml"]
@@ -104,9 +103,12 @@ def main():
     ap.add_argument("--breadcrumb-rates", default="1", help="comma-separated interface rates, Hz (Table 6.1: 1)")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,
                     help="the planner's cap on the tracker's every-frame relative position (default: the launch's)")
-    ap.add_argument("--markers", default="compare", help="the docs/closed_loop.md section to write")
-    ap.add_argument("--bench-name", default="closed-loop", help="named in the table's stamp")
-    ap.add_argument("--no-docs", action="store_true", help="do not update docs/closed_loop.md")
+    ap.add_argument("--table", "--markers", dest="table", default="compare",
+                    help="write the table to docs/generated/TABLE.md; with several --breadcrumb-rates also the "
+                         "prefix of the figures docs/images/TABLE_SCENARIO_crumb_rates.png (--markers: the old name)")
+    ap.add_argument("--bench-name", default="closed-loop",
+                    help="`./convoy bench NAME`, named in the table's stamp and header")
+    ap.add_argument("--no-docs", action="store_true", help="do not write docs/generated/TABLE.md nor the figures")
     ap.add_argument("--convoy", action="store_true",
                     help="a row per follower of each run, with the convoy columns (identity, contacts, string stability)")
     opts = ap.parse_args()
@@ -164,14 +166,13 @@ def main():
             for law in laws:
                 plot_gap([("%g crumbs/s" % hz, run_dir(opts.out, name, law, hz, opts.leader_position))
                           for hz in rates],
-                    os.path.join(ROOT, "docs", "images", "%s_%s_crumb_rates.png" % (opts.markers, name)))
-    doc = os.path.join(ROOT, "docs", "closed_loop.md")
+                    os.path.join(ROOT, "docs", "images", "%s_%s_crumb_rates.png" % (opts.table, name)))
     if not opts.no_docs:
-        stamp = "Measured by `./convoy bench %s` (lock-step, rate factor %s%s), %s.\n\n" % (
-            opts.bench_name, opts.rate_factor,
+        command = "./convoy bench %s" % opts.bench_name
+        stamp = "Measured by `%s` (lock-step, rate factor %s%s), %s.\n\n" % (
+            command, opts.rate_factor,
             ", leader_position %s" % opts.leader_position if opts.leader_position else "", time.strftime("%Y-%m-%d"))
-        if write_between_markers(doc, opts.markers, stamp + text):
-            print("[compare] table written into %s" % doc)
+        print("[compare] table written to %s" % write_generated(opts.table, stamp + text, command))
     return 0 if all("max_desired_error_m" in r for r in rows) else 1
 
 

@@ -6,8 +6,8 @@ discrete roll (0-20 deg) and pitch (5-20 deg) angles, tracks every image with th
 from scratch by the colour search) and computes the depth error of three strategies: the major axis,
 the minor axis, and the switching rule of Eq 3.17 (gamma calibrated on the upright plate, Eq 3.15).
 The same errors from the analytic moments of the projected plate are in the CSV too (an_* columns).
-Writes docs/depth_study/depth_study.csv and fig3_6_major.png, fig3_7_minor.png, fig3_8_switch.png,
-fig3_9_switch_zoom.png, then checks the thesis's statements (exit status 1 if one fails).
+Writes docs/generated/depth_study/depth_study.csv and fig3_6_major.png, fig3_7_minor.png,
+fig3_8_switch.png, fig3_9_switch_zoom.png, then checks the thesis's statements (exit status 1 if one fails).
 """
 import csv
 import math
@@ -18,7 +18,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("CONVOY_BUILD_DIR", os.path.join(ROOT, ".build"))
 EXE = os.path.join(BUILD, "devel", "lib", "convoy_eval", "tracking_eval")
-OUT = os.path.join(ROOT, "docs", "depth_study")
+OUT = os.path.join(ROOT, "docs", "generated", "depth_study")
 
 
 def num(x):

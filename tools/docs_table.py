@@ -1,19 +1,19 @@
-"""Writes a generated table into a docs page between <!-- NAME:begin --> and <!-- NAME:end -->
-(the benches' one writer: bench_spacing.py, bench_stops.py, compare_laws.py)."""
+"""Writes a generated table to docs/generated/NAME.md, whole (the benches' one writer: bench_spacing.py,
+bench_stops.py, compare_laws.py). The hand-written page that shows the table links to that file."""
 import os
 
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GENERATED = os.path.join(ROOT, "docs", "generated")
 
-def write_between_markers(doc, name, text):
-    """Replaces what stands between the two markers of `name` in file `doc` with `text`; returns whether
-    it did (False when the file or a marker is missing: nothing is written)."""
-    begin, end = "<!-- %s:begin -->" % name, "<!-- %s:end -->" % name
-    if not os.path.exists(doc):
-        return False
-    with open(doc) as f:
-        s = f.read()
-    if begin not in s or end not in s:
-        return False
-    s = s[:s.index(begin) + len(begin)] + "\n" + text + s[s.index(end):]
-    with open(doc, "w") as f:
-        f.write(s)
-    return True
+
+def write_generated(name, text, command):
+    """Writes docs/generated/NAME.md (creating the directory): a first line, an HTML comment naming
+    `command` as its writer and asking not to edit the file by hand, a blank line, then `text`.
+    Returns the file's path."""
+    if "-->" in command:
+        raise ValueError("write_generated: '-->' would end the header comment: %r" % command)
+    os.makedirs(GENERATED, exist_ok=True)
+    path = os.path.join(GENERATED, name + ".md")
+    with open(path, "w") as f:
+        f.write("<!-- Written by `%s`; do not edit by hand: rerun the command. -->\n\n%s" % (command, text))
+    return path
