@@ -6,9 +6,6 @@ name: convoy_5
 duration_s: 80              # s of sim time
 rate_factor: max            # lock-step, as fast as the machine allows (--rate-factor 1 to watch it)
 seed: 21
-realism: clean              # not yet thesis_hardware: with it follower0 loses the leader for 61-62 s of the 80 (seeds 1, 2): the
-                            # profile's world-fixed glare lamp (0.75, 0, 2.5) m lies nearly in the mirror direction of the leader's
-                            # plate 6-9 m down the street (docs/sensing.md "The default flip")
 leader:
   start: {x: 6.0, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:

@@ -6,8 +6,6 @@ name: convoy_5_figure8
 duration_s: 150             # s of sim time
 rate_factor: max            # lock-step, as fast as the machine allows (--rate-factor 1 to watch it)
 seed: 41
-realism: clean              # not run under thesis_hardware yet: its leader starts 6 m down +x like convoy_5's, whose follower0
-                            # loses the leader there to the profile's glare lamp (docs/sensing.md "The default flip")
 leader:
   start: {x: 6.0, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:

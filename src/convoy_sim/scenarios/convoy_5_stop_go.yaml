@@ -6,9 +6,10 @@ name: convoy_5_stop_go
 duration_s: 50              # s of sim time
 rate_factor: max            # lock-step, as fast as the machine allows (--rate-factor 1 to watch it)
 seed: 31
-realism: clean              # not yet thesis_hardware: with it follower0 never holds the leader (lost 49.4 of 50 s, seeds 1, 2): the
-                            # leader stands and drives 6-14 m down +x, where convoy_5's follower0 loses it to the profile's glare
-                            # lamp (docs/sensing.md "The default flip")
+realism: clean              # not yet thesis_hardware: with it the followers stand closer after the stops, closest body gap
+                            # 19.4 / 19.4 / 12.0 cm (seeds 1-3; clean 28 cm, the braking governor's design gap 29 cm):
+                            # follower3 meets follower2 standing at 0.45 m/s and brakes at its 0.3 m/s^2 (docs/sensing.md
+                            # "The default flip"; the stops are issue 16's)
 leader:
   start: {x: 6.0, y: 0.0, yaw: 0.0}           # world; m, m, rad
   path:
