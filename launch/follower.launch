@@ -105,7 +105,6 @@
   </include>
   <param if="$(eval breadcrumb_rate_hz != '')" name="/$(arg name)/interface/breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
   <param name="/$(arg name)/interface/base_frame" value="$(arg base_frame)"/>
-  <param if="$(eval leader_position != '')" name="/$(arg name)/planner/use_leader_position" value="$(arg leader_position)"/>
   <include file="$(find convoy_planner)/launch/planner.launch">
     <arg name="name" value="$(arg name)"/>
     <arg name="manager" value="$(arg manager)"/>
@@ -137,6 +136,7 @@
   <param if="$(eval governor != '')" name="/$(arg name)/controller/governor" value="$(arg governor)"/>
   <param unless="$(arg lost_memory)" name="/$(arg name)/planner/lost_max_time_s" value="0.0"/>
   <param if="$(eval brake_for_leader != '')" name="/$(arg name)/planner/brake_for_leader" value="$(arg brake_for_leader)"/>
+  <param if="$(eval leader_position != '')" name="/$(arg name)/planner/use_leader_position" value="$(arg leader_position)"/>
   <!-- the pursuit baseline keeps the follow distance as its range to the leader -->
   <param if="$(eval follow_distance != '')" name="/$(arg name)/controller/pursuit_distance_m" value="$(arg follow_distance)"/>
   <!-- and the governor stands the follow distance behind a leader seen braking -->

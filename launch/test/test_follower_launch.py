@@ -70,6 +70,34 @@ class FollowerLaunch(unittest.TestCase):
         self.assertEqual(params["/r2/planner/base_frame"], "r2/base_link")
         self.assertEqual(params["/r2/interface/base_frame"], "r2/base_link")
 
+    def test_override_arguments_win_over_the_configs(self):
+        # each argument that overrides a config value, set to a value its config does not hold: the
+        # launched parameter is the argument's (leader_position:=false was once set before the planner's
+        # config was loaded, which then put its true back: the argument did nothing)
+        cases = [
+            ("leader_position", "false", "/follower0/planner/use_leader_position", False),
+            ("leader_position", "true", "/follower0/planner/use_leader_position", True),
+            ("brake_for_leader", "true", "/follower0/planner/brake_for_leader", True),
+            ("follow_distance", "1.7", "/follower0/planner/follow_distance_m", 1.7),
+            ("forget_distance", "0.9", "/follower0/planner/forget_distance_m", 0.9),
+            ("spacing", "time_headway", "/follower0/planner/spacing", "time_headway"),
+            ("time_headway", "2.5", "/follower0/planner/time_headway_s", 2.5),
+            ("lost_memory", "false", "/follower0/planner/lost_max_time_s", 0.0),
+            ("breadcrumb_rate_hz", "3.0", "/follower0/interface/breadcrumb_rate_hz", 3.0),
+            ("law", "sliding_mode", "/follower0/controller/law", "sliding_mode"),
+            ("governor", "true", "/follower0/controller/governor", True),
+            ("cmd_vel_stamped", "true", "/follower0/controller/cmd_vel_stamped", True),
+            ("reverse", "false", "/follower0/controller/max_reverse_speed_mps", 0.0),
+            ("mode", "value", "/follower0/snake_tracker/mode", "value"),
+            ("cycle", "frame", "/follower0/planner/cycle", "leader_position"),
+        ]
+        _, defaults = load()
+        for arg, value, key, expected in cases:
+            with self.subTest(arg=arg, value=value):
+                self.assertIn(key, defaults, "%s is not a launched parameter" % key)
+                _, params = load(**{arg: value})
+                self.assertEqual(params[key], expected, "%s:=%s gave %s = %r" % (arg, value, key, params[key]))
+
     def test_unknown_base_is_named(self):
         msg = load_error(base="husky")
         self.assertIn("base:=husky is not a known base (sim | p2os | rosaria)", msg)
