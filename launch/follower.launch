@@ -55,6 +55,8 @@
   <arg name="lost_memory" default="true" doc="planner: with the target lost, follow the remembered path to one follow distance behind where the leader was last seen and stop there (docs/planner.md); false = stop at once and stay stopped until re-acquired (before issue 11)"/>
   <arg name="governor" default="" doc="empty: the controller config's (false); true: the braking governor caps the speed so the follower can always stop short of the vehicle ahead (a convoy; convoy_control/braking_governor.h)"/>
   <arg name="law" default="" doc="empty: the controller config's (path_frame_smc, improved: docs/closed_loop.md) | path_frame_smc | sliding_mode (the thesis) | pursuit (baseline: steers at the leader, no path)"/>
+  <arg name="preset" default="improved" doc="improved: the configs as they are | thesis: the thesis's planner and controller, every switch that departs from it set back (config/thesis.yaml of convoy_planner and convoy_control, loaded over the configs; the arguments here still win; docs/parameters.md)"/>
+  <arg name="thesis_preset" doc="'thesis' with preset:=thesis, else empty (an internal flag)" value="$(eval {'improved': '', 'thesis': 'thesis'}[preset] if preset in ('improved', 'thesis') else arg('ERROR: preset:=' + preset + ' is not a known preset (improved | thesis)'))"/>
   <arg name="follow_distance" default="" doc="planner: m behind the leader along its path (also the pursuit law's range); empty: the planner config's"/>
   <arg name="forget_distance" default="" doc="planner: crumbs this far behind the follower are forgotten, m; empty: the planner config's"/>
   <arg name="spacing" default="" doc="planner, empty: the config's | constant_distance (the thesis: follow_distance along the leader's path) | time_headway (follow_distance + time_headway * the follower's speed; issue 16, docs/spacing.md)"/>
@@ -110,6 +112,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="config" value="$(arg planner_config)"/>
     <arg name="noise_file" value="$(arg planner_noise_file)"/>
+    <arg name="preset_file" value="$(eval find('convoy_planner') + '/config/thesis.yaml' if thesis_preset else '')"/>
     <arg name="odom_frame" value="$(arg odom_frame)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="follow_distance" value="$(arg follow_distance)"/>
@@ -124,6 +127,7 @@
     <arg name="odom_topic" value="$(arg odom_topic)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="config" value="$(arg control_config)"/>
+    <arg name="preset_file" value="$(eval find('convoy_control') + '/config/thesis.yaml' if thesis_preset else '')"/>
     <arg name="desired_state_topic" value="$(arg controller_desired_state)"/>
   </include>
   <!-- after the configs: these win over their files' defaults -->

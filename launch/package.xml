@@ -23,4 +23,5 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

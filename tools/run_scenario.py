@@ -143,6 +143,8 @@ def write_launch(opts, scenario_file, info, out_dir):
             args["breadcrumb_rate_hz"] = opts.breadcrumb_rate
         if opts.leader_position:
             args["leader_position"] = "true" if opts.leader_position == "on" else "false"
+        if opts.preset:
+            args["preset"] = opts.preset
         if opts.law or f.get("controller"):
             args["law"] = opts.law or f.get("controller")
         # in a convoy no follower backs up: the vehicle behind cannot see it coming (issue 16)
@@ -308,6 +310,9 @@ def main():
     ap.add_argument("--lost-memory", choices=["on", "off"], default=None,
                     help="path memory on loss (default on: follow the remembered path to the last seen position "
                          "minus the follow distance; off = stop at once, the behaviour before issue 11)")
+    ap.add_argument("--preset", choices=["improved", "thesis"], default=None,
+                    help="thesis: every follower runs the thesis's planner and controller switches (follower.launch "
+                         "preset:=thesis; docs/parameters.md); the options here still win; default improved")
     ap.add_argument("--law", default=None,
                     help="control law of every follower (sliding_mode | path_frame_smc | pursuit); default: the scenario's")
     ap.add_argument("--leader-position", choices=["on", "off"], default=None,

@@ -8,11 +8,13 @@
   <arg name="odom_topic" default="odom" doc="the base's odometry (p2os: pose, RosAria: RosAria/pose)"/>
   <arg name="law" default="" doc="path_frame_smc | sliding_mode (the thesis) | pursuit; empty: the config's law"/>
   <arg name="config" default="$(find convoy_control)/config/default.yaml"/>
+  <arg name="preset_file" default="" doc="YAML loaded over the config (follower.launch preset:=thesis: config/thesis.yaml); law:= still wins; empty: none"/>
   <arg name="desired_state_topic" default="desired_state" doc="the controller's desired_state input (a fault rostest puts a relay between the planner and it)"/>
   <group ns="$(arg name)">
     <node pkg="nodelet" type="nodelet" name="controller" args="load convoy_control/ControllerNodelet $(arg manager)"
           output="screen">
       <rosparam command="load" file="$(arg config)"/>
+      <rosparam if="$(eval preset_file != '')" command="load" file="$(arg preset_file)"/>
       <param if="$(eval law != '')" name="law" value="$(arg law)"/>
       <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
       <remap from="odom" to="$(arg odom_topic)"/>

@@ -11,6 +11,7 @@
   <arg name="config" default="$(find convoy_planner)/config/default.yaml"/>
   <arg name="follow_distance" default="" doc="m, overrides the config's follow_distance_m; empty: the config's"/>
   <arg name="forget_distance" default="" doc="m, overrides the config's forget_distance_m; empty: the config's"/>
+  <arg name="preset_file" default="" doc="YAML loaded over the config (follower.launch preset:=thesis: config/thesis.yaml); the arguments here still win; empty: none"/>
   <arg name="noise_file" default="" doc="YAML of ./convoy calibrate --noise (the measured uniqueness_radius_m), loaded after the config; empty: the config's"/>
   <arg name="spacing" default="" doc="constant_distance | time_headway; empty: the config's spacing"/>
   <arg name="time_headway" default="" doc="s, h of time_headway; empty: the config's time_headway_s"/>
@@ -19,6 +20,7 @@
     <node pkg="nodelet" type="nodelet" name="planner" args="load convoy_planner/PlannerNodelet $(arg manager)"
           output="screen">
       <rosparam command="load" file="$(arg config)"/>
+      <rosparam if="$(eval preset_file != '')" command="load" file="$(arg preset_file)"/>
       <rosparam if="$(eval noise_file != '')" command="load" file="$(arg noise_file)"/>
       <param name="odom_frame" value="$(arg odom_frame)"/>
       <param name="base_frame" value="$(arg base_frame)"/>

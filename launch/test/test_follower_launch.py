@@ -8,6 +8,7 @@ import tempfile
 import unittest
 
 import rospkg
+import yaml
 import rostest
 from roslaunch.config import ROSLaunchConfig
 from roslaunch.xmlloader import XmlLoader
@@ -97,6 +98,35 @@ class FollowerLaunch(unittest.TestCase):
                 self.assertIn(key, defaults, "%s is not a launched parameter" % key)
                 _, params = load(**{arg: value})
                 self.assertEqual(params[key], expected, "%s:=%s gave %s = %r" % (arg, value, key, params[key]))
+
+    def test_thesis_preset_sets_every_switch_and_the_arguments_still_win(self):
+        _, defaults = load()
+        _, params = load(preset="thesis")
+        changed = 0
+        for pkg, node in (("convoy_planner", "planner"), ("convoy_control", "controller")):
+            config = os.path.join(rospkg.RosPack().get_path(pkg), "config")
+            with open(os.path.join(config, "thesis.yaml")) as f:
+                preset = yaml.safe_load(f)
+            with open(os.path.join(config, "default.yaml")) as f:
+                known = yaml.safe_load(f)
+            self.assertTrue(preset, "%s/config/thesis.yaml is empty" % pkg)
+            for key, value in preset.items():
+                self.assertIn(key, known, "%s/config/thesis.yaml: %s is not a parameter of default.yaml" % (pkg, key))
+                name = "/follower0/%s/%s" % (node, key)
+                self.assertEqual(params[name], value, name)
+                changed += defaults[name] != value
+        self.assertGreaterEqual(changed, 10, "the thesis preset changes %d parameters" % changed)
+        self.assertEqual(params["/follower0/controller/law"], "sliding_mode")
+        # an argument given beside the preset wins over it
+        _, params = load(preset="thesis", law="path_frame_smc", spacing="time_headway", leader_position="true")
+        self.assertEqual(params["/follower0/controller/law"], "path_frame_smc")
+        self.assertEqual(params["/follower0/planner/spacing"], "time_headway")
+        self.assertEqual(params["/follower0/planner/use_leader_position"], True)
+        self.assertEqual(params["/follower0/planner/smooth_desired"], False)
+
+    def test_unknown_preset_is_named(self):
+        msg = load_error(preset="thesys")
+        self.assertIn("preset:=thesys is not a known preset (improved | thesis)", msg)
 
     def test_unknown_base_is_named(self):
         msg = load_error(base="husky")

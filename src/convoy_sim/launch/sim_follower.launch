@@ -30,6 +30,7 @@
   <!-- the follower pipeline (tracker, interface, planner, controller) in the same manager -->
   <!-- pipeline arguments: empty = the component's config (convoy follower.launch) -->
   <arg name="law" default="" doc="control law (convoy_control: path_frame_smc | sliding_mode | pursuit)"/>
+  <arg name="preset" default="improved" doc="improved | thesis: the thesis's planner and controller switches (convoy follower.launch preset)"/>
   <arg name="breadcrumb_rate_hz" default="" doc="interface: breadcrumbs per second (Table 6.1: 1 Hz; the planner's cap follows every frame anyway with leader_position, docs/closed_loop.md)"/>
   <arg name="leader_position" default="" doc="planner: cap on the tracker's every-frame relative position too (false = the thesis)"/>
   <arg name="reverse" default="true" doc="false: the follower never backs up (a convoy; run_scenario.py sets it for scenarios of more than one follower)"/>
@@ -49,6 +50,7 @@
     <arg name="base" value="sim"/>
     <arg name="camera" value="sim"/>
     <arg name="law" value="$(arg law)"/>
+    <arg name="preset" value="$(arg preset)"/>
     <arg name="follow_distance" value="$(arg follow_distance)"/>
     <arg name="breadcrumb_rate_hz" value="$(arg breadcrumb_rate_hz)"/>
     <arg name="leader_position" value="$(arg leader_position)"/>
