@@ -597,6 +597,8 @@ SnakeResult Snake::track(const vpImage<vpRGBa>& image)
 template <class Px>
 SnakeResult Snake::trackPixels(const Px& image)
 {
+  // one frame in named steps: predict the contour, follow the target from there, search for it
+  // where following failed, then a candidate is confirmed or the target accepted
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](SnakeResult r) {
     r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -612,172 +614,189 @@ SnakeResult Snake::trackPixels(const Px& image)
   if (image.width() < 2 || image.height() < 2)
     return finish(reportBadImage());
 
-  const double match_needed = 1.0 - params_.max_colour_mismatch;
-  const bool was_tracking = tracking_;
-  const bool was_acquiring = acquiring_;
-  bool searched = false;
-  double mean_eps = 0.0;
+  Frame f;
+  f.match_needed = 1.0 - params_.max_colour_mismatch;
+  f.was_tracking = tracking_;
+  f.was_acquiring = acquiring_;
+  f.interior = model_.mean;
   // a new frame: every control point may move at the full step again
   std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
   std::fill(last_sign_.begin(), last_sign_.end(), 0);
-  // constant-velocity prediction of the contour from the last two tracked frames
-  const Eigen::Vector2d motion = tracking_ && have_velocity_ ? velocity_ : Eigen::Vector2d::Zero();
-  if (tracking_ && have_velocity_)
-  {
-    Eigen::Vector2d v = velocity_;
-    if (v.norm() > params_.max_prediction_px)
-      v *= params_.max_prediction_px / v.norm();
-    const double w = image.width() - 1.0, h = image.height() - 1.0;
-    for (auto& p : contour_)
-    {
-      p += v;
-      p.x() = std::min(std::max(p.x(), 0.0), w);
-      p.y() = std::min(std::max(p.y(), 0.0), h);
-    }
-  }
+  f.motion = predictContour(image);
   bool on_target = tracking_ || acquiring_;  // the contour starts on the target or on a candidate
-  if (on_target && interiorMatch(image, &mean_eps) < match_needed)
+  if (on_target && interiorMatch(image, &f.mean_eps) < f.match_needed)
     on_target = false;  // the colour is no longer under the contour: look for it again right away
-  int iterations = 0;
-  std::vector<Eigen::Vector2d> refined;
-  ContourMoments m;
-  LostReason reason = LostReason::None;
-  size_t on_border = 0;
-  Hsv interior = model_.mean;
-  const double w = image.width() - 1.0, h = image.height() - 1.0;
-  // iterate, measure and check; returns the reason the contour is no good (None if it is)
-  auto attempt = [&](int max_iterations) {
-    iterations += iterate(image, max_iterations);
-    refined = refinedContour(image);
-    m = computeMoments(refined);
-    if (!m.valid)
-      m = computeMoments(contour_);
-    on_border = 0;
-    for (const auto& p : contour_)
-      if (p.x() <= 0.5 || p.y() <= 0.5 || p.x() >= w - 0.5 || p.y() >= h - 0.5)
-        ++on_border;
-    if (!m.valid || m.m00 < params_.min_area_px2)
-      return LostReason::AreaCollapse;
-    if (selfIntersects())
-      return LostReason::SelfIntersection;
-    if (interiorMatch(image, &mean_eps, &interior) < match_needed)
-      return LostReason::ColourMismatch;
-    if (on_border > contour_.size() / 2)
-      return LostReason::LeftImage;
-    return LostReason::None;
-  };
   if (on_target)
+    on_target = followTarget(image, &f);
+  if (!on_target && !searchTarget(image, &f))
   {
-    reason = attempt(params_.max_iterations);
-    // a contour that could not follow (it crossed itself or collapsed): restart it from the colour search
-    if (reason == LostReason::SelfIntersection || reason == LostReason::AreaCollapse)
-      on_target = false;
-    // identity: in one frame the target's area and position change only so much; a contour that
-    // jumped (onto another plate, say) is not the target, whatever its colour
-    else if (reason == LostReason::None && !sameBlob(was_tracking ? last_good_ : candidate_, m, motion))
-    {
-      reason = LostReason::Identity;
-      on_target = false;
-    }
+    SnakeResult lost = lostResult(f.reason);
+    lost.iterations = f.iterations;
+    return finish(lost);
   }
-  if (!on_target)
-  {
-    // the search: near the last target on the frame the track fails; over the whole image only once
-    // it has been declared lost (a confident track never jumps to another blob in the same frame)
-    const bool whole_image = !was_tracking;
-    if (!reacquire(image, whole_image))
-    {
-      const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
-                                                last_good_box_.x + last_good_box_.w >= image.width() - 2 ||
-                                                last_good_box_.y + last_good_box_.h >= image.height() - 2);
-      if (reason == LostReason::None)
-        reason = was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch;
-      tracking_ = acquiring_ = false;
-      if (have_good_)
-        ++frames_lost_;
-      SnakeResult lost = lostResult(reason);
-      lost.iterations = iterations;
-      return finish(lost);
-    }
-    searched = true;
-    std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
-    const LostReason why_lost = reason;
-    reason = attempt(params_.reacquire_iterations);
-    if (reason == LostReason::None && was_tracking && !matchesLastTarget(m))
-      reason = why_lost != LostReason::None ? why_lost : LostReason::Identity;  // not the target: lost this frame
-  }
-
-  if (reason != LostReason::None)
+  if (f.reason != LostReason::None)
   {
     tracking_ = acquiring_ = false;
     if (have_good_)
       ++frames_lost_;
-    SnakeResult lost = lostResult(reason);
-    lost.iterations = iterations;
-    lost.colour_match = mean_eps;
+    SnakeResult lost = lostResult(f.reason);
+    lost.iterations = f.iterations;
+    lost.colour_match = f.mean_eps;
     return finish(lost);
   }
-
-  // a good contour: the target, or a candidate that must still prove it is
-  bool confirmed = true;
-  if (have_good_ && !was_tracking)
-  {
-    if (searched && matchesLastTarget(m))
-      confirmed = true;  // the last known target again, where and as large as it was
-    else
-    {
-      // a new candidate, or one followed from the last frame: confirmed after confirm_frames frames
-      confirm_count_ = searched ? 1 : (was_acquiring ? confirm_count_ + 1 : 1);
-      confirmed = confirm_count_ >= params_.confirm_frames;
-    }
-  }
-  if (!confirmed)
+  if (!confirmed(f))
   {
     acquiring_ = true;
     tracking_ = false;
-    candidate_ = m;
+    candidate_ = f.m;
     ++frames_lost_;
     SnakeResult r;
     r.status = SnakeStatus::Acquiring;
     r.reason = LostReason::Unconfirmed;
-    r.iterations = iterations;
-    r.contour.swap(refined);
-    r.moments = m;
-    r.colour_match = mean_eps;
+    r.iterations = f.iterations;
+    r.contour.swap(f.refined);
+    r.moments = f.m;
+    r.colour_match = f.mean_eps;
     return finish(r);
   }
-  const bool reacquired = !was_tracking;
+  return finish(acceptTarget(&f));
+}
+
+template <class Px>
+Eigen::Vector2d Snake::predictContour(const Px& image)
+{
+  // constant-velocity prediction of the contour from the last two tracked frames
+  if (!(tracking_ && have_velocity_))
+    return Eigen::Vector2d::Zero();
+  Eigen::Vector2d v = velocity_;
+  if (v.norm() > params_.max_prediction_px)
+    v *= params_.max_prediction_px / v.norm();
+  const double w = image.width() - 1.0, h = image.height() - 1.0;
+  for (auto& p : contour_)
+  {
+    p += v;
+    p.x() = std::min(std::max(p.x(), 0.0), w);
+    p.y() = std::min(std::max(p.y(), 0.0), h);
+  }
+  return velocity_;
+}
+
+template <class Px>
+LostReason Snake::attempt(const Px& image, int max_iterations, Frame* f)
+{
+  // iterate, measure and check; returns the reason the contour is no good (None if it is)
+  const double w = image.width() - 1.0, h = image.height() - 1.0;
+  f->iterations += iterate(image, max_iterations);
+  f->refined = refinedContour(image);
+  f->m = computeMoments(f->refined);
+  if (!f->m.valid)
+    f->m = computeMoments(contour_);
+  f->on_border = 0;
+  for (const auto& p : contour_)
+    if (p.x() <= 0.5 || p.y() <= 0.5 || p.x() >= w - 0.5 || p.y() >= h - 0.5)
+      ++f->on_border;
+  if (!f->m.valid || f->m.m00 < params_.min_area_px2)
+    return LostReason::AreaCollapse;
+  if (selfIntersects())
+    return LostReason::SelfIntersection;
+  if (interiorMatch(image, &f->mean_eps, &f->interior) < f->match_needed)
+    return LostReason::ColourMismatch;
+  if (f->on_border > contour_.size() / 2)
+    return LostReason::LeftImage;
+  return LostReason::None;
+}
+
+template <class Px>
+bool Snake::followTarget(const Px& image, Frame* f)
+{
+  f->reason = attempt(image, params_.max_iterations, f);
+  // a contour that could not follow (it crossed itself or collapsed): restart it from the colour search
+  if (f->reason == LostReason::SelfIntersection || f->reason == LostReason::AreaCollapse)
+    return false;
+  // identity: in one frame the target's area and position change only so much; a contour that
+  // jumped (onto another plate, say) is not the target, whatever its colour
+  if (f->reason == LostReason::None && !sameBlob(f->was_tracking ? last_good_ : candidate_, f->m, f->motion))
+  {
+    f->reason = LostReason::Identity;
+    return false;
+  }
+  return true;
+}
+
+template <class Px>
+bool Snake::searchTarget(const Px& image, Frame* f)
+{
+  // the search: near the last target on the frame the track fails; over the whole image only once
+  // it has been declared lost (a confident track never jumps to another blob in the same frame)
+  const bool whole_image = !f->was_tracking;
+  if (!reacquire(image, whole_image))
+  {
+    const bool was_at_border = have_good_ && (last_good_box_.x <= 1 || last_good_box_.y <= 1 ||
+                                              last_good_box_.x + last_good_box_.w >= image.width() - 2 ||
+                                              last_good_box_.y + last_good_box_.h >= image.height() - 2);
+    if (f->reason == LostReason::None)
+      f->reason = was_at_border ? LostReason::LeftImage : LostReason::ColourMismatch;
+    tracking_ = acquiring_ = false;
+    if (have_good_)
+      ++frames_lost_;
+    return false;
+  }
+  f->searched = true;
+  std::fill(steps_.begin(), steps_.end(), params_.pressure_step_px);
+  const LostReason why_lost = f->reason;
+  f->reason = attempt(image, params_.reacquire_iterations, f);
+  if (f->reason == LostReason::None && f->was_tracking && !matchesLastTarget(f->m))
+    f->reason = why_lost != LostReason::None ? why_lost : LostReason::Identity;  // not the target: lost this frame
+  return true;
+}
+
+bool Snake::confirmed(const Frame& f)
+{
+  // a good contour: the target, or a candidate that must still prove it is
+  if (!have_good_ || f.was_tracking)
+    return true;
+  if (f.searched && matchesLastTarget(f.m))
+    return true;  // the last known target again, where and as large as it was
+  // a new candidate, or one followed from the last frame: confirmed after confirm_frames frames
+  confirm_count_ = f.searched ? 1 : (f.was_acquiring ? confirm_count_ + 1 : 1);
+  return confirm_count_ >= params_.confirm_frames;
+}
+
+SnakeResult Snake::acceptTarget(Frame* f)
+{
+  const ContourMoments& m = f->m;
+  const bool reacquired = !f->was_tracking;
   tracking_ = true;
   acquiring_ = false;
   confirm_count_ = 0;
   frames_lost_ = 0;
   SnakeResult r;
-  r.iterations = iterations;
+  r.iterations = f->iterations;
   r.status = SnakeStatus::Tracking;
   r.reason = LostReason::None;
-  r.contour.swap(refined);
+  r.contour.swap(f->refined);
   r.moments = m;
-  r.colour_match = mean_eps;
-  if (on_border > 0)
+  r.colour_match = f->mean_eps;
+  if (f->on_border > 0)
     r.flags |= kFlagTouchesBorder | kFlagPartial;
   const double rect = m.m00 / std::max(1e-9, 4.0 * m.l * m.h);
   if (rect < params_.partial_rectangularity ||
-      (mean_area_ > 0 && was_tracking && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
+      (mean_area_ > 0 && f->was_tracking && m.m00 < (1.0 - params_.partial_area_drop) * mean_area_))
     r.flags |= kFlagPartial;
   if (reacquired && have_good_)
     r.flags |= kFlagReacquired;
   // velocity for the next frame's prediction (only between consecutive tracked frames)
-  have_velocity_ = have_good_ && was_tracking && !searched;
+  have_velocity_ = have_good_ && f->was_tracking && !f->searched;
   velocity_ = have_velocity_ ? Eigen::Vector2d(m.xc - last_good_.xc, m.yc - last_good_.yc) : Eigen::Vector2d::Zero();
   // follow slow lighting changes: the model's S and V means drift towards the matched interior
   // colour (never the hue: it names the target), only on clean frames
-  if (params_.adapt_rate > 0 && !(r.flags & kFlagPartial) && mean_eps < 0.7)
+  if (params_.adapt_rate > 0 && !(r.flags & kFlagPartial) && f->mean_eps < 0.7)
   {
-    model_.mean.s += params_.adapt_rate * (interior.s - model_.mean.s);
-    model_.mean.v += params_.adapt_rate * (interior.v - model_.mean.v);
+    model_.mean.s += params_.adapt_rate * (f->interior.s - model_.mean.s);
+    model_.mean.v += params_.adapt_rate * (f->interior.v - model_.mean.v);
   }
   if (!(r.flags & kFlagPartial))
-    mean_area_ = mean_area_ > 0 && was_tracking ? 0.8 * mean_area_ + 0.2 * m.m00 : m.m00;
+    mean_area_ = mean_area_ > 0 && f->was_tracking ? 0.8 * mean_area_ + 0.2 * m.m00 : m.m00;
   last_good_ = m;
   have_good_ = true;
   double minx = 1e9, miny = 1e9, maxx = -1e9, maxy = -1e9;
@@ -790,7 +809,7 @@ SnakeResult Snake::trackPixels(const Px& image)
   }
   last_good_box_ = Roi{ static_cast<int>(minx), static_cast<int>(miny), static_cast<int>(maxx - minx) + 1,
                         static_cast<int>(maxy - miny) + 1 };
-  return finish(r);
+  return r;
 }
 
 }  // namespace convoy_tracking

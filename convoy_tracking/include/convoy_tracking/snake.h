@@ -109,6 +109,39 @@ private:
   // snake.cpp for every layout.
   template <class Px>
   SnakeResult trackPixels(const Px& px);
+  // trackPixels' steps, in the order it runs them, on one frame's working state
+  struct Frame
+  {
+    double match_needed = 0.0;  ///< interior colour match a good contour needs
+    bool was_tracking = false;  ///< the state the frame started in
+    bool was_acquiring = false;
+    bool searched = false;                             ///< the colour search ran this frame
+    double mean_eps = 0.0;                             ///< mean eps of the interior samples
+    Eigen::Vector2d motion = Eigen::Vector2d::Zero();  ///< predicted centroid motion, px
+    int iterations = 0;
+    std::vector<Eigen::Vector2d> refined;  ///< the sub-pixel contour
+    ContourMoments m;
+    LostReason reason = LostReason::None;
+    std::size_t on_border = 0;  ///< control points on the image border
+    Hsv interior;               ///< the matched interior colour
+  };
+  /// Shifts the contour by the last two tracked frames' motion (bounded by max_prediction_px); returns
+  /// that motion (zero when not tracking).
+  template <class Px>
+  Eigen::Vector2d predictContour(const Px& px);
+  /// Iterates, measures and checks the contour; the reason it is no good (None if it is).
+  template <class Px>
+  LostReason attempt(const Px& px, int max_iterations, Frame* f);
+  /// From the predicted contour; false: restart from the search (collapsed, crossed itself, jumped).
+  template <class Px>
+  bool followTarget(const Px& px, Frame* f);
+  /// The colour search and an attempt from what it found; false: nothing found (the target is lost).
+  template <class Px>
+  bool searchTarget(const Px& px, Frame* f);
+  /// A good contour is the target, or a candidate not yet confirmed (confirm_frames).
+  bool confirmed(const Frame& f);
+  /// The target tracked: the result, its flags, the next frame's prediction, the colour model's drift.
+  SnakeResult acceptTarget(Frame* f);
   template <class Px>
   bool initFromRoiPixels(const Px& px, const Roi& roi, std::string* error);
   template <class Px>
