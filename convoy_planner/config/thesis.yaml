@@ -1,5 +1,5 @@
-# The thesis's planner (Ch. 4): every switch of config/default.yaml whose comment says "= the thesis",
-# at that value. Loaded over default.yaml by follower.launch preset:=thesis (docs/parameters.md,
+# The thesis's planner (Ch. 4): every switch that departs from the thesis (their comments here, in
+# default.yaml and planner_params.h say so), at the thesis's value. Loaded over default.yaml by follower.launch preset:=thesis (docs/parameters.md,
 # "The thesis's behaviour"); any argument given to follower.launch still wins over it. Every key here
 # is a key of default.yaml (launch/test/test_follower_launch.py checks it). Table 6.1's values
 # (follow distance, cutoff, uniqueness radius, ...) are default.yaml's already.

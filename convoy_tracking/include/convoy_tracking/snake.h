@@ -126,7 +126,7 @@ private:
     Hsv interior;               ///< the matched interior colour
   };
   /// Shifts the contour by the last two tracked frames' motion (bounded by max_prediction_px); returns
-  /// that motion (zero when not tracking).
+  /// the unbounded motion (the identity gate's prediction; zero when not tracking).
   template <class Px>
   Eigen::Vector2d predictContour(const Px& px);
   /// Iterates, measures and checks the contour; the reason it is no good (None if it is).

@@ -8,7 +8,7 @@
   <arg name="pipeline_latency" default="-1" doc="image -> command at the wheels in lock-step, s; -1: the scenario's"/>
   <arg name="wait_for" default="[]" doc="topics that need a subscriber before the clock starts (YAML list), e.g. [/recorder/start_gate]"/>
   <arg name="observers" default="[]" doc="lock-step: topics (std_msgs/Header) on which observers acknowledge each frame, e.g. [/recorder/frame_ack]"/>
-  <arg name="state_subscribers" default="-1" doc="/world/state subscribers to wait for; -1: one per follower (its vehicle_sim)"/>
+  <arg name="state_subscribers" default="-1" doc="/world/state subscribers to wait for at least; -1: one per follower (its vehicle_sim); every subscriber the master lists is waited for anyway"/>
   <arg name="error_file" default="" doc="a failed lock-step run writes its reason here too"/>
   <arg name="lockstep_timeout" default="20.0" doc="wall s a follower may take to answer one frame before the run fails"/>
   <arg name="latency_file" default="" doc="free-running: each follower's image -> command-at-the-base latency is written here (JSON)"/>

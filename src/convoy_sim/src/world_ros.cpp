@@ -429,8 +429,8 @@ std::map<std::string, std::set<std::string>> subscribersByTopic()
 bool WorldRos::waitForNodes()
 {
   // The clock does not start before everything that must see t = 0 listens: the topics the
-  // launch file names (the recorder's gate), one /world/state subscriber per follower (its vehicle
-  // nodelet) and, in lock-step, every follower's whole chain and its command connection.
+  // launch file names (the recorder's gate), every /world/state subscriber (at least one per follower:
+  // its vehicle nodelet) and, in lock-step, every follower's whole chain and its command connection.
   const std::size_t state_subs = params_.state_subscribers >= 0 ? static_cast<std::size_t>(params_.state_subscribers)
                                                                 : followers_.size();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.startup_timeout_s);

@@ -61,7 +61,8 @@ struct WorldParams
   DiffDriveParams leader_base;    ///< ~leader_base/* (config/base_leader.yaml)
   DiffDriveParams follower_base;  ///< ~follower_base/* (config/base_follower.yaml); encoder errors per scenario
   std::vector<std::string> wait_for_subscribers;  ///< topics that need a subscriber before the clock starts
-  int state_subscribers = -1;                     ///< /world/state subscribers to wait for; < 0: one per follower
+  int state_subscribers = -1;                     ///< /world/state subscribers to wait for at least (< 0: one per
+                                                  ///< follower); every one the master lists is waited for
   /// lock-step: per follower, topics (relative to its namespace) that must have a subscriber
   /// before the clock starts: the chain camera -> tracker -> interface -> planner -> controller
   std::vector<std::string> chain_topics{ "camera/image_raw", "snake_state", "leader_position", "desired_state" };
