@@ -56,7 +56,11 @@ class ReplayTest(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
+        # CONVOY_KEEP_TEST_ARTIFACTS=1 keeps both runs' directories (bag, traces, ROS logs) to read a failure
+        if os.environ.get("CONVOY_KEEP_TEST_ARTIFACTS"):
+            print("[replay] artifacts kept in %s" % cls.tmp)
+        else:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def rows(self, out):
         return tm.load(os.path.join(out, "trace.csv"))
@@ -75,6 +79,13 @@ class ReplayTest(unittest.TestCase):
     def test_same_breadcrumbs(self):
         a, b = self.crumbs(self.rec), self.crumbs(self.rep)
         print("[replay] breadcrumbs recorded %d, replayed %d" % (len(a), len(b)))
+        if len(b) < len(a) - 1:  # what a failure needs to be understood (it flaked so once: 0 replayed)
+            lines = self.replay.stdout.splitlines() + self.replay.stderr.splitlines()
+            print("[replay] the replay's warnings and errors:\n" +
+                  "\n".join([l for l in lines if "WARN" in l or "ERROR" in l or "FATAL" in l][:40]))
+            rows = self.rows(self.rep)
+            print("[replay] replayed snake status by row (first 60): " +
+                  " ".join(r[F + "_snake_status"] for r in rows[:60]))
         self.assertGreaterEqual(len(a), 6)
         self.assertGreaterEqual(len(b), len(a) - 1, "the replay sees (nearly) every crumb")
         by_t = {t: (x, y) for t, x, y in b}
